@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(covariant VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COVARIANT_BUILD_TESTS "Build the test suite" ON)
+option(COVARIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(cmake/CovariantWarnings.cmake)
+
+if(COVARIANT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3.13 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIOConfig.cmake names a missing OpenCV include folder; pkg-config is clean.
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+add_subdirectory(geometry)
+add_subdirectory(scenes)
+add_subdirectory(renderer)
+
+if(COVARIANT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installed package: find_package(covariant) gives covariant::covariant.
+include(CMakePackageConfigHelpers)
+install(EXPORT covariantTargets NAMESPACE covariant:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covariant)
+configure_package_config_file(cmake/covariantConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/covariantConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covariant)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/covariantConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/covariantConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/covariantConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covariant)

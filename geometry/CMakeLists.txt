@@ -1,0 +1,9 @@
+covariant_add_library(covariant_geometry geometry
+  src/affine.cpp
+  src/normal_matrix.cpp
+  src/transform_class.cpp
+  src/triangle_mesh.cpp
+  src/shapes.cpp
+  src/obj_reader.cpp
+  src/plane.cpp)
+target_link_libraries(covariant_geometry PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)

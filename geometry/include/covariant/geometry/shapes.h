@@ -1,0 +1,29 @@
+#pragma once
+
+#include <array>
+#include <covariant/geometry/triangle_mesh.h>
+
+namespace covariant {
+
+// Built-in shapes of the scene file. All are generated in double precision and stored as float.
+
+// Corners at +-1 on every axis, 12 triangles, counter-clockwise seen from outside, no vertex
+// normals (flat shading).
+TriangleMesh makeCube();
+
+// Radius 1 at the origin; `around` segments in longitude (>= 3), `down` in latitude (>= 2);
+// smooth vertex normals equal to the positions.
+TriangleMesh makeSphere(int around, int down);
+
+// The square [-1,1]^2 in the xz-plane at y = 0, facing +y, two triangles, no vertex normals.
+TriangleMesh makePlane();
+
+// A bicubic Bezier patch from 16 control points (row-major: controlPoints[4 * i + j] is P_ij, i
+// along u, j along v), tessellated into `resolution` x `resolution` quads. Vertex normals are the
+// gradient route dp/du x dp/dv, oriented so that the triangles' winding agrees with them.
+TriangleMesh makeBezierPatch(const std::array<glm::dvec3, 16>& controlPoints, int resolution);
+
+// A gently curved default patch over [-1,1]^2 in the xz-plane, bulging towards +y.
+std::array<glm::dvec3, 16> defaultBezierControlPoints();
+
+}  // namespace covariant

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstddef>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace covariant {
+
+// An indexed triangle mesh in its own modeling space. `normals` is either empty (flat shading
+// from the geometric normal) or one per vertex (smooth shading, interpolated barycentrically).
+struct TriangleMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::uvec3> triangles;  // counter-clockwise seen from the outward side
+
+  std::size_t triangleCount() const { return triangles.size(); }
+  bool hasVertexNormals() const { return !normals.empty(); }
+};
+
+// Drops triangles whose cross product has zero length (in double precision) and returns how
+// many it dropped. Zero-area triangles carry no normal and Embree may report them as hits.
+std::size_t removeDegenerateTriangles(TriangleMesh& mesh);
+
+// Geometric normal of triangle `i`: (p1 - p0) x (p2 - p0), not normalised.
+glm::dvec3 faceNormal(const TriangleMesh& mesh, std::size_t i);
+
+// Bounds of the positions; returns {+inf, -inf} for an empty mesh.
+struct Bounds3 {
+  glm::dvec3 lo{1e300};
+  glm::dvec3 hi{-1e300};
+  void extend(const glm::dvec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  bool empty() const { return lo.x > hi.x; }
+};
+Bounds3 bounds(const TriangleMesh& mesh);
+
+}  // namespace covariant

@@ -1,0 +1,28 @@
+#include <covariant/geometry/triangle_mesh.h>
+
+namespace covariant {
+
+glm::dvec3 faceNormal(const TriangleMesh& mesh, std::size_t i) {
+  const glm::uvec3 tri = mesh.triangles[i];
+  const glm::dvec3 p0 = mesh.positions[tri.x], p1 = mesh.positions[tri.y], p2 = mesh.positions[tri.z];
+  return glm::cross(p1 - p0, p2 - p0);
+}
+
+std::size_t removeDegenerateTriangles(TriangleMesh& mesh) {
+  const std::size_t before = mesh.triangles.size();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < before; ++i) {
+    const glm::dvec3 n = faceNormal(mesh, i);
+    if (glm::dot(n, n) > 0.0) mesh.triangles[kept++] = mesh.triangles[i];
+  }
+  mesh.triangles.resize(kept);
+  return before - kept;
+}
+
+Bounds3 bounds(const TriangleMesh& mesh) {
+  Bounds3 b;
+  for (const glm::vec3& p : mesh.positions) b.extend(glm::dvec3(p));
+  return b;
+}
+
+}  // namespace covariant

@@ -1,0 +1,37 @@
+#include <covariant/renderer/scene_info.h>
+#include <covariant/scenes/scene_loader.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+
+namespace covariant {
+
+void addInfoCommand(CLI::App& app, CommandAction& run) {
+  auto* command = app.add_subcommand("info", "Print prototypes, instances, triangles and transform classes");
+  auto scenePath = std::make_shared<std::string>();
+  command->add_option("SCENE", *scenePath, "Scene file")->required();
+  command->callback([&run, scenePath] {
+    run = [scenePath] {
+      const Scene scene = loadScene(*scenePath);
+      const SceneInfo info = describeScene(scene);
+      std::printf("scene                 %s\n", scenePath->c_str());
+      std::printf("prototypes            %zu\n", info.prototypes);
+      std::printf("instances             %zu\n", info.instances);
+      std::printf("triangles unique      %zu\n", info.trianglesUnique);
+      std::printf("triangles instanced   %zu\n", info.trianglesInstanced);
+      std::printf("rigid                 %zu\n", info.rigid);
+      std::printf("similarity            %zu\n", info.similarity);
+      std::printf("anisotropic           %zu\n", info.anisotropic);
+      std::printf("mirror (det < 0)      %zu\n", info.mirror);
+      if (info.skippedDegenerate) std::printf("zero-area triangles   %zu (skipped)\n", info.skippedDegenerate);
+      if (info.instances)
+        std::printf("worst condition       %.6g (%s)\n", info.worstConditionNumber,
+                    scene.instances[info.worstConditionInstance].pointer.c_str());
+      return 0;
+    };
+  });
+}
+
+}  // namespace covariant

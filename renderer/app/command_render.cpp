@@ -1,0 +1,103 @@
+#include <covariant/geometry/input_error.h>
+#include <covariant/renderer/image_output.h>
+#include <covariant/renderer/output_file.h>
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/run_stats.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/scene_loader.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <regex>
+
+#include "commands.h"
+#include "progress_bar.h"
+
+namespace covariant {
+
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string output;
+  int spp = 1;
+  int threads = 0;
+  std::string resolution;
+  std::string shading = "world";
+  std::string aov;
+  std::string stats;
+  std::uint64_t seed = 0;
+  bool quiet = false;
+};
+
+void parseResolution(const std::string& text, int& width, int& height) {
+  static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern))
+    throw InputError("--resolution", "expected WxH, e.g. 640x480, got '" + text + "'");
+  width = std::stoi(m[1]);
+  height = std::stoi(m[2]);
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw InputError("--resolution", "each side must be between 1 and 16384, got '" + text + "'");
+}
+
+int runRender(const RenderOptions& options) {
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  const ShadingVariantInfo* variant = registry.find(options.shading);
+  if (!variant)
+    throw InputError("--shading", "unknown variant '" + options.shading + "' (" + registry.names() + ")");
+  if (options.spp < 1 || options.spp > 65536)
+    throw InputError("--spp", "samples per pixel must be between 1 and 65536");
+  if (options.threads < 0 || options.threads > 1024)
+    throw InputError("--threads", "thread count must be between 0 (all cores) and 1024");
+
+  RenderSettings settings;
+  settings.spp = options.spp;
+  settings.threads = options.threads;
+  settings.seed = options.seed;
+  settings.aovs = parseAovList(options.aov);
+  if (!options.resolution.empty()) parseResolution(options.resolution, settings.width, settings.height);
+
+  const Scene scene = loadScene(options.scene);
+  const std::string output = options.output.empty()
+                                 ? std::filesystem::path(options.scene).stem().string() + ".png"
+                                 : options.output;
+  // Every output is checked before the work starts, so that a bad path costs nothing.
+  checkOutputPath(output, settings.aovs != 0);
+  if (!options.stats.empty()) checkWritableTarget(options.stats);
+
+  ProgressBar progress("rendering", !options.quiet);
+  if (progress.enabled()) settings.progress = [&progress](double f) { progress.update(f); };
+  Renderer renderer(scene, settings);
+  const Image image = renderer.render(*variant);
+  progress.finish();
+  writeImage(image, output);
+  const RenderStats& stats = renderer.stats();
+  if (!options.stats.empty()) writeFileAtomically(options.stats, renderStatsJson(stats));
+  if (!options.quiet)
+    std::printf("%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s\n",
+                output.c_str(), stats.width, stats.height, stats.spp, stats.instances,
+                stats.buildSeconds, stats.renderSeconds, stats.mraysPerSecond());
+  return 0;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, CommandAction& run) {
+  auto* command = app.add_subcommand("render", "Render a scene to an image");
+  auto options = std::make_shared<RenderOptions>();
+  command->add_option("SCENE", options->scene, "Scene file (JSON)")->required();
+  command->add_option("-o,--output", options->output, "Output image; the format follows the extension (default: SCENE's name .png)");
+  command->add_option("--spp", options->spp, "Samples per pixel (stratified; 1 = pixel centre)");
+  command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");
+  command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
+  command->add_option("--shading", options->shading, "Shading variant: world|adjoint|model|model-euclidean|tangent|clip|flattened");
+  command->add_option("--aov", options->aov, "Extra EXR channels: normal,geometric-normal,depth,position,instance");
+  command->add_option("--stats", options->stats, "Write render statistics as JSON to this file");
+  command->add_option("--seed", options->seed, "Seed of the sample jitter (same seed, same image)");
+  command->add_flag("--quiet", options->quiet, "Print results only: no progress bar, no summary");
+  command->callback([&run, options] { run = [options] { return runRender(*options); }; });
+}
+
+}  // namespace covariant

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <covariant/renderer/image.h>
+#include <string>
+
+namespace covariant {
+
+// Throws InputError (exit 2) unless `path` can be written: a format OpenImageIO knows by the
+// extension, an existing writable folder, and (for extra channels) a format that can hold them.
+// Called before rendering, so that no work is wasted on an output that cannot be written.
+void checkOutputPath(const std::string& path, bool needsExtraChannels = false);
+
+// True for formats stored as 8-bit display values (PNG, JPEG ...): written sRGB-encoded and
+// clamped. Float formats (EXR, HDR, PFM, TIFF) get the linear values.
+bool isDisplayFormat(const std::string& path);
+
+// Writes to a temporary file in the target folder and renames it into place, so that a failure
+// never leaves a partial file nor touches an existing one. Throws InputError / std::runtime_error.
+void writeImage(const Image& image, const std::string& path);
+
+// Reads an image (tests and tools); channels named as in the file.
+Image readImage(const std::string& path);
+
+}  // namespace covariant

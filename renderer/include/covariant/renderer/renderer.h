@@ -1,0 +1,102 @@
+#pragma once
+
+#include <atomic>
+#include <covariant/renderer/embree_scene.h>
+#include <covariant/renderer/image.h>
+#include <covariant/renderer/instance_transforms.h>
+#include <covariant/renderer/shading_variant.h>
+#include <covariant/scenes/scene.h>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+// Extra output channels (SPEC --aov), point-sampled at each pixel centre.
+enum Aov : unsigned {
+  kAovNormal = 1u << 0,           // N.X N.Y N.Z: world shading normal, unit
+  kAovGeometricNormal = 1u << 1,  // Ng.X Ng.Y Ng.Z: world geometric normal, unit, outward
+  kAovDepth = 1u << 2,            // Z: ray distance t
+  kAovPosition = 1u << 3,         // P.X P.Y P.Z: world hit point
+  kAovInstance = 1u << 4,         // instance: leaf instance index, -1 where nothing was hit
+};
+
+// Parses "normal,depth,..."; throws InputError naming the bad entry.
+unsigned parseAovList(const std::string& list);
+std::vector<std::string> aovChannelNames(unsigned aovs);
+
+// Thrown when RenderSettings::cancel becomes true; the command exits without writing anything.
+class RenderCancelled : public std::runtime_error {
+ public:
+  RenderCancelled() : std::runtime_error("render interrupted") {}
+};
+
+struct RenderSettings {
+  int width = 0;   // 0: the camera's resolution
+  int height = 0;
+  int spp = 1;
+  int threads = 0;  // 0: every core
+  std::uint64_t seed = 0;
+  unsigned aovs = 0;
+  int tileSize = 16;
+  // Optional test on primary-ray hits (back-face culling); shadow rays never use it.
+  std::function<HitFilter(const Scene& traced, const std::vector<InstanceTransforms>&)> primaryFilter;
+  std::function<void(double fractionDone)> progress;  // called from worker threads
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct RenderStats {
+  int width = 0, height = 0, spp = 0;
+  std::uint64_t raysPrimary = 0;
+  std::uint64_t raysShadow = 0;
+  double buildSeconds = 0.0;
+  double renderSeconds = 0.0;
+  std::size_t instances = 0, prototypes = 0;
+  std::size_t trianglesUnique = 0, trianglesInstanced = 0;
+  std::int64_t embreeBytes = 0;
+  double mraysPerSecond() const {
+    return renderSeconds > 0 ? double(raysPrimary + raysShadow) / renderSeconds / 1e6 : 0.0;
+  }
+};
+
+// Renders a Scene with Embree instances. One trace serves several shading variants: each image
+// of render() comes from the same rays, samples and shadow tests; variants that trace the
+// flattened (baked) scene get their own trace over the same samples.
+class Renderer {
+ public:
+  Renderer(const Scene& scene, RenderSettings settings);
+  ~Renderer();
+
+  std::vector<Image> render(const std::vector<const ShadingVariantInfo*>& variants);
+  Image render(const ShadingVariantInfo& variant) { return std::move(render({&variant}).front()); }
+
+  const RenderStats& stats() const { return stats_; }
+  const Scene& scene() const { return scene_; }
+  const std::vector<InstanceTransforms>& transforms() const { return transforms_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  struct Traced;  // an Embree scene with its Scene and per-instance transforms
+  Traced& traced(bool flattened);
+  void trace(Traced& traced, const std::vector<const ShadingVariantInfo*>& variants,
+             std::vector<Image*>& images, double progressBase, double progressShare);
+
+  const Scene& scene_;
+  RenderSettings settings_;
+  int width_ = 0, height_ = 0;
+  std::unique_ptr<EmbreeDevice> device_;
+  std::vector<InstanceTransforms> transforms_;
+  std::unique_ptr<Traced> instanced_, flattened_;
+  RenderStats stats_;
+};
+
+// The stratified sample offsets of pixel (i, j): the centre for spp 1, otherwise one jittered
+// point per cell of a ceil(sqrt(spp)) grid, from a generator seeded by (seed, pixel) alone so
+// that the image does not depend on the thread count.
+glm::dvec2 sampleOffset(std::uint64_t seed, int i, int j, int width, int sample, int spp);
+
+}  // namespace covariant

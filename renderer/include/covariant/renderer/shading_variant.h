@@ -1,0 +1,80 @@
+#pragma once
+
+#include <covariant/renderer/instance_transforms.h>
+#include <covariant/scenes/scene.h>
+#include <cstdint>
+#include <functional>
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+// A light as the shading code sees it: world space, float, radiance = colour * intensity.
+struct PreparedLight {
+  LightType type = LightType::kDirectional;
+  glm::vec3 toLight{0.f, 1.f, 0.f};  // directional: unit vector towards the light, -direction
+  glm::vec3 position{0.f};           // point
+  glm::vec3 radiance{1.f};
+  bool shadows = true;
+};
+
+struct PreparedMaterial {
+  MaterialType type = MaterialType::kDiffuse;
+  glm::vec3 albedo{0.8f};
+  glm::vec3 specular{0.f};
+  float shininess = 1.f;
+};
+
+// Per render, shared by every variant: the traced scene with its per-instance transforms.
+struct ShadingContext {
+  const Scene* scene = nullptr;
+  const std::vector<InstanceTransforms>* transforms = nullptr;
+  std::vector<PreparedLight> lights;
+  std::vector<PreparedMaterial> materials;
+  glm::vec3 eye{0.f};
+  glm::mat4 clipFromWorld{1.f};  // C V
+};
+
+ShadingContext makeShadingContext(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+                                  const glm::vec3& eye, const glm::mat4& clipFromWorld);
+
+// One primary hit, in the object space Embree reports it in, plus the world hit point.
+struct SurfacePoint {
+  std::uint32_t instance = 0;
+  glm::vec3 pWorld{0.f};
+  glm::vec3 pObject{0.f};   // A^{-1} (p_w - t)
+  glm::vec3 nObject{0.f};   // shading normal: interpolated vertex normal, or ngObject; not unit
+  glm::vec3 ngObject{0.f};  // geometric normal, outward, not unit
+};
+
+// Whether light `k` reaches the surface point. Answered once per point from a world-space
+// shadow ray and shared by every variant, so variants differ only in their arithmetic.
+class LightVisibility {
+ public:
+  virtual ~LightVisibility() = default;
+  virtual bool visible(std::size_t light) = 0;
+};
+
+// One way of computing the same lighting. Built per render from the ShadingContext, so it can
+// precompute per-instance data (the metric, Q = C V M ...) in its constructor.
+class ShadingVariant {
+ public:
+  virtual ~ShadingVariant() = default;
+  virtual glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const = 0;
+};
+
+enum class Agreement {
+  kAlways,          // equals `world` for every transform
+  kSimilarityOnly,  // equals `world` only when every instance is a similarity
+};
+
+struct ShadingVariantInfo {
+  std::string name;
+  Agreement agreement = Agreement::kAlways;
+  bool tracesFlattenedScene = false;  // renders the baked scene instead of the instanced one
+  std::function<std::unique_ptr<ShadingVariant>(const ShadingContext&)> create;
+};
+
+}  // namespace covariant

@@ -1,0 +1,88 @@
+#include <covariant/renderer/image_output.h>
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/renderer/output_file.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+namespace covariant {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+float srgbEncode(float linear) {
+  const float x = std::clamp(linear, 0.f, 1.f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.f / 2.4f) - 0.055f;
+}
+
+}  // namespace
+
+bool isDisplayFormat(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tga" ||
+         ext == ".ppm" || ext == ".pnm" || ext == ".gif" || ext == ".webp";
+}
+
+void checkOutputPath(const std::string& path, bool needsExtraChannels) {
+  if (path.empty()) throw InputError("-o", "output path is empty");
+  if (lowerExtension(path).empty())
+    throw InputError(path, "output has no extension, so its format is unknown (use .png, .exr ...)");
+  auto output = OIIO::ImageOutput::create(path);
+  if (!output) throw InputError(path, "no image format for extension '" + lowerExtension(path) + "'");
+  if (needsExtraChannels && lowerExtension(path) != ".exr")
+    throw InputError(path, "AOV channels need an OpenEXR output (.exr)");
+  checkWritableTarget(path);
+}
+
+void writeImage(const Image& image, const std::string& path) {
+  checkOutputPath(path, image.channelCount() > 3);
+  const bool display = isDisplayFormat(path);
+  const int channels = display ? 3 : static_cast<int>(image.channelCount());
+  OIIO::ImageSpec spec(image.width, image.height, channels, display ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.channelnames.assign(image.channels.begin(), image.channels.begin() + channels);
+  if (!display) spec.attribute("compression", "zip");
+
+  std::vector<float> data(static_cast<std::size_t>(image.width) * image.height * channels);
+  for (std::size_t p = 0, n = static_cast<std::size_t>(image.width) * image.height; p < n; ++p)
+    for (int c = 0; c < channels; ++c) {
+      const float value = image.pixels[p * image.channelCount() + c];
+      data[p * channels + c] = display ? srgbEncode(value) : value;
+    }
+
+  const std::string temporary = temporarySibling(path);
+  auto output = OIIO::ImageOutput::create(temporary);
+  if (!output) throw std::runtime_error(path + ": cannot create an image writer");
+  bool ok = output->open(temporary, spec) &&
+            output->write_image(OIIO::TypeDesc::FLOAT, data.data()) && output->close();
+  if (!ok) {
+    const std::string message = output->geterror();
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    throw std::runtime_error(path + ": writing failed: " + message);
+  }
+  commitTemporary(temporary, path);
+}
+
+Image readImage(const std::string& path) {
+  auto input = OIIO::ImageInput::open(path);
+  if (!input) throw InputError(path, "cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  Image image(spec.width, spec.height, std::vector<std::string>(spec.channelnames.begin(), spec.channelnames.end()));
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
+    throw InputError(path, "cannot read image: " + input->geterror());
+  return image;
+}
+
+}  // namespace covariant

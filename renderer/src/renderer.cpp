@@ -1,0 +1,331 @@
+#include <covariant/renderer/renderer.h>
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/renderer/camera.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace covariant {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double unitFromBits(std::uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
+
+struct AovName {
+  const char* name;
+  Aov bit;
+};
+constexpr AovName kAovNames[] = {{"normal", kAovNormal},
+                                 {"geometric-normal", kAovGeometricNormal},
+                                 {"depth", kAovDepth},
+                                 {"position", kAovPosition},
+                                 {"instance", kAovInstance}};
+
+}  // namespace
+
+unsigned parseAovList(const std::string& list) {
+  unsigned aovs = 0;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    bool known = false;
+    for (const AovName& aov : kAovNames)
+      if (item == aov.name) {
+        aovs |= aov.bit;
+        known = true;
+      }
+    if (!known)
+      throw InputError("--aov", "unknown AOV '" + item +
+                                    "' (known: normal, geometric-normal, depth, position, instance)");
+  }
+  return aovs;
+}
+
+std::vector<std::string> aovChannelNames(unsigned aovs) {
+  std::vector<std::string> names;
+  if (aovs & kAovNormal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
+  if (aovs & kAovGeometricNormal) names.insert(names.end(), {"Ng.X", "Ng.Y", "Ng.Z"});
+  if (aovs & kAovDepth) names.push_back("Z");
+  if (aovs & kAovPosition) names.insert(names.end(), {"P.X", "P.Y", "P.Z"});
+  if (aovs & kAovInstance) names.push_back("instance");
+  return names;
+}
+
+glm::dvec2 sampleOffset(std::uint64_t seed, int i, int j, int width, int sample, int spp) {
+  if (spp == 1) return {0.5, 0.5};
+  const int nx = static_cast<int>(std::ceil(std::sqrt(double(spp))));
+  const int ny = (spp + nx - 1) / nx;
+  const std::uint64_t pixel = static_cast<std::uint64_t>(j) * static_cast<std::uint64_t>(width) + i;
+  const std::uint64_t key = splitmix64(splitmix64(seed) ^ (pixel * 0x100000001B3ull + static_cast<std::uint64_t>(sample)));
+  const double jx = unitFromBits(splitmix64(key));
+  const double jy = unitFromBits(splitmix64(key ^ 0xD1B54A32D192ED03ull));
+  return {((sample % nx) + jx) / nx, ((sample / nx) % ny + jy) / ny};
+}
+
+struct Renderer::Traced {
+  Scene flattenedScene;  // owned only in flattened mode
+  const Scene* scene = nullptr;
+  std::vector<InstanceTransforms> flattenedTransforms;
+  const std::vector<InstanceTransforms>* transforms = nullptr;
+  std::unique_ptr<EmbreeScene> embree;
+};
+
+namespace {
+
+// Shadow rays from one surface point, traced on first use and remembered for the other variants.
+class ShadowRays final : public LightVisibility {
+ public:
+  ShadowRays(const EmbreeScene& scene, const ShadingContext& context, std::vector<signed char>& cache,
+             std::uint64_t& counter)
+      : scene_(scene), context_(context), cache_(cache), counter_(counter) {}
+
+  void reset(const glm::vec3& p, const glm::vec3& ngWorld) {
+    p_ = p;
+    ng_ = ngWorld;
+    const glm::vec3 a = glm::abs(p);
+    epsilon_ = 1e-4f * std::max(1.f, std::max(a.x, std::max(a.y, a.z)));
+    std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
+  }
+
+  bool visible(std::size_t k) override {
+    if (cache_[k] >= 0) return cache_[k] != 0;
+    const PreparedLight& light = context_.lights[k];
+    bool result = true;
+    if (light.shadows && light.type != LightType::kAmbient) {
+      Ray ray;
+      ray.direction = light.toLight;
+      if (light.type == LightType::kPoint) {
+        const glm::vec3 d = light.position - p_;
+        const float distance = glm::length(d);
+        ray.direction = d / distance;
+        ray.tfar = distance * (1.f - 1e-4f);
+      }
+      // Step off the surface on the light's side so the ray cannot hit its own triangle.
+      const float side = glm::dot(ng_, ray.direction) >= 0.f ? 1.f : -1.f;
+      ray.origin = p_ + ng_ * (side * epsilon_);
+      ++counter_;
+      result = !scene_.occluded(ray);
+    }
+    cache_[k] = result ? 1 : 0;
+    return result;
+  }
+
+ private:
+  const EmbreeScene& scene_;
+  const ShadingContext& context_;
+  std::vector<signed char>& cache_;
+  std::uint64_t& counter_;
+  glm::vec3 p_{0.f}, ng_{0.f};
+  float epsilon_ = 1e-4f;
+};
+
+SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+                          const Ray& ray, const Hit& hit) {
+  SurfacePoint point;
+  point.instance = hit.instance;
+  const InstanceTransforms& m = transforms[hit.instance];
+  const Prototype& prototype = scene.prototypes[scene.instances[hit.instance].prototype];
+  point.pWorld = ray.origin + hit.t * ray.direction;
+  point.pObject = m.objectFromWorld * (point.pWorld - m.translation);  // p_m = A^{-1}(p_w - t)
+  point.ngObject = hit.ngObject;
+  point.nObject = hit.ngObject;
+  if (prototype.kind == PrototypeKind::kTriangles && prototype.mesh.hasVertexNormals()) {
+    const glm::uvec3 tri = prototype.mesh.triangles[hit.primitive];
+    const glm::vec3 n = (1.f - hit.u - hit.v) * prototype.mesh.normals[tri.x] +
+                        hit.u * prototype.mesh.normals[tri.y] + hit.v * prototype.mesh.normals[tri.z];
+    if (glm::dot(n, n) > 0.f) point.nObject = n;
+  }
+  return point;
+}
+
+}  // namespace
+
+Renderer::Renderer(const Scene& scene, RenderSettings settings)
+    : scene_(scene), settings_(std::move(settings)) {
+  width_ = settings_.width > 0 ? settings_.width : scene.camera.width;
+  height_ = settings_.height > 0 ? settings_.height : scene.camera.height;
+  if (width_ <= 0 || height_ <= 0) throw InputError("--resolution", "resolution must be positive");
+  if (settings_.spp < 1) throw InputError("--spp", "samples per pixel must be at least 1");
+  device_ = std::make_unique<EmbreeDevice>(settings_.threads);
+  transforms_ = makeInstanceTransforms(scene);
+  stats_.width = width_;
+  stats_.height = height_;
+  stats_.spp = settings_.spp;
+  stats_.instances = scene.instances.size();
+  stats_.prototypes = scene.prototypes.size();
+  stats_.trianglesUnique = scene.trianglesUnique();
+  stats_.trianglesInstanced = scene.trianglesInstanced();
+}
+
+Renderer::~Renderer() = default;
+
+Renderer::Traced& Renderer::traced(bool flattened) {
+  std::unique_ptr<Traced>& slot = flattened ? flattened_ : instanced_;
+  if (slot) return *slot;
+  auto t = std::make_unique<Traced>();
+  if (flattened) {
+    t->flattenedScene = flattenScene(scene_);
+    t->flattenedTransforms = makeInstanceTransforms(t->flattenedScene);
+    t->scene = &t->flattenedScene;
+    t->transforms = &t->flattenedTransforms;
+  } else {
+    t->scene = &scene_;
+    t->transforms = &transforms_;
+  }
+  tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    t->embree = std::make_unique<EmbreeScene>(
+        *device_, *t->scene, flattened ? EmbreeScene::Mode::kFlattened : EmbreeScene::Mode::kInstanced);
+  });
+  stats_.buildSeconds += t->embree->buildSeconds();
+  stats_.embreeBytes += t->embree->embreeBytes();
+  slot = std::move(t);
+  return *slot;
+}
+
+std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>& variants) {
+  std::vector<std::string> channels = {"R", "G", "B"};
+  for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
+  std::vector<Image> images(variants.size(), Image(width_, height_, channels));
+
+  const auto start = std::chrono::steady_clock::now();
+  double renderSeconds = 0.0;
+  const int groups = (std::any_of(variants.begin(), variants.end(), [](auto* v) { return !v->tracesFlattenedScene; }) ? 1 : 0) +
+                     (std::any_of(variants.begin(), variants.end(), [](auto* v) { return v->tracesFlattenedScene; }) ? 1 : 0);
+  int group = 0;
+  for (bool flattened : {false, true}) {
+    std::vector<const ShadingVariantInfo*> selected;
+    std::vector<Image*> targets;
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      if (variants[v]->tracesFlattenedScene == flattened) {
+        selected.push_back(variants[v]);
+        targets.push_back(&images[v]);
+      }
+    if (selected.empty()) continue;
+    Traced& t = traced(flattened);
+    const auto traceStart = std::chrono::steady_clock::now();
+    trace(t, selected, targets, double(group) / groups, 1.0 / groups);
+    renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - traceStart).count();
+    ++group;
+  }
+  (void)start;
+  stats_.renderSeconds += renderSeconds;
+  return images;
+}
+
+void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& variants,
+                     std::vector<Image*>& images, double progressBase, double progressShare) {
+  const PinholeCamera camera(scene_.camera, width_, height_);
+  const glm::mat4 clipFromWorld(camera.clipFromView() * camera.viewFromWorld());
+  const ShadingContext context = makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()), clipFromWorld);
+  std::vector<std::unique_ptr<ShadingVariant>> shaders;
+  for (const ShadingVariantInfo* info : variants) shaders.push_back(info->create(context));
+  const HitFilter filter = settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter();
+  const EmbreeScene& embree = *t.embree;
+
+  const int tile = std::max(1, settings_.tileSize);
+  const int tilesX = (width_ + tile - 1) / tile, tilesY = (height_ + tile - 1) / tile;
+  const int tileCount = tilesX * tilesY;
+  const int spp = settings_.spp;
+  const unsigned aovs = settings_.aovs;
+  const std::size_t variantCount = shaders.size();
+  std::atomic<std::uint64_t> primaryTotal{0}, shadowTotal{0};
+  std::atomic<int> tilesDone{0};
+  std::atomic<bool> cancelled{false};
+
+  auto intersect = [&](const Ray& ray) { return filter ? embree.intersect(ray, filter) : embree.intersect(ray); };
+
+  auto renderTile = [&](int tileIndex) {
+    const int x0 = (tileIndex % tilesX) * tile, y0 = (tileIndex / tilesX) * tile;
+    const int x1 = std::min(x0 + tile, width_), y1 = std::min(y0 + tile, height_);
+    std::vector<signed char> cache(context.lights.size());
+    std::uint64_t primary = 0, shadow = 0;
+    ShadowRays shadows(embree, context, cache, shadow);
+    std::vector<glm::vec3> sum(variantCount);
+    for (int j = y0; j < y1; ++j) {
+      for (int i = x0; i < x1; ++i) {
+        std::fill(sum.begin(), sum.end(), glm::vec3(0.f));
+        Hit centreHit;
+        Ray centreRay;
+        for (int s = 0; s < spp; ++s) {
+          const glm::dvec2 offset = sampleOffset(settings_.seed, i, j, width_, s, spp);
+          const Ray ray = camera.generateRay(i, j, offset.x, offset.y);
+          const Hit hit = intersect(ray);
+          ++primary;
+          if (s == 0 && spp == 1) {
+            centreHit = hit;
+            centreRay = ray;
+          }
+          if (!hit.valid()) continue;
+          const SurfacePoint point = surfacePoint(*t.scene, *t.transforms, ray, hit);
+          shadows.reset(point.pWorld, normalWorldFromObject((*t.transforms)[hit.instance], point.ngObject));
+          for (std::size_t v = 0; v < variantCount; ++v) sum[v] += shaders[v]->shade(point, shadows);
+        }
+        if (aovs && spp != 1) {
+          centreRay = camera.generateRay(i, j, 0.5, 0.5);
+          centreHit = intersect(centreRay);
+          ++primary;
+        }
+        for (std::size_t v = 0; v < variantCount; ++v) {
+          float* out = images[v]->at(i, j);
+          const glm::vec3 color = sum[v] / float(spp);
+          out[0] = color.r;
+          out[1] = color.g;
+          out[2] = color.b;
+          if (!aovs) continue;
+          float* aov = out + 3;
+          const bool hit = centreHit.valid();
+          SurfacePoint point;
+          glm::vec3 n(0.f), ng(0.f);
+          if (hit) {
+            point = surfacePoint(*t.scene, *t.transforms, centreRay, centreHit);
+            const InstanceTransforms& m = (*t.transforms)[centreHit.instance];
+            n = normalWorldFromObject(m, point.nObject);
+            ng = normalWorldFromObject(m, point.ngObject);
+          }
+          if (aovs & kAovNormal) aov = std::copy_n(&n.x, 3, aov);
+          if (aovs & kAovGeometricNormal) aov = std::copy_n(&ng.x, 3, aov);
+          if (aovs & kAovDepth) *aov++ = hit ? centreHit.t : std::numeric_limits<float>::infinity();
+          if (aovs & kAovPosition) aov = std::copy_n(&point.pWorld.x, 3, aov);
+          if (aovs & kAovInstance) *aov++ = hit ? float(centreHit.instance) : -1.f;
+        }
+      }
+    }
+    primaryTotal += primary;
+    shadowTotal += shadow;
+    const int done = ++tilesDone;
+    if (settings_.progress) settings_.progress(progressBase + progressShare * done / tileCount);
+  };
+
+  tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1), [&](const tbb::blocked_range<int>& range) {
+      for (int index = range.begin(); index != range.end(); ++index) {
+        if (settings_.cancel && settings_.cancel->load()) {
+          cancelled = true;
+          return;
+        }
+        renderTile(index);
+      }
+    });
+  });
+  if (cancelled) throw RenderCancelled();
+  stats_.raysPrimary += primaryTotal;
+  stats_.raysShadow += shadowTotal;
+}
+
+}  // namespace covariant

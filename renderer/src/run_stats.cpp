@@ -1,0 +1,32 @@
+#include <covariant/renderer/run_stats.h>
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
+namespace covariant {
+
+std::int64_t peakRssBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::int64_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+std::string renderStatsJson(const RenderStats& stats) {
+  nlohmann::ordered_json j;
+  j["width"] = stats.width;
+  j["height"] = stats.height;
+  j["spp"] = stats.spp;
+  j["rays_primary"] = stats.raysPrimary;
+  j["rays_shadow"] = stats.raysShadow;
+  j["build_seconds"] = stats.buildSeconds;
+  j["render_seconds"] = stats.renderSeconds;
+  j["mrays_per_second"] = stats.mraysPerSecond();
+  j["instances"] = stats.instances;
+  j["prototypes"] = stats.prototypes;
+  j["triangles_unique"] = stats.trianglesUnique;
+  j["triangles_instanced"] = stats.trianglesInstanced;
+  j["peak_rss_bytes"] = peakRssBytes();
+  return j.dump(2) + "\n";
+}
+
+}  // namespace covariant

@@ -1,0 +1,33 @@
+#include <covariant/renderer/shading_variant.h>
+
+namespace covariant {
+
+ShadingContext makeShadingContext(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+                                  const glm::vec3& eye, const glm::mat4& clipFromWorld) {
+  ShadingContext context;
+  context.scene = &scene;
+  context.transforms = &transforms;
+  context.eye = eye;
+  context.clipFromWorld = clipFromWorld;
+  for (const Light& light : scene.lights) {
+    PreparedLight prepared;
+    prepared.type = light.type;
+    // A directional light's `direction` is where the light travels; shading wants the way back.
+    if (light.type == LightType::kDirectional) prepared.toLight = glm::vec3(-glm::normalize(light.direction));
+    prepared.position = glm::vec3(light.position);
+    prepared.radiance = glm::vec3(light.color * light.intensity);
+    prepared.shadows = light.shadows;
+    context.lights.push_back(prepared);
+  }
+  for (const Material& material : scene.materials) {
+    PreparedMaterial prepared;
+    prepared.type = material.type;
+    prepared.albedo = glm::vec3(material.albedo);
+    prepared.specular = glm::vec3(material.specular);
+    prepared.shininess = static_cast<float>(material.shininess);
+    context.materials.push_back(prepared);
+  }
+  return context;
+}
+
+}  // namespace covariant

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <covariant/geometry/affine.h>
+#include <covariant/geometry/triangle_mesh.h>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+// The SPEC camera: a pinhole looking from `eye` at `lookAt`.
+struct Camera {
+  glm::dvec3 eye{0.0, 2.0, -6.0};
+  glm::dvec3 lookAt{0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double fovYDeg = 40.0;
+  int width = 640;
+  int height = 480;
+};
+
+enum class LightType { kDirectional, kPoint, kAmbient };
+
+struct Light {
+  LightType type = LightType::kDirectional;
+  glm::dvec3 direction{0.0, -1.0, 0.0};  // directional: the way the light travels
+  glm::dvec3 position{0.0};              // point
+  glm::dvec3 color{1.0};
+  double intensity = 1.0;
+  bool shadows = true;  // ambient lights ignore it
+};
+
+enum class MaterialType { kDiffuse, kPhong };
+
+struct Material {
+  std::string name;
+  MaterialType type = MaterialType::kDiffuse;
+  glm::dvec3 albedo{0.8};
+  glm::dvec3 specular{0.0};  // phong only
+  double shininess = 1.0;    // phong only
+};
+
+enum class PrototypeKind {
+  kTriangles,       // a TriangleMesh
+  kAnalyticSphere,  // Embree's analytic sphere, radius 1 at the origin ("ellipsoid-exact")
+};
+
+// A mesh that instances share: one Embree prototype scene.
+struct Prototype {
+  std::string name;
+  PrototypeKind kind = PrototypeKind::kTriangles;
+  TriangleMesh mesh;                  // empty for kAnalyticSphere
+  std::size_t skippedDegenerate = 0;  // zero-area triangles dropped while loading
+};
+
+// A leaf instance: nested groups are already flattened, so worldFromObject is the composed matrix.
+struct Instance {
+  std::uint32_t prototype = 0;
+  std::uint32_t material = 0;
+  Affine worldFromObject;
+  std::string pointer;  // JSON pointer of the instance in the scene file, for messages
+};
+
+struct Scene {
+  std::string path;  // where it was loaded from, for messages; empty when built in code
+  Camera camera;
+  std::vector<Light> lights;
+  std::vector<Material> materials;
+  std::vector<Prototype> prototypes;
+  std::vector<Instance> instances;  // depth-first in the order written
+
+  std::size_t trianglesUnique() const;     // sum over prototypes
+  std::size_t trianglesInstanced() const;  // sum over instances of their prototype's triangles
+};
+
+// Every instance baked into world space: one prototype per instance, vertices A p + t, vertex
+// normals by the normal matrix, winding reversed where det A < 0 so that the face normal from
+// world-space winding stays outward. Analytic spheres cannot be baked and stay instanced.
+Scene flattenScene(const Scene& scene);
+
+}  // namespace covariant

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <covariant/scenes/scene.h>
+#include <string>
+
+namespace covariant {
+
+// Upper bound on the number of leaf instances a scene may expand to before anything is allocated
+// for them (groups multiply); beyond it loading fails with ResourceError.
+struct LoadLimits {
+  std::size_t maxInstances = 50'000'000;
+  double maxConditionNumber = 1e8;  // larger is treated as singular
+};
+
+// Loads a scene file v1 (SPEC). Throws InputError with FILE:LINE:COL for malformed JSON and with
+// FILE: /json/pointer for everything else (unknown keys, wrong types, singular matrices, missing
+// mesh files ...). Relative mesh paths resolve against the scene file's folder.
+Scene loadScene(const std::string& path, const LoadLimits& limits = {});
+
+// Same, from text already in memory; `path` names it in messages and anchors relative paths.
+Scene loadSceneFromString(const std::string& text, const std::string& path,
+                          const LoadLimits& limits = {});
+
+}  // namespace covariant

@@ -1,0 +1,88 @@
+#include <covariant/scenes/scene.h>
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/geometry/normal_matrix.h>
+
+#include <cmath>
+#include <limits>
+#include <new>
+#include <utility>
+
+namespace covariant {
+
+std::size_t Scene::trianglesUnique() const {
+  std::size_t total = 0;
+  for (const Prototype& prototype : prototypes) total += prototype.mesh.triangleCount();
+  return total;
+}
+
+std::size_t Scene::trianglesInstanced() const {
+  std::size_t total = 0;
+  for (const Instance& instance : instances)
+    total += prototypes[instance.prototype].mesh.triangleCount();
+  return total;
+}
+
+namespace {
+
+TriangleMesh bake(const TriangleMesh& mesh, const Affine& m) {
+  TriangleMesh out;
+  out.positions.reserve(mesh.positions.size());
+  for (const glm::vec3& p : mesh.positions) out.positions.emplace_back(m.applyPoint(glm::dvec3(p)));
+  // Normals are covectors: A^{-T} keeps them outward. They stay unnormalised so that
+  // barycentric interpolation in world space equals interpolating in object space and mapping
+  // afterwards (the map is linear; a per-vertex normalisation would change the weights).
+  const glm::dmat3 normalMatrix = inverseTranspose(m.A);
+  out.normals.reserve(mesh.normals.size());
+  for (const glm::vec3& n : mesh.normals) out.normals.emplace_back(normalMatrix * glm::dvec3(n));
+  out.triangles = mesh.triangles;
+  // A mirror flips the winding; swapping two corners makes world winding outward again.
+  if (glm::determinant(m.A) < 0.0)
+    for (glm::uvec3& tri : out.triangles) std::swap(tri.y, tri.z);
+  return out;
+}
+
+}  // namespace
+
+Scene flattenScene(const Scene& scene) {
+  Scene flat;
+  flat.path = scene.path;
+  flat.camera = scene.camera;
+  flat.lights = scene.lights;
+  flat.materials = scene.materials;
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> sharedSphere(scene.prototypes.size(), kNone);
+  try {
+    flat.instances.reserve(scene.instances.size());
+    for (const Instance& instance : scene.instances) {
+      const Prototype& prototype = scene.prototypes[instance.prototype];
+      Instance out = instance;
+      if (prototype.kind == PrototypeKind::kAnalyticSphere) {
+        // Cannot be baked: one shared prototype, the instance keeps its matrix.
+        std::uint32_t& shared = sharedSphere[instance.prototype];
+        if (shared == kNone) {
+          shared = static_cast<std::uint32_t>(flat.prototypes.size());
+          flat.prototypes.push_back(prototype);
+        }
+        out.prototype = shared;
+      } else {
+        Prototype baked;
+        baked.name = prototype.name;
+        baked.kind = prototype.kind;
+        baked.skippedDegenerate = prototype.skippedDegenerate;
+        baked.mesh = bake(prototype.mesh, instance.worldFromObject);
+        out.prototype = static_cast<std::uint32_t>(flat.prototypes.size());
+        out.worldFromObject = Affine{};
+        flat.prototypes.push_back(std::move(baked));
+      }
+      flat.instances.push_back(std::move(out));
+    }
+  } catch (const std::bad_alloc&) {
+    throw ResourceError("out of memory flattening " + std::to_string(scene.instances.size()) +
+                        " instances (" + std::to_string(scene.trianglesInstanced()) +
+                        " triangles)");
+  }
+  return flat;
+}
+
+}  // namespace covariant

@@ -1,0 +1,186 @@
+// End to end: the command renders the example scenes, and bad input gives exit 2 and no file.
+
+#include <covariant/renderer/image_output.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "cli_runner.h"
+
+namespace covariant {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::runCli;
+using testing::ScratchFolder;
+
+const char* kMinimalScene = R"({
+  "camera": {"eye": [0, 1, -5], "look_at": [0, 0, 0], "resolution": [32, 24]},
+  "lights": [{"type": "directional", "direction": [0, -1, 1]}],
+  "materials": {"clay": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]}},
+  "meshes": {"box": {"shape": "cube"}},
+  "instances": [{"mesh": "box", "material": "clay", "transform": {"scale": [1, 0.5, 2]}}]
+})";
+
+std::vector<fs::path> exampleScenes() {
+  std::vector<fs::path> scenes;
+  for (const auto& entry : fs::directory_iterator(fs::path(COVARIANT_SOURCE_DIR) / "scenes"))
+    if (entry.path().extension() == ".json") scenes.push_back(entry.path());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+TEST(Cli, RendersEveryExampleScene) {
+  ScratchFolder scratch("cli_examples");
+  const auto scenes = exampleScenes();
+  ASSERT_GE(scenes.size(), 5u);
+  for (const fs::path& scene : scenes) {
+    SCOPED_TRACE(scene.string());
+    const fs::path out = scratch.path / (scene.stem().string() + ".png");
+    const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() + "' --resolution 64x48 --quiet", scratch.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "--quiet prints nothing on success: " << r.out;
+    ASSERT_TRUE(fs::exists(out));
+    const Image image = readImage(out.string());
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+    float brightest = 0.f;
+    for (float v : image.pixels) brightest = std::max(brightest, v);
+    EXPECT_GT(brightest, 0.1f) << "the scene is lit and in view";
+  }
+}
+
+TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
+  ScratchFolder scratch("cli_showcase");
+  const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "showcase.json";
+  const fs::path out = scratch.path / "showcase.exr";
+  const fs::path stats = scratch.path / "stats.json";
+  const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() +
+                            "' --aov normal,geometric-normal,depth,position,instance --stats '" + stats.string() + "'",
+                        scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Image image = readImage(out.string());
+  for (const char* c : {"R", "G", "B", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X", "P.Y", "P.Z", "instance"})
+    EXPECT_GE(image.channelIndex(c), 0) << c;
+  const auto j = nlohmann::json::parse(testing::slurp(stats));
+  for (const char* key : {"width", "height", "spp", "rays_primary", "rays_shadow", "build_seconds", "render_seconds",
+                          "mrays_per_second", "instances", "prototypes", "triangles_unique", "triangles_instanced",
+                          "peak_rss_bytes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.size(), 13u);
+  EXPECT_EQ(j["width"], image.width);
+  EXPECT_EQ(j["rays_primary"].get<long>(), long(image.width) * image.height);
+  EXPECT_GT(j["rays_shadow"].get<long>(), 0);
+  EXPECT_GE(j["instances"].get<long>(), 5);
+  // Unit normals wherever something was hit.
+  const int cN = image.channelIndex("N.X"), cI = image.channelIndex("instance");
+  int hits = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.at(x, y);
+      if (p[cI] < 0) continue;
+      ++hits;
+      EXPECT_NEAR(std::sqrt(p[cN] * p[cN] + p[cN + 1] * p[cN + 1] + p[cN + 2] * p[cN + 2]), 1.f, 1e-5f);
+    }
+  EXPECT_GT(hits, image.width * image.height / 4);
+}
+
+TEST(Cli, InfoCountsTransformClasses) {
+  ScratchFolder scratch("cli_info");
+  const auto scene = scratch.write("s.json", R"({
+    "camera": {"eye": [0, 1, -5], "look_at": [0, 0, 0]},
+    "meshes": {"box": {"shape": "cube"}},
+    "instances": [
+      {"mesh": "box", "transform": {"rotate": {"axis": [0, 1, 0], "degrees": 30}}},
+      {"mesh": "box", "transform": {"scale": 2}},
+      {"mesh": "box", "transform": {"scale": [1, 4, 1]}},
+      {"mesh": "box", "transform": {"scale": [-1, 1, 1]}},
+      {"group": [{"mesh": "box"}, {"mesh": "box", "transform": {"shear": {"xy": 1}}}]}
+    ]})");
+  const auto r = runCli("info '" + scene.string() + "'", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("instances             6"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("prototypes            1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("triangles instanced   72"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rigid                 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("similarity            1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("anisotropic           2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mirror (det < 0)      1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("worst condition       4"), std::string::npos) << r.out;
+}
+
+struct BadInput {
+  const char* name;
+  std::string scene;      // scene file text; empty: use the minimal scene
+  std::string extraArgs;  // after the scene path
+  std::regex message;     // must appear on stderr
+};
+
+TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
+  const std::vector<BadInput> cases = {
+      {"malformed json", "{\"camera\": {\"eye\": [0, 1, -5],\n  \"look_at\": [0, 0 0]}}", "", std::regex(R"(s\.json:2:\d+)")},
+      {"truncated json", "{\"camera\": {\"eye\": [0, 1", "", std::regex(R"(s\.json:1:\d+)")},
+      {"unknown key", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0], "fov": 3}})", "", std::regex("/camera/fov")},
+      {"wrong type", R"({"camera": {"eye": "up", "look_at": [0,0,0]}})", "", std::regex("/camera/eye")},
+      {"missing mesh file", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "meshes": {"m": {"file": "nope.obj"}},
+         "instances": [{"mesh": "m"}]})", "", std::regex("nope\\.obj")},
+      {"singular matrix", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "meshes": {"b": {"shape": "cube"}},
+         "instances": [{"mesh": "b", "transform": {"scale": [1, 0, 1]}}]})", "", std::regex("/instances/0/transform")},
+      {"unknown mesh", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "instances": [{"mesh": "ghost"}]})", "",
+       std::regex("/instances/0/mesh")},
+      {"bad resolution", "", "--resolution 0x10", std::regex("--resolution")},
+      {"bad spp", "", "--spp 0", std::regex("--spp")},
+      {"unknown shading", "", "--shading sideways", std::regex("--shading")},
+      {"unknown aov", "", "--aov colour", std::regex("--aov")},
+      {"aov needs exr", "", "--aov normal", std::regex("EXR")},
+      {"unknown option", "", "--frobnicate", std::regex("frobnicate")},
+  };
+  ScratchFolder scratch("cli_bad");
+  const fs::path keep = scratch.write("keep.png", "precious bytes");
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto scene = scratch.write("s.json", c.scene.empty() ? kMinimalScene : c.scene);
+    const fs::path fresh = scratch.path / "fresh.png";
+    for (const fs::path& out : {fresh, keep}) {
+      const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() + "' " + c.extraArgs, scratch.path);
+      EXPECT_EQ(r.code, 2) << r.err;
+      EXPECT_TRUE(std::regex_search(r.err, c.message)) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(fresh));
+    EXPECT_EQ(testing::slurp(keep), "precious bytes");
+  }
+  // Nothing else appeared in the folder: no temporaries.
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(scratch.path)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"keep.png", "s.json"}));
+}
+
+TEST(Cli, BadOutputPathsExitTwo) {
+  ScratchFolder scratch("cli_out");
+  const auto scene = scratch.write("s.json", kMinimalScene);
+  for (const std::string& out : {(scratch.path / "no" / "such" / "x.png").string(), scratch.path.string(),
+                                 (scratch.path / "x.notaformat").string()}) {
+    const auto r = runCli("render '" + scene.string() + "' -o '" + out + "'", scratch.path);
+    EXPECT_EQ(r.code, 2) << out << ": " << r.err;
+  }
+  const auto r = runCli("render '" + scene.string() + "' -o '" + (scratch.path / "x.png").string() + "' --stats '" +
+                            (scratch.path / "no" / "s.json").string() + "'",
+                        scratch.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(scratch.path / "x.png")) << "checked before rendering";
+}
+
+TEST(Cli, UsageErrorsExitTwoAndHelpExitsZero) {
+  ScratchFolder scratch("cli_usage");
+  EXPECT_EQ(runCli("", scratch.path).code, 2);
+  EXPECT_EQ(runCli("render", scratch.path).code, 2);
+  EXPECT_EQ(runCli("paint x.json", scratch.path).code, 2);
+  const auto help = runCli("render --help", scratch.path);
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("--spp"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace covariant

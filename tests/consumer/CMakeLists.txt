@@ -1,0 +1,7 @@
+# An application outside the covariant tree that uses it as a library.
+cmake_minimum_required(VERSION 3.25)
+project(covariant_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(covariant 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE covariant::covariant)

@@ -1,0 +1,7 @@
+covariant_add_test(geometry_test
+  affine_test.cpp
+  normal_matrix_test.cpp
+  transform_class_test.cpp
+  shapes_test.cpp
+  obj_reader_test.cpp
+  LIBS covariant_geometry)

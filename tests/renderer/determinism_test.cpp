@@ -1,0 +1,38 @@
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/shading_registry.h>
+
+#include <gtest/gtest.h>
+
+#include "test_scenes.h"
+
+namespace covariant {
+namespace {
+
+Image renderWith(int threads, int spp, std::uint64_t seed, int tileSize = 16) {
+  Scene scene = testing::emptyScene(70, 50);
+  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
+  testing::addInstance(scene, sphere, Affine{testing::shearMatrix(), {0.0, 0.0, 0.0}}, 1);
+  testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {2.0, 0.0, 1.0}}, 0);
+  RenderSettings settings;
+  settings.threads = threads;
+  settings.spp = spp;
+  settings.seed = seed;
+  settings.tileSize = tileSize;
+  Renderer renderer(scene, settings);
+  return renderer.render(*ShadingRegistry::builtIn().find("world"));
+}
+
+TEST(Determinism, SameImageWhateverTheThreadCount) {
+  const Image one = renderWith(1, 4, 42);
+  const Image two = renderWith(2, 4, 42);
+  const Image odd = renderWith(2, 4, 42, 7);
+  EXPECT_EQ(one.pixels, two.pixels);
+  EXPECT_EQ(one.pixels, odd.pixels);
+}
+
+TEST(Determinism, TheSeedChangesTheJitter) {
+  EXPECT_NE(renderWith(2, 4, 1).pixels, renderWith(2, 4, 2).pixels);
+}
+
+}  // namespace
+}  // namespace covariant

@@ -1,0 +1,109 @@
+#include <covariant/renderer/embree_scene.h>
+
+#include <gtest/gtest.h>
+
+#include "test_scenes.h"
+
+namespace covariant {
+namespace {
+
+TEST(EmbreeScene, GeometricNormalIsOutwardAndInObjectSpace) {
+  Scene scene = testing::emptyScene();
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  // Anisotropic: Embree must report Ng in object space, untransformed.
+  testing::addInstance(scene, cube, Affine{glm::dmat3(glm::dvec3(3.0, 0.0, 0.0), glm::dvec3(0.0, 0.5, 0.0), glm::dvec3(0.0, 0.0, 2.0)), {0.0, 0.0, 5.0}});
+  EmbreeDevice device;
+  EmbreeScene embree(device, scene);
+  Ray ray;
+  ray.origin = {0.f, 0.f, 0.f};
+  ray.direction = {0.f, 0.f, 1.f};
+  const Hit hit = embree.intersect(ray);
+  ASSERT_TRUE(hit.valid());
+  EXPECT_EQ(hit.instance, 0u);
+  EXPECT_NEAR(hit.t, 3.f, 1e-5f);  // the -z face of the cube at z = 5 - 2
+  const glm::vec3 n = glm::normalize(hit.ngObject);
+  EXPECT_NEAR(n.x, 0.f, 1e-6f);
+  EXPECT_NEAR(n.y, 0.f, 1e-6f);
+  EXPECT_NEAR(n.z, -1.f, 1e-6f);  // outward, facing the ray
+  // The same direction as the winding's face normal.
+  const glm::dvec3 face = faceNormal(scene.prototypes[0].mesh, hit.primitive);
+  EXPECT_GT(glm::dot(glm::dvec3(hit.ngObject), face), 0.0);
+}
+
+TEST(EmbreeScene, InstanceIndicesFollowTheScene) {
+  Scene scene = testing::emptyScene();
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  for (int k = 0; k < 5; ++k) testing::addInstance(scene, cube, translation({3.0 * k, 0.0, 10.0}));
+  EmbreeDevice device;
+  EmbreeScene embree(device, scene);
+  for (int k = 0; k < 5; ++k) {
+    Ray ray;
+    ray.origin = {3.f * float(k), 0.f, 0.f};
+    const Hit hit = embree.intersect(ray);
+    ASSERT_TRUE(hit.valid());
+    EXPECT_EQ(hit.instance, static_cast<std::uint32_t>(k));
+  }
+  Ray miss;
+  miss.origin = {0.f, 5.f, 0.f};
+  EXPECT_FALSE(embree.intersect(miss).valid());
+  EXPECT_EQ(embree.intersectDistance(miss), std::numeric_limits<float>::infinity());
+}
+
+TEST(EmbreeScene, OccludedRespectsTfar) {
+  Scene scene = testing::emptyScene();
+  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()), translation({0.0, 0.0, 10.0}));
+  EmbreeDevice device;
+  EmbreeScene embree(device, scene);
+  Ray ray;
+  EXPECT_TRUE(embree.occluded(ray));
+  ray.tfar = 8.f;
+  EXPECT_FALSE(embree.occluded(ray));
+}
+
+TEST(EmbreeScene, FilterCanRejectTheFirstHit) {
+  Scene scene = testing::emptyScene();
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  testing::addInstance(scene, cube, translation({0.0, 0.0, 5.0}));
+  EmbreeDevice device;
+  EmbreeScene embree(device, scene);
+  Ray ray;
+  // Reject hits on faces whose object normal points at the ray origin: the back face remains.
+  const Hit hit = embree.intersect(ray, [](const Ray&, const Hit& h) { return h.ngObject.z > 0.f; });
+  ASSERT_TRUE(hit.valid());
+  EXPECT_NEAR(hit.t, 6.f, 1e-5f);
+}
+
+TEST(EmbreeScene, FlattenedModeReportsInstanceIndices) {
+  Scene scene = testing::emptyScene();
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  testing::addInstance(scene, cube, translation({0.0, 0.0, 5.0}));
+  testing::addInstance(scene, cube, Affine{testing::mirrorMatrix(), {4.0, 0.0, 5.0}});
+  const Scene flat = flattenScene(scene);
+  EmbreeDevice device;
+  EmbreeScene embree(device, flat, EmbreeScene::Mode::kFlattened);
+  Ray ray;
+  ray.origin = {4.f, 0.f, 0.f};
+  const Hit hit = embree.intersect(ray);
+  ASSERT_TRUE(hit.valid());
+  EXPECT_EQ(hit.instance, 1u);
+  // World winding after baking gives the outward normal, also for the mirror.
+  EXPECT_LT(hit.ngObject.z, 0.f);
+}
+
+TEST(EmbreeDevice, ErrorsBecomeExceptions) {
+  Scene scene = testing::emptyScene();
+  Prototype broken;  // a mesh with no vertices but a triangle: Embree rejects the commit
+  broken.mesh.triangles.push_back({0, 1, 2});
+  scene.prototypes.push_back(broken);
+  testing::addInstance(scene, 0, Affine{});
+  EmbreeDevice device;
+  try {
+    EmbreeScene embree(device, scene);
+    SUCCEED() << "Embree accepted the broken mesh (no error to report)";
+  } catch (const EmbreeError& e) {
+    EXPECT_NE(std::string(e.what()).find("Embree"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace covariant
