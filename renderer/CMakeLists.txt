@@ -5,11 +5,20 @@ covariant_add_library(covariant_renderer renderer
   src/shading_context.cpp
   src/shading_registry.cpp
   src/shading_world.cpp
+  src/shading_adjoint.cpp
+  src/shading_model.cpp
+  src/shading_model_euclidean.cpp
+  src/shading_tangent.cpp
+  src/shading_clip.cpp
+  src/shading_flattened.cpp
   src/renderer.cpp
   src/image_output.cpp
   src/scene_info.cpp
   src/output_file.cpp
-  src/run_stats.cpp)
+  src/run_stats.cpp
+  src/culling.cpp
+  src/cull_filter.cpp
+  src/primary_rays.cpp)
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm
   PRIVATE embree TBB::tbb PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)
@@ -24,7 +33,14 @@ add_executable(covariant_cli
   app/main.cpp
   app/progress_bar.cpp
   app/command_render.cpp
-  app/command_info.cpp)
+  app/command_info.cpp
+  app/command_cull.cpp
+  app/command_bench.cpp
+  app/bench_harness.cpp
+  app/bench_micro.cpp
+  app/bench_macro.cpp
+  app/bench_plot.cpp)
 set_target_properties(covariant_cli PROPERTIES OUTPUT_NAME covariant RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(covariant_cli PRIVATE covariant_renderer CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb covariant_warnings)
+find_package(benchmark REQUIRED)
+target_link_libraries(covariant_cli PRIVATE covariant_renderer benchmark::benchmark CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb covariant_warnings)
 install(TARGETS covariant_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

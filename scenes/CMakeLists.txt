@@ -1,4 +1,12 @@
 covariant_add_library(covariant_scenes scenes
   src/scene.cpp
-  src/scene_loader.cpp)
-target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json)
+  src/scene_loader.cpp
+  src/instance_grid.cpp
+  src/scene_file.cpp
+  src/transform_check.cpp
+  src/gltf_uri.cpp
+  src/gltf_document_check.cpp
+  src/gltf_file.cpp
+  src/gltf_accessor.cpp
+  src/gltf_loader.cpp)
+target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

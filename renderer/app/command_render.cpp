@@ -1,4 +1,5 @@
 #include <covariant/geometry/input_error.h>
+#include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/output_file.h>
 #include <covariant/renderer/renderer.h>
@@ -26,6 +27,7 @@ struct RenderOptions {
   std::string resolution;
   std::string shading = "world";
   std::string aov;
+  std::string cull;  // empty: no culling
   std::string stats;
   std::uint64_t seed = 0;
   bool quiet = false;
@@ -57,6 +59,11 @@ int runRender(const RenderOptions& options) {
   settings.threads = options.threads;
   settings.seed = options.seed;
   settings.aovs = parseAovList(options.aov);
+  if (!options.cull.empty()) {
+    const auto space = parseCullSpace(options.cull);
+    if (!space) throw InputError("--cull", "unknown space '" + options.cull + "' (" + cullSpaceNames() + ")");
+    settings.primaryFilter = backFaceCullingFilter(*space);
+  }
   if (!options.resolution.empty()) parseResolution(options.resolution, settings.width, settings.height);
 
   const Scene scene = loadScene(options.scene);
@@ -94,6 +101,7 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
   command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
   command->add_option("--shading", options->shading, "Shading variant: world|adjoint|model|model-euclidean|tangent|clip|flattened");
   command->add_option("--aov", options->aov, "Extra EXR channels: normal,geometric-normal,depth,position,instance");
+  command->add_option("--cull", options->cull, "Primary rays skip back faces, tested in this space: modeling|world|viewing|clipping");
   command->add_option("--stats", options->stats, "Write render statistics as JSON to this file");
   command->add_option("--seed", options->seed, "Seed of the sample jitter (same seed, same image)");
   command->add_flag("--quiet", options->quiet, "Print results only: no progress bar, no summary");

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   covariant::CommandAction run;
   covariant::addRenderCommand(app, run);
   covariant::addInfoCommand(app, run);
+  covariant::addCullCommand(app, run);
+  covariant::addBenchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

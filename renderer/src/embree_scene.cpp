@@ -307,6 +307,49 @@ Hit EmbreeScene::intersect(const Ray& ray, const HitFilter& filter) const {
   return fromEmbree(rayhit, impl_->geometryToInstance);
 }
 
+void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count, const HitFilter* filter) const {
+  static_assert(kPacketSize == 8, "the packet calls below are rtcIntersect8");
+  FilterContext context;
+  rtcInitIntersectContext(&context.context);
+  context.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  if (filter && *filter) context.context.filter = runFilter;
+  context.filter = filter;
+  alignas(32) int valid[8];
+  alignas(32) RTCRayHit8 packet;
+  for (int k = 0; k < 8; ++k) {
+    const bool active = k < count;
+    valid[k] = active ? -1 : 0;
+    const Ray& ray = rays[active ? k : 0];
+    packet.ray.org_x[k] = ray.origin.x;
+    packet.ray.org_y[k] = ray.origin.y;
+    packet.ray.org_z[k] = ray.origin.z;
+    packet.ray.dir_x[k] = ray.direction.x;
+    packet.ray.dir_y[k] = ray.direction.y;
+    packet.ray.dir_z[k] = ray.direction.z;
+    packet.ray.tnear[k] = ray.tnear;
+    packet.ray.tfar[k] = ray.tfar;
+    packet.ray.time[k] = 0.f;
+    packet.ray.mask[k] = 0xFFFFFFFFu;
+    packet.ray.id[k] = static_cast<unsigned>(k);
+    packet.ray.flags[k] = 0;
+    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(valid, impl_->top, &context.context, &packet);
+  for (int k = 0; k < count; ++k) {
+    Hit& hit = hits[k];
+    hit = Hit();
+    if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+    hit.t = packet.ray.tfar[k];
+    const unsigned inst = packet.hit.instID[0][k];
+    hit.instance = inst != RTC_INVALID_GEOMETRY_ID ? inst : impl_->geometryToInstance[packet.hit.geomID[k]];
+    hit.primitive = packet.hit.primID[k];
+    hit.u = packet.hit.u[k];
+    hit.v = packet.hit.v[k];
+    hit.ngObject = {packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]};
+  }
+}
+
 bool EmbreeScene::occluded(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

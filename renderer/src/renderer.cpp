@@ -152,6 +152,27 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
   return point;
 }
 
+// The AOV channels of one pixel, from its centre ray, into every image after R, G, B.
+void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transforms, const Ray& ray,
+               const Hit& hit, unsigned aovs, std::vector<Image*>& images, int i, int j) {
+  float values[16];
+  float* aov = values;
+  SurfacePoint point;
+  glm::vec3 n(0.f), ng(0.f);
+  if (hit.valid()) {
+    point = surfacePoint(scene, transforms, ray, hit);
+    const InstanceTransforms& m = transforms[hit.instance];
+    n = normalWorldFromObject(m, point.nObject);
+    ng = normalWorldFromObject(m, point.ngObject);
+  }
+  if (aovs & kAovNormal) aov = std::copy_n(&n.x, 3, aov);
+  if (aovs & kAovGeometricNormal) aov = std::copy_n(&ng.x, 3, aov);
+  if (aovs & kAovDepth) *aov++ = hit.valid() ? hit.t : std::numeric_limits<float>::infinity();
+  if (aovs & kAovPosition) aov = std::copy_n(&point.pWorld.x, 3, aov);
+  if (aovs & kAovInstance) *aov++ = hit.valid() ? float(hit.instance) : -1.f;
+  for (Image* image : images) std::copy(values, aov, image->at(i, j) + 3);
+}
+
 }  // namespace
 
 Renderer::Renderer(const Scene& scene, RenderSettings settings)
@@ -202,7 +223,6 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
   for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
   std::vector<Image> images(variants.size(), Image(width_, height_, channels));
 
-  const auto start = std::chrono::steady_clock::now();
   double renderSeconds = 0.0;
   const int groups = (std::any_of(variants.begin(), variants.end(), [](auto* v) { return !v->tracesFlattenedScene; }) ? 1 : 0) +
                      (std::any_of(variants.begin(), variants.end(), [](auto* v) { return v->tracesFlattenedScene; }) ? 1 : 0);
@@ -222,7 +242,6 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
     renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - traceStart).count();
     ++group;
   }
-  (void)start;
   stats_.renderSeconds += renderSeconds;
   return images;
 }
@@ -247,61 +266,63 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
   std::atomic<int> tilesDone{0};
   std::atomic<bool> cancelled{false};
 
-  auto intersect = [&](const Ray& ray) { return filter ? embree.intersect(ray, filter) : embree.intersect(ray); };
+  const HitFilter* filterPointer = filter ? &filter : nullptr;
+  constexpr int kPacket = EmbreeScene::kPacketSize;
+  auto traceRays = [&](const Ray* rays, Hit* hits, int n) {
+    if (settings_.packets) {
+      embree.intersectPacket(rays, hits, n, filterPointer);
+    } else {
+      for (int k = 0; k < n; ++k) hits[k] = filter ? embree.intersect(rays[k], filter) : embree.intersect(rays[k]);
+    }
+  };
 
+  // Rows of a tile go in runs of neighbouring pixels: one Embree packet each, or one ray at a time.
   auto renderTile = [&](int tileIndex) {
     const int x0 = (tileIndex % tilesX) * tile, y0 = (tileIndex / tilesX) * tile;
     const int x1 = std::min(x0 + tile, width_), y1 = std::min(y0 + tile, height_);
     std::vector<signed char> cache(context.lights.size());
     std::uint64_t primary = 0, shadow = 0;
     ShadowRays shadows(embree, context, cache, shadow);
-    std::vector<glm::vec3> sum(variantCount);
+    std::vector<glm::vec3> sum(variantCount * kPacket);
+    Ray rays[kPacket], centreRays[kPacket];
+    Hit hits[kPacket], centreHits[kPacket];
     for (int j = y0; j < y1; ++j) {
-      for (int i = x0; i < x1; ++i) {
+      for (int i0 = x0; i0 < x1; i0 += kPacket) {
+        const int n = std::min(kPacket, x1 - i0);
         std::fill(sum.begin(), sum.end(), glm::vec3(0.f));
-        Hit centreHit;
-        Ray centreRay;
         for (int s = 0; s < spp; ++s) {
-          const glm::dvec2 offset = sampleOffset(settings_.seed, i, j, width_, s, spp);
-          const Ray ray = camera.generateRay(i, j, offset.x, offset.y);
-          const Hit hit = intersect(ray);
-          ++primary;
-          if (s == 0 && spp == 1) {
-            centreHit = hit;
-            centreRay = ray;
+          for (int k = 0; k < n; ++k) {
+            const glm::dvec2 offset = sampleOffset(settings_.seed, i0 + k, j, width_, s, spp);
+            rays[k] = camera.generateRay(i0 + k, j, offset.x, offset.y);
           }
-          if (!hit.valid()) continue;
-          const SurfacePoint point = surfacePoint(*t.scene, *t.transforms, ray, hit);
-          shadows.reset(point.pWorld, normalWorldFromObject((*t.transforms)[hit.instance], point.ngObject));
-          for (std::size_t v = 0; v < variantCount; ++v) sum[v] += shaders[v]->shade(point, shadows);
-        }
-        if (aovs && spp != 1) {
-          centreRay = camera.generateRay(i, j, 0.5, 0.5);
-          centreHit = intersect(centreRay);
-          ++primary;
-        }
-        for (std::size_t v = 0; v < variantCount; ++v) {
-          float* out = images[v]->at(i, j);
-          const glm::vec3 color = sum[v] / float(spp);
-          out[0] = color.r;
-          out[1] = color.g;
-          out[2] = color.b;
-          if (!aovs) continue;
-          float* aov = out + 3;
-          const bool hit = centreHit.valid();
-          SurfacePoint point;
-          glm::vec3 n(0.f), ng(0.f);
-          if (hit) {
-            point = surfacePoint(*t.scene, *t.transforms, centreRay, centreHit);
-            const InstanceTransforms& m = (*t.transforms)[centreHit.instance];
-            n = normalWorldFromObject(m, point.nObject);
-            ng = normalWorldFromObject(m, point.ngObject);
+          traceRays(rays, hits, n);
+          primary += static_cast<std::uint64_t>(n);
+          for (int k = 0; k < n; ++k) {
+            if (!hits[k].valid()) continue;
+            const SurfacePoint point = surfacePoint(*t.scene, *t.transforms, rays[k], hits[k]);
+            shadows.reset(point.pWorld, normalWorldFromObject((*t.transforms)[hits[k].instance], point.ngObject));
+            for (std::size_t v = 0; v < variantCount; ++v) sum[v * kPacket + k] += shaders[v]->shade(point, shadows);
           }
-          if (aovs & kAovNormal) aov = std::copy_n(&n.x, 3, aov);
-          if (aovs & kAovGeometricNormal) aov = std::copy_n(&ng.x, 3, aov);
-          if (aovs & kAovDepth) *aov++ = hit ? centreHit.t : std::numeric_limits<float>::infinity();
-          if (aovs & kAovPosition) aov = std::copy_n(&point.pWorld.x, 3, aov);
-          if (aovs & kAovInstance) *aov++ = hit ? float(centreHit.instance) : -1.f;
+        }
+        if (aovs) {
+          if (spp == 1) {  // sample 0 went through the pixel centre already
+            std::copy_n(rays, n, centreRays);
+            std::copy_n(hits, n, centreHits);
+          } else {
+            for (int k = 0; k < n; ++k) centreRays[k] = camera.generateRay(i0 + k, j, 0.5, 0.5);
+            traceRays(centreRays, centreHits, n);
+            primary += static_cast<std::uint64_t>(n);
+          }
+        }
+        for (int k = 0; k < n; ++k) {
+          for (std::size_t v = 0; v < variantCount; ++v) {
+            float* out = images[v]->at(i0 + k, j);
+            const glm::vec3 color = sum[v * kPacket + k] / float(spp);
+            out[0] = color.r;
+            out[1] = color.g;
+            out[2] = color.b;
+          }
+          if (aovs) writeAovs(*t.scene, *t.transforms, centreRays[k], centreHits[k], aovs, images, i0 + k, j);
         }
       }
     }

@@ -79,6 +79,11 @@ class EmbreeScene {
 
   Hit intersect(const Ray& ray) const;
   Hit intersect(const Ray& ray, const HitFilter& filter) const;
+  // Coherent rays (neighbouring primary rays) in one Embree packet of up to kPacketSize; the
+  // filter, if any, applies to every ray. Same hits as intersect() one ray at a time.
+  static constexpr int kPacketSize = 8;
+  void intersectPacket(const Ray* rays, Hit* hits, int count, const HitFilter* filter = nullptr) const;
+
   // True if anything lies in (tnear, tfar) along the ray.
   bool occluded(const Ray& ray) const;
 

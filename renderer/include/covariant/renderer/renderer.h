@@ -42,6 +42,7 @@ struct RenderSettings {
   std::uint64_t seed = 0;
   unsigned aovs = 0;
   int tileSize = 16;
+  bool packets = false;  // primary rays through rtcIntersect8 packets instead of one by one
   // Optional test on primary-ray hits (back-face culling); shadow rays never use it.
   std::function<HitFilter(const Scene& traced, const std::vector<InstanceTransforms>&)> primaryFilter;
   std::function<void(double fractionDone)> progress;  // called from worker threads

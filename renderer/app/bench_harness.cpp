@@ -1,0 +1,76 @@
+#include "bench_harness.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace covariant {
+
+Spread summarize(std::vector<double> samples) {
+  Spread s;
+  if (samples.empty()) return s;
+  std::sort(samples.begin(), samples.end());
+  const std::size_t n = samples.size();
+  s.repetitions = static_cast<int>(n);
+  s.median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+  s.min = samples.front();
+  s.max = samples.back();
+  const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / double(n);
+  double variance = 0.0;
+  for (double x : samples) variance += (x - mean) * (x - mean);
+  s.stddev = n > 1 ? std::sqrt(variance / double(n - 1)) : 0.0;
+  return s;
+}
+
+nlohmann::ordered_json toJson(const Spread& spread) {
+  return {{"median", spread.median}, {"min", spread.min}, {"max", spread.max},
+          {"stddev", spread.stddev}, {"repetitions", spread.repetitions}};
+}
+
+Spread measureRepeated(int warmups, int repetitions, const std::function<double()>& once) {
+  for (int i = 0; i < warmups; ++i) once();
+  std::vector<double> samples;
+  for (int i = 0; i < repetitions; ++i) samples.push_back(once());
+  return summarize(samples);
+}
+
+namespace {
+
+// Collects every repetition's time per iteration; statistics are ours, over the repetitions.
+class CollectingReporter final : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs)
+      if (run.run_type == Run::RT_Iteration && !run.error_occurred)
+        nanoseconds[run.run_name.function_name].push_back(run.GetAdjustedRealTime());
+  }
+  std::map<std::string, std::vector<double>> nanoseconds;
+};
+
+}  // namespace
+
+std::vector<Spread> runMicroBenchmarks(const std::vector<MicroCase>& cases, bool quick) {
+  // No benchmark::Initialize: its command-line flags are not ours, the defaults are what we want.
+  benchmark::ClearRegisteredBenchmarks();
+  for (const MicroCase& c : cases) {
+    benchmark::RegisterBenchmark(c.name.c_str(), [&c](benchmark::State& state) { c.body(state); })
+        ->Unit(benchmark::kNanosecond)
+        ->MinWarmUpTime(quick ? 0.01 : 0.1)
+        ->MinTime(quick ? 0.02 : 0.2)
+        ->Repetitions(quick ? 3 : 9);
+  }
+  CollectingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::ClearRegisteredBenchmarks();
+  std::vector<Spread> result;
+  for (const MicroCase& c : cases) {
+    std::vector<double> perItem;
+    for (double ns : reporter.nanoseconds[c.name]) perItem.push_back(ns / double(c.itemsPerIteration));
+    result.push_back(summarize(perItem));
+  }
+  return result;
+}
+
+}  // namespace covariant

@@ -1,0 +1,39 @@
+#pragma once
+
+// Measurement machinery of `covariant bench`: Google Benchmark runs the micro-benchmarks
+// (nanoseconds per item); seconds-long figures go through measureRepeated. Both warm up first,
+// repeat, and report the median with its spread.
+
+#include <benchmark/benchmark.h>
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+struct Spread {
+  double median = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+  double stddev = 0.0;
+  int repetitions = 0;
+};
+
+Spread summarize(std::vector<double> samples);
+nlohmann::ordered_json toJson(const Spread& spread);
+
+// Runs `once` `warmups` times unmeasured, then `repetitions` times; each call returns its figure.
+Spread measureRepeated(int warmups, int repetitions, const std::function<double()>& once);
+
+struct MicroCase {
+  std::string name;
+  std::int64_t itemsPerIteration = 1;
+  std::function<void(benchmark::State&)> body;  // the timed loop: for (auto _ : state) {...}
+};
+
+// Nanoseconds per item for each case, in the order given.
+std::vector<Spread> runMicroBenchmarks(const std::vector<MicroCase>& cases, bool quick);
+
+}  // namespace covariant

@@ -1,0 +1,191 @@
+// Macro benchmarks: traversal against a bare Embree loop, thread scaling, and instance scaling.
+
+#include <covariant/renderer/primary_rays.h>
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/instance_grid.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "bench_harness.h"
+#include "bench_sections.h"
+
+namespace covariant {
+
+namespace {
+
+double seconds(const std::function<void()>& work) {
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::size_t instanceBytes(const Scene& scene) {
+  std::size_t bytes = scene.instances.size() * (sizeof(Instance) + sizeof(InstanceTransforms));
+  for (const Instance& instance : scene.instances)
+    if (instance.pointer.capacity() > 15) bytes += instance.pointer.capacity() + 1;  // beyond the SSO buffer
+  return bytes;
+}
+
+}  // namespace
+
+nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options) {
+  // Primary rays only: without lights the renderer traces no shadow rays, but still generates
+  // the rays, records the hit, maps the normal and shades (ambient-free, so black).
+  Scene primaryOnly = scene;
+  primaryOnly.lights.clear();
+  RenderSettings settings;
+  settings.threads = options.threads;
+  if (options.quick) {
+    settings.width = 256;
+    settings.height = 256;
+  }
+  Renderer renderer(primaryOnly, settings);
+  settings.packets = true;
+  Renderer packets(primaryOnly, settings);
+  const ShadingVariantInfo world = worldShading();
+  renderer.render(world);  // builds, and warms up
+  packets.render(world);
+  EmbreeDevice device(options.threads);
+  EmbreeScene bare(device, scene);
+  const PinholeCamera camera(scene.camera, renderer.width(), renderer.height());
+  const double rays = double(renderer.width()) * renderer.height();
+  std::vector<float> depth;
+  traceBarePrimaryRays(bare, camera, options.threads, 16, depth);  // warm-up
+  // Alternate the two so that drift on a shared machine hits both alike.
+  std::vector<double> bareRates, rendererRates, packetRates, ratios, packetRatios;
+  const int repetitions = options.quick ? 3 : 7;
+  for (int r = 0; r < repetitions; ++r) {
+    const double b = rays / traceBarePrimaryRays(bare, camera, options.threads, 16, depth) / 1e6;
+    const double before = renderer.stats().renderSeconds;
+    renderer.render(world);
+    const double f = rays / (renderer.stats().renderSeconds - before) / 1e6;
+    const double beforePackets = packets.stats().renderSeconds;
+    packets.render(world);
+    const double p = rays / (packets.stats().renderSeconds - beforePackets) / 1e6;
+    bareRates.push_back(b);
+    rendererRates.push_back(f);
+    packetRates.push_back(p);
+    ratios.push_back(b / f - 1.0);
+    packetRatios.push_back(b / p - 1.0);
+  }
+  const Spread bareSpread = summarize(bareRates), rendererSpread = summarize(rendererRates);
+  const Spread overhead = summarize(ratios);
+  const Spread packetSpread = summarize(packetRates), packetOverhead = summarize(packetRatios);
+  if (options.print) {
+    std::printf("\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
+                renderer.width(), renderer.height(), scene.instances.size(), repetitions);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1", bareSpread.median, bareSpread.min, bareSpread.max);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "renderer", rendererSpread.median, rendererSpread.min,
+                rendererSpread.max);
+    std::printf("  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead", 100 * overhead.median, 100 * overhead.min,
+                100 * overhead.max);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, packets", packetSpread.median,
+                packetSpread.min, packetSpread.max, 100 * packetOverhead.median);
+  }
+  return {{"width", renderer.width()},
+          {"height", renderer.height()},
+          {"instances", scene.instances.size()},
+          {"bare_embree_mrays_per_second", bareSpread.median},
+          {"renderer_mrays_per_second", rendererSpread.median},
+          {"overhead", overhead.median},
+          {"renderer_packets_mrays_per_second", packetSpread.median},
+          {"packets_overhead", packetOverhead.median},
+          {"spread", {{"bare", toJson(bareSpread)}, {"renderer", toJson(rendererSpread)}, {"overhead", toJson(overhead)}}}};
+}
+
+nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options) {
+  const int cores = std::max(2u, std::thread::hardware_concurrency());
+  const ShadingVariantInfo world = worldShading();
+  auto makeSettings = [&](int threads) {
+    RenderSettings s;
+    s.threads = threads;
+    s.width = options.quick ? 192 : 512;
+    s.height = options.quick ? 192 : 512;
+    return s;
+  };
+  Renderer one(scene, makeSettings(1)), all(scene, makeSettings(cores));
+  one.render(world);
+  all.render(world);
+  std::vector<double> speedups, oneSeconds, allSeconds;
+  for (int r = 0; r < (options.quick ? 3 : 5); ++r) {
+    const double a = seconds([&] { one.render(world); });
+    const double b = seconds([&] { all.render(world); });
+    oneSeconds.push_back(a);
+    allSeconds.push_back(b);
+    speedups.push_back(a / b);
+  }
+  const Spread speedup = summarize(speedups);
+  if (options.print)
+    std::printf("\nthreads (full render with shadows): %d threads are %.2fx as fast as 1  [%.2f, %.2f]\n", cores,
+                speedup.median, speedup.min, speedup.max);
+  return {{"threads", cores},
+          {"seconds_1_thread", summarize(oneSeconds).median},
+          {"seconds_n_threads", summarize(allSeconds).median},
+          {"speedup", speedup.median},
+          {"spread", toJson(speedup)}};
+}
+
+nlohmann::ordered_json benchScaling(const BenchOptions& options) {
+  const std::vector<std::size_t> counts =
+      options.quick ? std::vector<std::size_t>{1, 100, 10000} : std::vector<std::size_t>{1, 100, 10000, 1000000};
+  const int resolution = options.quick ? 128 : 256;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  if (options.print)
+    std::printf("\nscaling (sphere of 528 triangles per instance; build s and Mrays/s are medians)\n"
+                "  %-12s %9s %10s %10s %12s %16s\n",
+                "class", "instances", "build s", "Mrays/s", "B/instance", "flattened MB");
+  EmbreeDevice device(options.threads);
+  for (GridTransform kind : kGridTransforms) {
+    for (std::size_t count : counts) {
+      const Scene scene = makeInstanceGrid(count, kind, 1, 24, resolution, resolution);
+      // What one baked copy of the mesh costs: its triangles in Embree plus the mesh arrays.
+      Scene single = makeInstanceGrid(1, kind, 1, 24, resolution, resolution);
+      const Scene baked = flattenScene(single);
+      std::int64_t bakedBytes = 0;
+      {
+        EmbreeScene one(device, baked, EmbreeScene::Mode::kFlattened);
+        bakedBytes = one.embreeBytes();
+      }
+      const TriangleMesh& mesh = baked.prototypes[0].mesh;
+      bakedBytes += static_cast<std::int64_t>(mesh.positions.size() * 12 + mesh.normals.size() * 12 +
+                                              mesh.triangles.size() * 12);
+
+      const int buildReps = count >= 1000000 ? 3 : 5;
+      std::unique_ptr<EmbreeScene> built;
+      std::int64_t embreeBytes = 0;
+      const Spread build = measureRepeated(count >= 1000000 ? 0 : 1, buildReps, [&] {
+        built.reset();
+        built = std::make_unique<EmbreeScene>(device, scene);
+        embreeBytes = built->embreeBytes();
+        return built->buildSeconds();
+      });
+      const PinholeCamera camera(scene.camera, resolution, resolution);
+      std::vector<float> depth;
+      const double rays = double(resolution) * resolution;
+      const Spread rate = measureRepeated(1, options.quick ? 3 : 5, [&] {
+        return rays / traceBarePrimaryRays(*built, camera, options.threads, 16, depth) / 1e6;
+      });
+      built.reset();
+      const double bytesPerInstance = double(embreeBytes + static_cast<std::int64_t>(instanceBytes(scene))) / double(count);
+      const double flattenedBytes = double(bakedBytes) * double(count);
+      rows.push_back({{"transform_class", toString(kind)},
+                      {"instances", count},
+                      {"build_seconds", build.median},
+                      {"mrays_per_second", rate.median},
+                      {"bytes_per_instance", bytesPerInstance},
+                      {"embree_bytes_per_instance", double(embreeBytes) / double(count)},
+                      {"flattened_bytes", flattenedBytes},
+                      {"flattened_bytes_computed", true},
+                      {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}});
+      if (options.print)
+        std::printf("  %-12s %9zu %10.4f %10.3f %12.1f %16.1f\n", std::string(toString(kind)).c_str(), count,
+                    build.median, rate.median, bytesPerInstance, flattenedBytes / 1e6);
+    }
+  }
+  return rows;
+}
+
+}  // namespace covariant

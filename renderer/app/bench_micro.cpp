@@ -1,0 +1,175 @@
+// Micro-benchmarks: normal matrices per instance, the per-hit normal mapping, shading per sample.
+
+#include <covariant/geometry/normal_matrix.h>
+#include <covariant/renderer/instance_transforms.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/instance_grid.h>
+
+#include <cstdio>
+#include <random>
+
+#include "bench_harness.h"
+#include "bench_sections.h"
+
+namespace covariant {
+
+namespace {
+
+constexpr std::size_t kBatch = 4096;  // items per timed iteration: big enough to amortise the loop
+
+std::vector<glm::mat3> linearParts(GridTransform kind, std::size_t count) {
+  const Scene grid = makeInstanceGrid(count, kind, 7, 8);
+  std::vector<glm::mat3> result;
+  for (const Instance& instance : grid.instances) result.emplace_back(instance.worldFromObject.A);
+  return result;
+}
+
+void printRows(const char* title, const char* unit, const std::vector<std::string>& names,
+               const std::vector<Spread>& spreads) {
+  std::printf("\n%s (%s, median [min, max] of %d)\n", title, unit, spreads.empty() ? 0 : spreads[0].repetitions);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median, spreads[i].min, spreads[i].max);
+}
+
+}  // namespace
+
+nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
+  const std::vector<glm::mat3> anisotropic = linearParts(GridTransform::kShear, kBatch);
+  const std::vector<glm::mat3> rigid = linearParts(GridTransform::kRigid, kBatch);
+  std::vector<glm::mat4> full;
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    glm::mat4 m(anisotropic[i]);
+    m[3] = glm::vec4(1.f, 2.f, 3.f, 1.f);
+    full.push_back(m);
+  }
+  std::vector<glm::mat3> out(kBatch);
+  const auto n = static_cast<std::int64_t>(kBatch);
+  const std::vector<MicroCase> cases = {
+      {"inverse-4x4", n,
+       [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = glm::mat3(glm::transpose(glm::inverse(full[i])));
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+      {"inverse-3x3", n,
+       [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = glm::transpose(glm::inverse(anisotropic[i]));
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+      {"adjoint", n,
+       [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = orientedCofactor(anisotropic[i]);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+      {"rigid", n,
+       [&](benchmark::State& state) {
+         // A^T A = I: the normal matrix is A itself, a copy.
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = rigid[i];
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+  };
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"method", cases[i].name}, {"ns_per_instance", spreads[i].median}, {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
+  }
+  if (options.print) printRows("normal_matrix", "ns per instance", names, spreads);
+  return rows;
+}
+
+nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
+  const Scene grid = makeInstanceGrid(10000, GridTransform::kAnisotropic, 11, 8);
+  const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(grid);
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(transforms.size() - 1));
+  std::normal_distribution<float> normal(0.f, 1.f);
+  std::vector<std::uint32_t> instance(kBatch);
+  std::vector<glm::vec3> ng(kBatch), out(kBatch);
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    instance[i] = pick(rng);
+    ng[i] = {normal(rng), normal(rng), normal(rng)};
+  }
+  const std::vector<MicroCase> cases = {{"hit_transform", static_cast<std::int64_t>(kBatch), [&](benchmark::State& state) {
+                                           for (auto _ : state) {
+                                             for (std::size_t i = 0; i < kBatch; ++i)
+                                               out[i] = normalWorldFromObject(transforms[instance[i]], ng[i]);
+                                             benchmark::DoNotOptimize(out.data());
+                                             benchmark::ClobberMemory();
+                                           }
+                                         }}};
+  const Spread spread = runMicroBenchmarks(cases, options.quick).front();
+  if (options.print) printRows("hit_transform", "ns per hit, A^{-T} Ng then normalise", {"hit_transform"}, {spread});
+  return {{"ns_per_hit", spread.median}, {"spread", toJson(spread)}};
+}
+
+namespace {
+
+class AllVisible final : public LightVisibility {
+ public:
+  bool visible(std::size_t) override { return true; }
+};
+
+}  // namespace
+
+nlohmann::ordered_json benchShading(const BenchOptions& options) {
+  // Shading arithmetic alone: shadow rays are answered "visible" so traversal stays out of it.
+  Scene scene = makeInstanceGrid(1000, GridTransform::kAnisotropic, 5, 8);
+  Light point;
+  point.type = LightType::kPoint;
+  point.position = {2.0, 6.0, -4.0};
+  point.intensity = 30.0;
+  scene.lights.push_back(point);
+  const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(scene);
+  const ShadingContext context = makeShadingContext(scene, transforms, glm::vec3(scene.camera.eye), glm::mat4(1.f));
+  std::mt19937_64 rng(9);
+  std::normal_distribution<float> normal(0.f, 1.f);
+  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(scene.instances.size() - 1));
+  std::vector<SurfacePoint> points(kBatch);
+  for (SurfacePoint& p : points) {
+    p.instance = pick(rng);
+    p.pObject = glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)));
+    p.nObject = p.ngObject = p.pObject;
+    const InstanceTransforms& m = transforms[p.instance];
+    p.pWorld = m.worldFromObject * p.pObject + m.translation;
+  }
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  std::vector<std::unique_ptr<ShadingVariant>> shaders;
+  std::vector<MicroCase> cases;
+  std::vector<glm::vec3> out(kBatch);
+  for (const ShadingVariantInfo& info : registry.all()) shaders.push_back(info.create(context));
+  for (std::size_t v = 0; v < shaders.size(); ++v) {
+    const ShadingVariant* shader = shaders[v].get();
+    cases.push_back({registry.all()[v].name, static_cast<std::int64_t>(kBatch), [&, shader](benchmark::State& state) {
+                       AllVisible visible;
+                       for (auto _ : state) {
+                         for (std::size_t i = 0; i < kBatch; ++i) out[i] = shader->shade(points[i], visible);
+                         benchmark::DoNotOptimize(out.data());
+                         benchmark::ClobberMemory();
+                       }
+                     }});
+  }
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"space", cases[i].name}, {"ns_per_sample", spreads[i].median}, {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
+  }
+  if (options.print) printRows("shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
+  return rows;
+}
+
+}  // namespace covariant

@@ -1,0 +1,25 @@
+#pragma once
+
+// The sections of `covariant bench` (SPEC: normal_matrix, hit_transform, shading, culling,
+// traversal, scaling), each returning its JSON and printing its table.
+
+#include <covariant/scenes/scene.h>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace covariant {
+
+struct BenchOptions {
+  bool quick = false;
+  bool print = true;  // tables on stdout
+  int threads = 0;
+};
+
+nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options);
+nlohmann::ordered_json benchHitTransform(const BenchOptions& options);
+nlohmann::ordered_json benchShading(const BenchOptions& options);
+nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options);
+nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options);
+nlohmann::ordered_json benchScaling(const BenchOptions& options);
+
+}  // namespace covariant

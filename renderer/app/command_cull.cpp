@@ -1,0 +1,54 @@
+#include <covariant/renderer/culling.h>
+#include <covariant/renderer/output_file.h>
+#include <covariant/scenes/scene_loader.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+
+namespace covariant {
+
+namespace {
+
+struct CullOptions {
+  std::string scene;
+  std::string json;
+};
+
+int runCull(const CullOptions& options) {
+  const Scene scene = loadScene(options.scene);
+  if (!options.json.empty()) checkWritableTarget(options.json);
+  const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
+
+  std::printf("scene          %s\n", options.scene.c_str());
+  std::printf("triangles      %zu in %zu instances\n", report.triangles, report.instances);
+  if (report.skippedInstances)
+    std::printf("skipped        %zu analytic-sphere instances (no triangles, not classified)\n",
+                report.skippedInstances);
+  std::printf("%-14s %12s %12s %18s\n", "space", "back-facing", "ns/triangle", "setup ns/instance");
+  for (const CullSpaceResult& space : report.spaces)
+    std::printf("%-14s %12zu %12.3f %18.2f\n", std::string(toString(space.space)).c_str(),
+                space.backFacing, space.nsPerTriangle, space.setupNsPerInstance);
+  std::printf("disagreements  %zu\n", report.disagreements);
+  std::printf("ties           %zu (eye on the plane: |pi.e| <= %g of its terms)\n", report.ties,
+              kTieEpsilon);
+  if (!options.json.empty()) writeFileAtomically(options.json, cullReportJson(report));
+  // Like validate: a disagreement between spaces is a failed check (exit 1).
+  return report.disagreements ? 1 : 0;
+}
+
+}  // namespace
+
+void addCullCommand(CLI::App& app, CommandAction& run) {
+  auto* command = app.add_subcommand(
+      "cull",
+      "Classify every triangle as back- or front-facing from the camera eye in four spaces");
+  auto options = std::make_shared<CullOptions>();
+  command->add_option("SCENE", options->scene, "Scene file (JSON)")->required();
+  command->add_option("--json", options->json,
+                      "Write the classification and timings as JSON to this file");
+  command->callback([&run, options] { run = [options] { return runCull(*options); }; });
+}
+
+}  // namespace covariant

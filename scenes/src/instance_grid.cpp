@@ -1,0 +1,105 @@
+#include <covariant/scenes/instance_grid.h>
+
+#include <covariant/geometry/shapes.h>
+
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
+#include <random>
+
+namespace covariant {
+
+std::string_view toString(GridTransform kind) {
+  switch (kind) {
+    case GridTransform::kRigid: return "rigid";
+    case GridTransform::kUniform: return "uniform";
+    case GridTransform::kAnisotropic: return "anisotropic";
+    case GridTransform::kShear: return "shear";
+    case GridTransform::kMirror: return "mirror";
+  }
+  return "?";
+}
+
+namespace {
+
+glm::dmat3 randomRotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const glm::dquat q = glm::normalize(glm::dquat(normal(rng), normal(rng), normal(rng), normal(rng)));
+  return glm::mat3_cast(q);
+}
+
+// A linear part of the class, with every singular value at most 1 so it fits a unit-radius cell.
+glm::dmat3 randomLinear(GridTransform kind, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const glm::dmat3 R = randomRotation(rng);
+  switch (kind) {
+    case GridTransform::kRigid: return R;
+    case GridTransform::kUniform: return R * (0.5 + 0.5 * unit(rng));
+    case GridTransform::kAnisotropic: {
+      glm::dmat3 S(1.0);
+      S[0][0] = 0.3 + 0.7 * unit(rng);
+      S[1][1] = 0.3 + 0.7 * unit(rng);
+      S[2][2] = 0.3 + 0.7 * unit(rng);
+      return R * S * glm::transpose(randomRotation(rng));
+    }
+    case GridTransform::kShear: {
+      glm::dmat3 H(1.0);
+      H[1][0] = unit(rng) - 0.5;
+      H[2][1] = unit(rng) - 0.5;
+      return R * H * (0.6 / std::sqrt(1.0 + 0.25 * 2));
+    }
+    case GridTransform::kMirror: {
+      glm::dmat3 S(1.0);
+      S[0][0] = -(0.4 + 0.6 * unit(rng));
+      S[1][1] = 0.4 + 0.6 * unit(rng);
+      S[2][2] = 0.4 + 0.6 * unit(rng);
+      return R * S;
+    }
+  }
+  return R;
+}
+
+}  // namespace
+
+Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed, int segments, int width,
+                       int height) {
+  Scene scene;
+  const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(count)) - 1e-9));
+  const double spacing = 2.5;  // cells of 2.5 around spheres of radius <= 1
+  const double extent = spacing * double(side);
+  scene.camera.lookAt = glm::dvec3(0.0);
+  scene.camera.eye = glm::dvec3(0.35, 0.45, -1.0) * (1.6 * extent + 3.0);
+  scene.camera.fovYDeg = 40.0;
+  scene.camera.width = width;
+  scene.camera.height = height;
+  Light key;
+  key.direction = {-1.0, -2.0, 1.5};
+  Light ambient;
+  ambient.type = LightType::kAmbient;
+  ambient.intensity = 0.05;
+  scene.lights = {key, ambient};
+  Material clay;
+  clay.name = "clay";
+  clay.type = MaterialType::kPhong;
+  clay.albedo = {0.7, 0.5, 0.4};
+  clay.specular = {0.3, 0.3, 0.3};
+  clay.shininess = 20.0;
+  scene.materials = {clay};
+  Prototype sphere;
+  sphere.name = "sphere";
+  sphere.mesh = makeSphere(segments, std::max(2, segments / 2));
+  scene.prototypes.push_back(std::move(sphere));
+
+  std::mt19937_64 rng(seed);
+  scene.instances.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t x = k % side, y = (k / side) % side, z = k / (side * side);
+    const glm::dvec3 centre =
+        (glm::dvec3(double(x), double(y), double(z)) - 0.5 * double(side - 1)) * spacing;
+    Instance& instance = scene.instances[k];
+    instance.worldFromObject = Affine{randomLinear(kind, rng), centre};
+    instance.pointer = "/instances/" + std::to_string(k);
+  }
+  return scene;
+}
+
+}  // namespace covariant
