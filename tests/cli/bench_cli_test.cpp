@@ -1,0 +1,72 @@
+// `covariant bench --quick` end to end: every SPEC section with its rows, plus the plot. No
+// figure is asserted (benchmarks measure; tests never time things), only that each was measured.
+
+#include <gtest/gtest.h>
+#include <set>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace covariant {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(BenchCli, QuickRunWritesEverySection) {
+  testing::ScratchFolder scratch("bench_cli");
+  const fs::path json = scratch.path / "bench.json";
+  const auto r = testing::runCli("bench --quick --json '" + json.string() + "'", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(testing::slurp(json));
+
+  std::vector<std::string> methods;
+  for (const auto& row : j.at("normal_matrix")) {
+    methods.push_back(row.at("method"));
+    EXPECT_GT(row.at("ns_per_instance").get<double>(), 0.0);
+    EXPECT_GE(row.at("spread").at("repetitions").get<int>(), 3);
+  }
+  EXPECT_EQ(methods, (std::vector<std::string>{"inverse-4x4", "inverse-3x3", "adjoint", "rigid"}));
+  EXPECT_GT(j.at("hit_transform").at("ns_per_hit").get<double>(), 0.0);
+
+  std::vector<std::string> spaces;
+  for (const auto& row : j.at("shading")) {
+    spaces.push_back(row.at("space"));
+    EXPECT_GT(row.at("ns_per_sample").get<double>(), 0.0);
+  }
+  EXPECT_NE(std::find(spaces.begin(), spaces.end(), "world"), spaces.end());
+
+  const auto& t = j.at("traversal");
+  EXPECT_GT(t.at("bare_embree_mrays_per_second").get<double>(), 0.0);
+  EXPECT_GT(t.at("renderer_mrays_per_second").get<double>(), 0.0);
+  EXPECT_TRUE(t.at("overhead").is_number());
+
+  std::set<std::string> classes;
+  for (const auto& row : j.at("scaling")) {
+    classes.insert(row.at("transform_class").get<std::string>());
+    EXPECT_GT(row.at("build_seconds").get<double>(), 0.0);
+    EXPECT_GT(row.at("mrays_per_second").get<double>(), 0.0);
+    EXPECT_GT(row.at("bytes_per_instance").get<double>(), 0.0);
+    EXPECT_GT(row.at("flattened_bytes").get<double>(), 0.0);
+  }
+  EXPECT_EQ(classes, (std::set<std::string>{"rigid", "uniform", "anisotropic", "shear", "mirror"}));
+  EXPECT_EQ(j.at("scaling").size(), 15u) << "5 classes x 3 instance counts in --quick";
+
+  // The scaling plot beside the JSON, unless gnuplot is missing, which the run must say.
+  const fs::path plot = scratch.path / "bench-scaling.png";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    ASSERT_TRUE(fs::exists(plot));
+    EXPECT_EQ(testing::slurp(plot).substr(1, 3), "PNG");
+  } else {
+    EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos);
+  }
+}
+
+TEST(BenchCli, UnwritableReportFailsBeforeMeasuring) {
+  testing::ScratchFolder scratch("bench_cli_bad");
+  const auto r = testing::runCli("bench --quick --json '" + (scratch.path / "no" / "b.json").string() + "'", scratch.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out.find("normal_matrix"), std::string::npos) << "nothing was measured";
+}
+
+}  // namespace
+}  // namespace covariant
