@@ -1,5 +1,6 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <cstdio>
@@ -17,7 +18,7 @@ struct CullOptions {
 };
 
 int runCull(const CullOptions& options) {
-  const Scene scene = loadScene(options.scene);
+  const Scene scene = loadAnyScene(options.scene);
   if (!options.json.empty()) checkWritableTarget(options.json);
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
 
