@@ -1,6 +1,7 @@
 // Micro-benchmarks: normal matrices per instance, the per-hit normal mapping, shading per sample.
 
 #include <covariant/geometry/normal_matrix.h>
+#include <covariant/renderer/culling.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/scenes/instance_grid.h>
@@ -169,6 +170,37 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
     names.push_back(cases[i].name);
   }
   if (options.print) printRows("shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
+  return rows;
+}
+
+nlohmann::ordered_json benchCulling(const BenchOptions& options) {
+  // A whole pass per space over every triangle of every instance, per-instance setup included.
+  const Scene scene = makeInstanceGrid(options.quick ? 200 : 2000, GridTransform::kShear, 13, 8);
+  const CullWorkload workload(scene);
+  const CullCamera camera = cullCameraOf(scene.camera);
+  std::vector<MicroCase> cases;
+  std::vector<std::vector<std::uint8_t>> backFacing(std::size(kAllCullSpaces));
+  for (std::size_t k = 0; k < std::size(kAllCullSpaces); ++k) {
+    const CullSpace space = kAllCullSpaces[k];
+    cases.push_back({std::string(toString(space)), static_cast<std::int64_t>(workload.triangles()),
+                     [&, space, k](benchmark::State& state) {
+                       for (auto _ : state) {
+                         workload.classify(space, camera, backFacing[k]);
+                         benchmark::DoNotOptimize(backFacing[k].data());
+                         benchmark::ClobberMemory();
+                       }
+                     }});
+  }
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"space", cases[i].name}, {"ns_per_triangle", spreads[i].median}, {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
+  }
+  if (options.print)
+    printRows("culling", ("ns per triangle, " + std::to_string(workload.triangles()) + " triangles, setup included").c_str(),
+              names, spreads);
   return rows;
 }
 

@@ -18,6 +18,7 @@ struct BenchOptions {
 nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options);
 nlohmann::ordered_json benchHitTransform(const BenchOptions& options);
 nlohmann::ordered_json benchShading(const BenchOptions& options);
+nlohmann::ordered_json benchCulling(const BenchOptions& options);
 nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchScaling(const BenchOptions& options);

@@ -1,6 +1,7 @@
 #include <covariant/renderer/output_file.h>
 #include <covariant/renderer/run_stats.h>
 #include <covariant/scenes/instance_grid.h>
+#include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <chrono>
@@ -29,7 +30,7 @@ int runBench(const BenchCommandOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   // The traversal scene: the one given, or the 10,000-instance anisotropic grid.
   const Scene scene = o.scene.empty() ? makeInstanceGrid(10000, GridTransform::kAnisotropic, 1, 24, 1024, 1024)
-                                      : loadScene(o.scene);
+                                      : loadAnyScene(o.scene);
   std::string plot = o.plot;
   if (plot.empty())
     plot = o.json.empty() ? "bench-scaling.png"
@@ -47,6 +48,7 @@ int runBench(const BenchCommandOptions& o) {
   report["normal_matrix"] = benchNormalMatrix(options);
   report["hit_transform"] = benchHitTransform(options);
   report["shading"] = benchShading(options);
+  report["culling"] = benchCulling(options);
   report["traversal"] = benchTraversal(scene, options);
   report["threads"] = benchThreads(scene, options);
   report["scaling"] = benchScaling(options);

@@ -35,6 +35,13 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   }
   EXPECT_NE(std::find(spaces.begin(), spaces.end(), "world"), spaces.end());
 
+  std::vector<std::string> cullSpaces;
+  for (const auto& row : j.at("culling")) {
+    cullSpaces.push_back(row.at("space"));
+    EXPECT_GT(row.at("ns_per_triangle").get<double>(), 0.0);
+  }
+  EXPECT_EQ(cullSpaces, (std::vector<std::string>{"modeling", "world", "viewing", "clipping"}));
+
   const auto& t = j.at("traversal");
   EXPECT_GT(t.at("bare_embree_mrays_per_second").get<double>(), 0.0);
   EXPECT_GT(t.at("renderer_mrays_per_second").get<double>(), 0.0);

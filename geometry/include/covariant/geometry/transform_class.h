@@ -1,12 +1,13 @@
 #pragma once
 
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <string_view>
 
 namespace covariant {
 
 // How the metric G = A^T A of a linear map compares with the identity.
-enum class MetricClass {
+enum class MetricClass : std::uint8_t {
   kRigid,        // A^T A = I: rotations (and reflections)
   kSimilarity,   // A^T A = s^2 I, s != 1: uniform scale times rigid
   kAnisotropic,  // anything else: non-uniform scale, shear
