@@ -1,4 +1,6 @@
 #include <covariant/renderer/scene_info.h>
+#include <covariant/renderer/memory_budget.h>
+#include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <cstdio>
@@ -14,7 +16,7 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
   command->add_option("SCENE", *scenePath, "Scene file")->required();
   command->callback([&run, scenePath] {
     run = [scenePath] {
-      const Scene scene = loadScene(*scenePath);
+      const Scene scene = loadAnyScene(*scenePath, loadLimitsForAvailableMemory());
       const SceneInfo info = describeScene(scene);
       std::printf("scene                 %s\n", scenePath->c_str());
       std::printf("prototypes            %zu\n", info.prototypes);

@@ -4,6 +4,9 @@
 #include <covariant/geometry/obj_reader.h>
 #include <covariant/geometry/shapes.h>
 #include <covariant/geometry/transform_class.h>
+#include <covariant/scenes/gltf_loader.h>
+
+#include "transform_check.h"
 
 #include <algorithm>
 #include <array>
@@ -12,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -31,12 +35,14 @@ constexpr int kMaxResolution = 16384;
 constexpr long long kMaxPixels = 1LL << 26;
 constexpr int kMaxSegments = 4096;
 constexpr int kMaxBezierResolution = 2048;
-// Beyond these a transform loses single precision in Embree; "absurd" rather than wrong.
-constexpr double kMaxScale = 1e15;
-constexpr double kMinScale = 1e-15;
-constexpr double kMaxTranslation = 1e15;
 // Leaf pointers of pathologically deep trees could need depth x leaves bytes.
 constexpr std::size_t kMaxPointerBytes = std::size_t{1} << 30;
+// Everything below is rendered in single precision: positions as far out as translations may
+// go, and colours and intensities whose products (colour x intensity x albedo) stay finite.
+constexpr double kMaxCoordinate = 1e15;
+constexpr double kMaxColour = 1e6;
+constexpr double kMaxIntensity = 1e12;
+constexpr double kMaxShininess = 1e6;
 
 std::string escapeToken(std::string_view token) {
   std::string out;
@@ -56,9 +62,10 @@ std::string inQuotes(std::string_view s) {
   return "\"" + std::string(s) + "\"";
 }
 
+// Six significant digits: 640.5 must not read as 640 in "expected an integer, got 640.5".
 std::string formatNumber(double x) {
   std::ostringstream out;
-  out.precision(3);
+  out.precision(6);
   out << x;
   return out.str();
 }
@@ -305,10 +312,21 @@ class Node {
     return {at(0).number(), at(1).number(), at(2).number()};
   }
 
+  // A position: every coordinate within +-kMaxCoordinate.
+  glm::dvec3 point() const {
+    arraySize(3);
+    glm::dvec3 p;
+    for (int i = 0; i < 3; ++i)
+      p[i] =
+          at(static_cast<std::size_t>(i)).number(-kMaxCoordinate, kMaxCoordinate, "within +-1e15");
+    return p;
+  }
+
   glm::dvec3 nonZeroVec3() const {
     const glm::dvec3 v = vec3();
     const double length = glm::length(v);
-    if (!(length > 0.0) || !std::isfinite(length)) fail("vector must be non-zero");
+    if (!(length > 0.0)) fail("vector must be non-zero");
+    if (!std::isfinite(length)) fail("vector is too long: its length overflows");
     return v;
   }
 
@@ -316,8 +334,7 @@ class Node {
     arraySize(3);
     glm::dvec3 c;
     for (int i = 0; i < 3; ++i)
-      c[i] =
-          at(static_cast<std::size_t>(i)).number(0.0, std::numeric_limits<double>::max(), ">= 0");
+      c[i] = at(static_cast<std::size_t>(i)).number(0.0, kMaxColour, "in 0..1e6");
     return c;
   }
 
@@ -335,9 +352,9 @@ class Node {
 Camera parseCamera(const Node& node) {
   node.expectObject({"eye", "look_at", "up", "fov_y_deg", "resolution"});
   Camera camera;
-  camera.eye = node.at("eye").vec3();
+  camera.eye = node.at("eye").point();
   const Node lookAt = node.at("look_at");
-  camera.lookAt = lookAt.vec3();
+  camera.lookAt = lookAt.point();
   const double distance = glm::length(camera.lookAt - camera.eye);
   if (!(distance > 0.0)) lookAt.fail("look_at must differ from eye");
   if (!std::isfinite(distance)) lookAt.fail("eye and look_at are too far apart");
@@ -365,7 +382,7 @@ Camera parseCamera(const Node& node) {
 }
 
 double intensityOf(const Node& node) {
-  return node.number(0.0, std::numeric_limits<double>::max(), ">= 0");
+  return node.number(0.0, kMaxIntensity, "in 0..1e12");
 }
 
 Light parseLight(const Node& node) {
@@ -380,7 +397,7 @@ Light parseLight(const Node& node) {
   } else if (name == "point") {
     node.expectObject({"type", "position", "color", "intensity", "shadows"});
     light.type = LightType::kPoint;
-    light.position = node.at("position").vec3();
+    light.position = node.at("position").point();
   } else if (name == "ambient") {
     node.expectObject({"type", "color", "intensity"});
     light.type = LightType::kAmbient;
@@ -410,13 +427,14 @@ Material parseMaterial(const std::string& name, const Node& node) {
     material.type = MaterialType::kPhong;
     if (auto s = node.find("specular")) material.specular = s->colour();
     if (auto s = node.find("shininess"))
-      material.shininess = s->number(0.0, std::numeric_limits<double>::max(), ">= 0");
+      material.shininess = s->number(0.0, kMaxShininess, "in 0..1e6");
   }
   if (auto albedo = node.find("albedo")) material.albedo = albedo->colour();
   return material;
 }
 
-enum class MeshSource { kCube, kSphere, kPlane, kBezierPatch, kEllipsoidExact, kFile };
+// kFile is an OBJ file; a kGltf entry is a whole glTF scene, expanded into instances.
+enum class MeshSource { kCube, kSphere, kPlane, kBezierPatch, kEllipsoidExact, kFile, kGltf };
 
 struct MeshSpec {
   std::string name;
@@ -427,6 +445,38 @@ struct MeshSpec {
   int resolution = 16;
   std::string file;  // resolved against the scene's folder
 };
+
+// "12.5 MiB", "3.0 GiB": sizes in ResourceError messages.
+std::string mebibytes(std::uint64_t bytes) {
+  static const char* const kUnits[] = {"MiB", "GiB", "TiB", "PiB", "EiB"};
+  double x = double(bytes) / double(1 << 20);
+  std::size_t unit = 0;
+  for (; x >= 1024.0 && unit + 1 < std::size(kUnits); ++unit) x /= 1024.0;
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(1);
+  out << x << " " << kUnits[unit];
+  return out.str();
+}
+
+std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) {
+  return a > std::numeric_limits<std::uint64_t>::max() - b
+             ? std::numeric_limits<std::uint64_t>::max()
+             : a + b;
+}
+
+// Upper bound of nlohmann's document for `text`: a container costs a heap block and a slot, a
+// member or element its slot with the vectors' growth slack, a string its own block.
+std::uint64_t estimateDocumentBytes(const std::string& text) {
+  std::uint64_t containers = 0, members = 0, elements = 0, quotes = 0;
+  for (const char c : text) {
+    containers += c == '{' || c == '[';
+    members += c == ':';
+    elements += c == ',';
+    quotes += c == '"';
+  }
+  return text.size() + 64 * containers + 96 * members + 32 * elements + 24 * quotes;
+}
 
 bool hasExtension(const std::string& path, std::string_view extension) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -447,13 +497,12 @@ MeshSpec parseMesh(const std::string& name, const Node& node, const std::filesys
     const Node file = node.at("file");
     const std::string& relative = file.string();
     if (relative.empty()) file.fail("file name is empty");
-    if (hasExtension(relative, ".gltf") || hasExtension(relative, ".glb"))
-      file.fail("glTF meshes are not supported yet; convert to OBJ");
-    if (!hasExtension(relative, ".obj"))
-      file.fail("unsupported mesh format (expected a .obj file)");
+    const bool gltf = isGltfPath(relative);
+    if (!gltf && !hasExtension(relative, ".obj"))
+      file.fail("unsupported mesh format (expected .obj, .gltf or .glb)");
     const std::filesystem::path p(relative);
     spec.file = (p.is_absolute() ? p : folder / p).string();
-    spec.source = MeshSource::kFile;
+    spec.source = gltf ? MeshSource::kGltf : MeshSource::kFile;
     return spec;
   }
   const Node shape = node.at("shape");
@@ -481,7 +530,7 @@ MeshSpec parseMesh(const std::string& name, const Node& node, const std::filesys
     spec.controlPoints = defaultBezierControlPoints();
     if (auto points = node.find("control_points")) {
       points->arraySize(16);
-      for (std::size_t i = 0; i < 16; ++i) spec.controlPoints[i] = points->at(i).vec3();
+      for (std::size_t i = 0; i < 16; ++i) spec.controlPoints[i] = points->at(i).point();
     }
     if (auto resolution = node.find("resolution"))
       spec.resolution = resolution->integer(1, kMaxBezierResolution);
@@ -521,8 +570,32 @@ Prototype buildPrototype(const MeshSpec& spec, const std::string& file) {
         throw InputError(locationOf(file, spec.pointer + "/file"), e.what());
       }
       break;
+    case MeshSource::kGltf:  // several prototypes: Loader::buildPrototypes takes the import's
+      break;
   }
   return prototype;
+}
+
+// What building a mesh allocates: positions and normals (24 bytes a vertex), indices (12 a
+// triangle), doubled for the vectors' growth; an OBJ file about ten times its size (the text,
+// tinyobjloader's copy and attributes, the mesh).
+std::uint64_t estimateMeshBytes(const MeshSpec& spec) {
+  auto grid = [](std::uint64_t across, std::uint64_t down) {
+    return 2 * ((across + 1) * (down + 1) * 24 + 2 * across * down * 12);
+  };
+  switch (spec.source) {
+    case MeshSource::kSphere:
+      return grid(std::uint64_t(spec.around), std::uint64_t(spec.down));
+    case MeshSource::kBezierPatch:
+      return grid(std::uint64_t(spec.resolution), std::uint64_t(spec.resolution));
+    case MeshSource::kFile: {
+      std::error_code ec;
+      const std::uintmax_t size = std::filesystem::file_size(spec.file, ec);
+      return ec ? 0 : std::uint64_t{size} * 10;
+    }
+    default:
+      return 4096;  // cube, plane, analytic sphere; glTF imports have their own GltfLimits
+  }
 }
 
 Affine parseOperation(const Node& op) {
@@ -587,29 +660,10 @@ Affine parseOperation(const Node& op) {
 
 // Why a transform cannot be rendered, or empty if it can. `composed` says whether the matrix
 // includes enclosing groups, for the message.
-std::string transformProblem(const Affine& m, const LoadLimits& limits, bool composed) {
+std::string sceneTransformProblem(const Affine& m, const LoadLimits& limits, bool composed) {
   const std::string what =
       composed ? "transform composed with the enclosing groups' transforms" : "transform";
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r)
-      if (!std::isfinite(m.A[c][r])) return what + " has a non-finite entry";
-  for (int r = 0; r < 3; ++r) {
-    if (!std::isfinite(m.t[r])) return what + " has a non-finite translation";
-    if (std::abs(m.t[r]) > kMaxTranslation)
-      return what + " translates further than " + formatNumber(kMaxTranslation);
-  }
-  const double det = glm::determinant(m.A);
-  const double condition = conditionNumber(m.A);
-  if (det == 0.0 || !std::isfinite(condition)) return what + " is singular (determinant 0)";
-  if (!(condition <= limits.maxConditionNumber))
-    return what + " is nearly singular: condition number " + formatNumber(condition) + " exceeds " +
-           formatNumber(limits.maxConditionNumber);
-  const glm::dvec3 sv = singularValues(m.A);
-  if (sv.x > kMaxScale || sv.z < kMinScale)
-    return what + " scales by " + formatNumber(sv.z) + " to " + formatNumber(sv.x) +
-           ", outside the supported range " + formatNumber(kMinScale) + " to " +
-           formatNumber(kMaxScale);
-  return {};
+  return transformProblem(m, limits, what);
 }
 
 // An omitted transform is the identity; a list composes as T1 * T2 * ... * Tn.
@@ -626,7 +680,7 @@ Affine parseOwnTransform(const Node& object, const LoadLimits& limits) {
     node->fail(std::string("expected a transform operation or a list of them, got ") +
                node->json().type_name());
   }
-  if (std::string problem = transformProblem(m, limits, false); !problem.empty())
+  if (std::string problem = sceneTransformProblem(m, limits, false); !problem.empty())
     node->fail(problem);
   return m;
 }
@@ -639,6 +693,14 @@ struct Loader {
   std::unordered_map<std::string, std::uint32_t> materialIndex;
   std::vector<MeshSpec> meshes;
   std::unordered_map<std::string, std::uint32_t> meshIndex;
+  // glTF mesh entries, imported on first use, by mesh index; and where their materials start.
+  std::unordered_map<std::uint32_t, GltfImport> gltfImports;
+  std::unordered_map<std::uint32_t, std::uint32_t> gltfMaterialBase;
+  // Per instance: its prototype within a glTF import (0 for every other mesh).
+  std::vector<std::uint32_t> localPrototype;
+
+  // Stands for "the glTF file's own materials" until addGltfInstances resolves it.
+  static constexpr std::uint32_t kFileMaterials = std::numeric_limits<std::uint32_t>::max();
 
   void load(const Json& json) {
     const std::string empty;
@@ -674,8 +736,17 @@ struct Loader {
     buildPrototypes();
   }
 
+  // Memory loading has committed to so far, by estimate, against LoadLimits::maxBytes.
+  void commitBytes(std::uint64_t bytes, const std::string& pointer, const std::string& what) {
+    committedBytes = saturatingAdd(committedBytes, bytes);
+    if (committedBytes > limits.maxBytes)
+      throw ResourceError(locationOf(file, pointer) + ": " + what + " needs about " +
+                          mebibytes(committedBytes) + " in all, more than the " +
+                          mebibytes(limits.maxBytes) + " available");
+  }
+
   // Counts leaves without allocating for them, so that a huge scene fails before using memory.
-  std::size_t countLeaves(const Json& instances) const {
+  std::size_t countLeaves(const Json& instances) {
     struct Frame {
       const Json* items;
       std::size_t next;
@@ -709,6 +780,8 @@ struct Loader {
     if (pointerBytes > kMaxPointerBytes)
       throw ResourceError(locationOf(file, "/instances") +
                           ": groups are nested too deeply for this many instances");
+    commitBytes(std::uint64_t{leaves} * (sizeof(Instance) + 16) + pointerBytes, "/instances",
+                "the " + std::to_string(leaves) + " leaf instances");
     return leaves;
   }
 
@@ -753,24 +826,81 @@ struct Loader {
       const auto meshIt = meshIndex.find(mesh.string());
       if (meshIt == meshIndex.end()) mesh.fail("unknown mesh " + inQuotes(mesh.string()));
       instance.prototype = meshIt->second;  // a mesh index until buildPrototypes remaps it
+      const bool gltf = meshes[meshIt->second].source == MeshSource::kGltf;
       if (auto material = node.find("material")) {
         const auto it = materialIndex.find(material->string());
         if (it == materialIndex.end())
           material->fail("unknown material " + inQuotes(material->string()));
         instance.material = it->second;
       } else {
-        instance.material = defaultMaterial();
+        instance.material = gltf ? kFileMaterials : defaultMaterial();
       }
       const Affine own = parseOwnTransform(node, limits);
       instance.worldFromObject = top.worldFromGroup * own;
       if (nested) checkComposed(instance.worldFromObject, pointer);
       instance.pointer = pointer;
-      scene.instances.push_back(std::move(instance));
+      if (gltf) {
+        addGltfInstances(instance);
+      } else {
+        scene.instances.push_back(std::move(instance));
+        localPrototype.push_back(0);
+      }
     }
   }
 
+  // A glTF mesh entry: the file's nodes become leaf instances composed under the referencing
+  // instance's transform, with the file's materials unless the instance names one. The file's
+  // cameras and lights are ignored.
+  void addGltfInstances(const Instance& reference) {
+    const std::uint32_t mesh = reference.prototype;
+    const GltfImport& imported = gltfImport(mesh);
+    if (imported.instances.size() >
+        limits.maxInstances - std::min(limits.maxInstances, scene.instances.size()))
+      throw ResourceError(locationOf(file, reference.pointer) +
+                          ": the scene expands to more than " +
+                          std::to_string(limits.maxInstances) + " leaf instances");
+    const bool fileMaterials = reference.material == kFileMaterials;
+    const std::uint32_t materialBase = fileMaterials ? gltfMaterials(mesh) : 0;
+    for (const Instance& part : imported.instances) {
+      Instance instance;
+      instance.prototype = mesh;
+      instance.material = fileMaterials ? materialBase + part.material : reference.material;
+      instance.worldFromObject = reference.worldFromObject * part.worldFromObject;
+      instance.pointer = reference.pointer + " (glTF " + part.pointer + ")";
+      const std::string problem = transformProblem(
+          instance.worldFromObject, limits, "transform composed with glTF " + part.pointer);
+      if (!problem.empty())
+        throw InputError(locationOf(file, reference.pointer + "/transform"), problem);
+      scene.instances.push_back(std::move(instance));
+      localPrototype.push_back(part.prototype);
+    }
+  }
+
+  const GltfImport& gltfImport(std::uint32_t mesh) {
+    auto it = gltfImports.find(mesh);
+    if (it != gltfImports.end()) return it->second;
+    try {
+      return gltfImports.emplace(mesh, importGltf(meshes[mesh].file, limits)).first->second;
+    } catch (const InputError& e) {
+      throw InputError(locationOf(file, meshes[mesh].pointer + "/file"), e.what());
+    }
+  }
+
+  // The import's materials, added once per mesh entry and named "MESH/MATERIAL".
+  std::uint32_t gltfMaterials(std::uint32_t mesh) {
+    const auto it = gltfMaterialBase.find(mesh);
+    if (it != gltfMaterialBase.end()) return it->second;
+    const auto base = static_cast<std::uint32_t>(scene.materials.size());
+    for (Material material : gltfImports.at(mesh).materials) {
+      material.name = meshes[mesh].name + "/" + material.name;
+      scene.materials.push_back(std::move(material));
+    }
+    gltfMaterialBase.emplace(mesh, base);
+    return base;
+  }
+
   void checkComposed(const Affine& m, const std::string& pointer) const {
-    if (std::string problem = transformProblem(m, limits, true); !problem.empty())
+    if (std::string problem = sceneTransformProblem(m, limits, true); !problem.empty())
       throw InputError(locationOf(file, pointer + "/transform"), problem);
   }
 
@@ -792,12 +922,26 @@ struct Loader {
     std::vector<std::uint32_t> remap(meshes.size(), kUnused);
     for (const Instance& instance : scene.instances) remap[instance.prototype] = 0;
     for (std::size_t i = 0; i < meshes.size(); ++i) {
+      if (remap[i] != kUnused)
+        commitBytes(estimateMeshBytes(meshes[i]), meshes[i].pointer, "building the meshes");
+    }
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
       if (remap[i] == kUnused) continue;
       remap[i] = static_cast<std::uint32_t>(scene.prototypes.size());
-      scene.prototypes.push_back(buildPrototype(meshes[i], file));
+      if (meshes[i].source != MeshSource::kGltf) {
+        scene.prototypes.push_back(buildPrototype(meshes[i], file));
+        continue;
+      }
+      for (Prototype& prototype : gltfImports.at(static_cast<std::uint32_t>(i)).prototypes) {
+        prototype.name = meshes[i].name + "/" + prototype.name;
+        scene.prototypes.push_back(std::move(prototype));
+      }
     }
-    for (Instance& instance : scene.instances) instance.prototype = remap[instance.prototype];
+    for (std::size_t k = 0; k < scene.instances.size(); ++k)
+      scene.instances[k].prototype = remap[scene.instances[k].prototype] + localPrototype[k];
   }
+
+  std::uint64_t committedBytes = 0;  // see commitBytes
 };
 
 Json parseJson(const std::string& text, const std::string& file) {
@@ -815,10 +959,16 @@ Json parseJson(const std::string& text, const std::string& file) {
 
 Scene loadSceneFromString(const std::string& text, const std::string& path,
                           const LoadLimits& limits) {
+  const std::uint64_t documentBytes = estimateDocumentBytes(text);
+  if (documentBytes > limits.maxBytes)
+    throw ResourceError((path.empty() ? std::string("<string>") : path) + ": parsing needs about " +
+                        mebibytes(documentBytes) + ", more than the " + mebibytes(limits.maxBytes) +
+                        " available");
   const Json json = parseJson(text, path);
   std::filesystem::path folder = std::filesystem::path(path).parent_path();
   if (folder.empty()) folder = ".";
-  Loader loader{path, folder, limits, {}, {}, {}, {}};
+  Loader loader{path, folder, limits, {}, {}, {}, {}, {}, {}, {}};
+  loader.committedBytes = documentBytes;
   loader.load(json);
   return std::move(loader.scene);
 }
@@ -829,6 +979,10 @@ Scene loadScene(const std::string& path, const LoadLimits& limits) {
   if (!std::filesystem::exists(status)) throw InputError(path, "no such file");
   if (std::filesystem::is_directory(status))
     throw InputError(path, "is a folder, not a scene file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > limits.maxBytes / 2)  // the stream's buffer and the string
+    throw ResourceError(path + ": the file is " + mebibytes(size) + ", more than the " +
+                        mebibytes(limits.maxBytes) + " available can read and parse");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, std::string("cannot be opened: ") + std::strerror(errno));
   std::ostringstream text;

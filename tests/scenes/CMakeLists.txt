@@ -1,4 +1,6 @@
 covariant_add_test(scenes_test
   scene_loader_test.cpp
+  scene_loader_limits_test.cpp
   flatten_scene_test.cpp
-  LIBS covariant_scenes)
+  gltf_loader_test.cpp
+  LIBS covariant_scenes nlohmann_json::nlohmann_json)

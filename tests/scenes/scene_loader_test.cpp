@@ -378,10 +378,12 @@ TEST(SceneLoaderMeshes, BadMeshes) {
   EXPECT_EQ(where(R"({"shape": "bezier-patch", "resolution": 0})"),
             "mem.json: /meshes/m/resolution");
   EXPECT_EQ(where(R"({"file": "m.ply"})"), "mem.json: /meshes/m/file");
-  const InputError gltf =
-      errorOf(std::string("{") + kCamera + R"(, "meshes": {"m": {"file": "a.gltf"}}})");
-  EXPECT_NE(std::string(gltf.what()).find("not supported"), std::string::npos) << gltf.what();
-  EXPECT_EQ(where(R"({"file": "b.GLB"})"), "mem.json: /meshes/m/file");
+  // glTF files are imported when an instance uses them; a bad one is named at its mesh entry.
+  const InputError gltf = errorOf(std::string("{") + kCamera +
+                                  R"(, "meshes": {"m": {"file": "missing.GLB"}},
+                                  "instances": [{"mesh": "m"}]})");
+  EXPECT_EQ(gltf.location(), "mem.json: /meshes/m/file");
+  EXPECT_NE(std::string(gltf.what()).find("no such file"), std::string::npos) << gltf.what();
 }
 
 TEST(SceneLoaderMeshes, ObjRelativeToSceneFolder) {

@@ -1,0 +1,327 @@
+#include "gltf_file.h"
+
+#include <covariant/geometry/input_error.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "gltf_document_check.h"
+#include "gltf_uri.h"
+
+namespace covariant {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;  // "JSON", little-endian
+constexpr std::uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
+constexpr std::size_t kGlbHeaderBytes = 12, kChunkHeaderBytes = 8;
+
+// What the tinygltf file-system callbacks may touch.
+struct FsContext {
+  fs::path folder;  // canonical
+  std::uint64_t maxFileBytes;
+};
+
+std::uint32_t readU32(const std::string& bytes, std::size_t offset) {
+  std::uint32_t value = 0;
+  for (int k = 3; k >= 0; --k)
+    value = value << 8 | static_cast<unsigned char>(bytes[offset + static_cast<std::size_t>(k)]);
+  return value;
+}
+
+void appendU32(std::string& out, std::uint32_t value) {
+  for (int k = 0; k < 4; ++k) out += static_cast<char>((value >> (8 * k)) & 0xFF);
+}
+
+bool hasGlbExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".glb";
+}
+
+// Reads a whole file if it is a regular file within the size cap; `error` says why not.
+bool readCapped(const fs::path& path, std::uint64_t maxBytes, std::string& bytes,
+                std::string& error) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (!fs::exists(status)) {
+    error = "no such file";
+    return false;
+  }
+  if (!fs::is_regular_file(status)) {
+    error = "not a regular file";
+    return false;
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) {
+    error = "cannot read its size: " + ec.message();
+    return false;
+  }
+  if (size > maxBytes) {
+    error = "the file has " + std::to_string(size) + " bytes, more than the limit of " +
+            std::to_string(maxBytes);
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = std::string("cannot be opened: ") + std::strerror(errno);
+    return false;
+  }
+  bytes.resize(static_cast<std::size_t>(size));
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    error = "read failed";
+    return false;
+  }
+  return true;
+}
+
+// The JSON and BIN chunks of a GLB container; the container is checked completely, so that
+// tinygltf later only sees a container built here.
+struct GlbChunks {
+  std::string json;
+  std::string bin;
+};
+
+GlbChunks splitGlb(const std::string& bytes, const std::string& file) {
+  auto fail = [&file](const std::string& message) -> void {
+    throw InputError(file, "invalid GLB: " + message);
+  };
+  const std::size_t size = bytes.size();
+  if (size < kGlbHeaderBytes)
+    fail("the file has " + std::to_string(size) + " bytes, fewer than the 12-byte header");
+  if (bytes.compare(0, 4, "glTF") != 0) fail("the file does not start with the magic \"glTF\"");
+  const std::uint32_t version = readU32(bytes, 4), length = readU32(bytes, 8);
+  if (version != 2)
+    fail("container version " + std::to_string(version) + " is not supported (expected 2)");
+  if (length != size)
+    fail("the header's length field says " + std::to_string(length) + " bytes but the file has " +
+         std::to_string(size));
+  if (size < kGlbHeaderBytes + kChunkHeaderBytes) fail("there is no JSON chunk");
+  const std::uint32_t jsonLength = readU32(bytes, 12);
+  if (readU32(bytes, 16) != kChunkJson) fail("the first chunk is not of type JSON");
+  const std::size_t jsonStart = kGlbHeaderBytes + kChunkHeaderBytes;
+  if (jsonLength > size - jsonStart)
+    fail("the JSON chunk's length field says " + std::to_string(jsonLength) +
+         " bytes, past the end of the file");
+  GlbChunks chunks;
+  chunks.json = bytes.substr(jsonStart, jsonLength);
+  const std::size_t next = jsonStart + jsonLength;
+  if (next == size) return chunks;
+  if (size - next < kChunkHeaderBytes)
+    fail(std::to_string(size - next) + " stray bytes after the JSON chunk");
+  const std::uint32_t binLength = readU32(bytes, next);
+  // A second chunk of another type is an extension chunk: ignored, as the spec says.
+  if (readU32(bytes, next + 4) != kChunkBin) return chunks;
+  if (binLength > size - next - kChunkHeaderBytes)
+    fail("the BIN chunk's length field says " + std::to_string(binLength) +
+         " bytes, past the end of the file");
+  chunks.bin = bytes.substr(next + kChunkHeaderBytes, binLength);
+  return chunks;
+}
+
+// Both chunks padded to 4 bytes, as tinygltf insists.
+std::string buildGlb(std::string json, std::string bin, const std::string& file) {
+  while (json.size() % 4) json += ' ';
+  while (bin.size() % 4) bin += '\0';
+  const std::uint64_t total = kGlbHeaderBytes + kChunkHeaderBytes + json.size() +
+                              (bin.empty() ? 0 : kChunkHeaderBytes + bin.size());
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw InputError(file, "the model is too large for a GLB container (4 GiB)");
+  std::string out = "glTF";
+  appendU32(out, 2);
+  appendU32(out, static_cast<std::uint32_t>(total));
+  appendU32(out, static_cast<std::uint32_t>(json.size()));
+  appendU32(out, kChunkJson);
+  out += json;
+  if (!bin.empty()) {
+    appendU32(out, static_cast<std::uint32_t>(bin.size()));
+    appendU32(out, kChunkBin);
+    out += bin;
+  }
+  return out;
+}
+
+// FILE:LINE:COL of byte `offset` (0-based); the column counts UTF-8 code points from 1.
+std::string textLocation(const std::string& file, const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < offset; ++i)
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  std::size_t column = 1;
+  for (std::size_t i = lineStart; i < offset; ++i)
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+// Where parsing fails, by a second pass over the text: json::parse reports a number overflow
+// without a position. Overflowing numbers are reported after the token; point at its start.
+struct ErrorPosition : nlohmann::json_sax<nlohmann::json> {
+  using Json = nlohmann::json;
+  std::size_t offset = 0;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(Json::number_integer_t) override { return true; }
+  bool number_unsigned(Json::number_unsigned_t) override { return true; }
+  bool number_float(Json::number_float_t, const Json::string_t&) override { return true; }
+  bool string(Json::string_t&) override { return true; }
+  bool binary(Json::binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(Json::string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& token,
+                   const Json::exception& e) override {
+    const bool overflow = e.id == 406 && token.size() <= position;
+    offset = overflow ? position - token.size() : (position > 0 ? position - 1 : 0);
+    return false;
+  }
+};
+
+// nlohmann's text repeats its own position; keep only the description.
+std::string parseErrorMessage(const std::string& what) {
+  const std::size_t column = what.find("column ");
+  const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
+  if (column != std::string::npos && colon != std::string::npos) return what.substr(colon + 2);
+  const std::size_t bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+// --- tinygltf callbacks: no shell expansion, nothing outside the folder, nothing written.
+
+bool fileExists(const std::string& path, void* user) {
+  const auto& context = *static_cast<const FsContext*>(user);
+  const std::optional<fs::path> inside = resolveInside(context.folder, path);
+  std::error_code ec;
+  return inside && fs::is_regular_file(*inside, ec);
+}
+
+std::string expandNothing(const std::string& path, void*) {
+  return path;
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                   void* user) {
+  const auto& context = *static_cast<const FsContext*>(user);
+  const std::optional<fs::path> inside = resolveInside(context.folder, path);
+  if (!inside) {
+    if (err) *err = "refusing a path outside the model's folder";
+    return false;
+  }
+  std::string bytes, error;
+  if (!readCapped(*inside, context.maxFileBytes, bytes, error)) {
+    if (err) *err = error;
+    return false;
+  }
+  out->assign(bytes.begin(), bytes.end());
+  return true;
+}
+
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "the importer never writes files";
+  return false;
+}
+
+// Images are stripped before parsing; should one remain, it is not decoded.
+bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                 const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
+                              std::uint64_t memoryBudget) {
+  std::string bytes, error;
+  if (!readCapped(path, limits.maxFileBytes, bytes, error)) throw InputError(path, error);
+  std::error_code ec;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(fs::path(path)).parent_path(), ec);
+  if (ec) throw InputError(path, "cannot resolve the model's folder: " + ec.message());
+
+  const bool binary = hasGlbExtension(path) || bytes.compare(0, 4, "glTF") == 0;
+  GlbChunks chunks;
+  if (binary)
+    chunks = splitGlb(bytes, path);
+  else
+    chunks.json = std::move(bytes);
+
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(chunks.json);
+  } catch (const nlohmann::json::exception& e) {
+    ErrorPosition position;
+    nlohmann::json::sax_parse(chunks.json, &position);
+    throw InputError(textLocation(path, chunks.json, position.offset),
+                     (binary ? "in the GLB's JSON chunk: " : "") + parseErrorMessage(e.what()));
+  }
+  const std::uint64_t fileBytes = binary ? bytes.size() : chunks.json.size();
+  checkGltfDocument(document, GltfDocumentContext{path, folder, binary, chunks.bin.size(), limits,
+                                                  fileBytes, memoryBudget});
+  for (const char* ignored : {"images", "textures", "samplers", "animations", "skins"})
+    document.erase(ignored);
+
+  std::vector<std::uint64_t> byteLengths;
+  if (const auto it = document.find("buffers"); it != document.end())
+    for (const auto& buffer : *it)
+      byteLengths.push_back(buffer.at("byteLength").get<std::uint64_t>());
+
+  std::string json = document.dump();
+  document =
+      nlohmann::json();  // the data URIs are large; do not hold two copies longer than needed
+
+  FsContext fsContext{folder, limits.maxFileBytes};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(
+      tinygltf::FsCallbacks{&fileExists, &expandNothing, &readWholeFile, &refuseWrite, &fsContext});
+  loader.SetImageLoader(&ignoreImage, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  if (binary) {
+    const std::string glb = buildGlb(std::move(json), std::move(chunks.bin), path);
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                     reinterpret_cast<const unsigned char*>(glb.data()),
+                                     static_cast<unsigned int>(glb.size()), folder.string());
+  } else {
+    if (json.size() > std::numeric_limits<unsigned int>::max())
+      throw InputError(path, "the JSON document is too large");
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
+                                    static_cast<unsigned int>(json.size()), folder.string());
+  }
+  if (!ok) throw InputError(path, "tinygltf: " + trimmed(err));
+
+  // The decoded sizes, after the fact, against the lengths checked before.
+  if (model.buffers.size() != byteLengths.size())
+    throw InputError(path + ": /buffers", "tinygltf read " + std::to_string(model.buffers.size()) +
+                                              " buffers, the file declares " +
+                                              std::to_string(byteLengths.size()));
+  for (std::size_t i = 0; i < byteLengths.size(); ++i) {
+    const std::size_t size = model.buffers[i].data.size();
+    if (size != byteLengths[i] || size > limits.maxBufferBytes)
+      throw InputError(path + ": /buffers/" + std::to_string(i),
+                       "decoded to " + std::to_string(size) + " bytes, byteLength is " +
+                           std::to_string(byteLengths[i]));
+  }
+  return model;
+}
+
+}  // namespace covariant

@@ -1,0 +1,490 @@
+#include <covariant/scenes/gltf_loader.h>
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/geometry/triangle_mesh.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include "gltf_accessor.h"
+#include "gltf_file.h"
+#include "transform_check.h"
+
+namespace covariant {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kQuaternionTolerance = 1e-3;  // exporters write unit quaternions in float
+
+std::string nodePointer(std::size_t n) {
+  return "/nodes/" + std::to_string(n);
+}
+
+std::string primitivePointer(int mesh, std::size_t p) {
+  return "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
+}
+
+// The glTF node transform M = T * R * S, with R from the unit quaternion (x, y, z, w).
+Affine composeTrs(const glm::dvec3& t, const glm::dvec4& q, const glm::dvec3& s) {
+  const glm::dmat3 rotation = glm::mat3_cast(glm::dquat(q.w, q.x, q.y, q.z));
+  Affine m;
+  for (int c = 0; c < 3; ++c) m.A[c] = rotation[c] * s[c];
+  m.t = t;
+  return m;
+}
+
+glm::dvec3 vec3Of(const std::vector<double>& v, double fallback) {
+  return v.empty() ? glm::dvec3(fallback) : glm::dvec3(v[0], v[1], v[2]);
+}
+
+class Importer {
+ public:
+  Importer(const std::string& file, const tinygltf::Model& model, const LoadLimits& limits,
+           const GltfLimits& gltfLimits)
+      : file_(file),
+        model_(model),
+        limits_(limits),
+        reader_(model, file, gltfLimits.maxBufferBytes),
+        materialIndex_(model.materials.size(), kNone) {}
+
+  GltfImport run() {
+    const std::vector<std::size_t> roots = checkHierarchy();
+    walk(roots);
+    if (result_.instances.empty())
+      throw InputError(file_, "the scene draws no meshes: there is nothing to render");
+    return std::move(result_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+    throw InputError(file_ + ": " + pointer, message);
+  }
+
+  // Parents from the children lists; fails on a node with two parents or on a cycle, so that the
+  // nodes form a forest. Returns the roots of the scene to render.
+  std::vector<std::size_t> checkHierarchy() {
+    const std::size_t n = model_.nodes.size();
+    constexpr std::size_t kNoParent = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> parent(n, kNoParent);
+    for (std::size_t p = 0; p < n; ++p)
+      for (const int child : model_.nodes[p].children) {
+        const auto c = static_cast<std::size_t>(child);
+        if (parent[c] == p)
+          fail(nodePointer(c), "listed twice among the children of " + nodePointer(p));
+        if (parent[c] != kNoParent)
+          fail(nodePointer(c), "the node has two parents, " + nodePointer(parent[c]) + " and " +
+                                   nodePointer(p) + " (the node hierarchy must be a tree)");
+        parent[c] = p;
+      }
+    // Walk up from every node; meeting a node of the current walk again closes a cycle.
+    std::vector<unsigned char> state(n, 0);  // 0 unseen, 1 on the current walk, 2 done
+    std::vector<std::size_t> walk;
+    for (std::size_t start = 0; start < n; ++start) {
+      walk.clear();
+      std::size_t x = start;
+      while (x != kNoParent && state[x] == 0) {
+        state[x] = 1;
+        walk.push_back(x);
+        x = parent[x];
+      }
+      if (x != kNoParent && state[x] == 1) {
+        std::vector<std::size_t> cycle{x};
+        for (std::size_t y = parent[x]; y != x; y = parent[y]) cycle.push_back(y);
+        cycle.push_back(x);
+        std::string path;
+        for (auto it = cycle.rbegin(); it != cycle.rend(); ++it)
+          path += (path.empty() ? "" : " -> ") + nodePointer(*it);
+        fail(nodePointer(x), "the node hierarchy has a cycle: " + path);
+      }
+      for (std::size_t y : walk) state[y] = 2;
+    }
+
+    std::vector<std::size_t> roots;
+    const int sceneIndex =
+        model_.defaultScene >= 0 ? model_.defaultScene : (model_.scenes.empty() ? -1 : 0);
+    if (sceneIndex < 0) {
+      // No scenes: every node that has no parent.
+      for (std::size_t i = 0; i < n; ++i)
+        if (parent[i] == kNoParent) roots.push_back(i);
+      return roots;
+    }
+    scenePointer_ = "/scenes/" + std::to_string(sceneIndex);
+    std::vector<bool> isRoot(n, false);
+    for (const int node : model_.scenes[static_cast<std::size_t>(sceneIndex)].nodes) {
+      const auto r = static_cast<std::size_t>(node);
+      if (parent[r] != kNoParent)
+        fail(nodePointer(r), "the node is a root of " + scenePointer_ + " and also a child of " +
+                                 nodePointer(parent[r]) + " (it would have two parents)");
+      if (isRoot[r]) fail(nodePointer(r), "listed twice in " + scenePointer_ + "/nodes");
+      isRoot[r] = true;
+      roots.push_back(r);
+    }
+    return roots;
+  }
+
+  // Depth-first in the order written, with an explicit stack.
+  void walk(const std::vector<std::size_t>& roots) {
+    struct Frame {
+      std::size_t node;
+      Affine worldFromParent;
+    };
+    std::vector<Frame> stack;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, Affine{}});
+    std::vector<bool> visited(model_.nodes.size(), false);
+    while (!stack.empty()) {
+      const Frame frame = std::move(stack.back());
+      stack.pop_back();
+      const std::size_t n = frame.node;
+      // checkHierarchy makes the nodes a forest; this keeps the walk finite regardless.
+      if (visited[n])
+        fail(nodePointer(n), "the node is reached twice: the hierarchy is not a tree");
+      visited[n] = true;
+      const tinygltf::Node& node = model_.nodes[n];
+      const std::optional<Affine> local = localTransform(node, n);
+      if (!local) continue;  // hidden by a zero scale, with its subtree
+      const Affine world = frame.worldFromParent * *local;
+      if (node.mesh >= 0) addMeshInstances(node, n, world);
+      if (node.camera >= 0) addCamera(node, n, world);
+      addLight(node, n, world);
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+        stack.push_back({static_cast<std::size_t>(*it), world});
+    }
+  }
+
+  glm::dvec4 unitQuaternion(const glm::dvec4& q, const std::string& pointer) const {
+    const double length = glm::length(q);
+    if (!(std::abs(length - 1.0) <= kQuaternionTolerance))
+      fail(pointer, "rotation is not a unit quaternion (length " + std::to_string(length) + ")");
+    return q / length;
+  }
+
+  // The node's own matrix; nullopt when a zero scale factor hides it.
+  std::optional<Affine> localTransform(const tinygltf::Node& node, std::size_t n) const {
+    const std::string pointer = nodePointer(n);
+    Affine m;
+    std::string where = pointer;
+    if (!node.matrix.empty()) {
+      const std::vector<double>& e = node.matrix;  // column-major
+      where = pointer + "/matrix";
+      if (e.size() != 16) fail(where, "expected 16 numbers");
+      if (e[3] != 0.0 || e[7] != 0.0 || e[11] != 0.0 || e[15] != 1.0)
+        fail(where, "the last row must be 0 0 0 1 (projective node matrices are not supported)");
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) m.A[c][r] = e[static_cast<std::size_t>(4 * c + r)];
+      m.t = glm::dvec3(e[12], e[13], e[14]);
+    } else {
+      if ((!node.translation.empty() && node.translation.size() != 3) ||
+          (!node.rotation.empty() && node.rotation.size() != 4) ||
+          (!node.scale.empty() && node.scale.size() != 3))
+        fail(pointer, "translation, rotation and scale need 3, 4 and 3 numbers");
+      const glm::dvec3 scale = vec3Of(node.scale, 1.0);
+      if (scale.x == 0.0 || scale.y == 0.0 || scale.z == 0.0) return std::nullopt;
+      glm::dvec4 q(0.0, 0.0, 0.0, 1.0);
+      if (!node.rotation.empty()) {
+        q = glm::dvec4(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]);
+        q = unitQuaternion(q, pointer + "/rotation");
+      }
+      m = composeTrs(vec3Of(node.translation, 0.0), q, scale);
+    }
+    if (std::string problem = transformProblem(m, limits_, "the node's transform");
+        !problem.empty())
+      fail(where, problem);
+    return m;
+  }
+
+  // EXT_mesh_gpu_instancing: T_k * R_k * S_k per entry, relative to the node; {identity} without.
+  std::vector<Affine> placements(const tinygltf::Node& node, std::size_t n) const {
+    const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+    if (ext == node.extensions.end()) return {Affine{}};
+    const std::string pointer = nodePointer(n) + "/extensions/EXT_mesh_gpu_instancing/attributes";
+    const tinygltf::Value& attributes = ext->second.Get("attributes");
+    std::vector<glm::vec3> translations, scales;
+    std::vector<glm::dvec4> rotations;
+    std::size_t count = 0;
+    std::string first;
+    auto agree = [&](const char* name, std::size_t size) {
+      if (first.empty()) {
+        first = name;
+        count = size;
+      } else if (size != count) {
+        fail(pointer + "/" + name, std::string(name) + " has " + std::to_string(size) +
+                                       " entries but " + first + " has " + std::to_string(count));
+      }
+    };
+    const std::string use = "EXT_mesh_gpu_instancing of " + nodePointer(n);
+    if (attributes.Has("TRANSLATION")) {
+      translations =
+          reader_.vec3(attributes.Get("TRANSLATION").GetNumberAsInt(), "TRANSLATION of " + use);
+      agree("TRANSLATION", translations.size());
+    }
+    if (attributes.Has("ROTATION")) {
+      const int accessor = attributes.Get("ROTATION").GetNumberAsInt();
+      rotations = reader_.quaternions(accessor, "ROTATION of " + use);
+      for (glm::dvec4& q : rotations)
+        q = unitQuaternion(q, "/accessors/" + std::to_string(accessor));
+      agree("ROTATION", rotations.size());
+    }
+    if (attributes.Has("SCALE")) {
+      scales = reader_.vec3(attributes.Get("SCALE").GetNumberAsInt(), "SCALE of " + use);
+      agree("SCALE", scales.size());
+    }
+    if (first.empty()) fail(pointer, "needs TRANSLATION, ROTATION or SCALE");
+    std::vector<Affine> out;
+    out.reserve(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const glm::dvec3 t = translations.empty() ? glm::dvec3(0.0) : glm::dvec3(translations[k]);
+      const glm::dvec4 q = rotations.empty() ? glm::dvec4(0.0, 0.0, 0.0, 1.0) : rotations[k];
+      const glm::dvec3 s = scales.empty() ? glm::dvec3(1.0) : glm::dvec3(scales[k]);
+      if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) continue;  // hidden, as for nodes
+      out.push_back(composeTrs(t, q, s));
+    }
+    return out;
+  }
+
+  void addMeshInstances(const tinygltf::Node& node, std::size_t n, const Affine& world) {
+    const std::vector<Affine> local = placements(node, n);
+    const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(node.mesh)];
+    const std::size_t adding = local.size() * mesh.primitives.size();
+    if (adding > limits_.maxInstances - std::min(limits_.maxInstances, result_.instances.size()))
+      throw ResourceError(file_ + ": " + nodePointer(n) + ": the scene expands to more than " +
+                          std::to_string(limits_.maxInstances) + " instances");
+    const bool instanced = node.extensions.count("EXT_mesh_gpu_instancing") > 0;
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const std::uint32_t prototype = prototypeOf(node.mesh, p);
+      const std::uint32_t material = materialOf(mesh.primitives[p].material);
+      for (std::size_t k = 0; k < local.size(); ++k) {
+        Instance instance;
+        instance.prototype = prototype;
+        instance.material = material;
+        instance.worldFromObject = world * local[k];  // world * instanceTRS
+        instance.pointer = nodePointer(n) + (instanced ? " instance " + std::to_string(k) : "");
+        if (std::string problem =
+                transformProblem(instance.worldFromObject, limits_,
+                                 "the transform composed with the parent nodes' transforms");
+            !problem.empty())
+          fail(nodePointer(n), problem);
+        result_.instances.push_back(std::move(instance));
+      }
+    }
+  }
+
+  std::uint32_t prototypeOf(int meshIndex, std::size_t p) {
+    const auto key = std::make_pair(meshIndex, p);
+    if (const auto it = prototypeIndex_.find(key); it != prototypeIndex_.end()) return it->second;
+    const tinygltf::Mesh& source = model_.meshes[static_cast<std::size_t>(meshIndex)];
+    const tinygltf::Primitive& primitive = source.primitives[p];
+    const std::string here = primitivePointer(meshIndex, p);
+    if (primitive.mode != TINYGLTF_MODE_TRIANGLES)
+      fail(here + "/mode", "mode " + std::to_string(primitive.mode) +
+                               " is not supported: only triangle lists (mode 4)");
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) fail(here + "/attributes", "missing POSITION");
+
+    Prototype prototype;
+    prototype.name = source.name.empty() ? "mesh " + std::to_string(meshIndex) : source.name;
+    if (source.primitives.size() > 1) prototype.name += " primitive " + std::to_string(p);
+    TriangleMesh& mesh = prototype.mesh;
+    mesh.positions = reader_.vec3(position->second, "POSITION of " + here);
+    const std::size_t vertices = mesh.positions.size();
+    if (vertices > std::numeric_limits<std::uint32_t>::max())
+      fail(here + "/attributes/POSITION", "more than 2^32 - 1 vertices");
+    if (const auto normal = primitive.attributes.find("NORMAL");
+        normal != primitive.attributes.end()) {
+      mesh.normals = reader_.vec3(normal->second, "NORMAL of " + here);
+      if (mesh.normals.size() != vertices)
+        fail(here + "/attributes/NORMAL", "NORMAL has " + std::to_string(mesh.normals.size()) +
+                                              " entries but POSITION has " +
+                                              std::to_string(vertices));
+    }
+    if (primitive.indices >= 0) {
+      const std::vector<std::uint32_t> indices =
+          reader_.indices(primitive.indices, "the indices of " + here);
+      if (indices.size() % 3 != 0)
+        fail(here + "/indices",
+             std::to_string(indices.size()) + " indices do not make whole triangles");
+      for (std::size_t k = 0; k < indices.size(); ++k)
+        if (indices[k] >= vertices)
+          fail(here + "/indices",
+               "index " + std::to_string(indices[k]) + " (element " + std::to_string(k) +
+                   " of /accessors/" + std::to_string(primitive.indices) +
+                   ") is out of range: POSITION has " + std::to_string(vertices) + " vertices");
+      mesh.triangles.reserve(indices.size() / 3);
+      for (std::size_t k = 0; k < indices.size(); k += 3)
+        mesh.triangles.emplace_back(indices[k], indices[k + 1], indices[k + 2]);
+    } else {
+      if (vertices % 3 != 0)
+        fail(here + "/attributes/POSITION", std::to_string(vertices) +
+                                                " vertices without indices do not make whole "
+                                                "triangles");
+      mesh.triangles.reserve(vertices / 3);
+      for (std::size_t k = 0; k < vertices; k += 3) {
+        const auto v = static_cast<std::uint32_t>(k);
+        mesh.triangles.emplace_back(v, v + 1, v + 2);
+      }
+    }
+    prototype.skippedDegenerate = removeDegenerateTriangles(mesh);
+    if (mesh.triangles.empty()) fail(here, "every triangle has zero area");
+
+    const auto index = static_cast<std::uint32_t>(result_.prototypes.size());
+    result_.prototypes.push_back(std::move(prototype));
+    prototypeIndex_.emplace(key, index);
+    return index;
+  }
+
+  std::uint32_t materialOf(int index) {
+    std::uint32_t& slot =
+        index < 0 ? defaultMaterial_ : materialIndex_[static_cast<std::size_t>(index)];
+    if (slot != kNone) return slot;
+    Material material;  // grey diffuse
+    if (index < 0) {
+      material.name = "default";
+    } else {
+      const tinygltf::Material& source = model_.materials[static_cast<std::size_t>(index)];
+      material.name = source.name.empty() ? "material " + std::to_string(index) : source.name;
+      const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
+      if (factor.size() >= 3) material.albedo = glm::dvec3(factor[0], factor[1], factor[2]);
+    }
+    slot = static_cast<std::uint32_t>(result_.materials.size());
+    result_.materials.push_back(std::move(material));
+    return slot;
+  }
+
+  // The first perspective camera, depth-first: it looks down -Z of its node, up +Y.
+  void addCamera(const tinygltf::Node& node, std::size_t n, const Affine& world) {
+    if (result_.camera) return;
+    const tinygltf::Camera& source = model_.cameras[static_cast<std::size_t>(node.camera)];
+    if (source.type != "perspective") return;  // orthographic cameras are ignored
+    const glm::dvec3 forward = world.applyVector({0.0, 0.0, -1.0});
+    const glm::dvec3 up = world.applyVector({0.0, 1.0, 0.0});
+    const double sine = glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));
+    if (!std::isfinite(world.t.x + world.t.y + world.t.z) || !(sine > 1e-9))
+      fail(nodePointer(n), "the camera's matrix is degenerate (no view or up direction)");
+    Camera camera;
+    camera.eye = world.t;
+    camera.lookAt = world.t + glm::normalize(forward);
+    camera.up = glm::normalize(up);
+    camera.fovYDeg = glm::degrees(source.perspective.yfov);
+    if (source.perspective.aspectRatio > 0.0) {
+      camera.height = 480;
+      camera.width = static_cast<int>(
+          std::clamp(std::lround(480.0 * source.perspective.aspectRatio), 1L, 16384L));
+    }
+    result_.camera = camera;
+  }
+
+  // KHR_lights_punctual: directional lights shine down -Z of the node, point lights sit at its
+  // origin; spot lights are treated as point lights (no cone).
+  void addLight(const tinygltf::Node& node, std::size_t n, const Affine& world) {
+    const auto ext = node.extensions.find("KHR_lights_punctual");
+    if (ext == node.extensions.end()) return;
+    const int index = ext->second.Get("light").GetNumberAsInt();
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.lights.size())
+      fail(nodePointer(n) + "/extensions/KHR_lights_punctual/light", "light does not exist");
+    const tinygltf::Light& source = model_.lights[static_cast<std::size_t>(index)];
+    Light light;
+    if (source.color.size() == 3)
+      light.color = glm::dvec3(source.color[0], source.color[1], source.color[2]);
+    light.intensity = source.intensity;
+    if (source.type == "directional") {
+      light.type = LightType::kDirectional;
+      const glm::dvec3 direction = world.applyVector({0.0, 0.0, -1.0});
+      if (!(glm::length(direction) > 0.0) || !std::isfinite(glm::length(direction)))
+        fail(nodePointer(n), "the light's matrix is degenerate (no direction)");
+      light.direction = glm::normalize(direction);
+    } else {
+      light.type = LightType::kPoint;
+      light.position = world.t;
+    }
+    result_.lights.push_back(light);
+  }
+
+  const std::string& file_;
+  const tinygltf::Model& model_;
+  const LoadLimits& limits_;
+  AccessorReader reader_;
+  std::string scenePointer_;
+  std::map<std::pair<int, std::size_t>, std::uint32_t> prototypeIndex_;
+  std::vector<std::uint32_t> materialIndex_;
+  std::uint32_t defaultMaterial_ = kNone;
+  GltfImport result_;
+};
+
+// Frames the world-space bounds of every instance (the object boxes' corners mapped to world)
+// from a fixed diagonal, so that the bounding sphere fits the vertical field of view.
+Camera framingCamera(const Scene& scene) {
+  std::vector<Bounds3> objectBounds;
+  objectBounds.reserve(scene.prototypes.size());
+  for (const Prototype& prototype : scene.prototypes)
+    objectBounds.push_back(bounds(prototype.mesh));
+  Bounds3 world;
+  for (const Instance& instance : scene.instances) {
+    const Bounds3& box = objectBounds[instance.prototype];
+    for (int k = 0; k < 8; ++k)
+      world.extend(instance.worldFromObject.applyPoint(glm::dvec3(
+          k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z)));
+  }
+  Camera camera;  // 640x480, 40 degrees: the width is the larger side, so fov_y is the tighter
+  const glm::dvec3 centre = 0.5 * (world.lo + world.hi);
+  double radius = 0.5 * glm::length(world.hi - world.lo);
+  if (!(radius > 0.0)) radius = 1.0;
+  const double halfFov = glm::radians(camera.fovYDeg) / 2.0;
+  const double distance = 1.05 * radius / std::sin(halfFov);  // 5% margin around the sphere
+  const glm::dvec3 diagonal = glm::normalize(glm::dvec3(0.6, 0.5, 1.0));  // front right, above
+  camera.eye = centre + distance * diagonal;
+  camera.lookAt = centre;
+  camera.up = {0.0, 1.0, 0.0};
+  return camera;
+}
+
+// A directional key light from above the camera's left shoulder plus a dim ambient light.
+std::vector<Light> defaultLights(const Camera& camera) {
+  const glm::dvec3 f = glm::normalize(camera.lookAt - camera.eye);
+  const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));
+  const glm::dvec3 u = glm::cross(r, f);
+  Light key;
+  key.type = LightType::kDirectional;
+  key.direction = -glm::normalize(-0.5 * r + 1.0 * u - 0.6 * f);
+  key.intensity = 1.0;
+  Light ambient;
+  ambient.type = LightType::kAmbient;
+  ambient.intensity = 0.1;
+  return {key, ambient};
+}
+
+}  // namespace
+
+bool isGltfPath(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
+GltfImport importGltf(const std::string& path, const LoadLimits& limits,
+                      const GltfLimits& gltfLimits) {
+  const tinygltf::Model model = readGltfModel(path, gltfLimits, limits.maxBytes);
+  return Importer(path, model, limits, gltfLimits).run();
+}
+
+Scene loadGltfScene(const std::string& path, const LoadLimits& limits,
+                    const GltfLimits& gltfLimits) {
+  GltfImport imported = importGltf(path, limits, gltfLimits);
+  Scene scene;
+  scene.path = path;
+  scene.prototypes = std::move(imported.prototypes);
+  scene.materials = std::move(imported.materials);
+  scene.instances = std::move(imported.instances);
+  scene.camera = imported.camera ? *imported.camera : framingCamera(scene);
+  scene.lights = imported.lights.empty() ? defaultLights(scene.camera) : std::move(imported.lights);
+  return scene;
+}
+
+}  // namespace covariant
