@@ -1,10 +1,12 @@
 #include <covariant/geometry/input_error.h>
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/image_output.h>
+#include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/run_stats.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <cstdio>
@@ -13,7 +15,9 @@
 #include <regex>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "progress_bar.h"
+#include "resolution_option.h"
 
 namespace covariant {
 
@@ -33,17 +37,6 @@ struct RenderOptions {
   bool quiet = false;
 };
 
-void parseResolution(const std::string& text, int& width, int& height) {
-  static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern))
-    throw InputError("--resolution", "expected WxH, e.g. 640x480, got '" + text + "'");
-  width = std::stoi(m[1]);
-  height = std::stoi(m[2]);
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw InputError("--resolution", "each side must be between 1 and 16384, got '" + text + "'");
-}
-
 int runRender(const RenderOptions& options) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo* variant = registry.find(options.shading);
@@ -58,6 +51,7 @@ int runRender(const RenderOptions& options) {
   settings.spp = options.spp;
   settings.threads = options.threads;
   settings.seed = options.seed;
+  settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   settings.aovs = parseAovList(options.aov);
   if (!options.cull.empty()) {
     const auto space = parseCullSpace(options.cull);
@@ -66,7 +60,7 @@ int runRender(const RenderOptions& options) {
   }
   if (!options.resolution.empty()) parseResolution(options.resolution, settings.width, settings.height);
 
-  const Scene scene = loadScene(options.scene);
+  const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
   const std::string output = options.output.empty()
                                  ? std::filesystem::path(options.scene).stem().string() + ".png"
                                  : options.output;
@@ -94,7 +88,7 @@ int runRender(const RenderOptions& options) {
 void addRenderCommand(CLI::App& app, CommandAction& run) {
   auto* command = app.add_subcommand("render", "Render a scene to an image");
   auto options = std::make_shared<RenderOptions>();
-  command->add_option("SCENE", options->scene, "Scene file (JSON)")->required();
+  command->add_option("SCENE", options->scene, "Scene file (JSON, or glTF .gltf/.glb)")->required();
   command->add_option("-o,--output", options->output, "Output image; the format follows the extension (default: SCENE's name .png)");
   command->add_option("--spp", options->spp, "Samples per pixel (stratified; 1 = pixel centre)");
   command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");

@@ -11,6 +11,7 @@ using CommandAction = std::function<int()>;
 
 void addRenderCommand(CLI::App& app, CommandAction& run);
 void addInfoCommand(CLI::App& app, CommandAction& run);
+void addValidateCommand(CLI::App& app, CommandAction& run);
 void addCullCommand(CLI::App& app, CommandAction& run);
 void addBenchCommand(CLI::App& app, CommandAction& run);
 

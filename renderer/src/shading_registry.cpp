@@ -5,6 +5,12 @@ namespace covariant {
 ShadingRegistry ShadingRegistry::builtIn() {
   ShadingRegistry registry;
   registry.add(worldShading());
+  registry.add(adjointShading());
+  registry.add(modelShading());
+  registry.add(modelEuclideanShading());
+  registry.add(tangentShading());
+  registry.add(clipShading());
+  registry.add(flattenedShading());
   return registry;
 }
 

@@ -5,4 +5,11 @@ covariant_add_test(renderer_test
   flattened_equivalence_test.cpp
   determinism_test.cpp
   image_output_test.cpp
+  memory_budget_test.cpp
+  culling_test.cpp
+  shading_math_test.cpp
+  shading_variants_test.cpp
+  ellipsoid_normal_test.cpp
+  validation_test.cpp
+  shading_benchmark_test.cpp
   LIBS covariant_renderer)

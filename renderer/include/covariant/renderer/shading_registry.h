@@ -23,5 +23,11 @@ class ShadingRegistry {
 
 // One function per built-in variant, each in its own shading_<name>.cpp.
 ShadingVariantInfo worldShading();
+ShadingVariantInfo adjointShading();
+ShadingVariantInfo modelShading();
+ShadingVariantInfo modelEuclideanShading();
+ShadingVariantInfo tangentShading();
+ShadingVariantInfo clipShading();
+ShadingVariantInfo flattenedShading();
 
 }  // namespace covariant

@@ -43,6 +43,7 @@ ShadingContext makeShadingContext(const Scene& scene, const std::vector<Instance
 // One primary hit, in the object space Embree reports it in, plus the world hit point.
 struct SurfacePoint {
   std::uint32_t instance = 0;
+  std::uint32_t primitive = 0;  // triangle index in the prototype (baking keeps the order)
   glm::vec3 pWorld{0.f};
   glm::vec3 pObject{0.f};   // A^{-1} (p_w - t)
   glm::vec3 nObject{0.f};   // shading normal: interpolated vertex normal, or ngObject; not unit

@@ -1,0 +1,56 @@
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/validate_command.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "progress_bar.h"
+#include "resolution_option.h"
+
+namespace covariant {
+
+namespace {
+
+struct ValidateCliOptions {
+  ValidateOptions validate;
+  std::string resolution;
+};
+
+int runValidate(ValidateCliOptions& options) {
+  if (!options.resolution.empty())
+    parseResolution(options.resolution, options.validate.width, options.validate.height);
+  ProgressBar progress("validating", !options.validate.quiet);
+  // Cleared when rendering completes, before the table goes to stdout.
+  if (progress.enabled())
+    options.validate.progress = [&progress](double f) {
+      progress.update(f);
+      if (f >= 1.0) progress.finish();
+    };
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  return runValidateCommand(options.validate, registry, stdout);
+}
+
+}  // namespace
+
+void addValidateCommand(CLI::App& app, CommandAction& run) {
+  auto* command = app.add_subcommand(
+      "validate", "Render with every shading variant over the same rays and compare each to world");
+  auto options = std::make_shared<ValidateCliOptions>();
+  ValidateOptions& v = options->validate;
+  command->add_option("SCENE", v.scene, "Scene file (JSON)")->required();
+  command->add_option("--json", v.json, "Write the comparison report as JSON to this file");
+  command->add_option("--out-dir", v.outDir,
+                      "Write each variant's image (NAME.png) and a heat map of its difference to "
+                      "world (NAME-diff.png) into this folder");
+  command->add_option("--tolerance", v.tolerance,
+                      "Largest absolute difference per channel that counts as equal (default 0: "
+                      "1e-4 times the brightest value of the world image, at least 1e-4)");
+  command->add_option("--spp", v.spp, "Samples per pixel (stratified; 1 = pixel centre)");
+  command->add_option("--threads", v.threads, "Worker threads (0 = all cores)");
+  command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
+  command->add_flag("--quiet", v.quiet, "Print results only: the table, no progress bar");
+  command->callback([&run, options] { run = [options] { return runValidate(*options); }; });
+}
+
+}  // namespace covariant

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <covariant/renderer/shading_registry.h>
+
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace covariant {
+
+struct ValidateOptions {
+  std::string scene;
+  std::string json;        // empty: no JSON report
+  std::string outDir;      // empty: no images
+  double tolerance = 0.0;  // 0: kDefaultRelativeTolerance times the image range
+  int spp = 1;
+  int threads = 0;
+  int width = 0, height = 0;  // 0: the camera's resolution
+  bool quiet = false;         // results only: the table, no summary line
+  std::function<void(double fractionDone)> progress;
+};
+
+// `covariant validate`: checks every output target first, renders the scene with every variant
+// of `registry` and compares each to `world` (validation.h), prints the table to `out`, writes the
+// JSON report and, with an output folder, each variant's image as <name>.png and a heat map of its
+// difference to world as <name>-diff.png. Returns 0 when every variant expected equal agrees and 1
+// when one differs (the outputs are written either way); user errors are InputError.
+int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& registry,
+                       std::FILE* out);
+
+}  // namespace covariant

@@ -1,0 +1,86 @@
+#pragma once
+
+// `covariant validate` as a library: render a scene with every shading variant of a registry over
+// the same rays and samples, and compare each image to the `world` reference with OpenImageIO.
+
+#include <covariant/renderer/image.h>
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/scene_info.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/scene.h>
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+// The default tolerance, relative to the image range: a variant agrees with `world` when no
+// channel of any pixel differs by more than kDefaultRelativeTolerance * max(1, brightest channel
+// value of the world image). Why 1e-4:
+//  - float noise sits well below it. Shading is ~50 float operations, each off by up to 2^-24
+//    (6e-8) relative; a phong exponent s multiplies a cosine's relative error by s (40 in the
+//    scenes), and the modeling-space metric by up to cond(A)^2 (G = A^T A). On every scene in
+//    scenes/, at 80x60 to 1024x768 and 1 to 9 spp, the worst difference of a variant that
+//    agrees is 1e-5 of the range for the variants sharing world's trace and 2.1e-5 for
+//    `flattened` outside its geometric ties: a margin of 5 or more.
+//  - it sits below anything visible: one code value of an 8-bit sRGB output is at least
+//    1/(255 * 12.92) = 3.0e-4 in linear light (the steepest, darkest part of the curve), so a
+//    variant that passes cannot change a single pixel of a PNG by more than one step.
+//  - the range factor keeps it relative to what float can resolve: float's spacing grows with
+//    the value, so scenes brighter than 1 get a proportionally larger absolute tolerance.
+inline constexpr double kDefaultRelativeTolerance = 1e-4;
+
+struct ValidationSettings {
+  RenderSettings render;   // resolution, spp, threads, seed, progress (AOVs are ignored)
+  double tolerance = 0.0;  // absolute, on linear RGB; 0: the default above
+  std::string reference = "world";
+};
+
+struct VariantComparison {
+  std::string name;
+  bool expectedEqual = true;  // false: "may-differ", measured but never failed
+  double maxAbsError = 0.0;
+  double rmse = 0.0;
+  double psnrDb = std::numeric_limits<double>::infinity();  // identical images: +infinity
+  std::uint64_t pixelsOverTolerance = 0;
+  // Pixels left out of the comparison because the variant traced other geometry (the baked
+  // scene) and some sample of the pixel saw another instance, or another set of lights, than the
+  // reference's sample did (sample_witness.h): a tie between two surfaces, or a shadow edge,
+  // decided by float rounding in the two traces, not a shading error.
+  std::uint64_t geometricTies = 0;
+  bool pass = true;
+};
+
+struct ValidationReport {
+  std::string scene;
+  std::string reference;
+  double tolerance = 0.0;
+  bool pass = true;
+  SceneInfo transforms;                     // rigid, similarity, anisotropic, mirror counts
+  std::vector<VariantComparison> variants;  // every variant but the reference, registry order
+  std::vector<std::string> imageNames;      // every variant, the reference included
+  std::vector<Image> images;                // R, G, B; same order as imageNames
+  RenderStats stats;
+};
+
+// Compares the RGB channels of `variant` to `reference` with ImageBufAlgo::compare, leaving out
+// the pixels flagged in `ties` (geometricTies of sample_witness.h; empty: none).
+VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
+                                const std::vector<std::uint8_t>& ties = {});
+
+// Renders every variant of `registry` in one Renderer::render call (one trace shared by all
+// variants over the instanced scene, one over the same samples for those that trace the baked
+// scene, each with a sample witness) and compares each to the reference. Variants with
+// Agreement::kSimilarityOnly are expected equal only when every instance is a similarity.
+ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
+                                 const ValidationSettings& settings);
+
+// The SPEC JSON. psnr_db is null where the images are identical (infinite PSNR).
+std::string validationJson(const ValidationReport& report);
+
+// The table `covariant validate` prints.
+std::string validationTable(const ValidationReport& report);
+
+}  // namespace covariant

@@ -1,0 +1,45 @@
+#include <covariant/geometry/normal_matrix.h>
+#include <covariant/renderer/light_loop.h>
+#include <covariant/renderer/shading_math.h>
+#include <covariant/renderer/shading_registry.h>
+
+#include <vector>
+
+namespace covariant {
+
+namespace {
+
+// eq. 11: n_w = normalize(sign(det A) cof(A) n_m). The cofactor matrix needs no division, and the
+// sign keeps outward normals outward under mirrors; the rest is world shading.
+class AdjointShading final : public ShadingVariant {
+ public:
+  explicit AdjointShading(const ShadingContext& context) : context_(context) {
+    normalMatrices_.reserve(context.scene->instances.size());
+    for (const Instance& instance : context.scene->instances)
+      normalMatrices_.emplace_back(orientedCofactor(instance.worldFromObject.A));
+  }
+
+  glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
+    const PreparedMaterial& material =
+        context_.materials[context_.scene->instances[point.instance].material];
+    const EuclideanFrame<float> frame(normalMatrices_[point.instance] * point.nObject,
+                                      context_.eye - point.pWorld);
+    return shadeLights(context_, material, frame, visibility,
+                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
+                       });
+  }
+
+ private:
+  const ShadingContext& context_;
+  std::vector<glm::mat3> normalMatrices_;  // sign(det A) cof(A), from the double-precision A
+};
+
+}  // namespace
+
+ShadingVariantInfo adjointShading() {
+  return {"adjoint", Agreement::kAlways, false,
+          [](const ShadingContext& context) { return std::make_unique<AdjointShading>(context); }};
+}
+
+}  // namespace covariant

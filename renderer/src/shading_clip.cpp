@@ -1,0 +1,59 @@
+#include <covariant/renderer/light_loop.h>
+#include <covariant/renderer/shading_math.h>
+#include <covariant/renderer/shading_registry.h>
+
+#include <vector>
+
+namespace covariant {
+
+namespace {
+
+// Shading with the numerator in clipping space (eq. 21): Q = C V M per instance, the normal as
+// the covector Q^{-T} (n_m, 0), light and half vector as Q (l_m, 0) = C V (l_w, 0). The dot
+// product is invariant; the normalisation uses world norms, |A^{-T} n_m| and the unit world l, h.
+//
+// Computed in double, unlike the other variants: under a perspective C the 4-component dot
+// product cancels two terms of size |n| |l| d / (2 z_near) (d: the eye's distance from the plane
+// through the object's origin), which costs float about log2(d / (2 z_near)) bits; with the
+// camera's z_near = 0.01 and d ~ 10 that is a 500-fold error, ~1e-3 on a phong highlight.
+class ClipShading final : public ShadingVariant {
+ public:
+  explicit ClipShading(const ShadingContext& context)
+      : context_(context), clipFromWorld_(glm::dmat4(context.clipFromWorld)) {
+    // Q is built from the same (float) C V that maps the lights, so that Q^{-T} and C V are
+    // exact inverses of each other up to double rounding.
+    const glm::dmat4 clipFromWorld(context.clipFromWorld);
+    normalClipFromObject_.reserve(context.scene->instances.size());
+    for (const Instance& instance : context.scene->instances)
+      normalClipFromObject_.push_back(
+          normalClipFromObject(clipFromWorld, instance.worldFromObject.toMat4()));
+  }
+
+  glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
+    const InstanceTransforms& m = (*context_.transforms)[point.instance];
+    const PreparedMaterial& material =
+        context_.materials[context_.scene->instances[point.instance].material];
+    const glm::dvec3 nObject(point.nObject);
+    const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
+                                  glm::dmat3(m.normalWorldFromObject) * nObject,
+                                  glm::dvec3(context_.eye - point.pWorld));
+    return shadeLights(context_, material, frame, visibility,
+                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
+                       });
+  }
+
+ private:
+  const ShadingContext& context_;
+  glm::dmat3x4 clipFromWorld_;                      // C V on directions
+  std::vector<glm::dmat3x4> normalClipFromObject_;  // Q^{-T} on covectors (n, 0)
+};
+
+}  // namespace
+
+ShadingVariantInfo clipShading() {
+  return {"clip", Agreement::kAlways, false,
+          [](const ShadingContext& context) { return std::make_unique<ClipShading>(context); }};
+}
+
+}  // namespace covariant

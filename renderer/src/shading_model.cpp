@@ -1,0 +1,86 @@
+#include <covariant/renderer/light_loop.h>
+#include <covariant/renderer/shading_math.h>
+#include <covariant/renderer/shading_registry.h>
+
+#include <vector>
+
+namespace covariant {
+
+namespace {
+
+// Shading in modeling space with the Riemannian metric G = A^T A: the lights and the eye are
+// moved into modeling space with A^{-1} once per render, the surface point is p_m, and every
+// length (normal, light, view, half vector, point-light distance) is measured with G or G^{-1},
+// which makes the result the world result (eq. 16-19).
+class ModelShading final : public ShadingVariant {
+ public:
+  explicit ModelShading(const ShadingContext& context)
+      : context_(context), lightCount_(context.lights.size()) {
+    const std::vector<Instance>& instances = context.scene->instances;
+    perInstance_.resize(instances.size());
+    lights_.resize(instances.size() * lightCount_);
+    for (std::size_t i = 0; i < instances.size(); ++i) {
+      const Affine& worldFromObject = instances[i].worldFromObject;
+      const glm::dmat3 objectFromWorld = glm::inverse(worldFromObject.A);
+      const glm::dmat3 metric = firstFundamentalMatrix(worldFromObject.A);
+      PerInstance& m = perInstance_[i];
+      m.metric = glm::mat3(metric);
+      m.inverseMetric = glm::mat3(objectFromWorld * glm::transpose(objectFromWorld));  // G^{-1}
+      m.eye = glm::vec3(objectFromWorld * (glm::dvec3(context.eye) - worldFromObject.t));
+      for (std::size_t k = 0; k < lightCount_; ++k) {
+        const PreparedLight& light = context.lights[k];
+        glm::dvec3 l(0.0);
+        if (light.type == LightType::kDirectional) {
+          // The unit vector towards the light, unit in G: A^{-1} l_w / |A^{-1} l_w|_G.
+          l = objectFromWorld * glm::dvec3(light.toLight);
+          l /= std::sqrt(metricLengthSquared(metric, l));
+        } else if (light.type == LightType::kPoint) {
+          l = objectFromWorld * (glm::dvec3(light.position) - worldFromObject.t);
+        }
+        lights_[i * lightCount_ + k] = glm::vec3(l);
+      }
+    }
+  }
+
+  glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
+    const PerInstance& m = perInstance_[point.instance];
+    const glm::vec3* lights = &lights_[point.instance * lightCount_];
+    const PreparedMaterial& material =
+        context_.materials[context_.scene->instances[point.instance].material];
+    const RiemannianFrame<float> frame(m.metric, m.inverseMetric, point.nObject,
+                                       m.eye - point.pObject);
+    return shadeLights(context_, material, frame, visibility,
+                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                         if (context_.lights[k].type != LightType::kPoint) {
+                           l = lights[k];
+                           distanceSquared = 1.f;
+                           return;
+                         }
+                         const glm::vec3 d = lights[k] - point.pObject;
+                         distanceSquared = frame.lengthSquared(d);  // d_m^T G d_m = |d_w|^2
+                         l = d / std::sqrt(distanceSquared);
+                       });
+  }
+
+ private:
+  struct PerInstance {
+    glm::mat3 metric;         // G = A^T A
+    glm::mat3 inverseMetric;  // G^{-1} = A^{-1} A^{-T}
+    glm::vec3 eye;            // A^{-1}(eye - t)
+  };
+  const ShadingContext& context_;
+  std::size_t lightCount_;
+  std::vector<PerInstance> perInstance_;
+  // Per instance, per light: directional, the unit (in G) vector towards it; point, its position
+  // A^{-1}(p - t); ambient, unused.
+  std::vector<glm::vec3> lights_;
+};
+
+}  // namespace
+
+ShadingVariantInfo modelShading() {
+  return {"model", Agreement::kAlways, false,
+          [](const ShadingContext& context) { return std::make_unique<ModelShading>(context); }};
+}
+
+}  // namespace covariant

@@ -1,0 +1,76 @@
+#include <covariant/renderer/light_loop.h>
+#include <covariant/renderer/shading_math.h>
+#include <covariant/renderer/shading_registry.h>
+
+#include <vector>
+
+namespace covariant {
+
+namespace {
+
+// Modeling-space shading that forgets the metric: lights and eye moved in with A^{-1} as in
+// `model`, but normal, light, view and half vector normalised with the plain Euclidean norm of
+// modeling space (eq. 15 applied to vectors that are not unit in world space). The cosines are
+// right exactly when G = s^2 I (a similarity), where every vector's length is off by the same s.
+// The point-light falloff uses the world distance: a Euclidean modeling-space distance would be
+// off by s under any similarity too, and the error this variant exists to show is the cosine's.
+class ModelEuclideanShading final : public ShadingVariant {
+ public:
+  explicit ModelEuclideanShading(const ShadingContext& context)
+      : context_(context), lightCount_(context.lights.size()) {
+    const std::vector<Instance>& instances = context.scene->instances;
+    eyes_.resize(instances.size());
+    lights_.resize(instances.size() * lightCount_);
+    for (std::size_t i = 0; i < instances.size(); ++i) {
+      const Affine& worldFromObject = instances[i].worldFromObject;
+      const glm::dmat3 objectFromWorld = glm::inverse(worldFromObject.A);
+      eyes_[i] = glm::vec3(objectFromWorld * (glm::dvec3(context.eye) - worldFromObject.t));
+      for (std::size_t k = 0; k < lightCount_; ++k) {
+        const PreparedLight& light = context.lights[k];
+        glm::dvec3 l(0.0);
+        if (light.type == LightType::kDirectional)
+          l = glm::normalize(objectFromWorld * glm::dvec3(light.toLight));
+        else if (light.type == LightType::kPoint)
+          l = objectFromWorld * (glm::dvec3(light.position) - worldFromObject.t);
+        lights_[i * lightCount_ + k] = glm::vec3(l);
+      }
+    }
+  }
+
+  glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
+    const glm::vec3* lights = &lights_[point.instance * lightCount_];
+    const PreparedMaterial& material =
+        context_.materials[context_.scene->instances[point.instance].material];
+    const EuclideanFrame<float> frame(point.nObject, eyes_[point.instance] - point.pObject);
+    return shadeLights(context_, material, frame, visibility,
+                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                         const PreparedLight& light = context_.lights[k];
+                         if (light.type != LightType::kPoint) {
+                           l = lights[k];
+                           distanceSquared = 1.f;
+                           return;
+                         }
+                         l = glm::normalize(lights[k] - point.pObject);
+                         const glm::vec3 toLightWorld = light.position - point.pWorld;
+                         distanceSquared = glm::dot(toLightWorld, toLightWorld);
+                       });
+  }
+
+ private:
+  const ShadingContext& context_;
+  std::size_t lightCount_;
+  std::vector<glm::vec3> eyes_;  // per instance, A^{-1}(eye - t)
+  // Per instance, per light: directional, A^{-1} l_w normalised in modeling space; point,
+  // A^{-1}(p - t); ambient, unused.
+  std::vector<glm::vec3> lights_;
+};
+
+}  // namespace
+
+ShadingVariantInfo modelEuclideanShading() {
+  return {"model-euclidean", Agreement::kSimilarityOnly, false, [](const ShadingContext& context) {
+            return std::make_unique<ModelEuclideanShading>(context);
+          }};
+}
+
+}  // namespace covariant

@@ -1,0 +1,39 @@
+#include <covariant/renderer/light_loop.h>
+#include <covariant/renderer/shading_math.h>
+#include <covariant/renderer/shading_registry.h>
+
+namespace covariant {
+
+namespace {
+
+// The classic bug: the normal transformed like a tangent (a difference of points), n_w =
+// normalize(A n_m). Right for similarities, where A and A^{-T} differ by a positive scale;
+// wrong under non-uniform scale and shear (fig. 1 of the derivation).
+class TangentShading final : public ShadingVariant {
+ public:
+  explicit TangentShading(const ShadingContext& context) : context_(context) {}
+
+  glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
+    const InstanceTransforms& m = (*context_.transforms)[point.instance];
+    const PreparedMaterial& material =
+        context_.materials[context_.scene->instances[point.instance].material];
+    const EuclideanFrame<float> frame(m.worldFromObject * point.nObject,
+                                      context_.eye - point.pWorld);
+    return shadeLights(context_, material, frame, visibility,
+                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
+                       });
+  }
+
+ private:
+  const ShadingContext& context_;
+};
+
+}  // namespace
+
+ShadingVariantInfo tangentShading() {
+  return {"tangent", Agreement::kSimilarityOnly, false,
+          [](const ShadingContext& context) { return std::make_unique<TangentShading>(context); }};
+}
+
+}  // namespace covariant

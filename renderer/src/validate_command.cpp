@@ -1,0 +1,91 @@
+#include <covariant/renderer/validate_command.h>
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/renderer/difference_heat_map.h>
+#include <covariant/renderer/image_output.h>
+#include <covariant/renderer/output_file.h>
+#include <covariant/renderer/validation.h>
+#include <covariant/scenes/scene_file.h>
+#include <covariant/scenes/scene_loader.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace covariant {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string imagePath(const std::string& folder, const std::string& name) {
+  return (fs::path(folder) / (name + ".png")).string();
+}
+std::string heatMapPath(const std::string& folder, const std::string& name) {
+  return (fs::path(folder) / (name + "-diff.png")).string();
+}
+
+// Every file the command will write, checked before any rendering. The output folder may be
+// new (it is created after rendering), but then its parent must be a writable folder.
+void checkTargets(const ValidateOptions& options, const ShadingRegistry& registry) {
+  if (!options.json.empty()) checkWritableTarget(options.json);
+  if (options.outDir.empty()) return;
+  std::error_code ec;
+  if (!fs::exists(options.outDir, ec)) {
+    checkWritableTarget(options.outDir);
+    return;
+  }
+  if (!fs::is_directory(options.outDir, ec))
+    throw InputError(options.outDir, "--out-dir exists and is not a folder");
+  for (const ShadingVariantInfo& info : registry.all()) {
+    checkOutputPath(imagePath(options.outDir, info.name));
+    checkWritableTarget(heatMapPath(options.outDir, info.name));
+  }
+}
+
+}  // namespace
+
+int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& registry,
+                       std::FILE* out) {
+  if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance))
+    throw InputError("--tolerance", "tolerance must be a finite number >= 0 (0: the default)");
+  if (options.spp < 1 || options.spp > 65536)
+    throw InputError("--spp", "samples per pixel must be between 1 and 65536");
+  if (options.threads < 0 || options.threads > 1024)
+    throw InputError("--threads", "thread count must be between 0 (all cores) and 1024");
+
+  const Scene scene = loadAnyScene(options.scene);
+  checkTargets(options, registry);
+
+  ValidationSettings settings;
+  settings.tolerance = options.tolerance;
+  settings.render.spp = options.spp;
+  settings.render.threads = options.threads;
+  settings.render.width = options.width;
+  settings.render.height = options.height;
+  settings.render.progress = options.progress;
+  const ValidationReport report = validateShading(scene, registry, settings);
+
+  if (!options.quiet)
+    std::fprintf(out, "%s: %dx%d, %d spp, %zu variants, build %.3f s, render %.3f s\n",
+                 options.scene.c_str(), report.stats.width, report.stats.height, report.stats.spp,
+                 report.images.size(), report.stats.buildSeconds, report.stats.renderSeconds);
+  std::fputs(validationTable(report).c_str(), out);
+  std::fflush(out);
+
+  if (!options.json.empty()) writeFileAtomically(options.json, validationJson(report));
+  if (!options.outDir.empty()) {
+    fs::create_directories(options.outDir);
+    std::size_t reference = 0;
+    for (std::size_t v = 0; v < report.images.size(); ++v) {
+      writeImage(report.images[v], imagePath(options.outDir, report.imageNames[v]));
+      if (report.imageNames[v] == report.reference) reference = v;
+    }
+    for (std::size_t v = 0; v < report.images.size(); ++v)
+      if (v != reference)
+        writeDifferenceHeatMap(report.images[reference], report.images[v], report.tolerance,
+                               heatMapPath(options.outDir, report.imageNames[v]));
+  }
+  return report.pass ? 0 : 1;
+}
+
+}  // namespace covariant

@@ -1,0 +1,229 @@
+#include <covariant/renderer/validation.h>
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/renderer/sample_witness.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace covariant {
+
+namespace {
+
+// An ImageBuf over the Image's own pixels (no copy), read-only by convention: OIIO takes a
+// non-const pointer for wrapped buffers even when it only reads them.
+OIIO::ImageBuf wrap(const Image& image) {
+  const OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channelCount()),
+                             OIIO::TypeDesc::FLOAT);
+  return OIIO::ImageBuf(spec, const_cast<float*>(image.pixels.data()));
+}
+
+OIIO::ROI rgbOf(const OIIO::ImageBuf& buffer) {
+  OIIO::ROI roi = buffer.roi();
+  roi.chbegin = 0;
+  roi.chend = 3;
+  return roi;
+}
+
+// The brightest RGB value of an image (the "image range" of the default tolerance).
+double peakOf(const Image& image) {
+  const OIIO::ImageBuf buffer = wrap(image);
+  const OIIO::ImageBufAlgo::PixelStats stats =
+      OIIO::ImageBufAlgo::computePixelStats(buffer, rgbOf(buffer));
+  double peak = 0.0;
+  for (int c = 0; c < 3; ++c)
+    if (std::isfinite(stats.max[c])) peak = std::max(peak, double(stats.max[c]));
+  return peak;
+}
+
+}  // namespace
+
+VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
+                                const std::vector<std::uint8_t>& ties) {
+  const std::size_t pixelCount = static_cast<std::size_t>(reference.width) * reference.height;
+  if (reference.width != variant.width || reference.height != variant.height ||
+      reference.channelCount() < 3 || variant.channelCount() != reference.channelCount() ||
+      (!ties.empty() && ties.size() != pixelCount))
+    throw std::invalid_argument("compareImages: images of different shapes");
+  VariantComparison result;
+  const Image* compared = &variant;
+  Image masked;
+  if (!ties.empty()) {
+    // A tie pixel takes the reference's RGB, so it contributes no error; RMSE is rescaled to
+    // the pixels actually compared below.
+    masked = variant;
+    const std::size_t channels = reference.channelCount();
+    for (std::size_t p = 0; p < pixelCount; ++p) {
+      if (!ties[p]) continue;
+      std::copy_n(&reference.pixels[p * channels], 3, &masked.pixels[p * channels]);
+      ++result.geometricTies;
+    }
+    compared = &masked;
+  }
+  const OIIO::ImageBuf a = wrap(reference), b = wrap(*compared);
+  const float threshold = static_cast<float>(tolerance);
+  (void)OIIO::geterror();  // clears a stale message of an earlier, unrelated OIIO call
+  const OIIO::ImageBufAlgo::CompareResults stats =
+      OIIO::ImageBufAlgo::compare(a, b, threshold, threshold, rgbOf(a));
+  // CompareResults::error is also set when some pixel fails; only a message means trouble.
+  if (stats.error) {
+    const std::string message = OIIO::geterror();
+    if (!message.empty()) throw std::runtime_error("image comparison failed: " + message);
+  }
+  result.maxAbsError = stats.maxerror;
+  result.pixelsOverTolerance = stats.nfail;
+  result.rmse = stats.rms_error;
+  result.psnrDb = stats.PSNR;
+  const double pixels = double(reference.width) * reference.height;
+  if (result.geometricTies > 0) {
+    const double kept = pixels - double(result.geometricTies);
+    result.rmse = kept > 0 ? stats.rms_error * std::sqrt(pixels / kept) : 0.0;
+    // OIIO's definition, for a peak of 1: PSNR = 20 log10(1 / RMSE).
+    result.psnrDb = result.rmse > 0 ? 20.0 * std::log10(1.0 / result.rmse)
+                                    : std::numeric_limits<double>::infinity();
+  }
+  // A NaN difference exceeds no threshold: count non-finite pixels of the variant that the
+  // reference does not share as failures, so that a variant producing NaN cannot pass.
+  const OIIO::ImageBufAlgo::PixelStats ours = OIIO::ImageBufAlgo::computePixelStats(b, rgbOf(b));
+  const OIIO::ImageBufAlgo::PixelStats theirs = OIIO::ImageBufAlgo::computePixelStats(a, rgbOf(a));
+  std::uint64_t nonFinite = 0;
+  for (int c = 0; c < 3; ++c) {
+    const std::uint64_t mine = ours.nancount[c] + ours.infcount[c];
+    const std::uint64_t shared = theirs.nancount[c] + theirs.infcount[c];
+    if (mine > shared) nonFinite = std::max(nonFinite, mine - shared);
+  }
+  if (nonFinite > 0) {
+    result.pixelsOverTolerance += nonFinite;
+    result.maxAbsError = std::numeric_limits<double>::infinity();
+  }
+  return result;
+}
+
+ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
+                                 const ValidationSettings& settings) {
+  const ShadingVariantInfo* reference = registry.find(settings.reference);
+  if (!reference)
+    throw InputError("--reference", "no shading variant named '" + settings.reference + "'");
+  if (!(settings.tolerance >= 0.0) || !std::isfinite(settings.tolerance))
+    throw InputError("--tolerance", "tolerance must be a finite number >= 0");
+
+  std::vector<const ShadingVariantInfo*> variants;
+  for (const ShadingVariantInfo& info : registry.all()) variants.push_back(&info);
+  const std::size_t variantCount = variants.size();
+  // One witness per trace, shaded from the same hits as the variants of that trace.
+  const ShadingVariantInfo witnesses[2] = {sampleWitness(false), sampleWitness(true)};
+  std::size_t witnessIndex[2] = {0, 0};
+  for (const bool flattened : {false, true}) {
+    if (std::none_of(
+            variants.begin(), variants.begin() + static_cast<std::ptrdiff_t>(variantCount),
+            [&](const ShadingVariantInfo* v) { return v->tracesFlattenedScene == flattened; }))
+      continue;
+    witnessIndex[flattened] = variants.size();
+    variants.push_back(&witnesses[flattened]);
+  }
+  RenderSettings render = settings.render;
+  render.aovs = 0;
+  Renderer renderer(scene, render);
+
+  ValidationReport report;
+  report.scene = scene.path;
+  report.reference = reference->name;
+  report.transforms = describeScene(scene);
+  std::vector<Image> images = renderer.render(variants);
+  report.stats = renderer.stats();
+  for (std::size_t v = 0; v < variantCount; ++v) {
+    report.imageNames.push_back(variants[v]->name);
+    report.images.push_back(std::move(images[v]));
+  }
+
+  const std::size_t ref = static_cast<std::size_t>(
+      std::find(variants.begin(), variants.end(), reference) - variants.begin());
+  const Image& world = report.images[ref];
+  report.tolerance = settings.tolerance > 0.0
+                         ? settings.tolerance
+                         : kDefaultRelativeTolerance * std::max(1.0, peakOf(world));
+  const bool allSimilarity = report.transforms.allSimilarity();
+  for (std::size_t v = 0; v < variantCount; ++v) {
+    if (v == ref) continue;
+    const ShadingVariantInfo& info = *variants[v];
+    // Only a variant that traced other geometry can see another surface through a pixel.
+    std::vector<std::uint8_t> ties;
+    if (info.tracesFlattenedScene != reference->tracesFlattenedScene)
+      ties = geometricTies(images[witnessIndex[reference->tracesFlattenedScene]],
+                           images[witnessIndex[info.tracesFlattenedScene]]);
+    VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties);
+    c.name = info.name;
+    c.expectedEqual = info.agreement == Agreement::kAlways || allSimilarity;
+    c.pass = !c.expectedEqual || c.pixelsOverTolerance == 0;
+    report.pass = report.pass && c.pass;
+    report.variants.push_back(std::move(c));
+  }
+  return report;
+}
+
+std::string validationJson(const ValidationReport& report) {
+  nlohmann::ordered_json j;
+  j["scene"] = report.scene;
+  j["reference"] = report.reference;
+  j["tolerance"] = report.tolerance;
+  j["pass"] = report.pass;
+  j["transforms"] = {{"rigid", report.transforms.rigid},
+                     {"similarity", report.transforms.similarity},
+                     {"anisotropic", report.transforms.anisotropic},
+                     {"mirror", report.transforms.mirror}};
+  nlohmann::ordered_json variants = nlohmann::ordered_json::array();
+  for (const VariantComparison& c : report.variants) {
+    nlohmann::ordered_json v;
+    v["name"] = c.name;
+    v["expected"] = c.expectedEqual ? "equal" : "may-differ";
+    // JSON has no infinity: an infinite error (NaN pixels) or PSNR (identical images) is null.
+    v["max_abs_error"] =
+        std::isfinite(c.maxAbsError) ? nlohmann::ordered_json(c.maxAbsError) : nullptr;
+    v["rmse"] = c.rmse;
+    v["psnr_db"] = std::isfinite(c.psnrDb) ? nlohmann::ordered_json(c.psnrDb) : nullptr;
+    v["pixels_over_tolerance"] = c.pixelsOverTolerance;
+    v["geometric_ties"] = c.geometricTies;
+    v["pass"] = c.pass;
+    variants.push_back(std::move(v));
+  }
+  j["variants"] = std::move(variants);
+  return j.dump(2) + "\n";
+}
+
+std::string validationTable(const ValidationReport& report) {
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "reference %s, tolerance %.3g; instances: %zu rigid, %zu similarity, %zu "
+                "anisotropic, %zu mirrored\n",
+                report.reference.c_str(), report.tolerance, report.transforms.rigid,
+                report.transforms.similarity, report.transforms.anisotropic,
+                report.transforms.mirror);
+  text += line;
+  std::snprintf(line, sizeof line, "%-16s %-10s %13s %11s %9s %10s %6s  %s\n", "variant",
+                "expected", "max abs err", "rmse", "psnr dB", "over tol", "ties", "pass");
+  text += line;
+  for (const VariantComparison& c : report.variants) {
+    char psnr[32];
+    if (std::isfinite(c.psnrDb))
+      std::snprintf(psnr, sizeof psnr, "%.1f", c.psnrDb);
+    else
+      std::snprintf(psnr, sizeof psnr, "inf");
+    std::snprintf(line, sizeof line, "%-16s %-10s %13.3e %11.3e %9s %10llu %6llu  %s\n",
+                  c.name.c_str(), c.expectedEqual ? "equal" : "may-differ", c.maxAbsError, c.rmse,
+                  psnr, static_cast<unsigned long long>(c.pixelsOverTolerance),
+                  static_cast<unsigned long long>(c.geometricTies),
+                  !c.pass ? "FAIL" : (c.expectedEqual ? "yes" : "(measured)"));
+    text += line;
+  }
+  text += report.pass ? "PASS: every variant expected equal agrees with " + report.reference + "\n"
+                      : "FAIL: a variant expected equal differs from " + report.reference + "\n";
+  return text;
+}
+
+}  // namespace covariant

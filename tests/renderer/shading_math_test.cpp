@@ -1,0 +1,273 @@
+// Property tests of the cosine arithmetic of every shading space (shading_math.h): for seeded
+// random matrices of every class, with and without mirror, and random normals, lights and view
+// vectors, the modeling-space (Riemannian) and clipping-space forms reproduce the world cosine and
+// the world phong term within bounds set by the conditioning of each form (1e-12 in double and
+// 1e-5 in float for well-conditioned matrices); the Euclidean modeling-space form and the
+// tangent-transformed normal do too for similarities, and do not otherwise.
+
+#include <covariant/geometry/affine.h>
+#include <covariant/geometry/normal_matrix.h>
+#include <covariant/geometry/transform_class.h>
+#include <covariant/renderer/shading_math.h>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "geometry/random_matrices.h"
+
+namespace covariant {
+namespace {
+
+using testutil::describe;
+using testutil::kAllMatrixKinds;
+using testutil::MatrixKind;
+using testutil::randomMatrix;
+using testutil::randomUniform;
+using testutil::randomUnitVector;
+using testutil::seedTrace;
+using testutil::testSeed;
+
+constexpr int kMatrices = 200;       // per class and mirror flag
+constexpr int kConfigurations = 20;  // normals, lights and views per matrix
+constexpr double kShininess = 40.0;
+
+// One random shading configuration, in double.
+struct Configuration {
+  glm::dmat3 A{1.0};
+  glm::dvec3 t{0.0};
+  glm::dvec3 nObject{0.0, 1.0, 0.0};
+  glm::dvec3 lWorld{0.0, 1.0, 0.0};  // unit, towards the light
+  glm::dvec3 toEye{0.0, 0.0, 1.0};   // any length
+};
+
+// The camera of every configuration: a perspective like the renderer's (z_near 0.01), looking
+// at the origin from ~10 units, so that the clip-space cancellation is as large as in a render.
+glm::dmat4 clipFromWorld() {
+  const glm::dmat4 view =
+      glm::lookAt(glm::dvec3(1.0, 3.0, -9.0), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0));
+  return glm::perspective(glm::radians(40.0), 4.0 / 3.0, 0.01, 1000.0) * view;
+}
+
+template <typename T>
+struct Cosines {
+  T nl = 0, nh = 0;
+};
+
+double phong(double cosNH) {
+  return std::pow(std::max(cosNH, 0.0), kShininess);
+}
+
+// The reference: eq. 14 with n_w = A^{-T} n_m, in double.
+Cosines<double> world(const Configuration& c) {
+  const EuclideanFrame<double> frame(inverseTranspose(c.A) * c.nObject, c.toEye);
+  return {frame.cosine(c.lWorld), frame.halfCosine(c.lWorld)};
+}
+
+// `model`: l and v into modeling space with A^{-1}, every norm from G (the variant's arithmetic:
+// G, G^{-1} and the unit-in-G directional light precomputed in double, then rounded to T).
+template <typename T>
+Cosines<T> model(const Configuration& c) {
+  const glm::dmat3 inverseA = glm::inverse(c.A);
+  const glm::dmat3 G = firstFundamentalMatrix(c.A);
+  glm::dvec3 l = inverseA * c.lWorld;
+  l /= std::sqrt(metricLengthSquared(G, l));
+  const Mat3T<T> metric(G), inverseMetric(inverseA * glm::transpose(inverseA));
+  const RiemannianFrame<T> frame(metric, inverseMetric, Vec3T<T>(c.nObject),
+                                 Vec3T<T>(inverseA * c.toEye));
+  return {frame.cosine(Vec3T<T>(l)), frame.halfCosine(Vec3T<T>(l))};
+}
+
+// `model-euclidean`: the same vectors, Euclidean norms.
+template <typename T>
+Cosines<T> modelEuclidean(const Configuration& c) {
+  const glm::dmat3 inverseA = glm::inverse(c.A);
+  const Vec3T<T> l(glm::normalize(inverseA * c.lWorld));
+  const EuclideanFrame<T> frame(Vec3T<T>(c.nObject), Vec3T<T>(inverseA * c.toEye));
+  return {frame.cosine(l), frame.halfCosine(l)};
+}
+
+// `tangent`: n_w = A n_m.
+template <typename T>
+Cosines<T> tangent(const Configuration& c) {
+  const EuclideanFrame<T> frame(Mat3T<T>(c.A) * Vec3T<T>(c.nObject), Vec3T<T>(c.toEye));
+  const Vec3T<T> l(c.lWorld);
+  return {frame.cosine(l), frame.halfCosine(l)};
+}
+
+// `clip`: Q^{-T} (n, 0) . C V (l, 0), world norms.
+template <typename T>
+Cosines<T> clip(const Configuration& c) {
+  const glm::dmat4 cv = clipFromWorld();
+  const Affine m{c.A, c.t};
+  const Mat3x4T<T> normalClip(normalClipFromObject(cv, m.toMat4()));
+  const Mat3x4T<T> clipDirections((Mat3x4T<double>(cv)));
+  const ClipFrame<T> frame(normalClip, clipDirections, Vec3T<T>(c.nObject),
+                           Vec3T<T>(inverseTranspose(c.A) * c.nObject), Vec3T<T>(c.toEye));
+  const Vec3T<T> l(c.lWorld);
+  return {frame.cosine(l), frame.halfCosine(l)};
+}
+
+Configuration randomConfiguration(std::mt19937_64& rng, const glm::dmat3& A) {
+  Configuration c;
+  c.A = A;
+  c.t = {randomUniform(rng, -4.0, 4.0), randomUniform(rng, -2.0, 2.0),
+         randomUniform(rng, -4.0, 4.0)};
+  c.nObject = randomUnitVector(rng);
+  c.lWorld = randomUnitVector(rng);
+  // The half vector is undefined where the light is exactly behind the viewer; stay clear.
+  do c.toEye = randomUnitVector(rng) * randomUniform(rng, 0.5, 12.0);
+  while (glm::length(c.lWorld + glm::normalize(c.toEye)) < 0.1);
+  return c;
+}
+
+// Runs `body(configuration)` over every class, mirror flag, matrix and configuration, with the
+// seed, class and matrix traced.
+template <typename Body>
+void forEveryConfiguration(Body body) {
+  const std::uint64_t seed = testSeed();
+  SCOPED_TRACE(seedTrace(seed));
+  std::mt19937_64 rng(seed);
+  for (MatrixKind kind : kAllMatrixKinds)
+    for (bool mirror : {false, true}) {
+      SCOPED_TRACE(testutil::describe(kind, mirror));
+      for (int i = 0; i < kMatrices; ++i) {
+        const glm::dmat3 A = randomMatrix(rng, kind, mirror);
+        SCOPED_TRACE(describe(A));
+        for (int j = 0; j < kConfigurations; ++j) body(kind, randomConfiguration(rng, A));
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+}
+
+// Rounding bounds, from the conditioning of each form (cond: the 2-norm condition number of A;
+// h: |l + v| of the unit world vectors, which the half vector divides by):
+//  - world: ~eps cond (A^{-T} n);
+//  - model: ~eps cond^2, because the metric G = A^T A squares the condition number;
+//  - clip: ~eps cond d / (2 z_near): under the perspective the 4-component dot product cancels
+//    two terms ~d / (2 z_near) = 10 / 0.02 = 500 times larger than the result (which is why the
+//    clip variant computes in double).
+// The constants are about 3 times the worst ratio measured with the default seed, so for
+// cond(A) <= 10 the bounds are about 1e-12 (double) and 1e-5 (float).
+template <typename T>
+double modelBound(const Configuration& c, bool half) {
+  const double eps = std::numeric_limits<T>::epsilon(), k = conditionNumber(c.A);
+  return 16.0 * eps * k * k / (half ? glm::length(c.lWorld + glm::normalize(c.toEye)) : 1.0);
+}
+double clipBound(const Configuration& c, bool half) {
+  const double eps = std::numeric_limits<double>::epsilon(), k = conditionNumber(c.A);
+  return 8192.0 * eps * k / (half ? glm::length(c.lWorld + glm::normalize(c.toEye)) : 1.0);
+}
+
+TEST(ShadingMath, ModelAndClipReproduceTheWorldCosineInDouble) {
+  forEveryConfiguration([](MatrixKind, const Configuration& c) {
+    const Cosines<double> reference = world(c);
+    const Cosines<double> m = model<double>(c), q = clip<double>(c);
+    EXPECT_NEAR(m.nl, reference.nl, modelBound<double>(c, false));
+    EXPECT_NEAR(m.nh, reference.nh, modelBound<double>(c, true));
+    EXPECT_NEAR(phong(m.nh), phong(reference.nh), kShininess * modelBound<double>(c, true));
+    EXPECT_NEAR(q.nl, reference.nl, clipBound(c, false));
+    EXPECT_NEAR(q.nh, reference.nh, clipBound(c, true));
+    EXPECT_NEAR(phong(q.nh), phong(reference.nh), kShininess * clipBound(c, true));
+  });
+}
+
+TEST(ShadingMath, ModelReproducesTheWorldCosineInFloat) {
+  // The variants' own precision: float inputs rounded from the double matrices, as the
+  // constructors do. (`clip` is not run in float: see clipBound.)
+  forEveryConfiguration([](MatrixKind, const Configuration& c) {
+    const Cosines<double> reference = world(c);
+    const Cosines<float> m = model<float>(c);
+    EXPECT_NEAR(double(m.nl), reference.nl, modelBound<float>(c, false));
+    EXPECT_NEAR(double(m.nh), reference.nh, modelBound<float>(c, true));
+    EXPECT_NEAR(phong(double(m.nh)), phong(reference.nh), kShininess * modelBound<float>(c, true));
+  });
+}
+
+TEST(ShadingMath, WellConditionedMatricesMeetTheFixedBounds) {
+  // The scenes' matrices have cond(A) <= ~4: there, 1e-12 in double and 1e-5 in float hold.
+  const std::uint64_t seed = testSeed();
+  SCOPED_TRACE(seedTrace(seed));
+  std::mt19937_64 rng(seed);
+  int checked = 0;
+  for (int i = 0; i < kMatrices * 4; ++i) {
+    const glm::dmat3 A = randomMatrix(rng, kAllMatrixKinds[i % 4], i % 8 >= 4);
+    if (conditionNumber(A) > 4.0) continue;
+    ++checked;
+    SCOPED_TRACE(describe(A));
+    for (int j = 0; j < kConfigurations; ++j) {
+      Configuration c = randomConfiguration(rng, A);
+      if (glm::length(c.lWorld + glm::normalize(c.toEye)) < 0.5) continue;
+      const Cosines<double> reference = world(c);
+      const Cosines<double> md = model<double>(c);
+      const Cosines<float> mf = model<float>(c);
+      EXPECT_NEAR(md.nl, reference.nl, 1e-12);
+      EXPECT_NEAR(md.nh, reference.nh, 1e-12);
+      EXPECT_NEAR(double(mf.nl), reference.nl, 1e-5);
+      EXPECT_NEAR(double(mf.nh), reference.nh, 1e-5);
+    }
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(checked, kMatrices * 2);  // rigid and similarity always qualify
+}
+
+TEST(ShadingMath, NaiveVariantsAgreeForSimilaritiesOnly) {
+  const std::uint64_t seed = testSeed();
+  SCOPED_TRACE(seedTrace(seed));
+  std::mt19937_64 rng(seed);
+  for (MatrixKind kind : kAllMatrixKinds)
+    for (bool mirror : {false, true}) {
+      SCOPED_TRACE(testutil::describe(kind, mirror));
+      const bool similarity = kind == MatrixKind::kRigid || kind == MatrixKind::kSimilarity;
+      for (int i = 0; i < kMatrices; ++i) {
+        const glm::dmat3 A = randomMatrix(rng, kind, mirror);
+        SCOPED_TRACE(describe(A));
+        double worstEuclidean = 0.0, worstTangent = 0.0;
+        for (int j = 0; j < kConfigurations; ++j) {
+          const Configuration c = randomConfiguration(rng, A);
+          const Cosines<double> reference = world(c);
+          const Cosines<double> e = modelEuclidean<double>(c), g = tangent<double>(c);
+          worstEuclidean = std::max(
+              {worstEuclidean, std::abs(e.nl - reference.nl), std::abs(e.nh - reference.nh)});
+          worstTangent = std::max(
+              {worstTangent, std::abs(g.nl - reference.nl), std::abs(g.nh - reference.nh)});
+        }
+        if (similarity) {
+          EXPECT_LT(worstEuclidean, 1e-12);
+          EXPECT_LT(worstTangent, 1e-12);
+        } else {
+          // Anisotropic (cond >= 2) and shear matrices: some of 20 random configurations
+          // must show the error clearly.
+          EXPECT_GT(worstEuclidean, 1e-3);
+          EXPECT_GT(worstTangent, 1e-3);
+        }
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+}
+
+TEST(ShadingMath, TheMetricGivesWorldLengthsAndDistances) {
+  forEveryConfiguration([](MatrixKind, const Configuration& c) {
+    const glm::dmat3 inverseA = glm::inverse(c.A);
+    const glm::dmat3 G = firstFundamentalMatrix(c.A);
+    const glm::dmat3 inverseG = inverseA * glm::transpose(inverseA);
+    // A point-light offset: d_m^T G d_m = |d_w|^2.
+    const glm::dvec3 pObject = c.nObject * 0.7 + glm::dvec3(0.1, -0.2, 0.3);
+    const glm::dvec3 light = c.toEye * 1.3 + glm::dvec3(0.5, 2.0, -1.0);
+    const glm::dvec3 dWorld = light - (c.A * pObject + c.t);
+    const glm::dvec3 dModel = inverseA * (light - c.t) - pObject;
+    EXPECT_NEAR(metricLengthSquared(G, dModel), glm::dot(dWorld, dWorld),
+                1e-12 * glm::dot(dWorld, dWorld));
+    // A normal: n_m^T G^{-1} n_m = |A^{-T} n_m|^2.
+    const glm::dvec3 nWorld = inverseTranspose(c.A) * c.nObject;
+    EXPECT_NEAR(metricLengthSquared(inverseG, c.nObject), glm::dot(nWorld, nWorld),
+                1e-12 * glm::dot(nWorld, nWorld));
+  });
+}
+
+}  // namespace
+}  // namespace covariant

@@ -1,0 +1,177 @@
+// Every built-in variant through ShadingVariant::shade, against `world`, on random surface points
+// of instances of every transform class: diffuse and phong materials, directional and point
+// lights, ambient, and shadows from a fake LightVisibility that answers the same for every
+// variant (the renderer's contract: one shadow test per point and light, shared).
+
+#include <covariant/geometry/transform_class.h>
+#include <covariant/renderer/instance_transforms.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/validation.h>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <random>
+
+#include "geometry/random_matrices.h"
+#include "test_scenes.h"
+
+namespace covariant {
+namespace {
+
+using testutil::describe;
+using testutil::kAllMatrixKinds;
+using testutil::MatrixKind;
+using testutil::randomMatrix;
+using testutil::randomUniform;
+using testutil::randomUnitVector;
+using testutil::seedTrace;
+using testutil::testSeed;
+
+// Light k of point `point` is visible unless (point + k) % 3 == 0: deterministic, so every
+// variant sees the same shadows, and each light is shadowed somewhere.
+class PatternVisibility final : public LightVisibility {
+ public:
+  explicit PatternVisibility(std::size_t point) : point_(point) {}
+  bool visible(std::size_t light) override { return (point_ + light) % 3 != 0; }
+
+ private:
+  std::size_t point_;
+};
+
+struct Fixture {
+  Scene scene;
+  std::vector<InstanceTransforms> transforms;
+  ShadingContext context;
+  std::vector<SurfacePoint> points;
+};
+
+// One instance per matrix (materials alternate diffuse / phong) and `perInstance` random surface
+// points on each: p_m on the unit sphere, a random normal facing roughly outward.
+Fixture makeFixture(const std::vector<glm::dmat3>& matrices, std::mt19937_64& rng,
+                    int perInstance = 200) {
+  Fixture f;
+  f.scene = testing::emptyScene();
+  Light second;  // a second point light, no shadows, close by: the falloff matters
+  second.type = LightType::kPoint;
+  second.position = {-2.0, 1.0, -3.0};
+  second.intensity = 6.0;
+  second.shadows = false;
+  f.scene.lights.push_back(second);
+  const auto sphere = testing::addPrototype(f.scene, "sphere", makeSphere(8, 4));
+  for (std::size_t i = 0; i < matrices.size(); ++i) {
+    const glm::dvec3 t(randomUniform(rng, -2.0, 2.0), randomUniform(rng, -1.0, 1.0),
+                       randomUniform(rng, -2.0, 2.0));
+    testing::addInstance(f.scene, sphere, Affine{matrices[i], t}, std::uint32_t(i % 2));
+  }
+  f.transforms = makeInstanceTransforms(f.scene);
+  const glm::dvec3 eye = f.scene.camera.eye;
+  const glm::dmat4 clipFromWorld = glm::perspective(glm::radians(45.0), 1.0, 0.01, 1000.0) *
+                                   glm::lookAt(eye, f.scene.camera.lookAt, f.scene.camera.up);
+  f.context = makeShadingContext(f.scene, f.transforms, glm::vec3(eye), glm::mat4(clipFromWorld));
+  for (std::size_t i = 0; i < matrices.size(); ++i) {
+    const Affine& m = f.scene.instances[i].worldFromObject;
+    for (int j = 0; j < perInstance; ++j) {
+      SurfacePoint p;
+      p.instance = static_cast<std::uint32_t>(i);
+      const glm::dvec3 pObject = randomUnitVector(rng);
+      p.pObject = glm::vec3(pObject);
+      p.pWorld = glm::vec3(m.applyPoint(pObject));
+      p.nObject = glm::vec3(glm::normalize(pObject + 0.3 * randomUnitVector(rng)));
+      p.ngObject = p.nObject;
+      f.points.push_back(p);
+    }
+  }
+  return f;
+}
+
+// Largest |variant - world| over the fixture's points, per instance.
+std::vector<double> worstDifference(const Fixture& f, const ShadingVariantInfo& variant) {
+  const auto world = worldShading().create(f.context);
+  const auto other = variant.create(f.context);
+  std::vector<double> worst(f.scene.instances.size(), 0.0);
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    PatternVisibility a(i), b(i);
+    const glm::vec3 reference = world->shade(f.points[i], a);
+    const glm::vec3 got = other->shade(f.points[i], b);
+    const double scale = std::max(1.0, double(std::max({reference.r, reference.g, reference.b})));
+    double& w = worst[f.points[i].instance];
+    for (int c = 0; c < 3; ++c) w = std::max(w, std::abs(double(got[c] - reference[c])) / scale);
+  }
+  return worst;
+}
+
+// Random matrices of every class and mirror flag, with cond(A) <= 4 like a scene's (the float
+// error of `model` grows with cond(A)^2: shading_math_test.cpp covers the rest).
+std::vector<glm::dmat3> sceneLikeMatrices(std::mt19937_64& rng, MatrixKind kind, bool mirror) {
+  std::vector<glm::dmat3> matrices;
+  while (matrices.size() < 12) {
+    const glm::dmat3 A = randomMatrix(rng, kind, mirror);
+    if (conditionNumber(A) <= 4.0) matrices.push_back(A);
+  }
+  return matrices;
+}
+
+TEST(ShadingVariants, RegistryHoldsTheSpecVariantsInOrder) {
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  EXPECT_EQ(registry.names(), "world|adjoint|model|model-euclidean|tangent|clip|flattened");
+  for (const char* name : {"world", "adjoint", "model", "clip", "flattened"})
+    EXPECT_EQ(registry.find(name)->agreement, Agreement::kAlways) << name;
+  for (const char* name : {"model-euclidean", "tangent"})
+    EXPECT_EQ(registry.find(name)->agreement, Agreement::kSimilarityOnly) << name;
+  for (const ShadingVariantInfo& info : registry.all())
+    EXPECT_EQ(info.tracesFlattenedScene, info.name == "flattened") << info.name;
+}
+
+TEST(ShadingVariants, AlwaysVariantsEqualWorldForEveryClass) {
+  const std::uint64_t seed = testSeed();
+  SCOPED_TRACE(seedTrace(seed));
+  std::mt19937_64 rng(seed);
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  for (MatrixKind kind : kAllMatrixKinds)
+    for (bool mirror : {false, true}) {
+      SCOPED_TRACE(testutil::describe(kind, mirror));
+      const Fixture f = makeFixture(sceneLikeMatrices(rng, kind, mirror), rng);
+      for (const ShadingVariantInfo& info : registry.all()) {
+        if (info.agreement != Agreement::kAlways) continue;
+        const std::vector<double> worst = worstDifference(f, info);
+        for (std::size_t i = 0; i < worst.size(); ++i) {
+          SCOPED_TRACE(describe(f.scene.instances[i].worldFromObject.A));
+          EXPECT_LT(worst[i], kDefaultRelativeTolerance) << info.name;
+        }
+      }
+    }
+}
+
+TEST(ShadingVariants, NaiveVariantsEqualWorldForSimilaritiesOnly) {
+  const std::uint64_t seed = testSeed();
+  SCOPED_TRACE(seedTrace(seed));
+  std::mt19937_64 rng(seed);
+  for (MatrixKind kind : kAllMatrixKinds)
+    for (bool mirror : {false, true}) {
+      SCOPED_TRACE(testutil::describe(kind, mirror));
+      const bool similarity = kind == MatrixKind::kRigid || kind == MatrixKind::kSimilarity;
+      const Fixture f = makeFixture(sceneLikeMatrices(rng, kind, mirror), rng);
+      for (const ShadingVariantInfo& info : {modelEuclideanShading(), tangentShading()}) {
+        const std::vector<double> worst = worstDifference(f, info);
+        for (std::size_t i = 0; i < worst.size(); ++i) {
+          SCOPED_TRACE(describe(f.scene.instances[i].worldFromObject.A));
+          if (similarity)
+            EXPECT_LT(worst[i], kDefaultRelativeTolerance) << info.name;
+          else
+            EXPECT_GT(worst[i], 1e-2) << info.name;  // over 200 points: clearly visible
+        }
+      }
+    }
+}
+
+TEST(ShadingVariants, FlattenedShadesLikeWorldOnTheBakedScene) {
+  // Its arithmetic is world's; what differs is the scene the Renderer traces for it.
+  std::mt19937_64 rng(testSeed());
+  const Fixture f = makeFixture({testing::shearMatrix(), testing::mirrorMatrix()}, rng);
+  for (double w : worstDifference(f, flattenedShading())) EXPECT_EQ(w, 0.0);
+}
+
+}  // namespace
+}  // namespace covariant

@@ -1,0 +1,318 @@
+// validate as a library: the comparison, the tie rule, the JSON, and the command's exit code with
+// a deliberately wrong variant registered only here.
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/renderer/difference_heat_map.h>
+#include <covariant/renderer/image_output.h>
+#include <covariant/renderer/sample_witness.h>
+#include <covariant/renderer/validate_command.h>
+#include <covariant/renderer/validation.h>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_scenes.h"
+
+namespace covariant {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scene everyTransformClass() {
+  Scene scene = testing::emptyScene(96, 72);
+  scene.camera.eye = {0.0, 4.0, -10.0};
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
+  const auto ground = testing::addPrototype(scene, "ground", makePlane());
+  testing::addInstance(scene, ground, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});
+  testing::addInstance(scene, cube,
+                       rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
+  testing::addInstance(scene, sphere, translation({-1.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}), 1);
+  testing::addInstance(scene, cube, Affine{testing::shearMatrix(), {1.5, 0.0, 0.0}});
+  testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {3.5, 0.0, 1.0}}, 1);
+  return scene;
+}
+
+Scene similaritiesOnly() {
+  Scene scene = testing::emptyScene(64, 48);
+  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  testing::addInstance(scene, sphere, translation({-1.2, 0.0, 0.0}) * scaling(glm::dvec3(0.8)), 1);
+  testing::addInstance(scene, cube,
+                       translation({1.2, 0.0, 0.0}) * rotation({1.0, 1.0, 0.0}, 30.0) *
+                           Affine{glm::dmat3(-0.6), glm::dvec3(0.0)});  // a mirrored similarity
+  return scene;
+}
+
+const VariantComparison& find(const ValidationReport& report, const std::string& name) {
+  for (const VariantComparison& c : report.variants)
+    if (c.name == name) return c;
+  throw std::runtime_error("no variant " + name);
+}
+
+// A variant that is world with every colour scaled: wrong, but claims to agree always.
+ShadingVariantInfo scaledWorld(const std::string& name, float factor, bool flattened) {
+  ShadingVariantInfo world = worldShading();
+  auto create = world.create;
+  struct Scaled final : ShadingVariant {
+    std::unique_ptr<ShadingVariant> inner;
+    float factor = 1.f;
+    glm::vec3 shade(const SurfacePoint& p, LightVisibility& v) const override {
+      return inner->shade(p, v) * factor;
+    }
+  };
+  return {name, Agreement::kAlways, flattened, [create, factor](const ShadingContext& context) {
+            auto scaled = std::make_unique<Scaled>();
+            scaled->inner = create(context);
+            scaled->factor = factor;
+            return std::unique_ptr<ShadingVariant>(std::move(scaled));
+          }};
+}
+
+TEST(Validation, EveryBuiltInVariantAgreesOnEveryTransformClass) {
+  const ValidationReport report =
+      validateShading(everyTransformClass(), ShadingRegistry::builtIn(), {});
+  EXPECT_TRUE(report.pass);
+  EXPECT_EQ(report.reference, "world");
+  EXPECT_EQ(report.transforms.anisotropic, 3u);
+  EXPECT_EQ(report.transforms.mirror, 1u);
+  ASSERT_EQ(report.variants.size(), 6u);  // every variant but world
+  ASSERT_EQ(report.images.size(), 7u);
+  for (const VariantComparison& c : report.variants) {
+    SCOPED_TRACE(c.name);
+    const bool naive = c.name == "model-euclidean" || c.name == "tangent";
+    EXPECT_EQ(c.expectedEqual, !naive);
+    EXPECT_TRUE(c.pass);
+    if (naive) {
+      EXPECT_GT(c.pixelsOverTolerance, 0u);  // measured: they do differ here
+    } else {
+      EXPECT_EQ(c.pixelsOverTolerance, 0u);
+      EXPECT_LT(c.maxAbsError, report.tolerance);
+    }
+    if (c.name != "flattened") {
+      EXPECT_EQ(c.geometricTies, 0u);  // same trace as world
+    }
+  }
+  // The ties are rare: silhouettes, creases and shadow edges, not whole surfaces.
+  EXPECT_LT(find(report, "flattened").geometricTies, 96u * 72u / 50u);
+}
+
+TEST(Validation, NaiveVariantsAreExpectedEqualWhenEveryInstanceIsASimilarity) {
+  const ValidationReport report =
+      validateShading(similaritiesOnly(), ShadingRegistry::builtIn(), {});
+  EXPECT_TRUE(report.pass);
+  for (const VariantComparison& c : report.variants) {
+    EXPECT_TRUE(c.expectedEqual) << c.name;
+    EXPECT_EQ(c.pixelsOverTolerance, 0u) << c.name;
+  }
+}
+
+TEST(Validation, AWrongVariantClaimingAgreementFails) {
+  ShadingRegistry registry = ShadingRegistry::builtIn();
+  ShadingVariantInfo wrongNormals = tangentShading();  // the classic bug, claiming kAlways
+  wrongNormals.name = "wrong-normals";
+  wrongNormals.agreement = Agreement::kAlways;
+  registry.add(wrongNormals);
+  registry.add(scaledWorld("slightly-bright", 1.001f, false));
+  registry.add(scaledWorld("baked-and-dim", 0.999f, true));
+  const ValidationReport report = validateShading(everyTransformClass(), registry, {});
+  EXPECT_FALSE(report.pass);
+  for (const char* name : {"wrong-normals", "slightly-bright", "baked-and-dim"}) {
+    EXPECT_FALSE(find(report, name).pass) << name;
+    EXPECT_GT(find(report, name).pixelsOverTolerance, 100u) << name;
+  }
+  EXPECT_TRUE(find(report, "model").pass);
+}
+
+TEST(Validation, DefaultToleranceFollowsTheImageRange) {
+  Scene scene = similaritiesOnly();
+  for (Light& light : scene.lights) light.intensity *= 0.25;  // every pixel below 1
+  ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
+  EXPECT_DOUBLE_EQ(report.tolerance, kDefaultRelativeTolerance);
+  for (Light& light : scene.lights) light.intensity *= 32.0;
+  report = validateShading(scene, ShadingRegistry::builtIn(), {});
+  EXPECT_GT(report.tolerance, 2.0 * kDefaultRelativeTolerance);
+  EXPECT_TRUE(report.pass);
+  ValidationSettings settings;
+  settings.tolerance = 0.25;
+  EXPECT_DOUBLE_EQ(validateShading(scene, ShadingRegistry::builtIn(), settings).tolerance, 0.25);
+}
+
+Image constant(int w, int h, float value) {
+  Image image(w, h, {"R", "G", "B"});
+  std::fill(image.pixels.begin(), image.pixels.end(), value);
+  return image;
+}
+
+TEST(CompareImages, CountsPixelsOverToleranceAndExcludesTies) {
+  const Image a = constant(8, 4, 0.5f);
+  VariantComparison same = compareImages(a, a, 1e-4);
+  EXPECT_EQ(same.maxAbsError, 0.0);
+  EXPECT_EQ(same.rmse, 0.0);
+  EXPECT_TRUE(std::isinf(same.psnrDb));
+  EXPECT_EQ(same.pixelsOverTolerance, 0u);
+
+  Image b = a;
+  b.at(3, 2)[1] += 0.01f;  // one channel of one pixel
+  b.at(5, 1)[0] += 0.01f;
+  b.at(5, 1)[2] += 0.01f;  // two channels of another: still one pixel
+  b.at(0, 0)[0] += 5e-5f;  // under the tolerance
+  const VariantComparison two = compareImages(a, b, 1e-4);
+  EXPECT_EQ(two.pixelsOverTolerance, 2u);
+  EXPECT_NEAR(two.maxAbsError, 0.01, 1e-6);
+  EXPECT_NEAR(two.rmse, std::sqrt((3 * 1e-4 + 25e-10) / (32.0 * 3.0)), 1e-6);
+  EXPECT_NEAR(two.psnrDb, 20.0 * std::log10(1.0 / two.rmse), 1e-6);
+
+  std::vector<std::uint8_t> ties(32, 0);
+  ties[2 * 8 + 3] = 1;
+  const VariantComparison one = compareImages(a, b, 1e-4, ties);
+  EXPECT_EQ(one.geometricTies, 1u);
+  EXPECT_EQ(one.pixelsOverTolerance, 1u);
+  // RMSE over the 31 compared pixels only.
+  EXPECT_NEAR(one.rmse, std::sqrt((2 * 1e-4 + 25e-10) / (31.0 * 3.0)), 1e-6);
+}
+
+TEST(CompareImages, NonFiniteVariantPixelsFail) {
+  const Image a = constant(4, 4, 0.25f);
+  Image b = a;
+  b.at(1, 1)[0] = std::nanf("");
+  b.at(2, 3)[2] = INFINITY;
+  const VariantComparison c = compareImages(a, b, 1e-4);
+  EXPECT_GE(c.pixelsOverTolerance, 1u);
+  EXPECT_TRUE(std::isinf(c.maxAbsError));
+}
+
+TEST(GeometricTies, DifferentSurfacesLightsOrGrazingHitsAreTies) {
+  Image a = constant(4, 1, 0.f), b = a;
+  for (Image* image : {&a, &b}) {
+    image->at(0, 0)[0] = 1025.f;  // the same triangle and instance in both
+    image->at(1, 0)[1] = 3.f;     // lights 0 and 1 lit in both
+  }
+  b.at(2, 0)[0] = 2049.f;  // another triangle
+  a.at(3, 0)[2] = 0.25f;   // a grazing sample in one trace only
+  const std::vector<std::uint8_t> ties = geometricTies(a, b);
+  EXPECT_EQ(ties, (std::vector<std::uint8_t>{0, 0, 1, 1}));
+}
+
+TEST(GeometricTies, WitnessesOfTheSameTraceAgreeEverywhere) {
+  // Two witnesses shaded from the same hits are bit-identical: only grazing hits could make the
+  // tie rule fire for a variant that shares world's trace, and validation never applies it there.
+  const Scene scene = everyTransformClass();
+  Renderer renderer(scene, {});
+  ShadingVariantInfo twin = sampleWitness(false);
+  twin.name = "twin";
+  const ShadingVariantInfo witness = sampleWitness(false);
+  const std::vector<Image> images = renderer.render({&witness, &twin});
+  EXPECT_EQ(images[0].pixels, images[1].pixels);
+}
+
+TEST(ValidationJson, HasTheSpecFields) {
+  const ValidationReport report =
+      validateShading(similaritiesOnly(), ShadingRegistry::builtIn(), {});
+  const nlohmann::json j = nlohmann::json::parse(validationJson(report));
+  for (const char* key : {"scene", "reference", "tolerance", "pass", "transforms", "variants"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"rigid", "similarity", "anisotropic", "mirror"})
+    EXPECT_TRUE(j["transforms"].contains(key)) << key;
+  ASSERT_EQ(j["variants"].size(), 6u);
+  for (const nlohmann::json& v : j["variants"]) {
+    for (const char* key : {"name", "expected", "max_abs_error", "rmse", "psnr_db",
+                            "pixels_over_tolerance", "geometric_ties", "pass"})
+      EXPECT_TRUE(v.contains(key)) << key;
+    EXPECT_TRUE(v["expected"] == "equal" || v["expected"] == "may-differ");
+    EXPECT_TRUE(v["psnr_db"].is_null() || v["psnr_db"].is_number());
+  }
+  EXPECT_EQ(j["reference"], "world");
+  EXPECT_EQ(j["pass"], true);
+}
+
+struct Scratch {
+  fs::path path =
+      fs::temp_directory_path() / ("covariant_validation_" + std::to_string(::getpid()));
+  Scratch() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Scratch() { fs::remove_all(path); }
+};
+
+std::string sceneFile(const char* name) {
+  return std::string(COVARIANT_SOURCE_DIR) + "/scenes/" + name;
+}
+
+TEST(ValidateCommand, ReturnsOneWhenAVariantExpectedEqualDiffers) {
+  Scratch scratch;
+  ShadingRegistry registry = ShadingRegistry::builtIn();
+  registry.add(scaledWorld("slightly-bright", 1.001f, false));
+  ValidateOptions options;
+  options.scene = sceneFile("shear.json");
+  options.width = 64;
+  options.height = 48;
+  options.quiet = true;
+  options.json = (scratch.path / "report.json").string();
+  options.outDir = (scratch.path / "images").string();
+  std::FILE* out = std::tmpfile();
+  EXPECT_EQ(runValidateCommand(options, registry, out), 1);
+  std::fclose(out);
+  // Written anyway, so that the failure can be looked at.
+  std::ifstream in(options.json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["pass"], false);
+  for (const char* name : {"world", "model", "slightly-bright"})
+    EXPECT_TRUE(fs::exists(scratch.path / "images" / (std::string(name) + ".png"))) << name;
+  EXPECT_TRUE(fs::exists(scratch.path / "images" / "slightly-bright-diff.png"));
+  EXPECT_FALSE(fs::exists(scratch.path / "images" / "world-diff.png"));
+
+  out = std::tmpfile();
+  EXPECT_EQ(runValidateCommand(options, ShadingRegistry::builtIn(), out), 0);
+  std::fclose(out);
+}
+
+TEST(ValidateCommand, ChecksOutputsBeforeRendering) {
+  Scratch scratch;
+  ValidateOptions options;
+  options.scene = sceneFile("rigid.json");
+  options.width = 16;
+  options.height = 16;
+  options.json = (scratch.path / "missing-folder" / "report.json").string();
+  bool rendered = false;
+  options.progress = [&rendered](double) { rendered = true; };
+  std::FILE* out = std::tmpfile();
+  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), out), InputError);
+  EXPECT_FALSE(rendered);
+  options.json.clear();
+  options.outDir = (scratch.path / "a" / "b").string();  // parent missing
+  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), out), InputError);
+  EXPECT_FALSE(rendered);
+  options.outDir.clear();
+  options.tolerance = -1.0;
+  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), out), InputError);
+  std::fclose(out);
+  EXPECT_TRUE(fs::is_empty(scratch.path));
+}
+
+TEST(DifferenceHeatMap, WritesAColourPngOfTheImageSize) {
+  Scratch scratch;
+  const Image a = constant(20, 10, 0.5f);
+  Image b = a;
+  b.at(4, 4)[0] += 0.1f;
+  const std::string path = (scratch.path / "diff.png").string();
+  writeDifferenceHeatMap(a, b, 1e-4, path);
+  const Image heat = readImage(path);
+  EXPECT_EQ(heat.width, 20);
+  EXPECT_EQ(heat.height, 10);
+  ASSERT_EQ(heat.channelCount(), 3u);
+  // Exact agreement is the dark end of the map, a difference of 1e3 tolerances is bright.
+  const float* same = heat.at(0, 0);
+  const float* hot = heat.at(4, 4);
+  EXPECT_LT(same[0] + same[1] + same[2], 0.1f);
+  EXPECT_GT(hot[0] + hot[1] + hot[2], 1.0f);
+}
+
+}  // namespace
+}  // namespace covariant
