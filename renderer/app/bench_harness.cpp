@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 namespace covariant {
 
@@ -16,16 +15,11 @@ Spread summarize(std::vector<double> samples) {
   s.median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
   s.min = samples.front();
   s.max = samples.back();
-  const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / double(n);
-  double variance = 0.0;
-  for (double x : samples) variance += (x - mean) * (x - mean);
-  s.stddev = n > 1 ? std::sqrt(variance / double(n - 1)) : 0.0;
   return s;
 }
 
 nlohmann::ordered_json toJson(const Spread& spread) {
-  return {{"median", spread.median}, {"min", spread.min}, {"max", spread.max},
-          {"stddev", spread.stddev}, {"repetitions", spread.repetitions}};
+  return {{"median", spread.median}, {"min", spread.min}, {"max", spread.max}, {"repetitions", spread.repetitions}};
 }
 
 Spread measureRepeated(int warmups, int repetitions, const std::function<double()>& once) {

@@ -16,8 +16,7 @@ namespace covariant {
 struct Spread {
   double median = 0.0;
   double min = 0.0;
-  double max = 0.0;
-  double stddev = 0.0;
+  double max = 0.0;  // min and max over the repetitions are the spread
   int repetitions = 0;
 };
 

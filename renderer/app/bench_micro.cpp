@@ -2,7 +2,9 @@
 
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/renderer/culling.h>
+#include <covariant/renderer/camera.h>
 #include <covariant/renderer/instance_transforms.h>
+#include <covariant/renderer/shading_benchmark.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/scenes/instance_grid.h>
 
@@ -116,17 +118,9 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
   return {{"ns_per_hit", spread.median}, {"spread", toJson(spread)}};
 }
 
-namespace {
-
-class AllVisible final : public LightVisibility {
- public:
-  bool visible(std::size_t) override { return true; }
-};
-
-}  // namespace
-
 nlohmann::ordered_json benchShading(const BenchOptions& options) {
-  // Shading arithmetic alone: shadow rays are answered "visible" so traversal stays out of it.
+  // Shading arithmetic alone (every light visible, no shadow rays), the variants interleaved
+  // within each repetition so that they share the machine's state.
   Scene scene = makeInstanceGrid(1000, GridTransform::kAnisotropic, 5, 8);
   Light point;
   point.type = LightType::kPoint;
@@ -134,40 +128,26 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
   point.intensity = 30.0;
   scene.lights.push_back(point);
   const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(scene);
-  const ShadingContext context = makeShadingContext(scene, transforms, glm::vec3(scene.camera.eye), glm::mat4(1.f));
-  std::mt19937_64 rng(9);
-  std::normal_distribution<float> normal(0.f, 1.f);
-  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(scene.instances.size() - 1));
-  std::vector<SurfacePoint> points(kBatch);
-  for (SurfacePoint& p : points) {
-    p.instance = pick(rng);
-    p.pObject = glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)));
-    p.nObject = p.ngObject = p.pObject;
-    const InstanceTransforms& m = transforms[p.instance];
-    p.pWorld = m.worldFromObject * p.pObject + m.translation;
-  }
+  const PinholeCamera camera(scene.camera, scene.camera.width, scene.camera.height);
+  const ShadingContext context = makeShadingContext(scene, transforms, glm::vec3(camera.eye()),
+                                                    glm::mat4(camera.clipFromView() * camera.viewFromWorld()));
+  const std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, options.quick ? 16384 : 131072, 42);
   const ShadingRegistry registry = ShadingRegistry::builtIn();
-  std::vector<std::unique_ptr<ShadingVariant>> shaders;
-  std::vector<MicroCase> cases;
-  std::vector<glm::vec3> out(kBatch);
-  for (const ShadingVariantInfo& info : registry.all()) shaders.push_back(info.create(context));
-  for (std::size_t v = 0; v < shaders.size(); ++v) {
-    const ShadingVariant* shader = shaders[v].get();
-    cases.push_back({registry.all()[v].name, static_cast<std::int64_t>(kBatch), [&, shader](benchmark::State& state) {
-                       AllVisible visible;
-                       for (auto _ : state) {
-                         for (std::size_t i = 0; i < kBatch; ++i) out[i] = shader->shade(points[i], visible);
-                         benchmark::DoNotOptimize(out.data());
-                         benchmark::ClobberMemory();
-                       }
-                     }});
-  }
-  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  std::vector<const ShadingVariantInfo*> variants;
+  for (const ShadingVariantInfo& info : registry.all()) variants.push_back(&info);
+  const std::vector<ShadingTiming> timings = timeShading(context, points, variants, options.quick ? 5 : 31);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    rows.push_back({{"space", cases[i].name}, {"ns_per_sample", spreads[i].median}, {"spread", toJson(spreads[i])}});
-    names.push_back(cases[i].name);
+  std::vector<Spread> spreads;
+  for (const ShadingTiming& t : timings) {
+    Spread spread;
+    spread.median = t.medianNsPerSample;
+    spread.min = t.minNsPerSample;
+    spread.max = t.maxNsPerSample;
+    spread.repetitions = t.repetitions;
+    rows.push_back({{"space", t.name}, {"ns_per_sample", t.medianNsPerSample}, {"spread", toJson(spread)}});
+    names.push_back(t.name);
+    spreads.push_back(spread);
   }
   if (options.print) printRows("shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
   return rows;
