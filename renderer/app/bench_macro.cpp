@@ -42,12 +42,12 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
     settings.width = 256;
     settings.height = 256;
   }
-  Renderer renderer(primaryOnly, settings);
-  settings.packets = true;
-  Renderer packets(primaryOnly, settings);
+  Renderer renderer(primaryOnly, settings);  // the default: packets
+  settings.packets = false;
+  Renderer single(primaryOnly, settings);
   const ShadingVariantInfo world = worldShading();
   renderer.render(world);  // builds, and warms up
-  packets.render(world);
+  single.render(world);
   EmbreeDevice device(options.threads);
   EmbreeScene bare(device, scene);
   const PinholeCamera camera(scene.camera, renderer.width(), renderer.height());
@@ -55,35 +55,35 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
   std::vector<float> depth;
   traceBarePrimaryRays(bare, camera, options.threads, 16, depth);  // warm-up
   // Alternate the two so that drift on a shared machine hits both alike.
-  std::vector<double> bareRates, rendererRates, packetRates, ratios, packetRatios;
+  std::vector<double> bareRates, rendererRates, singleRates, ratios, singleRatios;
   const int repetitions = options.quick ? 3 : 7;
   for (int r = 0; r < repetitions; ++r) {
     const double b = rays / traceBarePrimaryRays(bare, camera, options.threads, 16, depth) / 1e6;
     const double before = renderer.stats().renderSeconds;
     renderer.render(world);
     const double f = rays / (renderer.stats().renderSeconds - before) / 1e6;
-    const double beforePackets = packets.stats().renderSeconds;
-    packets.render(world);
-    const double p = rays / (packets.stats().renderSeconds - beforePackets) / 1e6;
+    const double beforeSingle = single.stats().renderSeconds;
+    single.render(world);
+    const double one = rays / (single.stats().renderSeconds - beforeSingle) / 1e6;
     bareRates.push_back(b);
     rendererRates.push_back(f);
-    packetRates.push_back(p);
+    singleRates.push_back(one);
     ratios.push_back(b / f - 1.0);
-    packetRatios.push_back(b / p - 1.0);
+    singleRatios.push_back(b / one - 1.0);
   }
   const Spread bareSpread = summarize(bareRates), rendererSpread = summarize(rendererRates);
   const Spread overhead = summarize(ratios);
-  const Spread packetSpread = summarize(packetRates), packetOverhead = summarize(packetRatios);
+  const Spread singleSpread = summarize(singleRates), singleOverhead = summarize(singleRatios);
   if (options.print) {
     std::printf("\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
                 renderer.width(), renderer.height(), scene.instances.size(), repetitions);
     std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1", bareSpread.median, bareSpread.min, bareSpread.max);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "renderer", rendererSpread.median, rendererSpread.min,
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets", rendererSpread.median, rendererSpread.min,
                 rendererSpread.max);
     std::printf("  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead", 100 * overhead.median, 100 * overhead.min,
                 100 * overhead.max);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, packets", packetSpread.median,
-                packetSpread.min, packetSpread.max, 100 * packetOverhead.median);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1", singleSpread.median,
+                singleSpread.min, singleSpread.max, 100 * singleOverhead.median);
   }
   return {{"width", renderer.width()},
           {"height", renderer.height()},
@@ -91,9 +91,10 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
           {"bare_embree_mrays_per_second", bareSpread.median},
           {"renderer_mrays_per_second", rendererSpread.median},
           {"overhead", overhead.median},
-          {"renderer_packets_mrays_per_second", packetSpread.median},
-          {"packets_overhead", packetOverhead.median},
-          {"spread", {{"bare", toJson(bareSpread)}, {"renderer", toJson(rendererSpread)}, {"overhead", toJson(overhead)}}}};
+          {"renderer_single_ray_mrays_per_second", singleSpread.median},
+          {"single_ray_overhead", singleOverhead.median},
+          {"spread", {{"bare", toJson(bareSpread)}, {"renderer", toJson(rendererSpread)}, {"overhead", toJson(overhead)},
+                      {"renderer_single_ray", toJson(singleSpread)}}}};
 }
 
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options) {

@@ -1,6 +1,7 @@
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "test_scenes.h"
@@ -8,7 +9,7 @@
 namespace covariant {
 namespace {
 
-Image renderWith(int threads, int spp, std::uint64_t seed, int tileSize = 16) {
+Image renderWith(int threads, int spp, std::uint64_t seed, int tileSize = 16, bool packets = true) {
   Scene scene = testing::emptyScene(70, 50);
   const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
   testing::addInstance(scene, sphere, Affine{testing::shearMatrix(), {0.0, 0.0, 0.0}}, 1);
@@ -18,6 +19,7 @@ Image renderWith(int threads, int spp, std::uint64_t seed, int tileSize = 16) {
   settings.spp = spp;
   settings.seed = seed;
   settings.tileSize = tileSize;
+  settings.packets = packets;
   Renderer renderer(scene, settings);
   return renderer.render(*ShadingRegistry::builtIn().find("world"));
 }
@@ -28,6 +30,17 @@ TEST(Determinism, SameImageWhateverTheThreadCount) {
   const Image odd = renderWith(2, 4, 42, 7);
   EXPECT_EQ(one.pixels, two.pixels);
   EXPECT_EQ(one.pixels, odd.pixels);
+}
+
+TEST(Determinism, PacketsSeeWhatSingleRaysSee) {
+  const Image packets = renderWith(2, 1, 3, 16, true);
+  const Image single = renderWith(2, 1, 3, 16, false);
+  ASSERT_EQ(packets.pixels.size(), single.pixels.size());
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < packets.pixels.size(); ++k)
+    if (std::abs(packets.pixels[k] - single.pixels[k]) > 1e-5f) ++differing;
+  // Embree's packet and single-ray kernels round alike except, rarely, exactly on an edge.
+  EXPECT_LE(differing, packets.pixels.size() / 1000);
 }
 
 TEST(Determinism, TheSeedChangesTheJitter) {

@@ -42,7 +42,10 @@ struct RenderSettings {
   std::uint64_t seed = 0;
   unsigned aovs = 0;
   int tileSize = 16;
-  bool packets = false;  // primary rays through rtcIntersect8 packets instead of one by one
+  // Primary rays through rtcIntersect8 packets of neighbouring pixels, or one by one. Packets win
+  // on coherent views (bench: showcase 800x600 2.0x, 10,000 instances at 1024x1024 1.5x) and lose
+  // when instances are a few pixels wide (10,000 instances at 256x256: 0.8x).
+  bool packets = true;
   // Optional test on primary-ray hits (back-face culling); shadow rays never use it.
   std::function<HitFilter(const Scene& traced, const std::vector<InstanceTransforms>&)> primaryFilter;
   std::function<void(double fractionDone)> progress;  // called from worker threads
