@@ -41,6 +41,13 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_subdirectory(geometry)
 add_subdirectory(scenes)
 add_subdirectory(renderer)
+if(COVARIANT_SANITIZE)
+  # Instrumented static libraries need the sanitizer runtimes wherever they are linked, in
+  # applications built against the installed package too.
+  foreach(library covariant_geometry covariant_scenes covariant_renderer)
+    target_link_options(${library} INTERFACE -fsanitize=address,undefined)
+  endforeach()
+endif()
 if(COVARIANT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -11,10 +11,16 @@ covariant_add_library(covariant_renderer renderer
   src/shading_tangent.cpp
   src/shading_clip.cpp
   src/shading_flattened.cpp
+  src/validation.cpp
+  src/sample_witness.cpp
+  src/validate_command.cpp
+  src/difference_heat_map.cpp
+  src/shading_benchmark.cpp
   src/renderer.cpp
   src/image_output.cpp
   src/scene_info.cpp
   src/output_file.cpp
+  src/memory_budget.cpp
   src/run_stats.cpp
   src/culling.cpp
   src/cull_filter.cpp
@@ -32,8 +38,11 @@ install(TARGETS covariant EXPORT covariantTargets)
 add_executable(covariant_cli
   app/main.cpp
   app/progress_bar.cpp
+  app/interrupt.cpp
   app/command_render.cpp
   app/command_info.cpp
+  app/resolution_option.cpp
+  app/command_validate.cpp
   app/command_cull.cpp
   app/command_bench.cpp
   app/bench_harness.cpp

@@ -1,3 +1,4 @@
+#include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
 #include <covariant/renderer/run_stats.h>
 #include <covariant/scenes/instance_grid.h>
@@ -30,7 +31,7 @@ int runBench(const BenchCommandOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   // The traversal scene: the one given, or the 10,000-instance anisotropic grid.
   const Scene scene = o.scene.empty() ? makeInstanceGrid(10000, GridTransform::kAnisotropic, 1, 24, 1024, 1024)
-                                      : loadAnyScene(o.scene);
+                                      : loadAnyScene(o.scene, loadLimitsForAvailableMemory());
   std::string plot = o.plot;
   if (plot.empty())
     plot = o.json.empty() ? "bench-scaling.png"

@@ -1,4 +1,5 @@
 #include <covariant/renderer/culling.h>
+#include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
@@ -18,7 +19,7 @@ struct CullOptions {
 };
 
 int runCull(const CullOptions& options) {
-  const Scene scene = loadAnyScene(options.scene);
+  const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
   if (!options.json.empty()) checkWritableTarget(options.json);
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
 

@@ -11,6 +11,7 @@
 #include <new>
 
 #include "commands.h"
+#include "interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   covariant::CommandAction run;
   covariant::addRenderCommand(app, run);
   covariant::addInfoCommand(app, run);
+  covariant::addValidateCommand(app, run);
   covariant::addCullCommand(app, run);
   covariant::addBenchCommand(app, run);
   try {
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  covariant::installInterruptHandler();
   try {
     return run();
   } catch (const covariant::InputError& e) {
@@ -35,7 +38,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const covariant::RenderCancelled& e) {
     std::cerr << "interrupted: nothing was written\n";
-    return 3;
+    return 130;  // 128 + SIGINT, as the shell reports an interrupted command
   } catch (const covariant::ResourceError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 3;

@@ -58,6 +58,8 @@ struct FilterContext {
 
 struct EmbreeDevice::Impl {
   RTCDevice device = nullptr;
+  std::atomic<std::int64_t>* bytes = nullptr;  // EmbreeDevice::bytes_
+  std::atomic<std::int64_t> limit{std::numeric_limits<std::int64_t>::max()};
   std::mutex mutex;
   RTCError firstError = RTC_ERROR_NONE;
   std::string message;
@@ -77,22 +79,37 @@ void onEmbreeError(void* user, RTCError code, const char* text) {
 }
 
 bool onEmbreeMemory(void* user, ssize_t bytes, bool /*post*/) {
-  static_cast<std::atomic<std::int64_t>*>(user)->fetch_add(static_cast<std::int64_t>(bytes));
+  auto* impl = static_cast<EmbreeDevice::Impl*>(user);
+  const auto delta = static_cast<std::int64_t>(bytes);
+  const std::int64_t total = impl->bytes->fetch_add(delta) + delta;
+  // Embree performs no allocation it was refused (and never asks for deallocations), so the
+  // refused bytes are taken back here; it then cancels the build with RTC_ERROR_OUT_OF_MEMORY.
+  if (delta > 0 && total > impl->limit.load()) {
+    impl->bytes->fetch_sub(delta);
+    return false;
+  }
   return true;
 }
 
 }  // namespace
 
-EmbreeDevice::EmbreeDevice(int threads) : impl_(std::make_unique<Impl>()) {
-  const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+EmbreeDevice::EmbreeDevice(int threads)
+    : EmbreeDevice(threads > 0 ? "threads=" + std::to_string(threads) : std::string()) {}
+
+EmbreeDevice::EmbreeDevice(const std::string& config) : impl_(std::make_unique<Impl>()) {
+  impl_->bytes = &bytes_;
   impl_->device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (!impl_->device) {
-    throw EmbreeError(std::string("Embree device creation failed: ") +
+    // Embree 3 keeps no message for a device it failed to create, only the code.
+    throw EmbreeError("Embree device creation failed" +
+                      (config.empty() ? std::string() : " for config \"" + config + "\"") + ": " +
                       errorName(rtcGetDeviceError(nullptr)));
   }
   rtcSetDeviceErrorFunction(impl_->device, onEmbreeError, impl_.get());
-  rtcSetDeviceMemoryMonitorFunction(impl_->device, onEmbreeMemory, &bytes_);
+  rtcSetDeviceMemoryMonitorFunction(impl_->device, onEmbreeMemory, impl_.get());
 }
+
+void EmbreeDevice::setMemoryLimit(std::int64_t bytes) { impl_->limit = bytes; }
 
 EmbreeDevice::~EmbreeDevice() {
   if (impl_ && impl_->device) rtcReleaseDevice(impl_->device);

@@ -2,6 +2,7 @@
 
 #include <covariant/geometry/input_error.h>
 #include <covariant/renderer/camera.h>
+#include <covariant/renderer/memory_budget.h>
 
 #include <algorithm>
 #include <chrono>
@@ -137,6 +138,7 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
                           const Ray& ray, const Hit& hit) {
   SurfacePoint point;
   point.instance = hit.instance;
+  point.primitive = hit.primitive;
   const InstanceTransforms& m = transforms[hit.instance];
   const Prototype& prototype = scene.prototypes[scene.instances[hit.instance].prototype];
   point.pWorld = ray.origin + hit.t * ray.direction;
@@ -181,7 +183,12 @@ Renderer::Renderer(const Scene& scene, RenderSettings settings)
   height_ = settings_.height > 0 ? settings_.height : scene.camera.height;
   if (width_ <= 0 || height_ <= 0) throw InputError("--resolution", "resolution must be positive");
   if (settings_.spp < 1) throw InputError("--spp", "samples per pixel must be at least 1");
+  // Checked before any per-instance allocation: too large a scene is exit 3, not the OOM killer.
+  requireMemory(estimateTracedSceneBytes(scene, false),
+                (scene.path.empty() ? std::string("scene") : scene.path) + ": the Embree scene of " +
+                    std::to_string(scene.instances.size()) + " instances");
   device_ = std::make_unique<EmbreeDevice>(settings_.threads);
+  device_->setMemoryLimit(static_cast<std::int64_t>(std::min<std::uint64_t>(availableMemoryBytes(), INT64_MAX)));
   transforms_ = makeInstanceTransforms(scene);
   stats_.width = width_;
   stats_.height = height_;
@@ -199,6 +206,9 @@ Renderer::Traced& Renderer::traced(bool flattened) {
   if (slot) return *slot;
   auto t = std::make_unique<Traced>();
   if (flattened) {
+    requireMemory(estimateTracedSceneBytes(scene_, true),
+                  (scene_.path.empty() ? std::string("scene") : scene_.path) + ": the flattened scene (" +
+                      std::to_string(scene_.trianglesInstanced()) + " triangles)");
     t->flattenedScene = flattenScene(scene_);
     t->flattenedTransforms = makeInstanceTransforms(t->flattenedScene);
     t->scene = &t->flattenedScene;
@@ -221,6 +231,9 @@ Renderer::Traced& Renderer::traced(bool flattened) {
 std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>& variants) {
   std::vector<std::string> channels = {"R", "G", "B"};
   for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
+  requireMemory(estimateImageBytes(width_, height_, channels.size(), variants.size()),
+                std::to_string(variants.size()) + " image(s) of " + std::to_string(width_) + "x" +
+                    std::to_string(height_) + " pixels and " + std::to_string(channels.size()) + " channels");
   std::vector<Image> images(variants.size(), Image(width_, height_, channels));
 
   double renderSeconds = 0.0;
@@ -287,6 +300,10 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     Ray rays[kPacket], centreRays[kPacket];
     Hit hits[kPacket], centreHits[kPacket];
     for (int j = y0; j < y1; ++j) {
+      if (settings_.cancel && settings_.cancel->load()) {  // a tile of many samples takes long
+        cancelled = true;
+        return;
+      }
       for (int i0 = x0; i0 < x1; i0 += kPacket) {
         const int n = std::min(kPacket, x1 - i0);
         std::fill(sum.begin(), sum.end(), glm::vec3(0.f));

@@ -3,6 +3,7 @@
 #include <covariant/geometry/input_error.h>
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
+#include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/scenes/scene_file.h>
@@ -53,7 +54,7 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   if (options.threads < 0 || options.threads > 1024)
     throw InputError("--threads", "thread count must be between 0 (all cores) and 1024");
 
-  const Scene scene = loadAnyScene(options.scene);
+  const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
   checkTargets(options, registry);
 
   ValidationSettings settings;

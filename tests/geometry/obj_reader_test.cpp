@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -163,14 +164,14 @@ TEST_F(ObjReaderTest, OutOfRangeIndexNamesFileAndLine) {
                                  "f 1 2 9\n"
                                  "f 1 2 3\n");
   const InputError e = expectInputError(path);
-  EXPECT_NE(std::string(e.what()).find(path + ":7"), std::string::npos) << e.what();
-  EXPECT_EQ(e.location(), path + ":7");
+  EXPECT_NE(std::string(e.what()).find(path + ":7:7"), std::string::npos) << e.what();
+  EXPECT_EQ(e.location(), path + ":7:7");  // the column of the bad index
 }
 
 TEST_F(ObjReaderTest, NegativeOutOfRangeIndexNamesFileAndLine) {
   const std::string path = write("negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
   const InputError e = expectInputError(path);
-  EXPECT_NE(std::string(e.what()).find(path + ":4"), std::string::npos) << e.what();
+  EXPECT_EQ(e.location(), path + ":4:9") << e.what();
 }
 
 TEST_F(ObjReaderTest, OutOfRangeNormalIndexNamesFileAndLine) {
@@ -179,7 +180,7 @@ TEST_F(ObjReaderTest, OutOfRangeNormalIndexNamesFileAndLine) {
                                                          "f 1//1 2//1 3//1\n"
                                                          "f 1//1 3//2 4//1\n");
   const InputError e = expectInputError(path);
-  EXPECT_NE(std::string(e.what()).find(path + ":7"), std::string::npos) << e.what();
+  EXPECT_EQ(e.location(), path + ":7:11") << e.what();
 }
 
 // Faces with fewer than three corners are dropped by the parser; they must not shift the line
@@ -193,16 +194,16 @@ TEST_F(ObjReaderTest, LineNumbersSurviveDroppedShortFaces) {
                                  "f 1 2 3\n"
                                  "f 1 2 7\n");
   const InputError e = expectInputError(path);
-  EXPECT_EQ(e.location(), path + ":6") << e.what();
+  EXPECT_EQ(e.location(), path + ":6:7") << e.what();
 }
 
 // Old Mac line endings (CR only) are line breaks for the parser, so for the messages too.
 TEST_F(ObjReaderTest, LineNumbersWithCarriageReturnLineEndings) {
   const std::string cr = write("cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\rf 1 2 8\r");
-  EXPECT_EQ(expectInputError(cr).location(), cr + ":5");
+  EXPECT_EQ(expectInputError(cr).location(), cr + ":5:7");
   const std::string crlf =
       write("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\nf 1 2 8\r\n");
-  EXPECT_EQ(expectInputError(crlf).location(), crlf + ":5");
+  EXPECT_EQ(expectInputError(crlf).location(), crlf + ":5:7");
   // And they parse normally otherwise.
   const std::string good = write("good_cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r");
   EXPECT_EQ(readObj(good).mesh.triangleCount(), 1u);
@@ -211,7 +212,8 @@ TEST_F(ObjReaderTest, LineNumbersWithCarriageReturnLineEndings) {
 TEST_F(ObjReaderTest, ZeroIndexIsAnInputError) {
   const std::string path = write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
   const InputError e = expectInputError(path);
-  EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  EXPECT_EQ(e.location(), path + ":4:3") << e.what();
+  EXPECT_NE(std::string(e.what()).find("start at 1"), std::string::npos) << e.what();
 }
 
 TEST_F(ObjReaderTest, MissingFileIsAnInputError) {
@@ -268,13 +270,75 @@ TEST_F(ObjReaderTest, ShapesAndGroupsAreMerged) {
                                                    "f 2 3 4\n"
                                                    "f 1 2 4 9\n");
   // The last face is out of range: the line count must follow faces across shapes.
-  EXPECT_EQ(expectInputError(path).location(), path + ":12");
+  EXPECT_EQ(expectInputError(path).location(), path + ":12:9");
   const std::string good = write("groups_ok.obj", std::string(kUnitSquare) +
                                                       "o first\nf 1 2 3\ng second\nf 1 3 4\n"
                                                       "o third\nf 2 3 4\n");
   const TriangleMesh mesh = readObj(good).mesh;
   EXPECT_EQ(mesh.triangleCount(), 3u);
   EXPECT_EQ(mesh.positions.size(), 4u);  // shared positions stay shared across shapes
+}
+
+// tinyobjloader reads indices with atoi: an overflowing index would wrap into a valid-looking
+// relative one, and "1.5" would silently read as 1.
+TEST_F(ObjReaderTest, MalformedIndicesNameLineAndColumn) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
+  const struct {
+    const char* face;
+    const char* column;
+    const char* words;
+  } cases[] = {
+      {"f 1 2 99999999999999999999", ":6:7", "out of range"},
+      {"f 1 2 -2147483649", ":6:7", "out of range"},
+      {"f 1 2 1.5", ":6:7", "expected a vertex index"},
+      {"f 1 2 x", ":6:7", "expected a vertex index"},
+      {"f 1 2 3//0", ":6:10", "normal index 0"},
+      {"f 1 2 3//2", ":6:10", "normal index 2 is out of range"},
+      {"f 1 2 3/9", ":6:9", "texture coordinate index 9"},
+      {"f 1 2 3/", ":6:9", "expected a texture coordinate index"},
+      {"f 1 2 3/1/1/1", ":6:13", "at most three indices"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.face);
+    const std::string path = write("bad.obj", tri + "vt 0 0\n" + c.face + "\n");
+    const InputError e = expectInputError(path);
+    EXPECT_EQ(e.location(), path + c.column) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ObjReaderTest, CoordinatesMustBeFiniteSinglePrecisionNumbers) {
+  for (const char* vertex : {"v 1e39 0 0", "v 0 nan 0", "v 0 0 inf", "v 0 0x10 0", "v 1 2"}) {
+    SCOPED_TRACE(vertex);
+    const std::string path =
+        write("coords.obj", std::string("v 0 0 0\nv 1 0 0\n") + vertex + "\nf 1 2 3\n");
+    const InputError e = expectInputError(path);
+    EXPECT_EQ(e.location().rfind(path + ":3:", 0), 0u) << e.what();
+  }
+  const std::string normal =
+      write("normal.obj", std::string(kUnitSquare) + "vn 0 0 1e300\nf 1//1 2//1 3//1\n");
+  EXPECT_EQ(expectInputError(normal).location(), normal + ":5:8");
+}
+
+TEST_F(ObjReaderTest, FaceWithMoreCornersThanTheParserCountsIsAnInputError) {
+  // tinyobjloader keeps a face's corner count in a byte: 256 corners would read as 0.
+  std::string text;
+  for (int k = 0; k < 256; ++k)
+    text += "v " + std::to_string(std::cos(k * 0.0245)) + " " +
+            std::to_string(std::sin(k * 0.0245)) + " 0\n";
+  std::string face = "f";
+  for (int k = 1; k <= 256; ++k) face += " " + std::to_string(k);
+  const std::string path = write("big_face.obj", text + face + "\n");
+  EXPECT_EQ(expectInputError(path).location(), path + ":257:3");
+  // 255 corners are fine: a fan of 253 triangles.
+  face = "f";
+  for (int k = 1; k <= 255; ++k) face += " " + std::to_string(k);
+  EXPECT_EQ(readObj(write("fan.obj", text + face + "\n")).mesh.triangleCount(), 253u);
+}
+
+TEST_F(ObjReaderTest, ForwardReferencesAndRelativeIndicesAreAccepted) {
+  const std::string path = write("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+  EXPECT_EQ(readObj(path).mesh.triangleCount(), 2u);
 }
 
 }  // namespace

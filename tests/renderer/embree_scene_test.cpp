@@ -1,5 +1,7 @@
 #include <covariant/renderer/embree_scene.h>
 
+#include <covariant/geometry/input_error.h>
+
 #include <gtest/gtest.h>
 
 #include "test_scenes.h"
@@ -90,19 +92,37 @@ TEST(EmbreeScene, FlattenedModeReportsInstanceIndices) {
   EXPECT_LT(hit.ngObject.z, 0.f);
 }
 
-TEST(EmbreeDevice, ErrorsBecomeExceptions) {
+TEST(EmbreeDevice, ARefusedConfigIsAnEmbreeErrorNamingIt) {
+  try {
+    EmbreeDevice device(std::string("threads=lots"));
+    FAIL() << "Embree accepted the config threads=lots";
+  } catch (const EmbreeError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads=lots"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Embree"), std::string::npos) << e.what();
+  }
+}
+
+// A build that Embree cancels reports through the device error callback; the exception carries
+// Embree's own message, and the device works again afterwards.
+TEST(EmbreeDevice, CallbackErrorsBecomeExceptionsWithEmbreesMessage) {
   Scene scene = testing::emptyScene();
-  Prototype broken;  // a mesh with no vertices but a triangle: Embree rejects the commit
-  broken.mesh.triangles.push_back({0, 1, 2});
-  scene.prototypes.push_back(broken);
-  testing::addInstance(scene, 0, Affine{});
+  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(64, 32));
+  for (int k = 0; k < 50; ++k)
+    testing::addInstance(scene, sphere, translation({3.0 * k, 0.0, 10.0}));
   EmbreeDevice device;
+  device.setMemoryLimit(4096);
   try {
     EmbreeScene embree(device, scene);
-    SUCCEED() << "Embree accepted the broken mesh (no error to report)";
-  } catch (const EmbreeError& e) {
-    EXPECT_NE(std::string(e.what()).find("Embree"), std::string::npos);
+    FAIL() << "Embree built the scene within 4 KiB";
+  } catch (const ResourceError& e) {
+    EXPECT_NE(std::string(e.what()).find("Embree out of memory: memory monitor forced termination"),
+              std::string::npos)
+        << e.what();
   }
+  device.setMemoryLimit(std::numeric_limits<std::int64_t>::max());
+  EmbreeScene embree(device, scene);
+  Ray ray;
+  EXPECT_TRUE(embree.intersect(ray).valid());
 }
 
 }  // namespace

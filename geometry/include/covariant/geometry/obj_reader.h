@@ -12,8 +12,12 @@ struct ObjReadResult {
 
 // Reads a Wavefront OBJ through tinyobjloader; polygons are triangulated, every shape is merged
 // into one mesh, and vertex normals are kept when every face corner has one. Throws InputError
-// naming the file (and the line where tinyobjloader says it) for missing or unreadable files,
-// indices out of range, or a mesh with no triangles.
+// naming the file for missing or unreadable files and a mesh with no triangles, and FILE:LINE:COL
+// for malformed statements: indices that are zero, out of range or not integers, coordinates
+// that are not finite single-precision numbers, faces of more than 255 corners.
 ObjReadResult readObj(const std::string& path);
+
+// Same, from text already in memory; `path` names it in messages.
+ObjReadResult readObjFromString(const std::string& text, const std::string& path);
 
 }  // namespace covariant

@@ -48,12 +48,18 @@ class EmbreeDevice {
  public:
   // `threads` 0 lets Embree use every core; builds follow the TBB arena of the caller anyway.
   explicit EmbreeDevice(int threads = 0);
+  // `config` goes to rtcNewDevice as written ("threads=2,verbose=1"); a device Embree refuses is
+  // an EmbreeError naming the config.
+  explicit EmbreeDevice(const std::string& config);
   ~EmbreeDevice();
   EmbreeDevice(const EmbreeDevice&) = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;
 
   // Bytes Embree holds right now, from its memory monitor callback.
   std::int64_t bytesInUse() const { return bytes_.load(); }
+  // Embree allocations that would take bytesInUse() beyond `bytes` are refused: the build in
+  // progress fails with RTC_ERROR_OUT_OF_MEMORY, thrown by throwIfError as ResourceError.
+  void setMemoryLimit(std::int64_t bytes);
   // Throws EmbreeError if an Embree call since the last check reported an error.
   void throwIfError();
 

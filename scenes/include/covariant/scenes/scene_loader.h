@@ -1,6 +1,8 @@
 #pragma once
 
 #include <covariant/scenes/scene.h>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 namespace covariant {
@@ -10,6 +12,10 @@ namespace covariant {
 struct LoadLimits {
   std::size_t maxInstances = 50'000'000;
   double maxConditionNumber = 1e8;  // larger is treated as singular
+  // Memory loading may use, by estimate (the parsed document, the instances, the meshes); a
+  // scene that needs more fails with ResourceError before allocating. The command sets it to
+  // what the machine has available (covariant/renderer/memory_budget.h); hosts should too.
+  std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max();
 };
 
 // Loads a scene file v1 (SPEC). Throws InputError with FILE:LINE:COL for malformed JSON and with
