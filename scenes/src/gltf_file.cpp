@@ -14,6 +14,7 @@
 
 #include "gltf_document_check.h"
 #include "gltf_uri.h"
+#include "text_location.h"
 
 namespace covariant {
 
@@ -150,21 +151,6 @@ std::string buildGlb(std::string json, std::string bin, const std::string& file)
     out += bin;
   }
   return out;
-}
-
-// FILE:LINE:COL of byte `offset` (0-based); the column counts UTF-8 code points from 1.
-std::string textLocation(const std::string& file, const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1, lineStart = 0;
-  for (std::size_t i = 0; i < offset; ++i)
-    if (text[i] == '\n') {
-      ++line;
-      lineStart = i + 1;
-    }
-  std::size_t column = 1;
-  for (std::size_t i = lineStart; i < offset; ++i)
-    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
-  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
 // Where parsing fails, by a second pass over the text: json::parse reports a number overflow

@@ -23,6 +23,7 @@
 #include <string_view>
 #include <unordered_map>
 #include <utility>
+#include "text_location.h"
 
 namespace covariant {
 
@@ -82,22 +83,6 @@ std::string joinKeys(std::initializer_list<std::string_view> keys) {
 std::string locationOf(const std::string& file, const std::string& pointer) {
   if (file.empty()) return pointer;
   return pointer.empty() ? file : file + ": " + pointer;
-}
-
-// FILE:LINE:COL of byte `offset` (0-based); the column counts UTF-8 code points from 1.
-std::string textLocation(const std::string& file, const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1, lineStart = 0;
-  for (std::size_t i = 0; i < offset; ++i)
-    if (text[i] == '\n') {
-      ++line;
-      lineStart = i + 1;
-    }
-  std::size_t column = 1;
-  for (std::size_t i = lineStart; i < offset; ++i)
-    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
-  return (file.empty() ? std::string("<string>") : file) + ":" + std::to_string(line) + ":" +
-         std::to_string(column);
 }
 
 // nlohmann's text repeats its own position; keep only the description.
