@@ -2,13 +2,13 @@
 
 // Runs the `covariant` command as a user would and captures its exit code and output.
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace covariant::testing {
 
@@ -23,11 +23,13 @@ inline std::string slurp(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// `args` is passed to the shell as written: quote paths with spaces yourself.
-inline CliResult runCli(const std::string& args, const std::filesystem::path& scratch) {
+// `args` is passed to the shell as written: quote paths with spaces yourself. `runner`, when
+// given, goes before the command (`setpriv ... --`); the redirections stay the caller's.
+inline CliResult runCli(const std::string& args, const std::filesystem::path& scratch,
+                        const std::string& runner = "") {
   const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + COVARIANT_CLI + "' " + args + " >'" + out.string() +
-                              "' 2>'" + err.string() + "' </dev/null";
+  const std::string command = runner + (runner.empty() ? "" : " ") + "'" + COVARIANT_CLI + "' " +
+                              args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(command.c_str());
   CliResult result;
   result.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -42,7 +44,8 @@ inline CliResult runCli(const std::string& args, const std::filesystem::path& sc
 struct ScratchFolder {
   std::filesystem::path path;
   explicit ScratchFolder(const std::string& name) {
-    path = std::filesystem::temp_directory_path() / ("covariant_" + name + "_" + std::to_string(::getpid()));
+    path = std::filesystem::temp_directory_path() /
+           ("covariant_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }

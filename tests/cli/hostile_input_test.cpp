@@ -3,11 +3,11 @@
 // says, with a message naming the file and the place, no crash, and the output folder exactly
 // as it was.
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -177,20 +177,37 @@ std::string describe(const Snapshot& before, const Snapshot& after) {
   return out;
 }
 
-// Mode 000 stops reads and 555 stops writes unless the process may override permissions.
-bool canRead(const fs::path& p) {
-  const int fd = ::open(p.c_str(), O_RDONLY);
-  if (fd >= 0) ::close(fd);
-  return fd >= 0;
+// Mode 000 stops reads and 555 stops writes unless the process may override permissions, as
+// root may. As root the permission cases therefore run the command as `nobody` (setpriv, from
+// util-linux), so that they are tested where CI runs them; `runner` is that prefix.
+constexpr unsigned kNobody = 65534;
+const std::string kAsNobody = "setpriv --reuid=65534 --regid=65534 --clear-groups --";
+
+bool succeeds(const std::string& command) {
+  return std::system((command + " >/dev/null 2>&1").c_str()) == 0;
 }
 
-bool canCreateIn(const fs::path& folder) {
-  const fs::path probe = folder / ".probe";
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-  if (fd < 0) return false;
-  ::close(fd);
-  fs::remove(probe);
-  return true;
+bool canRead(const fs::path& p, const std::string& runner) {
+  return succeeds(runner + " test -r " + shellQuoted(p.string()));
+}
+
+bool canCreateIn(const fs::path& folder, const std::string& runner) {
+  return succeeds(runner + " test -w " + shellQuoted(folder.string()));
+}
+
+// The prefix the permission cases run under, or why they cannot run here.
+struct Runner {
+  std::string prefix;
+  std::string skipReason;
+};
+
+Runner permissionRunner(const fs::path& caseFolder) {
+  if (::geteuid() != 0) return {};
+  if (!succeeds(kAsNobody + " '" + COVARIANT_CLI + "' --version"))
+    return {"", "running as root, and `" + kAsNobody + "` cannot run " + COVARIANT_CLI};
+  if (!canRead(caseFolder, kAsNobody))
+    return {"", "running as root, and nobody cannot read " + caseFolder.string()};
+  return {kAsNobody, ""};
 }
 
 class HostileInput : public ::testing::TestWithParam<std::string> {};
@@ -218,6 +235,20 @@ TEST_P(HostileInput, Case) {
   // The output path: run once without a file there and once with one that must survive.
   const fs::path output = out / c.output;
 
+  std::string runner;  // empty, or the prefix that drops root for the permission cases
+  const bool permissionCase = std::any_of(c.prepare.begin(), c.prepare.end(), [](const auto& s) {
+    return !s.empty() && (s[0] == "unreadable" || s[0] == "readonly");
+  });
+  if (permissionCase) {
+    const Runner r = permissionRunner(folder);
+    if (!r.skipReason.empty()) GTEST_SKIP() << r.skipReason;
+    runner = r.prefix;
+    // The output folder belongs to whoever runs the command, as a user's own folder would.
+    if (!runner.empty()) {
+      ASSERT_EQ(::chown(out.c_str(), kNobody, kNobody), 0) << out;
+    }
+  }
+
   std::vector<fs::path> restore;  // modes to undo, so that the scratch folder can be removed
   for (const auto& step : c.prepare) {
     ASSERT_EQ(step.size(), 2u) << "prepare: takes an action and a path";
@@ -227,17 +258,21 @@ TEST_P(HostileInput, Case) {
     } else if (step[0] == "unreadable") {
       fs::permissions(target, fs::perms::none);
       restore.push_back(target);
-      if (canRead(target)) {
+      if (canRead(target, runner)) {
         fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write);
-        GTEST_SKIP() << "running as root (or with CAP_DAC_OVERRIDE): mode 000 does not stop reads";
+        GTEST_SKIP() << "this process may override file modes (CAP_DAC_OVERRIDE): mode 000 does "
+                        "not stop reads";
       }
     } else if (step[0] == "readonly") {
       fs::create_directories(target);
-      fs::permissions(target, fs::perms::owner_read | fs::perms::owner_exec);
+      fs::permissions(target, fs::perms::owner_read | fs::perms::owner_exec |
+                                  fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
       restore.push_back(target);
-      if (canCreateIn(target)) {
+      if (canCreateIn(target, runner)) {
         fs::permissions(target, fs::perms::owner_all);
-        GTEST_SKIP() << "running as root (or with CAP_DAC_OVERRIDE): mode 555 does not stop writes";
+        GTEST_SKIP() << "this process may override file modes (CAP_DAC_OVERRIDE): mode 555 does "
+                        "not stop writes";
       }
     } else {
       FAIL() << "unknown prepare: action '" << step[0] << "'";
@@ -267,7 +302,7 @@ TEST_P(HostileInput, Case) {
     if (c.command == "render") command += " -o " + shellQuoted(output.string());
     for (const std::string& a : c.args) command += " " + shellQuoted(a);
     const Snapshot before = snapshot(out);
-    const CliResult r = runCli(command, capture);
+    const CliResult r = runCli(command, capture, runner);
     EXPECT_EQ(r.code, c.exit) << "stderr: " << r.err;
     for (const char* crash : {"Sanitizer", "runtime error:", "terminate called", "Assertion"})
       EXPECT_EQ(r.err.find(crash), std::string::npos) << r.err;

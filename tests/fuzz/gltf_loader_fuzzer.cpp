@@ -1,0 +1,77 @@
+// libFuzzer target: the glTF importer (covariant's GLB and document checks, then tinygltf) on
+// arbitrary bytes. importGltf reads a file, so each input is written to one file in a private
+// temporary folder first: `.glb` when it starts with the GLB magic, `.gltf` otherwise. Every
+// input must import or throw InputError / ResourceError; whatever is imported must be usable:
+// every instance names an existing prototype and material, every triangle existing vertices.
+// The limits keep one input cheap.
+
+#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/gltf_loader.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+// One folder per fuzzing process (libFuzzer's -fork/-jobs run several), under TMPDIR.
+const std::string& scratchFolder() {
+  static const std::string folder = [] {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/covariant_gltf_fuzz_XXXXXX";
+    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
+    return pattern;
+  }();
+  return folder;
+}
+
+void checkImport(const covariant::GltfImport& model) {
+  for (const covariant::Prototype& p : model.prototypes) {
+    const covariant::TriangleMesh& mesh = p.mesh;
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) std::abort();
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (t[k] >= mesh.positions.size()) std::abort();
+    for (const auto& v : mesh.positions)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) std::abort();
+  }
+  for (const covariant::Instance& i : model.instances)
+    if (i.prototype >= model.prototypes.size() || i.material >= model.materials.size())
+      std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const covariant::LoadLimits limits = [] {
+    covariant::LoadLimits l;
+    l.maxInstances = 100'000;
+    l.maxBytes = std::uint64_t{32} << 20;
+    return l;
+  }();
+  static const covariant::GltfLimits gltfLimits = [] {
+    covariant::GltfLimits l;
+    l.maxFileBytes = std::uint64_t{1} << 20;
+    l.maxBufferBytes = std::uint64_t{16} << 20;
+    l.maxTotalBufferBytes = std::uint64_t{32} << 20;
+    return l;
+  }();
+  const bool glb = size >= 4 && std::string(reinterpret_cast<const char*>(data), 4) == "glTF";
+  const std::string path = scratchFolder() + (glb ? "/input.glb" : "/input.gltf");
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    if (!out) std::abort();
+  }
+  try {
+    checkImport(covariant::importGltf(path, limits, gltfLimits));
+  } catch (const covariant::InputError&) {
+  } catch (const covariant::ResourceError&) {
+  }
+  return 0;
+}
