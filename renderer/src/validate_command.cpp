@@ -25,10 +25,21 @@ std::string heatMapPath(const std::string& folder, const std::string& name) {
   return (fs::path(folder) / (name + "-diff.png")).string();
 }
 
+// True when --json names a file directly inside an --out-dir that does not exist yet: the
+// folder is created before the report is written, so the report cannot be checked on its own.
+bool jsonInNewOutDir(const ValidateOptions& options) {
+  if (options.json.empty() || options.outDir.empty()) return false;
+  std::error_code ec;
+  if (fs::exists(options.outDir, ec)) return false;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(options.outDir), ec);
+  const fs::path parent = fs::weakly_canonical(fs::absolute(options.json).parent_path(), ec);
+  return !ec && folder == parent;
+}
+
 // Every file the command will write, checked before any rendering. The output folder may be
 // new (it is created after rendering), but then its parent must be a writable folder.
 void checkTargets(const ValidateOptions& options, const ShadingRegistry& registry) {
-  if (!options.json.empty()) checkWritableTarget(options.json);
+  if (!options.json.empty() && !jsonInNewOutDir(options)) checkWritableTarget(options.json);
   if (options.outDir.empty()) return;
   std::error_code ec;
   if (!fs::exists(options.outDir, ec)) {
@@ -73,9 +84,9 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   std::fputs(validationTable(report).c_str(), out);
   std::fflush(out);
 
+  if (!options.outDir.empty()) fs::create_directories(options.outDir);
   if (!options.json.empty()) writeFileAtomically(options.json, validationJson(report));
   if (!options.outDir.empty()) {
-    fs::create_directories(options.outDir);
     std::size_t reference = 0;
     for (std::size_t v = 0; v < report.images.size(); ++v) {
       writeImage(report.images[v], imagePath(options.outDir, report.imageNames[v]));

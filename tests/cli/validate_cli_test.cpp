@@ -91,6 +91,30 @@ TEST(ValidateCli, WritesEveryVariantImageAndHeatMap) {
   EXPECT_NE(r.out.find("may-differ"), std::string::npos);  // shear: the naive variants
 }
 
+// The report may go into the image folder that the same run creates.
+TEST(ValidateCli, JsonInsideANewOutDirIsWritten) {
+  ScratchFolder scratch("validate_json_in_out_dir");
+  const fs::path dir = scratch.path / "new";
+  const auto r = runCli("validate '" + scenePath("rigid.json").string() +
+                            "' --resolution 32x24 --quiet --out-dir '" + dir.string() +
+                            "' --json '" + (dir / "report.json").string() + "'",
+                        scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "world.png"));
+  const nlohmann::json report = nlohmann::json::parse(testing::slurp(dir / "report.json"));
+  EXPECT_EQ(report.at("scene").get<std::string>(), scenePath("rigid.json").string());
+
+  // Anywhere else inside a missing folder is still refused before rendering.
+  const auto bad =
+      runCli("validate '" + scenePath("rigid.json").string() +
+                 "' --resolution 32x24 --quiet --out-dir '" + (scratch.path / "a").string() +
+                 "' --json '" + (scratch.path / "b" / "report.json").string() + "'",
+             scratch.path);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("output folder"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(scratch.path / "a"));
+}
+
 TEST(ValidateCli, ExplicitToleranceIsUsedAndTooSmallOneFails) {
   ScratchFolder scratch("validate_tolerance");
   const fs::path json = scratch.path / "r.json";
