@@ -35,7 +35,7 @@ struct Case {
   std::vector<std::string> args;
   int exit = -1;
   std::string stderrPattern, stdoutPattern;
-  std::string output = "out.png";
+  std::string output;  // default: out.png for render, out.json for validate, cull and bench
   std::vector<std::vector<std::string>> prepare;
   std::vector<std::string> generate;
 };
@@ -83,6 +83,10 @@ Case readCase(const std::string& name) {
     else
       ADD_FAILURE() << name << ".case:" << number << ": unknown key '" << key << "'";
   }
+  static const std::vector<std::string> kCommands = {"render", "info", "validate", "cull", "bench"};
+  if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
+    ADD_FAILURE() << name << ".case: unknown command '" << c.command << "'";
+  if (c.output.empty()) c.output = c.command == "render" ? "out.png" : "out.json";
   if (c.exit < 0) ADD_FAILURE() << name << ".case: no exit code";
   if (c.exit != 0 && c.stderrPattern.empty()) ADD_FAILURE() << name << ".case: no stderr pattern";
   return c;
@@ -219,12 +223,13 @@ TEST_P(HostileInput, Case) {
   const fs::path folder = scratch.path / "case", out = scratch.path / "case" / "out";
   fs::create_directories(out);
 
-  // The case's files, and the scene it names if that is a shared one.
+  // The case's files, and the scene it names (with that scene's own files) if it is another's.
+  const std::string sceneStem = fs::path(c.scene).stem().string();
   for (const auto& entry : fs::directory_iterator(kCorpus)) {
     const std::string file = entry.path().filename().string();
-    if ((file.rfind(c.name + ".", 0) == 0 && entry.path().extension() != ".case") ||
-        file == c.scene)
-      fs::copy_file(entry.path(), folder / file);
+    if (entry.path().extension() == ".case") continue;
+    if (file.rfind(c.name + ".", 0) == 0 || file.rfind(sceneStem + ".", 0) == 0)
+      fs::copy_file(entry.path(), folder / file, fs::copy_options::skip_existing);
   }
   if (!c.generate.empty()) {
     const std::string text = generateScene(c.generate);
@@ -286,6 +291,7 @@ TEST_P(HostileInput, Case) {
     }
   } restoreModes{restore};
 
+  const bool writesJson = c.command == "validate" || c.command == "cull" || c.command == "bench";
   const fs::path capture = scratch.path / "capture";
   fs::create_directories(capture);
   for (const bool present : {false, true}) {
@@ -300,6 +306,7 @@ TEST_P(HostileInput, Case) {
     }
     std::string command = c.command + " " + shellQuoted((folder / c.scene).string());
     if (c.command == "render") command += " -o " + shellQuoted(output.string());
+    if (writesJson) command += " --json " + shellQuoted(output.string());
     for (const std::string& a : c.args) command += " " + shellQuoted(a);
     const Snapshot before = snapshot(out);
     const CliResult r = runCli(command, capture, runner);
@@ -319,9 +326,9 @@ TEST_P(HostileInput, Case) {
     const Snapshot after = snapshot(out);
     if (c.exit != 0) {
       EXPECT_EQ(before, after) << "the output folder changed:\n" << describe(before, after);
-    } else if (c.command == "render") {
-      EXPECT_TRUE(fs::is_regular_file(output)) << "the render wrote no image";
-      EXPECT_NE(testing::slurp(output), kPrecious) << "the render did not replace the old file";
+    } else if (c.command == "render" || writesJson) {
+      EXPECT_TRUE(fs::is_regular_file(output)) << "the command wrote no output";
+      EXPECT_NE(testing::slurp(output), kPrecious) << "the command did not replace the old file";
       std::error_code ec;
       fs::remove(output, ec);
     }
@@ -342,9 +349,10 @@ INSTANTIATE_TEST_SUITE_P(Corpus, HostileInput, ::testing::ValuesIn(corpusCases()
 TEST(HostileInputCorpus, CoversTheIssueList) {
   const auto names = corpusCases();
   EXPECT_GE(names.size(), 60u);
-  for (const char* prefix : {"json_", "type_", "unknown_key_", "number_overflow", "nan_",
-                             "resolution_", "cli_resolution_", "cli_spp_", "matrix_", "scale_",
-                             "obj_", "scene_", "output_", "nest_", "resources_", "gltf_"})
+  for (const char* prefix :
+       {"json_", "type_", "unknown_key_", "number_overflow", "nan_", "resolution_",
+        "cli_resolution_", "cli_spp_", "matrix_", "scale_", "obj_", "scene_", "output_", "nest_",
+        "resources_", "gltf_", "validate_", "cull_", "bench_"})
     EXPECT_TRUE(std::any_of(names.begin(), names.end(), [&](const std::string& n) {
       return n.rfind(prefix, 0) == 0;
     })) << prefix;
