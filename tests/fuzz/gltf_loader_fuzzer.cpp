@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -24,7 +25,10 @@ const std::string& scratchFolder() {
   static const std::string folder = [] {
     const char* tmp = std::getenv("TMPDIR");
     std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/covariant_gltf_fuzz_XXXXXX";
-    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      std::perror("gltf_loader_fuzzer: cannot create its temporary folder");
+      std::abort();
+    }
     return pattern;
   }();
   return folder;
@@ -66,7 +70,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-    if (!out) std::abort();
+    if (!out) {
+      std::fprintf(stderr, "gltf_loader_fuzzer: cannot write %s (the harness, not the importer)\n",
+                   path.c_str());
+      std::abort();
+    }
   }
   try {
     checkImport(covariant::importGltf(path, limits, gltfLimits));
