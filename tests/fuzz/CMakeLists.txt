@@ -6,4 +6,4 @@ foreach(target scene_loader_fuzzer gltf_loader_fuzzer obj_reader_fuzzer)
 endforeach()
 target_link_libraries(scene_loader_fuzzer PRIVATE covariant_scenes)
 target_link_libraries(gltf_loader_fuzzer PRIVATE covariant_scenes)
-target_link_libraries(obj_reader_fuzzer PRIVATE covariant_geometry)
+target_link_libraries(obj_reader_fuzzer PRIVATE covariant_scenes)  # fuzz_checks.h

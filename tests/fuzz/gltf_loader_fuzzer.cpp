@@ -2,13 +2,12 @@
 // arbitrary bytes. importGltf reads a file, so each input is written to one file in a private
 // temporary folder first: `.glb` when it starts with the GLB magic, `.gltf` otherwise. Every
 // input must import or throw InputError / ResourceError; whatever is imported must be usable:
-// every instance names an existing prototype and material, every triangle existing vertices.
-// The limits keep one input cheap.
+// every instance names an existing prototype and material, every mesh is valid. The limits keep
+// one input cheap.
 
 #include <covariant/geometry/input_error.h>
 #include <covariant/scenes/gltf_loader.h>
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +16,8 @@
 #include <string>
 
 #include <unistd.h>
+
+#include "fuzz_checks.h"
 
 namespace {
 
@@ -34,30 +35,9 @@ const std::string& scratchFolder() {
   return folder;
 }
 
-void checkImport(const covariant::GltfImport& model) {
-  for (const covariant::Prototype& p : model.prototypes) {
-    const covariant::TriangleMesh& mesh = p.mesh;
-    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) std::abort();
-    for (const auto& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k)
-        if (t[k] >= mesh.positions.size()) std::abort();
-    for (const auto& v : mesh.positions)
-      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) std::abort();
-  }
-  for (const covariant::Instance& i : model.instances)
-    if (i.prototype >= model.prototypes.size() || i.material >= model.materials.size())
-      std::abort();
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const covariant::LoadLimits limits = [] {
-    covariant::LoadLimits l;
-    l.maxInstances = 100'000;
-    l.maxBytes = std::uint64_t{32} << 20;
-    return l;
-  }();
   static const covariant::GltfLimits gltfLimits = [] {
     covariant::GltfLimits l;
     l.maxFileBytes = std::uint64_t{1} << 20;
@@ -77,7 +57,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   try {
-    checkImport(covariant::importGltf(path, limits, gltfLimits));
+    const covariant::GltfImport model =
+        covariant::importGltf(path, covariant::fuzz::loadLimits(), gltfLimits);
+    covariant::fuzz::checkModel(model);
+    if (model.camera) covariant::fuzz::checkCamera(*model.camera);
   } catch (const covariant::InputError&) {
   } catch (const covariant::ResourceError&) {
   }
