@@ -51,6 +51,7 @@ int runRender(const RenderOptions& options) {
   settings.spp = options.spp;
   settings.threads = options.threads;
   settings.seed = options.seed;
+  installInterruptHandler();
   settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   settings.aovs = parseAovList(options.aov);
   if (!options.cull.empty()) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "progress_bar.h"
 #include "resolution_option.h"
 
@@ -27,6 +28,8 @@ int runValidate(ValidateCliOptions& options) {
       progress.update(f);
       if (f >= 1.0) progress.finish();
     };
+  installInterruptHandler();
+  options.validate.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   return runValidateCommand(options.validate, registry, stdout);
 }

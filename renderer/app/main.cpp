@@ -11,7 +11,6 @@
 #include <new>
 
 #include "commands.h"
-#include "interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
@@ -30,7 +29,6 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  covariant::installInterruptHandler();
   try {
     return run();
   } catch (const covariant::InputError& e) {

@@ -75,6 +75,7 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   settings.render.width = options.width;
   settings.render.height = options.height;
   settings.render.progress = options.progress;
+  settings.render.cancel = options.cancel;
   const ValidationReport report = validateShading(scene, registry, settings);
 
   if (!options.quiet)

@@ -1,5 +1,6 @@
-// Ctrl-C during a long render: the command stops promptly, exits 130, leaves no temporary file
-// behind, and the image an earlier render left at the output path is untouched.
+// Ctrl-C during a long render or validate: the command stops promptly, exits 130, leaves no
+// temporary file behind, and what an earlier run left at the output paths is untouched. The
+// commands that do not poll (bench here) are ended by SIGINT at once, writing nothing.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <string>
@@ -73,6 +75,40 @@ struct ChildGuard {
   }
 };
 
+// Starts the command with stdin and stdout on /dev/null and stderr into `err`.
+pid_t spawnCli(std::vector<std::string> args, const fs::path& err) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  args.insert(args.begin(), COVARIANT_CLI);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t child = 0;
+  const int failed = posix_spawn(&child, COVARIANT_CLI, &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  return failed ? -1 : child;
+}
+
+// Waits until worker threads run (building or rendering), at most two minutes.
+void waitForWorkers(pid_t child, bool handler) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!((!handler || catchesSigint(child)) && threadCount(child) > 1) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+std::vector<std::string> folderListing(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 TEST(Interrupt, SigintStopsTheRenderWithoutWritingAnything) {
   ScratchFolder scratch("interrupt");
   const fs::path scene = scratch.write("long.json", kLongScene);
@@ -82,28 +118,14 @@ TEST(Interrupt, SigintStopsTheRenderWithoutWritingAnything) {
   const std::string earlier = "an earlier render";
   std::ofstream(image, std::ios::binary) << earlier;
 
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  std::vector<std::string> args = {COVARIANT_CLI,  "render", scene.string(), "-o",
-                                   image.string(), "--spp",  "256"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t child = 0;
-  ASSERT_EQ(posix_spawn(&child, COVARIANT_CLI, &files, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&files);
+  const pid_t child =
+      spawnCli({"render", scene.string(), "-o", image.string(), "--spp", "256"}, err);
+  ASSERT_GT(child, 0);
   ChildGuard guard{child};
 
   // Interrupt once the handler is installed and worker threads run (building or rendering);
   // before the handler, SIGINT would simply kill the process, which proves nothing.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!(catchesSigint(child) && threadCount(child) > 1) &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  waitForWorkers(child, true);
   ASSERT_TRUE(catchesSigint(child)) << "the command installs no SIGINT handler";
   kill(child, SIGINT);
 
@@ -115,10 +137,59 @@ TEST(Interrupt, SigintStopsTheRenderWithoutWritingAnything) {
   EXPECT_EQ(code, 130) << message;
   EXPECT_NE(message.find("interrupted: nothing was written"), std::string::npos) << message;
   EXPECT_EQ(testing::slurp(image), earlier);
-  std::vector<std::string> left;
-  for (const auto& entry : fs::directory_iterator(out))
-    left.push_back(entry.path().filename().string());
-  EXPECT_EQ(left, std::vector<std::string>{"long.png"}) << "a temporary file was left behind";
+  EXPECT_EQ(folderListing(out), std::vector<std::string>{"long.png"})
+      << "a temporary file was left behind";
+}
+
+// validate renders nine images of the same rays: Ctrl-C must stop it too, before the report and
+// the image folder are written.
+TEST(Interrupt, SigintStopsValidateWithoutWritingAnything) {
+  ScratchFolder scratch("interrupt_validate");
+  const fs::path scene = scratch.write("long.json", kLongScene);
+  const fs::path out = scratch.path / "out";
+  fs::create_directories(out);
+  const fs::path report = out / "report.json", err = scratch.path / "stderr.txt";
+  const std::string earlier = "an earlier report";
+  std::ofstream(report, std::ios::binary) << earlier;
+
+  const pid_t child = spawnCli({"validate", scene.string(), "--json", report.string(), "--out-dir",
+                                (out / "images").string(), "--spp", "64"},
+                               err);
+  ASSERT_GT(child, 0);
+  ChildGuard guard{child};
+  waitForWorkers(child, true);
+  ASSERT_TRUE(catchesSigint(child)) << "validate installs no SIGINT handler";
+  kill(child, SIGINT);
+
+  const int code = waitFor(child, 120);
+  ASSERT_GE(code, 0) << "still validating two minutes after SIGINT";
+  guard.reaped = true;
+  const std::string message = testing::slurp(err);
+  EXPECT_EQ(code, 130) << message;
+  EXPECT_NE(message.find("interrupted: nothing was written"), std::string::npos) << message;
+  EXPECT_EQ(testing::slurp(report), earlier);
+  EXPECT_EQ(folderListing(out), std::vector<std::string>{"report.json"})
+      << "the image folder or a temporary file was left behind";
+}
+
+// bench does not poll; SIGINT keeps its default action and ends it at once, with no report.
+TEST(Interrupt, SigintEndsBenchAtOnce) {
+  ScratchFolder scratch("interrupt_bench");
+  const fs::path out = scratch.path / "out";
+  fs::create_directories(out);
+  const fs::path err = scratch.path / "stderr.txt";
+  const pid_t child = spawnCli({"bench", "--json", (out / "bench.json").string()}, err);
+  ASSERT_GT(child, 0);
+  ChildGuard guard{child};
+  waitForWorkers(child, false);
+  EXPECT_FALSE(catchesSigint(child)) << "bench catches SIGINT but does not poll for it";
+  kill(child, SIGINT);
+
+  const int code = waitFor(child, 30);
+  ASSERT_GE(code, 0) << "bench still running 30 s after SIGINT";
+  guard.reaped = true;
+  EXPECT_EQ(code, 128 + SIGINT) << testing::slurp(err);
+  EXPECT_TRUE(folderListing(out).empty()) << "bench left a file behind";
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <covariant/renderer/shading_registry.h>
 
+#include <atomic>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -18,6 +19,8 @@ struct ValidateOptions {
   int width = 0, height = 0;  // 0: the camera's resolution
   bool quiet = false;         // results only: the table, no summary line
   std::function<void(double fractionDone)> progress;
+  // Polled while rendering; once true, RenderCancelled is thrown and nothing is written.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // `covariant validate`: checks every output target first, renders the scene with every variant
