@@ -24,7 +24,8 @@ covariant_add_library(covariant_renderer renderer
   src/run_stats.cpp
   src/culling.cpp
   src/cull_filter.cpp
-  src/primary_rays.cpp)
+  src/primary_rays.cpp
+  src/render_limits.cpp)
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm
   PRIVATE embree TBB::tbb PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/run_stats.h>
 #include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/scene_file.h>
@@ -28,6 +29,7 @@ struct BenchCommandOptions {
 };
 
 int runBench(const BenchCommandOptions& o) {
+  checkThreadCount(o.threads);
   const auto start = std::chrono::steady_clock::now();
   // The traversal scene: the one given, or the 10,000-instance anisotropic grid.
   const Scene scene = o.scene.empty() ? makeInstanceGrid(10000, GridTransform::kAnisotropic, 1, 24, 1024, 1024)

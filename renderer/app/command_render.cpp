@@ -3,16 +3,21 @@
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/run_stats.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <regex>
+#include <string>
+#include <system_error>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -41,11 +46,10 @@ int runRender(const RenderOptions& options) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo* variant = registry.find(options.shading);
   if (!variant)
-    throw InputError("--shading", "unknown variant '" + options.shading + "' (" + registry.names() + ")");
-  if (options.spp < 1 || options.spp > 65536)
-    throw InputError("--spp", "samples per pixel must be between 1 and 65536");
-  if (options.threads < 0 || options.threads > 1024)
-    throw InputError("--threads", "thread count must be between 0 (all cores) and 1024");
+    throw InputError("--shading",
+                     "unknown variant '" + options.shading + "' (" + registry.names() + ")");
+  checkSamplesPerPixel(options.spp);
+  checkThreadCount(options.threads);
 
   RenderSettings settings;
   settings.spp = options.spp;
@@ -56,10 +60,12 @@ int runRender(const RenderOptions& options) {
   settings.aovs = parseAovList(options.aov);
   if (!options.cull.empty()) {
     const auto space = parseCullSpace(options.cull);
-    if (!space) throw InputError("--cull", "unknown space '" + options.cull + "' (" + cullSpaceNames() + ")");
+    if (!space)
+      throw InputError("--cull", "unknown space '" + options.cull + "' (" + cullSpaceNames() + ")");
     settings.primaryFilter = backFaceCullingFilter(*space);
   }
-  if (!options.resolution.empty()) parseResolution(options.resolution, settings.width, settings.height);
+  if (!options.resolution.empty())
+    parseResolution(options.resolution, settings.width, settings.height);
 
   const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
   const std::string output = options.output.empty()
@@ -90,15 +96,33 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
   auto* command = app.add_subcommand("render", "Render a scene to an image");
   auto options = std::make_shared<RenderOptions>();
   command->add_option("SCENE", options->scene, "Scene file (JSON, or glTF .gltf/.glb)")->required();
-  command->add_option("-o,--output", options->output, "Output image; the format follows the extension (default: SCENE's name .png)");
+  command->add_option(
+      "-o,--output", options->output,
+      "Output image; the format follows the extension (default: SCENE's name .png)");
   command->add_option("--spp", options->spp, "Samples per pixel (stratified; 1 = pixel centre)");
   command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");
   command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
-  command->add_option("--shading", options->shading, "Shading variant: world|adjoint|model|model-euclidean|tangent|clip|flattened");
-  command->add_option("--aov", options->aov, "Extra EXR channels: normal,geometric-normal,depth,position,instance");
-  command->add_option("--cull", options->cull, "Primary rays skip back faces, tested in this space: modeling|world|viewing|clipping");
+  command->add_option(
+      "--shading", options->shading,
+      "Shading variant: world|adjoint|model|model-euclidean|tangent|clip|flattened");
+  command->add_option("--aov", options->aov,
+                      "Extra EXR channels: normal,geometric-normal,depth,position,instance");
+  command->add_option(
+      "--cull", options->cull,
+      "Primary rays skip back faces, tested in this space: modeling|world|viewing|clipping");
   command->add_option("--stats", options->stats, "Write render statistics as JSON to this file");
-  command->add_option("--seed", options->seed, "Seed of the sample jitter (same seed, same image)");
+  command->add_option("--seed", options->seed, "Seed of the sample jitter (same seed, same image)")
+      ->check(
+          [](const std::string& text) {
+            // CLI11 would wrap "-1" around to 2^64 - 1 and let 2^64 through.
+            std::uint64_t value = 0;
+            const char* end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, value);
+            return !text.empty() && error == std::errc() && stop == end
+                       ? std::string()
+                       : "the seed must be a whole number from 0 to 2^64 - 1, got '" + text + "'";
+          },
+          "UINT64");
   command->add_flag("--quiet", options->quiet, "Print results only: no progress bar, no summary");
   command->callback([&run, options] { run = [options] { return runRender(*options); }; });
 }

@@ -5,6 +5,7 @@
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
@@ -60,10 +61,8 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
                        std::FILE* out) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance))
     throw InputError("--tolerance", "tolerance must be a finite number >= 0 (0: the default)");
-  if (options.spp < 1 || options.spp > 65536)
-    throw InputError("--spp", "samples per pixel must be between 1 and 65536");
-  if (options.threads < 0 || options.threads > 1024)
-    throw InputError("--threads", "thread count must be between 0 (all cores) and 1024");
+  checkSamplesPerPixel(options.spp);
+  checkThreadCount(options.threads);
 
   const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
   checkTargets(options, registry);
