@@ -38,7 +38,7 @@ int runBench(const BenchCommandOptions& o) {
   if (plot.empty())
     plot = o.json.empty() ? "bench-scaling.png"
                           : (std::filesystem::path(o.json).replace_extension("").string() + "-scaling.png");
-  if (!o.json.empty()) checkWritableTarget(o.json);
+  if (!o.json.empty()) checkWritableTarget(o.json, true);
   checkWritableTarget(plot);
 
   BenchOptions options;

@@ -20,7 +20,7 @@ struct CullOptions {
 
 int runCull(const CullOptions& options) {
   const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
-  if (!options.json.empty()) checkWritableTarget(options.json);
+  if (!options.json.empty()) checkWritableTarget(options.json, true);
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
 
   std::printf("scene          %s\n", options.scene.c_str());

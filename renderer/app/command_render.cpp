@@ -73,7 +73,7 @@ int runRender(const RenderOptions& options) {
                                  : options.output;
   // Every output is checked before the work starts, so that a bad path costs nothing.
   checkOutputPath(output, settings.aovs != 0);
-  if (!options.stats.empty()) checkWritableTarget(options.stats);
+  if (!options.stats.empty()) checkWritableTarget(options.stats, true);
 
   ProgressBar progress("rendering", !options.quiet);
   if (progress.enabled()) settings.progress = [&progress](double f) { progress.update(f); };

@@ -40,7 +40,7 @@ bool jsonInNewOutDir(const ValidateOptions& options) {
 // Every file the command will write, checked before any rendering. The output folder may be
 // new (it is created after rendering), but then its parent must be a writable folder.
 void checkTargets(const ValidateOptions& options, const ShadingRegistry& registry) {
-  if (!options.json.empty() && !jsonInNewOutDir(options)) checkWritableTarget(options.json);
+  if (!options.json.empty() && !jsonInNewOutDir(options)) checkWritableTarget(options.json, true);
   if (options.outDir.empty()) return;
   std::error_code ec;
   if (!fs::exists(options.outDir, ec)) {

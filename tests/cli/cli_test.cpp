@@ -2,7 +2,13 @@
 
 #include <covariant/renderer/image_output.h>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -38,7 +44,9 @@ TEST(Cli, RendersEveryExampleScene) {
   for (const fs::path& scene : scenes) {
     SCOPED_TRACE(scene.string());
     const fs::path out = scratch.path / (scene.stem().string() + ".png");
-    const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() + "' --resolution 64x48 --quiet", scratch.path);
+    const auto r = runCli(
+        "render '" + scene.string() + "' -o '" + out.string() + "' --resolution 64x48 --quiet",
+        scratch.path);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(r.out.empty()) << "--quiet prints nothing on success: " << r.out;
     ASSERT_TRUE(fs::exists(out));
@@ -57,16 +65,18 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
   const fs::path out = scratch.path / "showcase.exr";
   const fs::path stats = scratch.path / "stats.json";
   const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() +
-                            "' --aov normal,geometric-normal,depth,position,instance --stats '" + stats.string() + "'",
+                            "' --aov normal,geometric-normal,depth,position,instance --stats '" +
+                            stats.string() + "'",
                         scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const Image image = readImage(out.string());
-  for (const char* c : {"R", "G", "B", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X", "P.Y", "P.Z", "instance"})
+  for (const char* c : {"R", "G", "B", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X",
+                        "P.Y", "P.Z", "instance"})
     EXPECT_GE(image.channelIndex(c), 0) << c;
   const auto j = nlohmann::json::parse(testing::slurp(stats));
-  for (const char* key : {"width", "height", "spp", "rays_primary", "rays_shadow", "build_seconds", "render_seconds",
-                          "mrays_per_second", "instances", "prototypes", "triangles_unique", "triangles_instanced",
-                          "peak_rss_bytes"})
+  for (const char* key : {"width", "height", "spp", "rays_primary", "rays_shadow", "build_seconds",
+                          "render_seconds", "mrays_per_second", "instances", "prototypes",
+                          "triangles_unique", "triangles_instanced", "peak_rss_bytes"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j.size(), 13u);
   EXPECT_EQ(j["width"], image.width);
@@ -81,7 +91,8 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
       const float* p = image.at(x, y);
       if (p[cI] < 0) continue;
       ++hits;
-      EXPECT_NEAR(std::sqrt(p[cN] * p[cN] + p[cN + 1] * p[cN + 1] + p[cN + 2] * p[cN + 2]), 1.f, 1e-5f);
+      EXPECT_NEAR(std::sqrt(p[cN] * p[cN] + p[cN + 1] * p[cN + 1] + p[cN + 2] * p[cN + 2]), 1.f,
+                  1e-5f);
     }
   EXPECT_GT(hits, image.width * image.height / 4);
 }
@@ -119,15 +130,23 @@ struct BadInput {
 
 TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
   const std::vector<BadInput> cases = {
-      {"malformed json", "{\"camera\": {\"eye\": [0, 1, -5],\n  \"look_at\": [0, 0 0]}}", "", std::regex(R"(s\.json:2:\d+)")},
+      {"malformed json", "{\"camera\": {\"eye\": [0, 1, -5],\n  \"look_at\": [0, 0 0]}}", "",
+       std::regex(R"(s\.json:2:\d+)")},
       {"truncated json", "{\"camera\": {\"eye\": [0, 1", "", std::regex(R"(s\.json:1:\d+)")},
-      {"unknown key", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0], "fov": 3}})", "", std::regex("/camera/fov")},
-      {"wrong type", R"({"camera": {"eye": "up", "look_at": [0,0,0]}})", "", std::regex("/camera/eye")},
-      {"missing mesh file", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "meshes": {"m": {"file": "nope.obj"}},
-         "instances": [{"mesh": "m"}]})", "", std::regex("nope\\.obj")},
-      {"singular matrix", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "meshes": {"b": {"shape": "cube"}},
-         "instances": [{"mesh": "b", "transform": {"scale": [1, 0, 1]}}]})", "", std::regex("/instances/0/transform")},
-      {"unknown mesh", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "instances": [{"mesh": "ghost"}]})", "",
+      {"unknown key", R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0], "fov": 3}})", "",
+       std::regex("/camera/fov")},
+      {"wrong type", R"({"camera": {"eye": "up", "look_at": [0,0,0]}})", "",
+       std::regex("/camera/eye")},
+      {"missing mesh file",
+       R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "meshes": {"m": {"file": "nope.obj"}},
+         "instances": [{"mesh": "m"}]})",
+       "", std::regex("nope\\.obj")},
+      {"singular matrix",
+       R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "meshes": {"b": {"shape": "cube"}},
+         "instances": [{"mesh": "b", "transform": {"scale": [1, 0, 1]}}]})",
+       "", std::regex("/instances/0/transform")},
+      {"unknown mesh",
+       R"({"camera": {"eye": [0,1,-5], "look_at": [0,0,0]}, "instances": [{"mesh": "ghost"}]})", "",
        std::regex("/instances/0/mesh")},
       {"bad resolution", "", "--resolution 0x10", std::regex("--resolution")},
       {"bad spp", "", "--spp 0", std::regex("--spp")},
@@ -143,7 +162,8 @@ TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
     const auto scene = scratch.write("s.json", c.scene.empty() ? kMinimalScene : c.scene);
     const fs::path fresh = scratch.path / "fresh.png";
     for (const fs::path& out : {fresh, keep}) {
-      const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() + "' " + c.extraArgs, scratch.path);
+      const auto r = runCli(
+          "render '" + scene.string() + "' -o '" + out.string() + "' " + c.extraArgs, scratch.path);
       EXPECT_EQ(r.code, 2) << r.err;
       EXPECT_TRUE(std::regex_search(r.err, c.message)) << r.err;
     }
@@ -152,7 +172,8 @@ TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
   }
   // Nothing else appeared in the folder: no temporaries.
   std::vector<std::string> left;
-  for (const auto& e : fs::directory_iterator(scratch.path)) left.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(scratch.path))
+    left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"keep.png", "s.json"}));
 }
@@ -160,16 +181,58 @@ TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
 TEST(Cli, BadOutputPathsExitTwo) {
   ScratchFolder scratch("cli_out");
   const auto scene = scratch.write("s.json", kMinimalScene);
-  for (const std::string& out : {(scratch.path / "no" / "such" / "x.png").string(), scratch.path.string(),
-                                 (scratch.path / "x.notaformat").string()}) {
+  for (const std::string& out : {(scratch.path / "no" / "such" / "x.png").string(),
+                                 scratch.path.string(), (scratch.path / "x.notaformat").string()}) {
     const auto r = runCli("render '" + scene.string() + "' -o '" + out + "'", scratch.path);
     EXPECT_EQ(r.code, 2) << out << ": " << r.err;
   }
-  const auto r = runCli("render '" + scene.string() + "' -o '" + (scratch.path / "x.png").string() + "' --stats '" +
-                            (scratch.path / "no" / "s.json").string() + "'",
+  const auto r = runCli("render '" + scene.string() + "' -o '" + (scratch.path / "x.png").string() +
+                            "' --stats '" + (scratch.path / "no" / "s.json").string() + "'",
                         scratch.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_FALSE(fs::exists(scratch.path / "x.png")) << "checked before rendering";
+}
+
+// Targets that are not regular files are never renamed over: an image refuses a pipe before
+// rendering; JSON goes straight into a pipe, and through a symbolic link into the file it names.
+TEST(Cli, OutputsThatAreNotRegularFiles) {
+  ScratchFolder scratch("cli_special_out");
+  const auto scene = scratch.write("s.json", kMinimalScene);
+  const fs::path pipe = scratch.path / "pipe.png";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  const auto image =
+      runCli("render '" + scene.string() + "' -o '" + pipe.string() + "'", scratch.path);
+  EXPECT_EQ(image.code, 2) << image.err;
+  EXPECT_NE(image.err.find("is not a regular file"), std::string::npos) << image.err;
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(pipe)));
+
+  // `--stats` through a link: the named file gets the statistics, the link stays a link.
+  scratch.write("real/stats.json", "old");
+  fs::create_symlink("real/stats.json", scratch.path / "stats.json");
+  const auto linked =
+      runCli("render '" + scene.string() + "' -o '" + (scratch.path / "x.png").string() +
+                 "' --quiet --stats '" + (scratch.path / "stats.json").string() + "'",
+             scratch.path);
+  EXPECT_EQ(linked.code, 0) << linked.err;
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(scratch.path / "stats.json")));
+  const auto stats = nlohmann::json::parse(testing::slurp(scratch.path / "real" / "stats.json"));
+  EXPECT_EQ(stats.at("width").get<int>(), 32);
+
+  // `--stats` into a pipe that a reader drains: the JSON arrives whole, the pipe stays a pipe.
+  const fs::path statsPipe = scratch.path / "stats.pipe";
+  ASSERT_EQ(::mkfifo(statsPipe.c_str(), 0600), 0);
+  auto reader = std::async(std::launch::async, [&] { return testing::slurp(statsPipe); });
+  const auto piped =
+      runCli("render '" + scene.string() + "' -o '" + (scratch.path / "y.png").string() +
+                 "' --quiet --stats '" + statsPipe.string() + "'",
+             scratch.path);
+  EXPECT_EQ(piped.code, 0) << piped.err;
+  if (reader.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    ADD_FAILURE() << "the command never wrote into the pipe";
+    ::close(::open(statsPipe.c_str(), O_WRONLY | O_NONBLOCK));  // lets the reader finish
+  }
+  EXPECT_EQ(nlohmann::json::parse(reader.get()).at("height").get<int>(), 24);
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(statsPipe)));
 }
 
 TEST(Cli, UsageErrorsExitTwoAndHelpExitsZero) {

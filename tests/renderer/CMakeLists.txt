@@ -5,6 +5,7 @@ covariant_add_test(renderer_test
   flattened_equivalence_test.cpp
   determinism_test.cpp
   image_output_test.cpp
+  output_file_test.cpp
   memory_budget_test.cpp
   culling_test.cpp
   shading_math_test.cpp
