@@ -411,8 +411,11 @@ Material parseMaterial(const std::string& name, const Node& node) {
     node.expectObject({"type", "albedo", "specular", "shininess"});
     material.type = MaterialType::kPhong;
     if (auto s = node.find("specular")) material.specular = s->colour();
-    if (auto s = node.find("shininess"))
-      material.shininess = s->number(0.0, kMaxShininess, "in 0..1e6");
+    if (auto s = node.find("shininess")) {
+      material.shininess = s->number(0.0, kMaxShininess, "in (0, 1e6]");
+      // An exponent of 0 is no highlight but a step: specular wherever n.h > 0.
+      if (material.shininess == 0.0) s->fail("expected a number in (0, 1e6], got 0");
+    }
   }
   if (auto albedo = node.find("albedo")) material.albedo = albedo->colour();
   return material;

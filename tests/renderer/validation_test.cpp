@@ -102,6 +102,26 @@ TEST(Validation, EveryBuiltInVariantAgreesOnEveryTransformClass) {
   EXPECT_LT(find(report, "flattened").geometricTies, 96u * 72u / 50u);
 }
 
+// A point light in the plane of a face leaves n.l at 0 up to each variant's rounding. A
+// reflectance that jumps there (a specular term switched on at n.l > 0) made clip fail on such
+// a face with a broad highlight; the continuous one agrees.
+TEST(Validation, ALightInThePlaneOfAFaceIsNoDisagreement) {
+  Scene scene = testing::emptyScene(64, 48);
+  scene.camera.eye = {0.0, 1.0, -5.0};
+  scene.materials[1].shininess = 1.0;
+  Light inPlane;
+  inPlane.type = LightType::kPoint;
+  inPlane.position = {1.0, 2.0, -2.0};  // on the plane z = -2 of the box's front face
+  inPlane.intensity = 5.0;
+  scene.lights = {inPlane};
+  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  testing::addInstance(scene, cube, scaling({1.0, 0.5, 2.0}), 1);
+  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
+  EXPECT_TRUE(report.pass);
+  for (const char* name : {"adjoint", "model", "clip", "flattened"})
+    EXPECT_EQ(find(report, name).pixelsOverTolerance, 0u) << name;
+}
+
 TEST(Validation, NaiveVariantsAreExpectedEqualWhenEveryInstanceIsASimilarity) {
   const ValidationReport report =
       validateShading(similaritiesOnly(), ShadingRegistry::builtIn(), {});

@@ -526,6 +526,7 @@ TEST(SceneLoaderMaterials, PhongAndDiffuse) {
   };
   EXPECT_EQ(where(R"({"type": "diffuse", "shininess": 3})"), "mem.json: /materials/m/shininess");
   EXPECT_EQ(where(R"({"type": "phong", "shininess": -3})"), "mem.json: /materials/m/shininess");
+  EXPECT_EQ(where(R"({"type": "phong", "shininess": 0})"), "mem.json: /materials/m/shininess");
   EXPECT_EQ(where(R"({"type": "metal"})"), "mem.json: /materials/m/type");
   EXPECT_EQ(where(R"({"albedo": [1, 1]})"), "mem.json: /materials/m/albedo");
 }
