@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,18 +17,38 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The file an output path names: symbolic links followed, so that a rename replaces the file
-// and not the link. 40 hops, as Linux allows, before the path counts as a loop.
-fs::path outputTarget(const std::string& path) {
-  fs::path p(path);
+// Where an output path leads. Symbolic links are followed, so that a rename replaces the file
+// and not the link (40 hops, as Linux allows, before the path counts as a loop). `direct` marks
+// a target that must be written into and never renamed over: a device, a pipe or a socket, or
+// anything reached through one of this process's descriptor links (/dev/stdout, /dev/fd/N,
+// /proc/self/fd/N), which may be the file a shell redirected stdout to.
+struct OutputTarget {
+  fs::path file;
+  fs::file_status status;  // of what the path leads to, as the kernel follows it
+  bool direct = false;
+};
+
+bool isStream(const fs::file_status& status) {
+  return fs::is_character_file(status) || fs::is_fifo(status) || fs::is_socket(status);
+}
+
+OutputTarget outputTarget(const std::string& path) {
+  OutputTarget target;
+  target.file = fs::path(path);
   std::error_code ec;
-  for (int hops = 0; fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target.file, ec)); ++hops) {
     if (hops == 40) throw InputError(path, "too many levels of symbolic links");
-    const fs::path link = fs::read_symlink(p, ec);
+    if (target.file.string().rfind("/proc/", 0) == 0) {
+      target.direct = true;  // a descriptor link: its text ("pipe:[123]") is no path
+      break;
+    }
+    const fs::path link = fs::read_symlink(target.file, ec);
     if (ec) throw InputError(path, "cannot read the symbolic link: " + ec.message());
-    p = link.is_absolute() ? link : p.parent_path() / link;
+    target.file = link.is_absolute() ? link : target.file.parent_path() / link;
   }
-  return p;
+  target.status = fs::status(path, ec);
+  target.direct = target.direct || isStream(target.status);
+  return target;
 }
 
 fs::path folderOf(const fs::path& file) {
@@ -35,26 +56,22 @@ fs::path folderOf(const fs::path& file) {
   return parent.empty() ? fs::path(".") : parent;
 }
 
-bool isStream(const fs::file_status& status) {
-  return fs::is_character_file(status) || fs::is_fifo(status);
-}
-
 }  // namespace
 
 void checkWritableTarget(const std::string& path, bool streamAllowed) {
   if (path.empty()) throw InputError("", "output path is empty");
-  const fs::path target = outputTarget(path);
-  std::error_code ec;
-  const fs::file_status status = fs::status(target, ec);
-  if (fs::is_directory(status)) throw InputError(path, "is a folder");
-  if (fs::exists(status) && !fs::is_regular_file(status)) {
-    if (streamAllowed && isStream(status)) return;
-    throw InputError(path, streamAllowed
-                               ? "is neither a regular file nor a character device or pipe"
-                               : "is not a regular file (a device, pipe or socket), which the "
-                                 "finished image cannot replace");
+  const OutputTarget target = outputTarget(path);
+  if (fs::is_directory(target.status)) throw InputError(path, "is a folder");
+  if (target.direct) {
+    if (streamAllowed) return;
+    throw InputError(path,
+                     "is not a regular file (a device, a pipe, or a descriptor such as "
+                     "/dev/stdout), which the finished image cannot replace");
   }
-  const fs::path folder = folderOf(target);
+  if (fs::exists(target.status) && !fs::is_regular_file(target.status))
+    throw InputError(path, "is not a regular file");
+  const fs::path folder = folderOf(target.file);
+  std::error_code ec;
   if (!fs::exists(folder, ec))
     throw InputError(path, "output folder " + folder.string() + " does not exist");
   if (!fs::is_directory(folder, ec)) throw InputError(path, folder.string() + " is not a folder");
@@ -64,7 +81,7 @@ void checkWritableTarget(const std::string& path, bool streamAllowed) {
 
 std::string temporarySibling(const std::string& path) {
   std::random_device entropy;
-  const fs::path target = outputTarget(path);
+  const fs::path target = outputTarget(path).file;
   return (folderOf(target) / ("." + target.stem().string() + ".tmp" + std::to_string(entropy()) +
                               target.extension().string()))
       .string();
@@ -72,7 +89,7 @@ std::string temporarySibling(const std::string& path) {
 
 void commitTemporary(const std::string& temporary, const std::string& path) {
   std::error_code ec;
-  fs::rename(temporary, outputTarget(path), ec);
+  fs::rename(temporary, outputTarget(path).file, ec);
   if (ec) {
     fs::remove(temporary, ec);
     throw std::runtime_error(path + ": cannot move the finished file into place: " + ec.message());
@@ -82,8 +99,11 @@ void commitTemporary(const std::string& temporary, const std::string& path) {
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
   checkWritableTarget(path, true);
   std::error_code ec;
-  if (isStream(fs::status(outputTarget(path), ec))) {
-    std::ofstream out(path, std::ios::binary);
+  if (outputTarget(path).direct) {
+    // Appended, after what this process printed, so that `--json /dev/stdout > file` keeps the
+    // table and adds the JSON.
+    std::fflush(stdout);
+    std::ofstream out(path, std::ios::binary | std::ios::app);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) throw std::runtime_error(path + ": writing failed: " + std::strerror(errno));
