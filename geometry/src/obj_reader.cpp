@@ -1,6 +1,7 @@
 #include <covariant/geometry/obj_reader.h>
 
 #include <covariant/geometry/input_error.h>
+#include <covariant/geometry/input_file.h>
 
 #include <tiny_obj_loader.h>
 #include <cctype>
@@ -224,23 +225,10 @@ class ObjChecker {
   Counts total_, soFar_;
 };
 
-std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw InputError(path, "no such file");
-  if (std::filesystem::is_directory(status)) throw InputError(path, "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot be read (permission denied?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "read failed");
-  return text.str();
-}
-
 }  // namespace
 
-ObjReadResult readObj(const std::string& path) {
-  return readObjFromString(readWholeFile(path), path);
+ObjReadResult readObj(const std::string& path, std::uint64_t maxBytes) {
+  return readObjFromString(readInputFile(path, maxBytes), path);
 }
 
 ObjReadResult readObjFromString(const std::string& text, const std::string& path) {

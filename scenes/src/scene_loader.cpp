@@ -1,6 +1,7 @@
 #include <covariant/scenes/scene_loader.h>
 
 #include <covariant/geometry/input_error.h>
+#include <covariant/geometry/input_file.h>
 #include <covariant/geometry/obj_reader.h>
 #include <covariant/geometry/shapes.h>
 #include <covariant/geometry/transform_class.h>
@@ -529,7 +530,9 @@ MeshSpec parseMesh(const std::string& name, const Node& node, const std::filesys
   return spec;
 }
 
-Prototype buildPrototype(const MeshSpec& spec, const std::string& file) {
+// `maxFileBytes` caps what an OBJ file may hold (input_file.h).
+Prototype buildPrototype(const MeshSpec& spec, const std::string& file,
+                         std::uint64_t maxFileBytes) {
   Prototype prototype;
   prototype.name = spec.name;
   switch (spec.source) {
@@ -551,11 +554,13 @@ Prototype buildPrototype(const MeshSpec& spec, const std::string& file) {
       break;
     case MeshSource::kFile:
       try {
-        ObjReadResult result = readObj(spec.file);
+        ObjReadResult result = readObj(spec.file, maxFileBytes);
         prototype.mesh = std::move(result.mesh);
         prototype.skippedDegenerate = result.skippedDegenerate;
       } catch (const InputError& e) {
         throw InputError(locationOf(file, spec.pointer + "/file"), e.what());
+      } catch (const ResourceError& e) {
+        throw ResourceError(locationOf(file, spec.pointer + "/file") + ": " + e.what());
       }
       break;
     case MeshSource::kGltf:  // several prototypes: Loader::buildPrototypes takes the import's
@@ -855,8 +860,8 @@ struct Loader {
       instance.material = fileMaterials ? materialBase + part.material : reference.material;
       instance.worldFromObject = reference.worldFromObject * part.worldFromObject;
       instance.pointer = reference.pointer + " (glTF " + part.pointer + ")";
-      const std::string problem = transformProblem(
-          instance.worldFromObject, limits, "transform composed with glTF " + part.pointer);
+      const std::string problem = transformProblem(instance.worldFromObject, limits,
+                                                   "transform composed with glTF " + part.pointer);
       if (!problem.empty())
         throw InputError(locationOf(file, reference.pointer + "/transform"), problem);
       scene.instances.push_back(std::move(instance));
@@ -917,7 +922,8 @@ struct Loader {
       if (remap[i] == kUnused) continue;
       remap[i] = static_cast<std::uint32_t>(scene.prototypes.size());
       if (meshes[i].source != MeshSource::kGltf) {
-        scene.prototypes.push_back(buildPrototype(meshes[i], file));
+        // estimateMeshBytes charged ten bytes of mesh per byte of an OBJ file to the budget.
+        scene.prototypes.push_back(buildPrototype(meshes[i], file, limits.maxBytes / 10));
         continue;
       }
       for (Prototype& prototype : gltfImports.at(static_cast<std::uint32_t>(i)).prototypes) {
@@ -967,16 +973,8 @@ Scene loadScene(const std::string& path, const LoadLimits& limits) {
   if (!std::filesystem::exists(status)) throw InputError(path, "no such file");
   if (std::filesystem::is_directory(status))
     throw InputError(path, "is a folder, not a scene file");
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > limits.maxBytes / 2)  // the stream's buffer and the string
-    throw ResourceError(path + ": the file is " + mebibytes(size) + ", more than the " +
-                        mebibytes(limits.maxBytes) + " available can read and parse");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, std::string("cannot be opened: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "read failed");
-  return loadSceneFromString(text.str(), path, limits);
+  // Half the budget: the text and the parsed document are in memory at once.
+  return loadSceneFromString(readInputFile(path, limits.maxBytes / 2), path, limits);
 }
 
 }  // namespace covariant

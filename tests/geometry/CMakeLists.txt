@@ -4,5 +4,6 @@ covariant_add_test(geometry_test
   transform_class_test.cpp
   shapes_test.cpp
   obj_reader_test.cpp
+  input_file_test.cpp
   backface_test.cpp
   LIBS covariant_geometry)
