@@ -11,10 +11,14 @@ glm::dmat4 Affine::toMat4() const {
   return m;
 }
 
-Affine Affine::fromMat4(const glm::dmat4& m) { return Affine{glm::dmat3(m), glm::dvec3(m[3])}; }
+Affine Affine::fromMat4(const glm::dmat4& m) {
+  return Affine{glm::dmat3(m), glm::dvec3(m[3])};
+}
 
 // [A t] [B s] = [AB  As + t]
-Affine operator*(const Affine& a, const Affine& b) { return Affine{a.A * b.A, a.A * b.t + a.t}; }
+Affine operator*(const Affine& a, const Affine& b) {
+  return Affine{a.A * b.A, a.A * b.t + a.t};
+}
 
 // M^{-1} = [A^{-1}  -A^{-1} t]
 Affine inverse(const Affine& m) {
@@ -22,7 +26,9 @@ Affine inverse(const Affine& m) {
   return Affine{inv, -(inv * m.t)};
 }
 
-Affine translation(const glm::dvec3& offset) { return Affine{glm::dmat3(1.0), offset}; }
+Affine translation(const glm::dvec3& offset) {
+  return Affine{glm::dmat3(1.0), offset};
+}
 
 // Rodrigues: R = cos I + sin [k]x + (1 - cos) k k^T.
 Affine rotation(const glm::dvec3& axis, double degrees) {

@@ -2,7 +2,9 @@
 
 namespace covariant {
 
-glm::dmat3 inverseTranspose(const glm::dmat3& A) { return glm::transpose(glm::inverse(A)); }
+glm::dmat3 inverseTranspose(const glm::dmat3& A) {
+  return glm::transpose(glm::inverse(A));
+}
 
 glm::dmat3 inverseTransposeVia4x4(const glm::dmat4& M) {
   return glm::dmat3(glm::transpose(glm::inverse(M)));
@@ -25,9 +27,17 @@ Mat orientedCofactorOf(const Mat& A) {
 
 }  // namespace
 
-glm::dmat3 cofactor(const glm::dmat3& A) { return cofactorOf(A); }
-glm::dmat3 orientedCofactor(const glm::dmat3& A) { return orientedCofactorOf(A); }
-glm::mat3 cofactor(const glm::mat3& A) { return cofactorOf(A); }
-glm::mat3 orientedCofactor(const glm::mat3& A) { return orientedCofactorOf(A); }
+glm::dmat3 cofactor(const glm::dmat3& A) {
+  return cofactorOf(A);
+}
+glm::dmat3 orientedCofactor(const glm::dmat3& A) {
+  return orientedCofactorOf(A);
+}
+glm::mat3 cofactor(const glm::mat3& A) {
+  return cofactorOf(A);
+}
+glm::mat3 orientedCofactor(const glm::mat3& A) {
+  return orientedCofactorOf(A);
+}
 
 }  // namespace covariant

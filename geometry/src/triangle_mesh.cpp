@@ -4,7 +4,8 @@ namespace covariant {
 
 glm::dvec3 faceNormal(const TriangleMesh& mesh, std::size_t i) {
   const glm::uvec3 tri = mesh.triangles[i];
-  const glm::dvec3 p0 = mesh.positions[tri.x], p1 = mesh.positions[tri.y], p2 = mesh.positions[tri.z];
+  const glm::dvec3 p0 = mesh.positions[tri.x], p1 = mesh.positions[tri.y],
+                   p2 = mesh.positions[tri.z];
   return glm::cross(p1 - p0, p2 - p0);
 }
 

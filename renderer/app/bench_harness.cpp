@@ -19,7 +19,10 @@ Spread summarize(std::vector<double> samples) {
 }
 
 nlohmann::ordered_json toJson(const Spread& spread) {
-  return {{"median", spread.median}, {"min", spread.min}, {"max", spread.max}, {"repetitions", spread.repetitions}};
+  return {{"median", spread.median},
+          {"min", spread.min},
+          {"max", spread.max},
+          {"repetitions", spread.repetitions}};
 }
 
 Spread measureRepeated(int warmups, int repetitions, const std::function<double()>& once) {
@@ -61,7 +64,8 @@ std::vector<Spread> runMicroBenchmarks(const std::vector<MicroCase>& cases, bool
   std::vector<Spread> result;
   for (const MicroCase& c : cases) {
     std::vector<double> perItem;
-    for (double ns : reporter.nanoseconds[c.name]) perItem.push_back(ns / double(c.itemsPerIteration));
+    for (double ns : reporter.nanoseconds[c.name])
+      perItem.push_back(ns / double(c.itemsPerIteration));
     result.push_back(summarize(perItem));
   }
   return result;

@@ -25,7 +25,8 @@ double seconds(const std::function<void()>& work) {
 std::size_t instanceBytes(const Scene& scene) {
   std::size_t bytes = scene.instances.size() * (sizeof(Instance) + sizeof(InstanceTransforms));
   for (const Instance& instance : scene.instances)
-    if (instance.pointer.capacity() > 15) bytes += instance.pointer.capacity() + 1;  // beyond the SSO buffer
+    if (instance.pointer.capacity() > 15)
+      bytes += instance.pointer.capacity() + 1;  // beyond the SSO buffer
   return bytes;
 }
 
@@ -75,15 +76,18 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
   const Spread overhead = summarize(ratios);
   const Spread singleSpread = summarize(singleRates), singleOverhead = summarize(singleRatios);
   if (options.print) {
-    std::printf("\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
-                renderer.width(), renderer.height(), scene.instances.size(), repetitions);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1", bareSpread.median, bareSpread.min, bareSpread.max);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets", rendererSpread.median, rendererSpread.min,
-                rendererSpread.max);
-    std::printf("  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead", 100 * overhead.median, 100 * overhead.min,
-                100 * overhead.max);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1", singleSpread.median,
-                singleSpread.min, singleSpread.max, 100 * singleOverhead.median);
+    std::printf(
+        "\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
+        renderer.width(), renderer.height(), scene.instances.size(), repetitions);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1", bareSpread.median,
+                bareSpread.min, bareSpread.max);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets", rendererSpread.median,
+                rendererSpread.min, rendererSpread.max);
+    std::printf("  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead", 100 * overhead.median,
+                100 * overhead.min, 100 * overhead.max);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1",
+                singleSpread.median, singleSpread.min, singleSpread.max,
+                100 * singleOverhead.median);
   }
   return {{"width", renderer.width()},
           {"height", renderer.height()},
@@ -93,8 +97,11 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
           {"overhead", overhead.median},
           {"renderer_single_ray_mrays_per_second", singleSpread.median},
           {"single_ray_overhead", singleOverhead.median},
-          {"spread", {{"bare", toJson(bareSpread)}, {"renderer", toJson(rendererSpread)}, {"overhead", toJson(overhead)},
-                      {"renderer_single_ray", toJson(singleSpread)}}}};
+          {"spread",
+           {{"bare", toJson(bareSpread)},
+            {"renderer", toJson(rendererSpread)},
+            {"overhead", toJson(overhead)},
+            {"renderer_single_ray", toJson(singleSpread)}}}};
 }
 
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options) {
@@ -120,8 +127,9 @@ nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& opti
   }
   const Spread speedup = summarize(speedups);
   if (options.print)
-    std::printf("\nthreads (full render with shadows): %d threads are %.2fx as fast as 1  [%.2f, %.2f]\n", cores,
-                speedup.median, speedup.min, speedup.max);
+    std::printf(
+        "\nthreads (full render with shadows): %d threads are %.2fx as fast as 1  [%.2f, %.2f]\n",
+        cores, speedup.median, speedup.min, speedup.max);
   return {{"threads", cores},
           {"seconds_1_thread", summarize(oneSeconds).median},
           {"seconds_n_threads", summarize(allSeconds).median},
@@ -130,14 +138,16 @@ nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& opti
 }
 
 nlohmann::ordered_json benchScaling(const BenchOptions& options) {
-  const std::vector<std::size_t> counts =
-      options.quick ? std::vector<std::size_t>{1, 100, 10000} : std::vector<std::size_t>{1, 100, 10000, 1000000};
+  const std::vector<std::size_t> counts = options.quick
+                                              ? std::vector<std::size_t>{1, 100, 10000}
+                                              : std::vector<std::size_t>{1, 100, 10000, 1000000};
   const int resolution = options.quick ? 128 : 256;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   if (options.print)
-    std::printf("\nscaling (sphere of 528 triangles per instance; build s and Mrays/s are medians)\n"
-                "  %-12s %9s %10s %10s %12s %16s\n",
-                "class", "instances", "build s", "Mrays/s", "B/instance", "flattened MB");
+    std::printf(
+        "\nscaling (sphere of 528 triangles per instance; build s and Mrays/s are medians)\n"
+        "  %-12s %9s %10s %10s %12s %16s\n",
+        "class", "instances", "build s", "Mrays/s", "B/instance", "flattened MB");
   EmbreeDevice device(options.threads);
   for (GridTransform kind : kGridTransforms) {
     for (std::size_t count : counts) {
@@ -151,8 +161,8 @@ nlohmann::ordered_json benchScaling(const BenchOptions& options) {
         bakedBytes = one.embreeBytes();
       }
       const TriangleMesh& mesh = baked.prototypes[0].mesh;
-      bakedBytes += static_cast<std::int64_t>(mesh.positions.size() * 12 + mesh.normals.size() * 12 +
-                                              mesh.triangles.size() * 12);
+      bakedBytes += static_cast<std::int64_t>(
+          mesh.positions.size() * 12 + mesh.normals.size() * 12 + mesh.triangles.size() * 12);
 
       const int buildReps = count >= 1000000 ? 3 : 5;
       std::unique_ptr<EmbreeScene> built;
@@ -170,20 +180,23 @@ nlohmann::ordered_json benchScaling(const BenchOptions& options) {
         return rays / traceBarePrimaryRays(*built, camera, options.threads, 16, depth) / 1e6;
       });
       built.reset();
-      const double bytesPerInstance = double(embreeBytes + static_cast<std::int64_t>(instanceBytes(scene))) / double(count);
+      const double bytesPerInstance =
+          double(embreeBytes + static_cast<std::int64_t>(instanceBytes(scene))) / double(count);
       const double flattenedBytes = double(bakedBytes) * double(count);
-      rows.push_back({{"transform_class", toString(kind)},
-                      {"instances", count},
-                      {"build_seconds", build.median},
-                      {"mrays_per_second", rate.median},
-                      {"bytes_per_instance", bytesPerInstance},
-                      {"embree_bytes_per_instance", double(embreeBytes) / double(count)},
-                      {"flattened_bytes", flattenedBytes},
-                      {"flattened_bytes_computed", true},
-                      {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}});
+      rows.push_back(
+          {{"transform_class", toString(kind)},
+           {"instances", count},
+           {"build_seconds", build.median},
+           {"mrays_per_second", rate.median},
+           {"bytes_per_instance", bytesPerInstance},
+           {"embree_bytes_per_instance", double(embreeBytes) / double(count)},
+           {"flattened_bytes", flattenedBytes},
+           {"flattened_bytes_computed", true},
+           {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}});
       if (options.print)
-        std::printf("  %-12s %9zu %10.4f %10.3f %12.1f %16.1f\n", std::string(toString(kind)).c_str(), count,
-                    build.median, rate.median, bytesPerInstance, flattenedBytes / 1e6);
+        std::printf("  %-12s %9zu %10.4f %10.3f %12.1f %16.1f\n",
+                    std::string(toString(kind)).c_str(), count, build.median, rate.median,
+                    bytesPerInstance, flattenedBytes / 1e6);
     }
   }
   return rows;

@@ -1,8 +1,8 @@
 // Micro-benchmarks: normal matrices per instance, the per-hit normal mapping, shading per sample.
 
 #include <covariant/geometry/normal_matrix.h>
-#include <covariant/renderer/culling.h>
 #include <covariant/renderer/camera.h>
+#include <covariant/renderer/culling.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_benchmark.h>
 #include <covariant/renderer/shading_registry.h>
@@ -29,9 +29,11 @@ std::vector<glm::mat3> linearParts(GridTransform kind, std::size_t count) {
 
 void printRows(const char* title, const char* unit, const std::vector<std::string>& names,
                const std::vector<Spread>& spreads) {
-  std::printf("\n%s (%s, median [min, max] of %d)\n", title, unit, spreads.empty() ? 0 : spreads[0].repetitions);
+  std::printf("\n%s (%s, median [min, max] of %d)\n", title, unit,
+              spreads.empty() ? 0 : spreads[0].repetitions);
   for (std::size_t i = 0; i < names.size(); ++i)
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median, spreads[i].min, spreads[i].max);
+    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median,
+                spreads[i].min, spreads[i].max);
 }
 
 }  // namespace
@@ -51,7 +53,8 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
       {"inverse-4x4", n,
        [&](benchmark::State& state) {
          for (auto _ : state) {
-           for (std::size_t i = 0; i < kBatch; ++i) out[i] = glm::mat3(glm::transpose(glm::inverse(full[i])));
+           for (std::size_t i = 0; i < kBatch; ++i)
+             out[i] = glm::mat3(glm::transpose(glm::inverse(full[i])));
            benchmark::DoNotOptimize(out.data());
            benchmark::ClobberMemory();
          }
@@ -59,7 +62,8 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
       {"inverse-3x3", n,
        [&](benchmark::State& state) {
          for (auto _ : state) {
-           for (std::size_t i = 0; i < kBatch; ++i) out[i] = glm::transpose(glm::inverse(anisotropic[i]));
+           for (std::size_t i = 0; i < kBatch; ++i)
+             out[i] = glm::transpose(glm::inverse(anisotropic[i]));
            benchmark::DoNotOptimize(out.data());
            benchmark::ClobberMemory();
          }
@@ -86,7 +90,9 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::vector<std::string> names;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    rows.push_back({{"method", cases[i].name}, {"ns_per_instance", spreads[i].median}, {"spread", toJson(spreads[i])}});
+    rows.push_back({{"method", cases[i].name},
+                    {"ns_per_instance", spreads[i].median},
+                    {"spread", toJson(spreads[i])}});
     names.push_back(cases[i].name);
   }
   if (options.print) printRows("normal_matrix", "ns per instance", names, spreads);
@@ -97,7 +103,8 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
   const Scene grid = makeInstanceGrid(10000, GridTransform::kAnisotropic, 11, 8);
   const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(grid);
   std::mt19937_64 rng(3);
-  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(transforms.size() - 1));
+  std::uniform_int_distribution<std::uint32_t> pick(
+      0, static_cast<std::uint32_t>(transforms.size() - 1));
   std::normal_distribution<float> normal(0.f, 1.f);
   std::vector<std::uint32_t> instance(kBatch);
   std::vector<glm::vec3> ng(kBatch), out(kBatch);
@@ -105,16 +112,18 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
     instance[i] = pick(rng);
     ng[i] = {normal(rng), normal(rng), normal(rng)};
   }
-  const std::vector<MicroCase> cases = {{"hit_transform", static_cast<std::int64_t>(kBatch), [&](benchmark::State& state) {
-                                           for (auto _ : state) {
-                                             for (std::size_t i = 0; i < kBatch; ++i)
-                                               out[i] = normalWorldFromObject(transforms[instance[i]], ng[i]);
-                                             benchmark::DoNotOptimize(out.data());
-                                             benchmark::ClobberMemory();
-                                           }
-                                         }}};
+  const std::vector<MicroCase> cases = {
+      {"hit_transform", static_cast<std::int64_t>(kBatch), [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i)
+             out[i] = normalWorldFromObject(transforms[instance[i]], ng[i]);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }}};
   const Spread spread = runMicroBenchmarks(cases, options.quick).front();
-  if (options.print) printRows("hit_transform", "ns per hit, A^{-T} Ng then normalise", {"hit_transform"}, {spread});
+  if (options.print)
+    printRows("hit_transform", "ns per hit, A^{-T} Ng then normalise", {"hit_transform"}, {spread});
   return {{"ns_per_hit", spread.median}, {"spread", toJson(spread)}};
 }
 
@@ -129,13 +138,16 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
   scene.lights.push_back(point);
   const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(scene);
   const PinholeCamera camera(scene.camera, scene.camera.width, scene.camera.height);
-  const ShadingContext context = makeShadingContext(scene, transforms, glm::vec3(camera.eye()),
-                                                    glm::mat4(camera.clipFromView() * camera.viewFromWorld()));
-  const std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, options.quick ? 16384 : 131072, 42);
+  const ShadingContext context =
+      makeShadingContext(scene, transforms, glm::vec3(camera.eye()),
+                         glm::mat4(camera.clipFromView() * camera.viewFromWorld()));
+  const std::vector<SurfacePoint> points =
+      sampleSurfacePoints(scene, transforms, options.quick ? 16384 : 131072, 42);
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   std::vector<const ShadingVariantInfo*> variants;
   for (const ShadingVariantInfo& info : registry.all()) variants.push_back(&info);
-  const std::vector<ShadingTiming> timings = timeShading(context, points, variants, options.quick ? 5 : 31);
+  const std::vector<ShadingTiming> timings =
+      timeShading(context, points, variants, options.quick ? 5 : 31);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::vector<std::string> names;
   std::vector<Spread> spreads;
@@ -145,11 +157,13 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
     spread.min = t.minNsPerSample;
     spread.max = t.maxNsPerSample;
     spread.repetitions = t.repetitions;
-    rows.push_back({{"space", t.name}, {"ns_per_sample", t.medianNsPerSample}, {"spread", toJson(spread)}});
+    rows.push_back(
+        {{"space", t.name}, {"ns_per_sample", t.medianNsPerSample}, {"spread", toJson(spread)}});
     names.push_back(t.name);
     spreads.push_back(spread);
   }
-  if (options.print) printRows("shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
+  if (options.print)
+    printRows("shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
   return rows;
 }
 
@@ -175,12 +189,17 @@ nlohmann::ordered_json benchCulling(const BenchOptions& options) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::vector<std::string> names;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    rows.push_back({{"space", cases[i].name}, {"ns_per_triangle", spreads[i].median}, {"spread", toJson(spreads[i])}});
+    rows.push_back({{"space", cases[i].name},
+                    {"ns_per_triangle", spreads[i].median},
+                    {"spread", toJson(spreads[i])}});
     names.push_back(cases[i].name);
   }
   if (options.print)
-    printRows("culling", ("ns per triangle, " + std::to_string(workload.triangles()) + " triangles, setup included").c_str(),
-              names, spreads);
+    printRows(
+        "culling",
+        ("ns per triangle, " + std::to_string(workload.triangles()) + " triangles, setup included")
+            .c_str(),
+        names, spreads);
   return rows;
 }
 

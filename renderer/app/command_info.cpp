@@ -1,5 +1,5 @@
-#include <covariant/renderer/scene_info.h>
 #include <covariant/renderer/memory_budget.h>
+#include <covariant/renderer/scene_info.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
@@ -11,7 +11,8 @@
 namespace covariant {
 
 void addInfoCommand(CLI::App& app, CommandAction& run) {
-  auto* command = app.add_subcommand("info", "Print prototypes, instances, triangles and transform classes");
+  auto* command =
+      app.add_subcommand("info", "Print prototypes, instances, triangles and transform classes");
   auto scenePath = std::make_shared<std::string>();
   command->add_option("SCENE", *scenePath, "Scene file")->required();
   command->callback([&run, scenePath] {
@@ -27,7 +28,8 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
       std::printf("similarity            %zu\n", info.similarity);
       std::printf("anisotropic           %zu\n", info.anisotropic);
       std::printf("mirror (det < 0)      %zu\n", info.mirror);
-      if (info.skippedDegenerate) std::printf("zero-area triangles   %zu (skipped)\n", info.skippedDegenerate);
+      if (info.skippedDegenerate)
+        std::printf("zero-area triangles   %zu (skipped)\n", info.skippedDegenerate);
       if (info.instances)
         std::printf("worst condition       %.6g (%s)\n", info.worstConditionNumber,
                     scene.instances[info.worstConditionInstance].pointer.c_str());

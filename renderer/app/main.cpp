@@ -13,7 +13,8 @@
 #include "commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
+  CLI::App app{
+      "covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "covariant 0.1.0");
   covariant::CommandAction run;

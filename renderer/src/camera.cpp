@@ -29,7 +29,9 @@ Ray PinholeCamera::generateRay(int i, int j, double sx, double sy) const {
   return ray;
 }
 
-glm::dmat4 PinholeCamera::viewFromWorld() const { return glm::lookAtRH(eye_, eye_ + forward_, up_); }
+glm::dmat4 PinholeCamera::viewFromWorld() const {
+  return glm::lookAtRH(eye_, eye_ + forward_, up_);
+}
 
 glm::dmat4 PinholeCamera::clipFromView(double zNear, double zFar) const {
   return glm::perspectiveRH_NO(fovY_, aspect_, zNear, zFar);

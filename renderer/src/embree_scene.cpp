@@ -3,8 +3,8 @@
 #include <covariant/geometry/input_error.h>
 #include <covariant/scenes/scene.h>
 
-#include <chrono>
 #include <embree3/rtcore.h>
+#include <chrono>
 #include <mutex>
 #include <new>
 #include <string>
@@ -16,13 +16,20 @@ namespace {
 
 const char* errorName(RTCError code) {
   switch (code) {
-    case RTC_ERROR_NONE: return "none";
-    case RTC_ERROR_UNKNOWN: return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
+    case RTC_ERROR_NONE:
+      return "none";
+    case RTC_ERROR_UNKNOWN:
+      return "unknown error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
   }
   return "error";
 }
@@ -109,7 +116,9 @@ EmbreeDevice::EmbreeDevice(const std::string& config) : impl_(std::make_unique<I
   rtcSetDeviceMemoryMonitorFunction(impl_->device, onEmbreeMemory, impl_.get());
 }
 
-void EmbreeDevice::setMemoryLimit(std::int64_t bytes) { impl_->limit = bytes; }
+void EmbreeDevice::setMemoryLimit(std::int64_t bytes) {
+  impl_->limit = bytes;
+}
 
 EmbreeDevice::~EmbreeDevice() {
   if (impl_ && impl_->device) rtcReleaseDevice(impl_->device);
@@ -146,10 +155,12 @@ RTCGeometry newTriangleGeometry(RTCDevice device, const TriangleMesh& mesh) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   if (!geometry) return nullptr;
   // Embree-owned buffers: it pads them as its SIMD loads need.
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), mesh.triangles.size()));
   if (vertices && indices) {
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
       for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh.positions[i][k];
@@ -200,8 +211,9 @@ Hit fromEmbree(const RTCRayHit& rayhit, const std::vector<std::uint32_t>& geomet
   Hit hit;
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   hit.t = rayhit.ray.tfar;
-  hit.instance = rayhit.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rayhit.hit.instID[0]
-                                                                 : geometryToInstance[rayhit.hit.geomID];
+  hit.instance = rayhit.hit.instID[0] != RTC_INVALID_GEOMETRY_ID
+                     ? rayhit.hit.instID[0]
+                     : geometryToInstance[rayhit.hit.geomID];
   hit.primitive = rayhit.hit.primID;
   hit.u = rayhit.hit.u;
   hit.v = rayhit.hit.v;
@@ -249,7 +261,8 @@ EmbreeScene::EmbreeScene(EmbreeDevice& device, const Scene& scene, Mode mode)
   for (const Instance& instance : scene.instances) used[instance.prototype] = true;
   for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
     const Prototype& prototype = scene.prototypes[p];
-    const bool instanced = mode == Mode::kInstanced || prototype.kind == PrototypeKind::kAnalyticSphere;
+    const bool instanced =
+        mode == Mode::kInstanced || prototype.kind == PrototypeKind::kAnalyticSphere;
     if (!used[p] || !instanced) {
       impl_->prototypes.emplace_back(nullptr);
       continue;
@@ -324,7 +337,8 @@ Hit EmbreeScene::intersect(const Ray& ray, const HitFilter& filter) const {
   return fromEmbree(rayhit, impl_->geometryToInstance);
 }
 
-void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count, const HitFilter* filter) const {
+void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count,
+                                  const HitFilter* filter) const {
   static_assert(kPacketSize == 8, "the packet calls below are rtcIntersect8");
   FilterContext context;
   rtcInitIntersectContext(&context.context);
@@ -359,7 +373,8 @@ void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count, const H
     if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
     hit.t = packet.ray.tfar[k];
     const unsigned inst = packet.hit.instID[0][k];
-    hit.instance = inst != RTC_INVALID_GEOMETRY_ID ? inst : impl_->geometryToInstance[packet.hit.geomID[k]];
+    hit.instance =
+        inst != RTC_INVALID_GEOMETRY_ID ? inst : impl_->geometryToInstance[packet.hit.geomID[k]];
     hit.primitive = packet.hit.primID[k];
     hit.u = packet.hit.u[k];
     hit.v = packet.hit.v[k];

@@ -18,7 +18,8 @@ namespace {
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -38,9 +39,11 @@ bool isDisplayFormat(const std::string& path) {
 void checkOutputPath(const std::string& path, bool needsExtraChannels) {
   if (path.empty()) throw InputError("-o", "output path is empty");
   if (lowerExtension(path).empty())
-    throw InputError(path, "output has no extension, so its format is unknown (use .png, .exr ...)");
+    throw InputError(path,
+                     "output has no extension, so its format is unknown (use .png, .exr ...)");
   auto output = OIIO::ImageOutput::create(path);
-  if (!output) throw InputError(path, "no image format for extension '" + lowerExtension(path) + "'");
+  if (!output)
+    throw InputError(path, "no image format for extension '" + lowerExtension(path) + "'");
   if (needsExtraChannels && lowerExtension(path) != ".exr")
     throw InputError(path, "AOV channels need an OpenEXR output (.exr)");
   checkWritableTarget(path);
@@ -50,7 +53,8 @@ void writeImage(const Image& image, const std::string& path) {
   checkOutputPath(path, image.channelCount() > 3);
   const bool display = isDisplayFormat(path);
   const int channels = display ? 3 : static_cast<int>(image.channelCount());
-  OIIO::ImageSpec spec(image.width, image.height, channels, display ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  OIIO::ImageSpec spec(image.width, image.height, channels,
+                       display ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   spec.channelnames.assign(image.channels.begin(), image.channels.begin() + channels);
   if (!display) spec.attribute("compression", "zip");
 
@@ -79,7 +83,8 @@ Image readImage(const std::string& path) {
   auto input = OIIO::ImageInput::open(path);
   if (!input) throw InputError(path, "cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
-  Image image(spec.width, spec.height, std::vector<std::string>(spec.channelnames.begin(), spec.channelnames.end()));
+  Image image(spec.width, spec.height,
+              std::vector<std::string>(spec.channelnames.begin(), spec.channelnames.end()));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     throw InputError(path, "cannot read image: " + input->geterror());
   return image;

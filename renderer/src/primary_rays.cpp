@@ -1,10 +1,10 @@
 #include <covariant/renderer/primary_rays.h>
 
-#include <algorithm>
-#include <chrono>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <algorithm>
+#include <chrono>
 
 namespace covariant {
 
@@ -17,16 +17,17 @@ double traceBarePrimaryRays(const EmbreeScene& scene, const PinholeCamera& camer
   const auto start = std::chrono::steady_clock::now();
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int index = r.begin(); index != r.end(); ++index) {
-        const int x0 = (index % tilesX) * tile, y0 = (index / tilesX) * tile;
-        const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
-        for (int j = y0; j < y1; ++j)
-          for (int i = x0; i < x1; ++i)
-            depth[static_cast<std::size_t>(j) * width + i] =
-                scene.intersectDistance(camera.generateRay(i, j, 0.5, 0.5));
-      }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& r) {
+          for (int index = r.begin(); index != r.end(); ++index) {
+            const int x0 = (index % tilesX) * tile, y0 = (index / tilesX) * tile;
+            const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
+            for (int j = y0; j < y1; ++j)
+              for (int i = x0; i < x1; ++i)
+                depth[static_cast<std::size_t>(j) * width + i] =
+                    scene.intersectDistance(camera.generateRay(i, j, 0.5, 0.5));
+          }
+        });
   });
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -4,13 +4,13 @@
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 namespace covariant {
 
@@ -23,7 +23,9 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-double unitFromBits(std::uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
+double unitFromBits(std::uint64_t bits) {
+  return double(bits >> 11) * 0x1.0p-53;
+}
 
 struct AovName {
   const char* name;
@@ -50,8 +52,9 @@ unsigned parseAovList(const std::string& list) {
         known = true;
       }
     if (!known)
-      throw InputError("--aov", "unknown AOV '" + item +
-                                    "' (known: normal, geometric-normal, depth, position, instance)");
+      throw InputError("--aov",
+                       "unknown AOV '" + item +
+                           "' (known: normal, geometric-normal, depth, position, instance)");
   }
   return aovs;
 }
@@ -71,7 +74,8 @@ glm::dvec2 sampleOffset(std::uint64_t seed, int i, int j, int width, int sample,
   const int nx = static_cast<int>(std::ceil(std::sqrt(double(spp))));
   const int ny = (spp + nx - 1) / nx;
   const std::uint64_t pixel = static_cast<std::uint64_t>(j) * static_cast<std::uint64_t>(width) + i;
-  const std::uint64_t key = splitmix64(splitmix64(seed) ^ (pixel * 0x100000001B3ull + static_cast<std::uint64_t>(sample)));
+  const std::uint64_t key = splitmix64(
+      splitmix64(seed) ^ (pixel * 0x100000001B3ull + static_cast<std::uint64_t>(sample)));
   const double jx = unitFromBits(splitmix64(key));
   const double jy = unitFromBits(splitmix64(key ^ 0xD1B54A32D192ED03ull));
   return {((sample % nx) + jx) / nx, ((sample / nx) % ny + jy) / ny};
@@ -90,8 +94,8 @@ namespace {
 // Shadow rays from one surface point, traced on first use and remembered for the other variants.
 class ShadowRays final : public LightVisibility {
  public:
-  ShadowRays(const EmbreeScene& scene, const ShadingContext& context, std::vector<signed char>& cache,
-             std::uint64_t& counter)
+  ShadowRays(const EmbreeScene& scene, const ShadingContext& context,
+             std::vector<signed char>& cache, std::uint64_t& counter)
       : scene_(scene), context_(context), cache_(cache), counter_(counter) {}
 
   void reset(const glm::vec3& p, const glm::vec3& ngWorld) {
@@ -148,15 +152,17 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
   if (prototype.kind == PrototypeKind::kTriangles && prototype.mesh.hasVertexNormals()) {
     const glm::uvec3 tri = prototype.mesh.triangles[hit.primitive];
     const glm::vec3 n = (1.f - hit.u - hit.v) * prototype.mesh.normals[tri.x] +
-                        hit.u * prototype.mesh.normals[tri.y] + hit.v * prototype.mesh.normals[tri.z];
+                        hit.u * prototype.mesh.normals[tri.y] +
+                        hit.v * prototype.mesh.normals[tri.z];
     if (glm::dot(n, n) > 0.f) point.nObject = n;
   }
   return point;
 }
 
 // The AOV channels of one pixel, from its centre ray, into every image after R, G, B.
-void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transforms, const Ray& ray,
-               const Hit& hit, unsigned aovs, std::vector<Image*>& images, int i, int j) {
+void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+               const Ray& ray, const Hit& hit, unsigned aovs, std::vector<Image*>& images, int i,
+               int j) {
   float values[16];
   float* aov = values;
   SurfacePoint point;
@@ -185,10 +191,12 @@ Renderer::Renderer(const Scene& scene, RenderSettings settings)
   if (settings_.spp < 1) throw InputError("--spp", "samples per pixel must be at least 1");
   // Checked before any per-instance allocation: too large a scene is exit 3, not the OOM killer.
   requireMemory(estimateTracedSceneBytes(scene, false),
-                (scene.path.empty() ? std::string("scene") : scene.path) + ": the Embree scene of " +
-                    std::to_string(scene.instances.size()) + " instances");
+                (scene.path.empty() ? std::string("scene") : scene.path) +
+                    ": the Embree scene of " + std::to_string(scene.instances.size()) +
+                    " instances");
   device_ = std::make_unique<EmbreeDevice>(settings_.threads);
-  device_->setMemoryLimit(static_cast<std::int64_t>(std::min<std::uint64_t>(availableMemoryBytes(), INT64_MAX)));
+  device_->setMemoryLimit(
+      static_cast<std::int64_t>(std::min<std::uint64_t>(availableMemoryBytes(), INT64_MAX)));
   transforms_ = makeInstanceTransforms(scene);
   stats_.width = width_;
   stats_.height = height_;
@@ -207,8 +215,9 @@ Renderer::Traced& Renderer::traced(bool flattened) {
   auto t = std::make_unique<Traced>();
   if (flattened) {
     requireMemory(estimateTracedSceneBytes(scene_, true),
-                  (scene_.path.empty() ? std::string("scene") : scene_.path) + ": the flattened scene (" +
-                      std::to_string(scene_.trianglesInstanced()) + " triangles)");
+                  (scene_.path.empty() ? std::string("scene") : scene_.path) +
+                      ": the flattened scene (" + std::to_string(scene_.trianglesInstanced()) +
+                      " triangles)");
     t->flattenedScene = flattenScene(scene_);
     t->flattenedTransforms = makeInstanceTransforms(t->flattenedScene);
     t->scene = &t->flattenedScene;
@@ -220,7 +229,8 @@ Renderer::Traced& Renderer::traced(bool flattened) {
   tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     t->embree = std::make_unique<EmbreeScene>(
-        *device_, *t->scene, flattened ? EmbreeScene::Mode::kFlattened : EmbreeScene::Mode::kInstanced);
+        *device_, *t->scene,
+        flattened ? EmbreeScene::Mode::kFlattened : EmbreeScene::Mode::kInstanced);
   });
   stats_.buildSeconds += t->embree->buildSeconds();
   stats_.embreeBytes += t->embree->embreeBytes();
@@ -233,12 +243,19 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
   for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
   requireMemory(estimateImageBytes(width_, height_, channels.size(), variants.size()),
                 std::to_string(variants.size()) + " image(s) of " + std::to_string(width_) + "x" +
-                    std::to_string(height_) + " pixels and " + std::to_string(channels.size()) + " channels");
+                    std::to_string(height_) + " pixels and " + std::to_string(channels.size()) +
+                    " channels");
   std::vector<Image> images(variants.size(), Image(width_, height_, channels));
 
   double renderSeconds = 0.0;
-  const int groups = (std::any_of(variants.begin(), variants.end(), [](auto* v) { return !v->tracesFlattenedScene; }) ? 1 : 0) +
-                     (std::any_of(variants.begin(), variants.end(), [](auto* v) { return v->tracesFlattenedScene; }) ? 1 : 0);
+  const int groups = (std::any_of(variants.begin(), variants.end(),
+                                  [](auto* v) { return !v->tracesFlattenedScene; })
+                          ? 1
+                          : 0) +
+                     (std::any_of(variants.begin(), variants.end(),
+                                  [](auto* v) { return v->tracesFlattenedScene; })
+                          ? 1
+                          : 0);
   int group = 0;
   for (bool flattened : {false, true}) {
     std::vector<const ShadingVariantInfo*> selected;
@@ -252,7 +269,8 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
     Traced& t = traced(flattened);
     const auto traceStart = std::chrono::steady_clock::now();
     trace(t, selected, targets, double(group) / groups, 1.0 / groups);
-    renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - traceStart).count();
+    renderSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - traceStart).count();
     ++group;
   }
   stats_.renderSeconds += renderSeconds;
@@ -263,10 +281,12 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      std::vector<Image*>& images, double progressBase, double progressShare) {
   const PinholeCamera camera(scene_.camera, width_, height_);
   const glm::mat4 clipFromWorld(camera.clipFromView() * camera.viewFromWorld());
-  const ShadingContext context = makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()), clipFromWorld);
+  const ShadingContext context =
+      makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()), clipFromWorld);
   std::vector<std::unique_ptr<ShadingVariant>> shaders;
   for (const ShadingVariantInfo* info : variants) shaders.push_back(info->create(context));
-  const HitFilter filter = settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter();
+  const HitFilter filter =
+      settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter();
   const EmbreeScene& embree = *t.embree;
 
   const int tile = std::max(1, settings_.tileSize);
@@ -285,7 +305,8 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     if (settings_.packets) {
       embree.intersectPacket(rays, hits, n, filterPointer);
     } else {
-      for (int k = 0; k < n; ++k) hits[k] = filter ? embree.intersect(rays[k], filter) : embree.intersect(rays[k]);
+      for (int k = 0; k < n; ++k)
+        hits[k] = filter ? embree.intersect(rays[k], filter) : embree.intersect(rays[k]);
     }
   };
 
@@ -317,8 +338,10 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
           for (int k = 0; k < n; ++k) {
             if (!hits[k].valid()) continue;
             const SurfacePoint point = surfacePoint(*t.scene, *t.transforms, rays[k], hits[k]);
-            shadows.reset(point.pWorld, normalWorldFromObject((*t.transforms)[hits[k].instance], point.ngObject));
-            for (std::size_t v = 0; v < variantCount; ++v) sum[v * kPacket + k] += shaders[v]->shade(point, shadows);
+            shadows.reset(point.pWorld,
+                          normalWorldFromObject((*t.transforms)[hits[k].instance], point.ngObject));
+            for (std::size_t v = 0; v < variantCount; ++v)
+              sum[v * kPacket + k] += shaders[v]->shade(point, shadows);
           }
         }
         if (aovs) {
@@ -339,7 +362,9 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
             out[1] = color.g;
             out[2] = color.b;
           }
-          if (aovs) writeAovs(*t.scene, *t.transforms, centreRays[k], centreHits[k], aovs, images, i0 + k, j);
+          if (aovs)
+            writeAovs(*t.scene, *t.transforms, centreRays[k], centreHits[k], aovs, images, i0 + k,
+                      j);
         }
       }
     }
@@ -351,15 +376,16 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
 
   tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1), [&](const tbb::blocked_range<int>& range) {
-      for (int index = range.begin(); index != range.end(); ++index) {
-        if (settings_.cancel && settings_.cancel->load()) {
-          cancelled = true;
-          return;
-        }
-        renderTile(index);
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1),
+                      [&](const tbb::blocked_range<int>& range) {
+                        for (int index = range.begin(); index != range.end(); ++index) {
+                          if (settings_.cancel && settings_.cancel->load()) {
+                            cancelled = true;
+                            return;
+                          }
+                          renderTile(index);
+                        }
+                      });
   });
   if (cancelled) throw RenderCancelled();
   stats_.raysPrimary += primaryTotal;

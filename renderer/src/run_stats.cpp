@@ -1,7 +1,7 @@
 #include <covariant/renderer/run_stats.h>
 
-#include <nlohmann/json.hpp>
 #include <sys/resource.h>
+#include <nlohmann/json.hpp>
 
 namespace covariant {
 

@@ -10,14 +10,21 @@ SceneInfo describeScene(const Scene& scene) {
   info.instances = scene.instances.size();
   info.trianglesUnique = scene.trianglesUnique();
   info.trianglesInstanced = scene.trianglesInstanced();
-  for (const Prototype& prototype : scene.prototypes) info.skippedDegenerate += prototype.skippedDegenerate;
+  for (const Prototype& prototype : scene.prototypes)
+    info.skippedDegenerate += prototype.skippedDegenerate;
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const glm::dmat3& A = scene.instances[i].worldFromObject.A;
     const TransformClass c = classify(A);
     switch (c.metric) {
-      case MetricClass::kRigid: ++info.rigid; break;
-      case MetricClass::kSimilarity: ++info.similarity; break;
-      case MetricClass::kAnisotropic: ++info.anisotropic; break;
+      case MetricClass::kRigid:
+        ++info.rigid;
+        break;
+      case MetricClass::kSimilarity:
+        ++info.similarity;
+        break;
+      case MetricClass::kAnisotropic:
+        ++info.anisotropic;
+        break;
     }
     if (c.mirror) ++info.mirror;
     const double condition = conditionNumber(A);

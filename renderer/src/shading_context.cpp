@@ -2,7 +2,8 @@
 
 namespace covariant {
 
-ShadingContext makeShadingContext(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+ShadingContext makeShadingContext(const Scene& scene,
+                                  const std::vector<InstanceTransforms>& transforms,
                                   const glm::vec3& eye, const glm::mat4& clipFromWorld) {
   ShadingContext context;
   context.scene = &scene;
@@ -13,7 +14,8 @@ ShadingContext makeShadingContext(const Scene& scene, const std::vector<Instance
     PreparedLight prepared;
     prepared.type = light.type;
     // A directional light's `direction` is where the light travels; shading wants the way back.
-    if (light.type == LightType::kDirectional) prepared.toLight = glm::vec3(-glm::normalize(light.direction));
+    if (light.type == LightType::kDirectional)
+      prepared.toLight = glm::vec3(-glm::normalize(light.direction));
     prepared.position = glm::vec3(light.position);
     prepared.radiance = glm::vec3(light.color * light.intensity);
     prepared.shadows = light.shadows;

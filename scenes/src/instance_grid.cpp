@@ -10,11 +10,16 @@ namespace covariant {
 
 std::string_view toString(GridTransform kind) {
   switch (kind) {
-    case GridTransform::kRigid: return "rigid";
-    case GridTransform::kUniform: return "uniform";
-    case GridTransform::kAnisotropic: return "anisotropic";
-    case GridTransform::kShear: return "shear";
-    case GridTransform::kMirror: return "mirror";
+    case GridTransform::kRigid:
+      return "rigid";
+    case GridTransform::kUniform:
+      return "uniform";
+    case GridTransform::kAnisotropic:
+      return "anisotropic";
+    case GridTransform::kShear:
+      return "shear";
+    case GridTransform::kMirror:
+      return "mirror";
   }
   return "?";
 }
@@ -23,7 +28,8 @@ namespace {
 
 glm::dmat3 randomRotation(std::mt19937_64& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
-  const glm::dquat q = glm::normalize(glm::dquat(normal(rng), normal(rng), normal(rng), normal(rng)));
+  const glm::dquat q =
+      glm::normalize(glm::dquat(normal(rng), normal(rng), normal(rng), normal(rng)));
   return glm::mat3_cast(q);
 }
 
@@ -32,8 +38,10 @@ glm::dmat3 randomLinear(GridTransform kind, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const glm::dmat3 R = randomRotation(rng);
   switch (kind) {
-    case GridTransform::kRigid: return R;
-    case GridTransform::kUniform: return R * (0.5 + 0.5 * unit(rng));
+    case GridTransform::kRigid:
+      return R;
+    case GridTransform::kUniform:
+      return R * (0.5 + 0.5 * unit(rng));
     case GridTransform::kAnisotropic: {
       glm::dmat3 S(1.0);
       S[0][0] = 0.3 + 0.7 * unit(rng);
@@ -60,8 +68,8 @@ glm::dmat3 randomLinear(GridTransform kind, std::mt19937_64& rng) {
 
 }  // namespace
 
-Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed, int segments, int width,
-                       int height) {
+Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed, int segments,
+                       int width, int height) {
   Scene scene;
   const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(count)) - 1e-9));
   const double spacing = 2.5;  // cells of 2.5 around spheres of radius <= 1

@@ -2,8 +2,8 @@
 // figure is asserted (benchmarks measure; tests never time things), only that each was measured.
 
 #include <gtest/gtest.h>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli_runner.h"
 
@@ -70,7 +70,8 @@ TEST(BenchCli, QuickRunWritesEverySection) {
 
 TEST(BenchCli, UnwritableReportFailsBeforeMeasuring) {
   testing::ScratchFolder scratch("bench_cli_bad");
-  const auto r = testing::runCli("bench --quick --json '" + (scratch.path / "no" / "b.json").string() + "'", scratch.path);
+  const auto r = testing::runCli(
+      "bench --quick --json '" + (scratch.path / "no" / "b.json").string() + "'", scratch.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out.find("normal_matrix"), std::string::npos) << "nothing was measured";
 }

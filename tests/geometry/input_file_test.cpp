@@ -60,9 +60,8 @@ TEST_F(InputFileTest, APipeIsReadToItsEnd) {
   const fs::path fifo = folder / "scene.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const std::string bytes = std::string(300'000, 'y');  // more than a pipe's buffer
-  auto writer = std::async(std::launch::async, [&] {
-    std::ofstream(fifo, std::ios::binary) << bytes;
-  });
+  auto writer =
+      std::async(std::launch::async, [&] { std::ofstream(fifo, std::ios::binary) << bytes; });
   EXPECT_EQ(readInputFile(fifo.string(), 1 << 20), bytes);
   writer.get();
 }

@@ -1,8 +1,8 @@
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/renderer.h>
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace covariant {
 namespace {
@@ -22,8 +22,8 @@ TEST(PinholeCamera, MatchesTheSpecFormula) {
   for (int j : {0, 7, 47})
     for (int i : {0, 31, 63}) {
       const double sx = 0.25, sy = 0.75;
-      const glm::dvec3 expected = glm::normalize(f + (2 * (i + sx) / W - 1) * t * (double(W) / H) * r +
-                                                 (1 - 2 * (j + sy) / H) * t * u);
+      const glm::dvec3 expected = glm::normalize(
+          f + (2 * (i + sx) / W - 1) * t * (double(W) / H) * r + (1 - 2 * (j + sy) / H) * t * u);
       const glm::dvec3 d = camera.directionThrough(i, j, sx, sy);
       EXPECT_NEAR(glm::length(d - expected), 0.0, 1e-14) << i << "," << j;
     }

@@ -1,8 +1,8 @@
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include "test_scenes.h"
 

@@ -62,7 +62,7 @@ void expectGradientNormals(const glm::dmat3& A) {
   const Check check = checkEllipsoid(image, m, 0);
   EXPECT_GT(check.pixels, 2000);
   EXPECT_LT(check.worstSurface, 2e-5);  // the hit lies on the ellipsoid (float hit point)
-  EXPECT_LT(check.worstNormal, 1e-5);  // measured <= 2e-6
+  EXPECT_LT(check.worstNormal, 1e-5);   // measured <= 2e-6
 }
 
 TEST(EllipsoidNormal, AnisotropicEllipsoidHasTheGradientNormal) {

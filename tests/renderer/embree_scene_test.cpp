@@ -13,7 +13,10 @@ TEST(EmbreeScene, GeometricNormalIsOutwardAndInObjectSpace) {
   Scene scene = testing::emptyScene();
   const auto cube = testing::addPrototype(scene, "cube", makeCube());
   // Anisotropic: Embree must report Ng in object space, untransformed.
-  testing::addInstance(scene, cube, Affine{glm::dmat3(glm::dvec3(3.0, 0.0, 0.0), glm::dvec3(0.0, 0.5, 0.0), glm::dvec3(0.0, 0.0, 2.0)), {0.0, 0.0, 5.0}});
+  testing::addInstance(scene, cube,
+                       Affine{glm::dmat3(glm::dvec3(3.0, 0.0, 0.0), glm::dvec3(0.0, 0.5, 0.0),
+                                         glm::dvec3(0.0, 0.0, 2.0)),
+                              {0.0, 0.0, 5.0}});
   EmbreeDevice device;
   EmbreeScene embree(device, scene);
   Ray ray;
@@ -53,7 +56,8 @@ TEST(EmbreeScene, InstanceIndicesFollowTheScene) {
 
 TEST(EmbreeScene, OccludedRespectsTfar) {
   Scene scene = testing::emptyScene();
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()), translation({0.0, 0.0, 10.0}));
+  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()),
+                       translation({0.0, 0.0, 10.0}));
   EmbreeDevice device;
   EmbreeScene embree(device, scene);
   Ray ray;
@@ -70,7 +74,8 @@ TEST(EmbreeScene, FilterCanRejectTheFirstHit) {
   EmbreeScene embree(device, scene);
   Ray ray;
   // Reject hits on faces whose object normal points at the ray origin: the back face remains.
-  const Hit hit = embree.intersect(ray, [](const Ray&, const Hit& h) { return h.ngObject.z > 0.f; });
+  const Hit hit =
+      embree.intersect(ray, [](const Ray&, const Hit& h) { return h.ngObject.z > 0.f; });
   ASSERT_TRUE(hit.valid());
   EXPECT_NEAR(hit.t, 6.f, 1e-5f);
 }

@@ -17,7 +17,8 @@ Scene everyTransformClass() {
   const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(32, 16));
   const auto ground = testing::addPrototype(scene, "ground", makePlane());
   testing::addInstance(scene, ground, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});
-  testing::addInstance(scene, cube, rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
+  testing::addInstance(scene, cube,
+                       rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
   testing::addInstance(scene, sphere, translation({-1.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}), 1);
   testing::addInstance(scene, cube, Affine{testing::shearMatrix(), {1.5, 0.0, 0.0}});
   testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {3.5, 0.0, 1.0}}, 1);

@@ -2,9 +2,9 @@
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/output_file.h>
 
+#include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 
 namespace covariant {
 namespace {
@@ -23,7 +23,9 @@ class ImageOutputTest : public ::testing::Test {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
-  std::size_t entries() { return std::distance(fs::directory_iterator(folder), fs::directory_iterator()); }
+  std::size_t entries() {
+    return std::distance(fs::directory_iterator(folder), fs::directory_iterator());
+  }
   fs::path folder;
 };
 
@@ -31,7 +33,8 @@ Image gradient(int w, int h, std::vector<std::string> channels) {
   Image image(w, h, std::move(channels));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (std::size_t c = 0; c < image.channelCount(); ++c) image.at(x, y)[c] = float(x + y + c) / float(w + h);
+      for (std::size_t c = 0; c < image.channelCount(); ++c)
+        image.at(x, y)[c] = float(x + y + c) / float(w + h);
   return image;
 }
 
@@ -46,7 +49,8 @@ TEST_F(ImageOutputTest, ExrKeepsFloatChannelsAndNames) {
     const int c = back.channelIndex(name);
     ASSERT_GE(c, 0) << name;
     for (int y = 0; y < 4; ++y)
-      for (int x = 0; x < 8; ++x) EXPECT_EQ(back.at(x, y)[c], image.at(x, y)[image.channelIndex(name)]);
+      for (int x = 0; x < 8; ++x)
+        EXPECT_EQ(back.at(x, y)[c], image.at(x, y)[image.channelIndex(name)]);
   }
   EXPECT_EQ(entries(), 1u) << "no temporary left behind";
 }
@@ -70,7 +74,8 @@ TEST_F(ImageOutputTest, BadTargetsAreInputErrorsAndTouchNothing) {
   EXPECT_THROW(checkOutputPath((folder / "noextension").string()), InputError);
   EXPECT_THROW(checkOutputPath(folder.string() + "/"), InputError);
   EXPECT_THROW(checkOutputPath((folder / "x.png").string(), true), InputError) << "AOVs need EXR";
-  EXPECT_THROW(writeImage(gradient(2, 2, {"R", "G", "B"}), (existing / "x.png").string()), InputError);
+  EXPECT_THROW(writeImage(gradient(2, 2, {"R", "G", "B"}), (existing / "x.png").string()),
+               InputError);
   EXPECT_EQ(bytesOf(existing), "precious");
   EXPECT_EQ(entries(), 1u);
 }

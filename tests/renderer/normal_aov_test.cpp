@@ -5,8 +5,8 @@
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include "test_scenes.h"
 
@@ -34,7 +34,8 @@ Coverage checkCube(const Image& image, const Affine& m, int instance) {
       const glm::dvec3 p = objectFromWorld.applyPoint(glm::dvec3(px[cP], px[cP + 1], px[cP + 2]));
       const glm::dvec3 a = glm::abs(p);
       const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
-      const double second = std::max({axis == 0 ? 0 : a.x, axis == 1 ? 0 : a.y, axis == 2 ? 0 : a.z});
+      const double second =
+          std::max({axis == 0 ? 0 : a.x, axis == 1 ? 0 : a.y, axis == 2 ? 0 : a.z});
       if (a[axis] - second < 1e-3) continue;  // on an edge: either face is right
       glm::dvec3 e(0.0);
       e[axis] = p[axis] > 0 ? 1.0 : -1.0;
@@ -64,7 +65,9 @@ void expectAnalyticNormals(const glm::dmat3& A) {
   EXPECT_LT(coverage.worst, 1e-5);
 }
 
-TEST(NormalAov, ShearedCubeHasInverseTransposeFaceNormals) { expectAnalyticNormals(testing::shearMatrix()); }
+TEST(NormalAov, ShearedCubeHasInverseTransposeFaceNormals) {
+  expectAnalyticNormals(testing::shearMatrix());
+}
 
 TEST(NormalAov, MirroredCubeHasOutwardInverseTransposeFaceNormals) {
   ASSERT_LT(glm::determinant(testing::mirrorMatrix()), 0.0);
@@ -85,7 +88,8 @@ TEST(NormalAov, TheClassicBugWouldBeCaught) {
 
 TEST(NormalAov, MissesAreMarked) {
   Scene scene = testing::emptyScene(16, 16);
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()), translation({50.0, 0.0, 0.0}));
+  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()),
+                       translation({50.0, 0.0, 0.0}));
   RenderSettings settings;
   settings.aovs = kAovInstance | kAovDepth;
   Renderer renderer(scene, settings);

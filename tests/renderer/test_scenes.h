@@ -48,7 +48,8 @@ inline std::uint32_t addPrototype(Scene& scene, std::string name, TriangleMesh m
   return static_cast<std::uint32_t>(scene.prototypes.size() - 1);
 }
 
-inline void addInstance(Scene& scene, std::uint32_t prototype, const Affine& m, std::uint32_t material = 0) {
+inline void addInstance(Scene& scene, std::uint32_t prototype, const Affine& m,
+                        std::uint32_t material = 0) {
   Instance instance;
   instance.prototype = prototype;
   instance.material = material;
@@ -57,13 +58,15 @@ inline void addInstance(Scene& scene, std::uint32_t prototype, const Affine& m, 
   scene.instances.push_back(instance);
 }
 
-inline Affine affineFrom(const glm::dmat3& A, const glm::dvec3& t) { return Affine{A, t}; }
+inline Affine affineFrom(const glm::dmat3& A, const glm::dvec3& t) {
+  return Affine{A, t};
+}
 
 // The transform classes every renderer test goes through.
 inline glm::dmat3 shearMatrix() {
   glm::dmat3 A(1.0);
-  A[1][0] = 0.8;  // x += 0.8 y
-  A[2][1] = -0.4; // y -= 0.4 z
+  A[1][0] = 0.8;   // x += 0.8 y
+  A[2][1] = -0.4;  // y -= 0.4 z
   return glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.6, glm::dvec3(0.3, 1.0, 0.2))) * A *
          glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(1.2, 0.6, 0.9)));
 }

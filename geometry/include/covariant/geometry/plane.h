@@ -12,6 +12,8 @@ using Plane = glm::dvec4;
 Plane planeOfTriangle(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2);
 
 // Visible (front-facing) iff pi . e > 0 for the eye e in the same space as pi.
-inline bool facesEye(const Plane& plane, const glm::dvec4& eye) { return glm::dot(plane, eye) > 0.0; }
+inline bool facesEye(const Plane& plane, const glm::dvec4& eye) {
+  return glm::dot(plane, eye) > 0.0;
+}
 
 }  // namespace covariant

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <array>
 #include <covariant/geometry/triangle_mesh.h>
+#include <array>
 
 namespace covariant {
 

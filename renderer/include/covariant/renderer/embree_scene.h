@@ -36,7 +36,7 @@ struct Hit {
   float t = std::numeric_limits<float>::infinity();
   std::uint32_t instance = kNoHit;  // leaf instance index of the Scene
   std::uint32_t primitive = kNoHit;
-  float u = 0.f, v = 0.f;  // barycentrics: p = (1-u-v) p0 + u p1 + v p2
+  float u = 0.f, v = 0.f;   // barycentrics: p = (1-u-v) p0 + u p1 + v p2
   glm::vec3 ngObject{0.f};  // geometric normal, object space, not normalised, outward
   bool valid() const { return instance != kNoHit; }
 };
@@ -88,7 +88,8 @@ class EmbreeScene {
   // Coherent rays (neighbouring primary rays) in one Embree packet of up to kPacketSize; the
   // filter, if any, applies to every ray. Same hits as intersect() one ray at a time.
   static constexpr int kPacketSize = 8;
-  void intersectPacket(const Ray* rays, Hit* hits, int count, const HitFilter* filter = nullptr) const;
+  void intersectPacket(const Ray* rays, Hit* hits, int count,
+                       const HitFilter* filter = nullptr) const;
 
   // True if anything lies in (tnear, tfar) along the ray.
   bool occluded(const Ray& ray) const;

@@ -15,7 +15,9 @@ struct Image {
 
   Image() = default;
   Image(int w, int h, std::vector<std::string> names)
-      : width(w), height(h), channels(std::move(names)),
+      : width(w),
+        height(h),
+        channels(std::move(names)),
         pixels(static_cast<std::size_t>(w) * h * channels.size(), 0.f) {}
 
   std::size_t channelCount() const { return channels.size(); }
@@ -24,7 +26,9 @@ struct Image {
       if (channels[c] == name) return static_cast<int>(c);
     return -1;
   }
-  float* at(int x, int y) { return &pixels[(static_cast<std::size_t>(y) * width + x) * channels.size()]; }
+  float* at(int x, int y) {
+    return &pixels[(static_cast<std::size_t>(y) * width + x) * channels.size()];
+  }
   const float* at(int x, int y) const {
     return &pixels[(static_cast<std::size_t>(y) * width + x) * channels.size()];
   }

@@ -15,7 +15,8 @@ namespace covariant {
 inline glm::vec3 reflectance(const PreparedMaterial& m, float cosNL, float cosNH) {
   if (!(cosNL > 0.f)) return glm::vec3(0.f);
   glm::vec3 result = m.albedo;
-  if (m.type == MaterialType::kPhong && cosNH > 0.f) result += m.specular * std::pow(cosNH, m.shininess);
+  if (m.type == MaterialType::kPhong && cosNH > 0.f)
+    result += m.specular * std::pow(cosNH, m.shininess);
   return result * cosNL;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <atomic>
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_variant.h>
 #include <covariant/scenes/scene.h>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,7 +35,7 @@ class RenderCancelled : public std::runtime_error {
 };
 
 struct RenderSettings {
-  int width = 0;   // 0: the camera's resolution
+  int width = 0;  // 0: the camera's resolution
   int height = 0;
   int spp = 1;
   int threads = 0;  // 0: every core
@@ -47,7 +47,8 @@ struct RenderSettings {
   // when instances are a few pixels wide (10,000 instances at 256x256: 0.8x).
   bool packets = true;
   // Optional test on primary-ray hits (back-face culling); shadow rays never use it.
-  std::function<HitFilter(const Scene& traced, const std::vector<InstanceTransforms>&)> primaryFilter;
+  std::function<HitFilter(const Scene& traced, const std::vector<InstanceTransforms>&)>
+      primaryFilter;
   std::function<void(double fractionDone)> progress;  // called from worker threads
   const std::atomic<bool>* cancel = nullptr;
 };

@@ -12,7 +12,7 @@ struct SceneInfo {
   std::size_t trianglesUnique = 0;
   std::size_t trianglesInstanced = 0;
   std::size_t rigid = 0, similarity = 0, anisotropic = 0;  // partition the instances
-  std::size_t mirror = 0;                                   // det A < 0, any of the above
+  std::size_t mirror = 0;                                  // det A < 0, any of the above
   std::size_t skippedDegenerate = 0;
   double worstConditionNumber = 1.0;
   std::size_t worstConditionInstance = 0;

@@ -37,7 +37,8 @@ struct ShadingContext {
   glm::mat4 clipFromWorld{1.f};  // C V
 };
 
-ShadingContext makeShadingContext(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+ShadingContext makeShadingContext(const Scene& scene,
+                                  const std::vector<InstanceTransforms>& transforms,
                                   const glm::vec3& eye, const glm::mat4& clipFromWorld);
 
 // One primary hit, in the object space Embree reports it in, plus the world hit point.

@@ -10,8 +10,8 @@ namespace covariant {
 enum class GridTransform { kRigid, kUniform, kAnisotropic, kShear, kMirror };
 
 inline constexpr GridTransform kGridTransforms[] = {GridTransform::kRigid, GridTransform::kUniform,
-                                                    GridTransform::kAnisotropic, GridTransform::kShear,
-                                                    GridTransform::kMirror};
+                                                    GridTransform::kAnisotropic,
+                                                    GridTransform::kShear, GridTransform::kMirror};
 
 std::string_view toString(GridTransform kind);
 
@@ -19,7 +19,7 @@ std::string_view toString(GridTransform kind);
 // in front of the camera, each with a seeded random linear part of the given class that fits its
 // cell. One directional light with shadows and an ambient light. Generated in code so that a
 // million instances cost no JSON parsing.
-Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed = 1, int segments = 24,
-                       int width = 256, int height = 256);
+Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed = 1,
+                       int segments = 24, int width = 256, int height = 256);
 
 }  // namespace covariant
