@@ -22,3 +22,18 @@ add_test(NAME consumer.find_package COMMAND ${CMAKE_COMMAND}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DSCENE=${PROJECT_SOURCE_DIR}/scenes/showcase.json
   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 900)
+
+# The .clang-format is the format: a source file that drifts from it fails the suite.
+# scripts/install-deps installs Debian's clang-format.
+find_program(COVARIANT_CLANG_FORMAT clang-format)
+if(COVARIANT_CLANG_FORMAT)
+  file(GLOB_RECURSE format_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/geometry/*.h ${PROJECT_SOURCE_DIR}/geometry/*.cpp
+    ${PROJECT_SOURCE_DIR}/scenes/*.h ${PROJECT_SOURCE_DIR}/scenes/*.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/*.h ${PROJECT_SOURCE_DIR}/renderer/*.cpp
+    ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  add_test(NAME format.clang_format
+    COMMAND ${COVARIANT_CLANG_FORMAT} --dry-run --Werror ${format_sources})
+else()
+  message(WARNING "clang-format not found: the format check is not part of this build's tests")
+endif()
