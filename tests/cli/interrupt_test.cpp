@@ -109,67 +109,57 @@ std::vector<std::string> folderListing(const fs::path& folder) {
   return names;
 }
 
-TEST(Interrupt, SigintStopsTheRenderWithoutWritingAnything) {
-  ScratchFolder scratch("interrupt");
-  const fs::path scene = scratch.write("long.json", kLongScene);
-  const fs::path out = scratch.path / "out";
-  fs::create_directories(out);
-  const fs::path image = out / "long.png", err = scratch.path / "stderr.txt";
-  const std::string earlier = "an earlier render";
-  std::ofstream(image, std::ios::binary) << earlier;
+// Runs a polling command (`args`, on the long scene) whose one output, `output`, already holds
+// an earlier run's bytes; interrupts it once its handler is installed and worker
+// threads run (before the handler, SIGINT would simply kill the process, which proves nothing);
+// and requires exit 130, the message, the earlier bytes intact and nothing else in `out`.
+void expectInterruptWritesNothing(const ScratchFolder& scratch, std::vector<std::string> args,
+                                  const fs::path& out, const fs::path& output) {
+  const fs::path err = scratch.path / "stderr.txt";
+  const std::string earlier = "an earlier run's output";
+  std::ofstream(output, std::ios::binary) << earlier;
 
-  const pid_t child =
-      spawnCli({"render", scene.string(), "-o", image.string(), "--spp", "256"}, err);
+  const pid_t child = spawnCli(std::move(args), err);
   ASSERT_GT(child, 0);
   ChildGuard guard{child};
-
-  // Interrupt once the handler is installed and worker threads run (building or rendering);
-  // before the handler, SIGINT would simply kill the process, which proves nothing.
   waitForWorkers(child, true);
   ASSERT_TRUE(catchesSigint(child)) << "the command installs no SIGINT handler";
   kill(child, SIGINT);
 
-  // The full render takes many minutes; a working interrupt ends it within a row of pixels.
+  // The full run takes many minutes; a working interrupt ends it within a row of pixels.
   const int code = waitFor(child, 120);
-  ASSERT_GE(code, 0) << "still rendering two minutes after SIGINT";
+  ASSERT_GE(code, 0) << "still running two minutes after SIGINT";
   guard.reaped = true;
   const std::string message = testing::slurp(err);
   EXPECT_EQ(code, 130) << message;
   EXPECT_NE(message.find("interrupted: nothing was written"), std::string::npos) << message;
-  EXPECT_EQ(testing::slurp(image), earlier);
-  EXPECT_EQ(folderListing(out), std::vector<std::string>{"long.png"})
-      << "a temporary file was left behind";
+  EXPECT_EQ(testing::slurp(output), earlier);
+  EXPECT_EQ(folderListing(out), std::vector<std::string>{output.filename().string()})
+      << "another output or a temporary file was left behind";
+}
+
+TEST(Interrupt, SigintStopsTheRenderWithoutWritingAnything) {
+  ScratchFolder scratch("interrupt");
+  const fs::path scene = scratch.write("long.json", kLongScene), out = scratch.path / "out";
+  fs::create_directories(out);
+  const fs::path image = out / "long.png";
+  expectInterruptWritesNothing(
+      scratch, {"render", scene.string(), "-o", image.string(), "--spp", "256"}, out, image);
 }
 
 // validate renders nine images of the same rays: Ctrl-C must stop it too, before the report and
-// the image folder are written.
+// the image folder are written. 1024x1024 keeps its nine images small (the full run would take
+// many minutes all the same).
 TEST(Interrupt, SigintStopsValidateWithoutWritingAnything) {
   ScratchFolder scratch("interrupt_validate");
-  const fs::path scene = scratch.write("long.json", kLongScene);
-  const fs::path out = scratch.path / "out";
+  const fs::path scene = scratch.write("long.json", kLongScene), out = scratch.path / "out";
   fs::create_directories(out);
-  const fs::path report = out / "report.json", err = scratch.path / "stderr.txt";
-  const std::string earlier = "an earlier report";
-  std::ofstream(report, std::ios::binary) << earlier;
-
-  const pid_t child = spawnCli({"validate", scene.string(), "--json", report.string(), "--out-dir",
-                                (out / "images").string(), "--spp", "64"},
-                               err);
-  ASSERT_GT(child, 0);
-  ChildGuard guard{child};
-  waitForWorkers(child, true);
-  ASSERT_TRUE(catchesSigint(child)) << "validate installs no SIGINT handler";
-  kill(child, SIGINT);
-
-  const int code = waitFor(child, 120);
-  ASSERT_GE(code, 0) << "still validating two minutes after SIGINT";
-  guard.reaped = true;
-  const std::string message = testing::slurp(err);
-  EXPECT_EQ(code, 130) << message;
-  EXPECT_NE(message.find("interrupted: nothing was written"), std::string::npos) << message;
-  EXPECT_EQ(testing::slurp(report), earlier);
-  EXPECT_EQ(folderListing(out), std::vector<std::string>{"report.json"})
-      << "the image folder or a temporary file was left behind";
+  const fs::path report = out / "report.json";
+  expectInterruptWritesNothing(
+      scratch,
+      {"validate", scene.string(), "--json", report.string(), "--out-dir",
+       (out / "images").string(), "--resolution", "1024x1024", "--spp", "1024"},
+      out, report);
 }
 
 // bench does not poll; SIGINT keeps its default action and ends it at once, with no report.

@@ -14,6 +14,8 @@
 #include <future>
 #include <string>
 
+#include "scratch_folder.h"
+
 namespace covariant {
 namespace {
 
@@ -21,13 +23,8 @@ namespace fs = std::filesystem;
 
 class InputFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder = fs::temp_directory_path() / ("covariant_input_file_" + std::to_string(::getpid()));
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override { fs::remove_all(folder); }
-  fs::path folder;
+  testing::ScratchFolder scratch{"input_file"};
+  const fs::path folder = scratch.path;
 };
 
 TEST_F(InputFileTest, ReadsAWholeFileUpToTheCap) {

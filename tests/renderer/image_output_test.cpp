@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scratch_folder.h"
+
 namespace covariant {
 namespace {
 
@@ -13,12 +15,8 @@ namespace fs = std::filesystem;
 
 class ImageOutputTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder = fs::temp_directory_path() / ("covariant_image_output_" + std::to_string(::getpid()));
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override { fs::remove_all(folder); }
+  testing::ScratchFolder scratch{"image_output"};
+  const fs::path folder = scratch.path;
   std::string bytesOf(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -26,7 +24,6 @@ class ImageOutputTest : public ::testing::Test {
   std::size_t entries() {
     return std::distance(fs::directory_iterator(folder), fs::directory_iterator());
   }
-  fs::path folder;
 };
 
 Image gradient(int w, int h, std::vector<std::string> channels) {

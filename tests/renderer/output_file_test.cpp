@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "scratch_folder.h"
+
 namespace covariant {
 namespace {
 
@@ -26,12 +28,8 @@ namespace fs = std::filesystem;
 
 class OutputFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder = fs::temp_directory_path() / ("covariant_output_file_" + std::to_string(::getpid()));
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override { fs::remove_all(folder); }
+  testing::ScratchFolder scratch{"output_file"};
+  const fs::path folder = scratch.path;
   static std::string bytesOf(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -40,7 +38,6 @@ class OutputFileTest : public ::testing::Test {
     return static_cast<std::size_t>(
         std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
   }
-  fs::path folder;
 };
 
 bool isCharacterDevice(const fs::path& path) {
