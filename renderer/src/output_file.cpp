@@ -38,8 +38,11 @@ OutputTarget outputTarget(const std::string& path) {
   std::error_code ec;
   for (int hops = 0; fs::is_symlink(fs::symlink_status(target.file, ec)); ++hops) {
     if (hops == 40) throw InputError(path, "too many levels of symbolic links");
-    if (target.file.string().rfind("/proc/", 0) == 0) {
-      target.direct = true;  // a descriptor link: its text ("pipe:[123]") is no path
+    // A descriptor link: its text ("pipe:[123]") is no path, and the file it names is the one
+    // the descriptor has open. /dev/fd and /dev/stdout lead here through /proc/self.
+    const fs::path folder = target.file.has_parent_path() ? target.file.parent_path() : ".";
+    if (fs::weakly_canonical(folder, ec).string().rfind("/proc/", 0) == 0) {
+      target.direct = true;
       break;
     }
     const fs::path link = fs::read_symlink(target.file, ec);

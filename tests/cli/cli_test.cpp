@@ -233,15 +233,19 @@ TEST(Cli, OutputsThatAreNotRegularFiles) {
   }
   EXPECT_EQ(nlohmann::json::parse(reader.get()).at("height").get<int>(), 24);
 
-  // `--json /dev/stdout` with stdout redirected to a file: the JSON follows the table in that
-  // file; renaming over it would have replaced the file and lost the table.
-  const auto toStdout = runCli("cull '" + scene.string() + "' --json /dev/stdout", scratch.path);
-  EXPECT_EQ(toStdout.code, 0) << toStdout.err;
-  const std::size_t table = toStdout.out.find("back-facing"),
-                    json = toStdout.out.find("\"spaces\"");
-  EXPECT_NE(table, std::string::npos) << toStdout.out;
-  EXPECT_NE(json, std::string::npos) << toStdout.out;
-  EXPECT_LT(table, json) << toStdout.out;
+  // `--json /dev/stdout` (or /dev/fd/1) with stdout redirected to a file: the JSON follows the
+  // table in that file; renaming over it would have replaced the file and lost the table.
+  for (const char* descriptor : {"/dev/stdout", "/dev/fd/1", "/proc/self/fd/1"}) {
+    SCOPED_TRACE(descriptor);
+    const auto toStdout =
+        runCli("cull '" + scene.string() + "' --json " + descriptor, scratch.path);
+    EXPECT_EQ(toStdout.code, 0) << toStdout.err;
+    const std::size_t table = toStdout.out.find("back-facing"),
+                      json = toStdout.out.find("\"spaces\"");
+    EXPECT_NE(table, std::string::npos) << toStdout.out;
+    EXPECT_NE(json, std::string::npos) << toStdout.out;
+    EXPECT_LT(table, json) << toStdout.out;
+  }
   EXPECT_TRUE(fs::is_fifo(fs::symlink_status(statsPipe)));
 }
 
