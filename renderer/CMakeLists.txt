@@ -25,7 +25,9 @@ covariant_add_library(covariant_renderer renderer
   src/culling.cpp
   src/cull_filter.cpp
   src/primary_rays.cpp
-  src/render_limits.cpp)
+  src/render_limits.cpp
+  src/versions.cpp)
+set_source_files_properties(src/versions.cpp PROPERTIES COMPILE_DEFINITIONS COVARIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm
   PRIVATE embree TBB::tbb PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)

@@ -2,11 +2,14 @@
 
 #include <covariant/geometry/input_error.h>
 #include <covariant/renderer/sample_witness.h>
+#include <covariant/renderer/versions.h>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <tbb/task_arena.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -41,7 +44,59 @@ double peakOf(const Image& image) {
   return peak;
 }
 
+std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string formatted(const char* format, ...) {
+  char text[512];
+  va_list arguments;
+  va_start(arguments, format);
+  std::vsnprintf(text, sizeof text, format, arguments);
+  va_end(arguments);
+  return text;
+}
+
+// The status of a compared variant and the sentence that says why.
+void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo& transforms,
+           const std::string& reference) {
+  const auto over = static_cast<unsigned long long>(c.pixelsOverTolerance);
+  const std::string ties = c.geometricTies
+                               ? formatted(" (%llu pixels of geometric ties left out)",
+                                           static_cast<unsigned long long>(c.geometricTies))
+                               : std::string();
+  if (!c.expectedEqual) {
+    c.status = VariantStatus::kMeasured;
+    c.reason = formatted(
+        "may differ: it is exact only for similarity transforms and %zu instance%s anisotropic; "
+        "%llu pixels differ from %s by more than the tolerance%s",
+        transforms.anisotropic, transforms.anisotropic == 1 ? " is" : "s are", over,
+        reference.c_str(), ties.c_str());
+    return;
+  }
+  const std::string why = info.agreement == Agreement::kAlways
+                              ? "expected equal for every transform"
+                              : "expected equal because every instance is a similarity";
+  c.status = c.pixelsOverTolerance == 0 ? VariantStatus::kPass : VariantStatus::kFail;
+  c.reason = c.status == VariantStatus::kPass
+                 ? formatted("%s, and no pixel differs from %s by more than the tolerance%s",
+                             why.c_str(), reference.c_str(), ties.c_str())
+                 : formatted(
+                       "%s, but %llu pixels differ from %s by more than the tolerance "
+                       "(largest difference %.3g)%s",
+                       why.c_str(), over, reference.c_str(), c.maxAbsError, ties.c_str());
+}
+
 }  // namespace
+
+const char* toString(VariantStatus status) {
+  switch (status) {
+    case VariantStatus::kPass:
+      return "pass";
+    case VariantStatus::kFail:
+      return "fail";
+    case VariantStatus::kMeasured:
+      return "measured";
+  }
+  return "?";
+}
 
 VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
                                 const std::vector<std::uint8_t>& ties) {
@@ -136,6 +191,11 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
   report.transforms = describeScene(scene);
   std::vector<Image> images = renderer.render(variants);
   report.stats = renderer.stats();
+  report.width = report.stats.width;
+  report.height = report.stats.height;
+  report.spp = report.stats.spp;
+  report.seed = render.seed;
+  report.threads = render.threads > 0 ? render.threads : tbb::this_task_arena::max_concurrency();
   for (std::size_t v = 0; v < variantCount; ++v) {
     report.imageNames.push_back(variants[v]->name);
     report.images.push_back(std::move(images[v]));
@@ -159,8 +219,8 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
     VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties);
     c.name = info.name;
     c.expectedEqual = info.agreement == Agreement::kAlways || allSimilarity;
-    c.pass = !c.expectedEqual || c.pixelsOverTolerance == 0;
-    report.pass = report.pass && c.pass;
+    judge(c, info, report.transforms, reference->name);
+    report.pass = report.pass && c.status != VariantStatus::kFail;
     report.variants.push_back(std::move(c));
   }
   return report;
@@ -170,8 +230,17 @@ std::string validationJson(const ValidationReport& report) {
   nlohmann::ordered_json j;
   j["scene"] = report.scene;
   j["reference"] = report.reference;
+  if (!report.sceneSha256.empty()) j["scene_sha256"] = report.sceneSha256;
   j["tolerance"] = report.tolerance;
   j["pass"] = report.pass;
+  j["resolution"] = {report.width, report.height};
+  j["spp"] = report.spp;
+  j["seed"] = report.seed;
+  j["threads"] = report.threads;
+  const LibraryVersions versions = libraryVersions();
+  j["versions"] = {{"covariant", versions.covariant},
+                   {"embree", versions.embree},
+                   {"openimageio", versions.openImageIO}};
   j["transforms"] = {{"rigid", report.transforms.rigid},
                      {"similarity", report.transforms.similarity},
                      {"anisotropic", report.transforms.anisotropic},
@@ -188,7 +257,8 @@ std::string validationJson(const ValidationReport& report) {
     v["psnr_db"] = std::isfinite(c.psnrDb) ? nlohmann::ordered_json(c.psnrDb) : nullptr;
     v["pixels_over_tolerance"] = c.pixelsOverTolerance;
     v["geometric_ties"] = c.geometricTies;
-    v["pass"] = c.pass;
+    v["status"] = toString(c.status);
+    v["reason"] = c.reason;
     variants.push_back(std::move(v));
   }
   j["variants"] = std::move(variants);
@@ -206,7 +276,7 @@ std::string validationTable(const ValidationReport& report) {
                 report.transforms.mirror);
   text += line;
   std::snprintf(line, sizeof line, "%-16s %-10s %13s %11s %9s %10s %6s  %s\n", "variant",
-                "expected", "max abs err", "rmse", "psnr dB", "over tol", "ties", "pass");
+                "expected", "max abs err", "rmse", "psnr dB", "over tol", "ties", "status");
   text += line;
   for (const VariantComparison& c : report.variants) {
     char psnr[32];
@@ -217,8 +287,7 @@ std::string validationTable(const ValidationReport& report) {
     std::snprintf(line, sizeof line, "%-16s %-10s %13.3e %11.3e %9s %10llu %6llu  %s\n",
                   c.name.c_str(), c.expectedEqual ? "equal" : "may-differ", c.maxAbsError, c.rmse,
                   psnr, static_cast<unsigned long long>(c.pixelsOverTolerance),
-                  static_cast<unsigned long long>(c.geometricTies),
-                  !c.pass ? "FAIL" : (c.expectedEqual ? "yes" : "(measured)"));
+                  static_cast<unsigned long long>(c.geometricTies), toString(c.status));
     text += line;
   }
   text += report.pass ? "PASS: every variant expected equal agrees with " + report.reference + "\n"

@@ -58,7 +58,7 @@ TEST(ValidateCli, PassesOnEveryExampleScene) {
       const std::string name = v["name"];
       const bool naive = name == "model-euclidean" || name == "tangent";
       EXPECT_EQ(v["expected"], naive && !allSimilarity ? "may-differ" : "equal") << name;
-      EXPECT_EQ(v["pass"], true) << name;
+      EXPECT_EQ(v["status"], v["expected"] == "equal" ? "pass" : "measured") << name;
       if (v["expected"] == "equal") {
         EXPECT_EQ(v["pixels_over_tolerance"], 0) << name;
       }

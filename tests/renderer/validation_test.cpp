@@ -87,9 +87,11 @@ TEST(Validation, EveryBuiltInVariantAgreesOnEveryTransformClass) {
     SCOPED_TRACE(c.name);
     const bool naive = c.name == "model-euclidean" || c.name == "tangent";
     EXPECT_EQ(c.expectedEqual, !naive);
-    EXPECT_TRUE(c.pass);
+    EXPECT_EQ(c.status, naive ? VariantStatus::kMeasured : VariantStatus::kPass);
     if (naive) {
       EXPECT_GT(c.pixelsOverTolerance, 0u);  // measured: they do differ here
+      // The reason names what makes them differ: the scene's three anisotropic instances.
+      EXPECT_NE(c.reason.find("3 instances are anisotropic"), std::string::npos) << c.reason;
     } else {
       EXPECT_EQ(c.pixelsOverTolerance, 0u);
       EXPECT_LT(c.maxAbsError, report.tolerance);
@@ -128,6 +130,7 @@ TEST(Validation, NaiveVariantsAreExpectedEqualWhenEveryInstanceIsASimilarity) {
   EXPECT_TRUE(report.pass);
   for (const VariantComparison& c : report.variants) {
     EXPECT_TRUE(c.expectedEqual) << c.name;
+    EXPECT_EQ(c.status, VariantStatus::kPass) << c.name;
     EXPECT_EQ(c.pixelsOverTolerance, 0u) << c.name;
   }
 }
@@ -143,10 +146,14 @@ TEST(Validation, AWrongVariantClaimingAgreementFails) {
   const ValidationReport report = validateShading(everyTransformClass(), registry, {});
   EXPECT_FALSE(report.pass);
   for (const char* name : {"wrong-normals", "slightly-bright", "baked-and-dim"}) {
-    EXPECT_FALSE(find(report, name).pass) << name;
-    EXPECT_GT(find(report, name).pixelsOverTolerance, 100u) << name;
+    const VariantComparison& c = find(report, name);
+    EXPECT_EQ(c.status, VariantStatus::kFail) << name;
+    EXPECT_GT(c.pixelsOverTolerance, 100u) << name;
+    EXPECT_NE(c.reason.find(std::to_string(c.pixelsOverTolerance) + " pixels differ"),
+              std::string::npos)
+        << c.reason;
   }
-  EXPECT_TRUE(find(report, "model").pass);
+  EXPECT_EQ(find(report, "model").status, VariantStatus::kPass);
 }
 
 TEST(Validation, DefaultToleranceFollowsTheImageRange) {
@@ -235,15 +242,23 @@ TEST(ValidationJson, HasTheSpecFields) {
   const ValidationReport report =
       validateShading(similaritiesOnly(), ShadingRegistry::builtIn(), {});
   const nlohmann::json j = nlohmann::json::parse(validationJson(report));
-  for (const char* key : {"scene", "reference", "tolerance", "pass", "transforms", "variants"})
+  for (const char* key : {"scene", "reference", "tolerance", "pass", "resolution", "spp", "seed",
+                          "threads", "versions", "transforms", "variants"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["resolution"], nlohmann::json::array({64, 48}));
+  EXPECT_EQ(j["spp"], 1);
+  EXPECT_GE(j["threads"].get<int>(), 1);
+  for (const char* key : {"covariant", "embree", "openimageio"})
+    EXPECT_FALSE(j["versions"][key].get<std::string>().empty()) << key;
   for (const char* key : {"rigid", "similarity", "anisotropic", "mirror"})
     EXPECT_TRUE(j["transforms"].contains(key)) << key;
   ASSERT_EQ(j["variants"].size(), 6u);
   for (const nlohmann::json& v : j["variants"]) {
     for (const char* key : {"name", "expected", "max_abs_error", "rmse", "psnr_db",
-                            "pixels_over_tolerance", "geometric_ties", "pass"})
+                            "pixels_over_tolerance", "geometric_ties", "status", "reason"})
       EXPECT_TRUE(v.contains(key)) << key;
+    EXPECT_FALSE(v.contains("pass"));  // a variant that differs is "measured", not "pass"
+    EXPECT_EQ(v["status"], "pass");    // similarities only: every variant is expected equal
     EXPECT_TRUE(v["expected"] == "equal" || v["expected"] == "may-differ");
     EXPECT_TRUE(v["psnr_db"].is_null() || v["psnr_db"].is_number());
   }

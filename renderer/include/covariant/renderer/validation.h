@@ -38,6 +38,11 @@ struct ValidationSettings {
   std::string reference = "world";
 };
 
+// What a variant's comparison concludes: kPass and kFail for a variant expected equal to the
+// reference, kMeasured for one that may differ here (it is measured, never failed).
+enum class VariantStatus { kPass, kFail, kMeasured };
+const char* toString(VariantStatus status);  // "pass", "fail", "measured"
+
 struct VariantComparison {
   std::string name;
   bool expectedEqual = true;  // false: "may-differ", measured but never failed
@@ -50,15 +55,20 @@ struct VariantComparison {
   // reference's sample did (sample_witness.h): a tie between two surfaces, or a shadow edge,
   // decided by float rounding in the two traces, not a shading error.
   std::uint64_t geometricTies = 0;
-  bool pass = true;
+  VariantStatus status = VariantStatus::kPass;
+  std::string reason;  // one sentence: why the status, in the scene's terms
 };
 
 struct ValidationReport {
   std::string scene;
   std::string reference;
   double tolerance = 0.0;
-  bool pass = true;
-  SceneInfo transforms;                     // rigid, similarity, anisotropic, mirror counts
+  bool pass = true;  // the verdict: no variant has status kFail
+  int width = 0, height = 0, spp = 0;
+  std::uint64_t seed = 0;
+  int threads = 0;          // worker threads used (the setting resolved: never 0)
+  std::string sceneSha256;  // hex digest of the scene file; set by the caller that read it
+  SceneInfo transforms;     // rigid, similarity, anisotropic, mirror counts
   std::vector<VariantComparison> variants;  // every variant but the reference, registry order
   std::vector<std::string> imageNames;      // every variant, the reference included
   std::vector<Image> images;                // R, G, B; same order as imageNames
