@@ -31,7 +31,7 @@ namespace {
 struct RenderOptions {
   std::string scene;
   std::string output;
-  int spp = 1;
+  int spp = 16;  // antialiased by default; AOVs stay point-sampled at the pixel centre
   int threads = 0;
   std::string resolution;
   std::string shading = "world";
@@ -99,7 +99,10 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
   command->add_option(
       "-o,--output", options->output,
       "Output image; the format follows the extension (default: SCENE's name .png)");
-  command->add_option("--spp", options->spp, "Samples per pixel (stratified; 1 = pixel centre)");
+  command
+      ->add_option("--spp", options->spp,
+                   "Samples per pixel, stratified and deterministic (1 = the pixel centre)")
+      ->capture_default_str();
   command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");
   command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
   command->add_option(

@@ -64,10 +64,11 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
   const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "showcase.json";
   const fs::path out = scratch.path / "showcase.exr";
   const fs::path stats = scratch.path / "stats.json";
-  const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() +
-                            "' --aov normal,geometric-normal,depth,position,instance --stats '" +
-                            stats.string() + "'",
-                        scratch.path);
+  const auto r =
+      runCli("render '" + scene.string() + "' -o '" + out.string() +
+                 "' --spp 1 --aov normal,geometric-normal,depth,position,instance --stats '" +
+                 stats.string() + "'",
+             scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const Image image = readImage(out.string());
   for (const char* c : {"R", "G", "B", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X",

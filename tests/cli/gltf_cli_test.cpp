@@ -163,9 +163,10 @@ TEST(GltfCli, MirroredNodeIsLitExactlyLikeItsTwin) {
   w.setScene({twin, mirror, camera, sun, lamp});
   const fs::path model = scratch.write("twins.glb", w.glb());
   const fs::path out = scratch.path / "twins.exr";
-  const auto r = runCli("render " + quoted(model) + " -o " + quoted(out) +
-                            " --resolution 128x128 --aov normal,geometric-normal,instance --quiet",
-                        scratch.path);
+  const auto r =
+      runCli("render " + quoted(model) + " -o " + quoted(out) +
+                 " --resolution 128x128 --spp 1 --aov normal,geometric-normal,instance --quiet",
+             scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const Image image = readImage(out.string());
   const int cN = image.channelIndex("N.X"), cNg = image.channelIndex("Ng.X"),

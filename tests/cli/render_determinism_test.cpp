@@ -1,6 +1,7 @@
-// The image does not depend on the thread count: renders with 1, 2 and 7 threads give the same
-// PNG file byte for byte, and the same float values (AOVs included) in EXR. EXR files are
-// compared by their pixels: OpenImageIO stamps the time of writing into their header (capDate).
+// The image does not depend on the thread count: renders at the default 16 samples per pixel with
+// 1, 2 and 7 threads give the same PNG file byte for byte, and the same float values (AOVs
+// included) in EXR. EXR files are compared by their pixels: OpenImageIO stamps the time of writing
+// into their header (capDate).
 
 #include <covariant/renderer/image_output.h>
 
@@ -19,7 +20,7 @@ using testing::ScratchFolder;
 TEST(RenderDeterminism, ThreadCountDoesNotChangeTheOutput) {
   ScratchFolder scratch("determinism");
   const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "showcase.json";
-  const std::string common = " --resolution 96x72 --spp 9 --seed 5 --quiet";
+  const std::string common = " --resolution 96x72 --seed 5 --quiet";  // default spp;
   std::string png;
   Image exr;
   for (const char* threads : {"1", "2", "7"}) {
