@@ -2,6 +2,7 @@ covariant_add_library(covariant_scenes scenes
   src/scene.cpp
   src/scene_loader.cpp
   src/instance_grid.cpp
+  src/instance_record.cpp
   src/text_location.cpp
   src/scene_file.cpp
   src/transform_check.cpp

@@ -229,8 +229,9 @@ Renderer::Traced& Renderer::traced(bool flattened) {
   tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     t->embree = std::make_unique<EmbreeScene>(
-        *device_, *t->scene,
-        flattened ? EmbreeScene::Mode::kFlattened : EmbreeScene::Mode::kInstanced);
+        *device_, *t->scene, *t->transforms,
+        flattened ? EmbreeScene::Mode::kFlattened : EmbreeScene::Mode::kInstanced,
+        settings_.instancePath);
   });
   stats_.buildSeconds += t->embree->buildSeconds();
   stats_.embreeBytes += t->embree->embreeBytes();

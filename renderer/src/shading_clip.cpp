@@ -35,7 +35,7 @@ class ClipShading final : public ShadingVariant {
         context_.materials[context_.scene->instances[point.instance].material];
     const glm::dvec3 nObject(point.nObject);
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
-                                  glm::dmat3(m.normalWorldFromObject) * nObject,
+                                  glm::dmat3(m.normalWorldFromObject()) * nObject,
                                   glm::dvec3(context_.eye - point.pWorld));
     return shadeLights(context_, material, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {

@@ -3,14 +3,24 @@
 // The only module of covariant that talks to Embree. Everything else sees Ray, Hit and these two
 // classes, so moving to Embree 4 is a change to embree_scene.cpp alone.
 
+#include <covariant/scenes/instance_record.h>
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <glm/glm.hpp>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
+
+// Embree's handle types, as rtcore.h declares them, so that this header does not include it.
+struct RTCDeviceTy;
+struct RTCSceneTy;
+struct RTCGeometryTy;
 
 namespace covariant {
 
@@ -20,6 +30,39 @@ struct Scene;
 class EmbreeError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+void releaseEmbreeHandle(RTCDeviceTy* handle);
+void releaseEmbreeHandle(RTCSceneTy* handle);
+void releaseEmbreeHandle(RTCGeometryTy* handle);
+
+// Owns one Embree handle (device, scene or geometry) and releases it exactly once.
+template <typename T>
+class EmbreeHandle {
+ public:
+  EmbreeHandle() = default;
+  explicit EmbreeHandle(T* handle) : handle_(handle) {}
+  EmbreeHandle(EmbreeHandle&& other) noexcept : handle_(std::exchange(other.handle_, nullptr)) {}
+  EmbreeHandle& operator=(EmbreeHandle&& other) noexcept {
+    if (this != &other) {
+      reset();
+      handle_ = std::exchange(other.handle_, nullptr);
+    }
+    return *this;
+  }
+  EmbreeHandle(const EmbreeHandle&) = delete;
+  EmbreeHandle& operator=(const EmbreeHandle&) = delete;
+  ~EmbreeHandle() { reset(); }
+
+  T* get() const { return handle_; }
+  explicit operator bool() const { return handle_ != nullptr; }
+
+ private:
+  void reset() {
+    if (handle_) releaseEmbreeHandle(handle_);
+    handle_ = nullptr;
+  }
+  T* handle_ = nullptr;
 };
 
 inline constexpr std::uint32_t kNoHit = std::numeric_limits<std::uint32_t>::max();
@@ -51,7 +94,6 @@ class EmbreeDevice {
   // `config` goes to rtcNewDevice as written ("threads=2,verbose=1"); a device Embree refuses is
   // an EmbreeError naming the config.
   explicit EmbreeDevice(const std::string& config);
-  ~EmbreeDevice();
   EmbreeDevice(const EmbreeDevice&) = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;
 
@@ -59,26 +101,50 @@ class EmbreeDevice {
   std::int64_t bytesInUse() const { return bytes_.load(); }
   // Embree allocations that would take bytesInUse() beyond `bytes` are refused: the build in
   // progress fails with RTC_ERROR_OUT_OF_MEMORY, thrown by throwIfError as ResourceError.
-  void setMemoryLimit(std::int64_t bytes);
+  void setMemoryLimit(std::int64_t bytes) { limit_ = bytes; }
   // Throws EmbreeError if an Embree call since the last check reported an error.
   void throwIfError();
 
-  struct Impl;
-  Impl& impl() { return *impl_; }
+  RTCDeviceTy* handle() const { return device_.get(); }
 
  private:
-  std::unique_ptr<Impl> impl_;
+  friend struct EmbreeCallbacks;  // the error and memory callbacks, in embree_scene.cpp
+  void recordError(int code, const char* text);
+  bool charge(std::int64_t bytes);
+
   std::atomic<std::int64_t> bytes_{0};
+  std::atomic<std::int64_t> limit_{std::numeric_limits<std::int64_t>::max()};
+  std::mutex mutex_;
+  int firstError_ = 0;  // RTCError; 0 is RTC_ERROR_NONE
+  std::string message_;
+  EmbreeHandle<RTCDeviceTy> device_;  // last: released first, while the state above lives
 };
+
+// How instances reach Embree (docs/design.md, "Two instance paths").
+enum class InstancePath {
+  kAuto,    // native below kInstanceArrayThreshold instances, arrays from there on
+  kNative,  // one Embree instance geometry per instance (~420 bytes each)
+  kArrays,  // one user geometry per prototype over its instance records (~100 bytes each)
+};
+
+// From this many instances on, kAuto takes the arrays: measured with `covariant bench`
+// (section "instance paths") on the anisotropic grid at a fixed footprint.
+inline constexpr std::size_t kInstanceArrayThreshold = 100000;
 
 class EmbreeScene {
  public:
   enum class Mode {
-    kInstanced,  // one prototype per mesh, one Embree instance per Scene instance
+    kInstanced,  // one prototype per mesh, instanced by `path`
     kFlattened,  // triangle meshes attached directly (their transforms must be identity)
   };
 
-  EmbreeScene(EmbreeDevice& device, const Scene& scene, Mode mode = Mode::kInstanced);
+  // `records` (one per scene instance, instance_transforms.h) must outlive this scene: the
+  // instance arrays read them during traversal.
+  EmbreeScene(EmbreeDevice& device, const Scene& scene, const std::vector<InstanceRecord>& records,
+              Mode mode = Mode::kInstanced, InstancePath path = InstancePath::kAuto);
+  // Makes and keeps its own records.
+  explicit EmbreeScene(EmbreeDevice& device, const Scene& scene, Mode mode = Mode::kInstanced,
+                       InstancePath path = InstancePath::kAuto);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -99,10 +165,22 @@ class EmbreeScene {
 
   double buildSeconds() const { return buildSeconds_; }
   std::int64_t embreeBytes() const { return embreeBytes_; }  // held by this scene after build
+  InstancePath path() const { return path_; }                // kNative or kArrays once built
+
+  struct InstanceArray;  // the payload of one user geometry, in embree_scene.cpp
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  void build(EmbreeDevice& device, const Scene& scene, Mode mode);
+  void addPrototypes(EmbreeDevice& device, const Scene& scene, Mode mode);
+  void addNativeInstances(EmbreeDevice& device, const Scene& scene, Mode mode);
+  void addInstanceArrays(EmbreeDevice& device, const Scene& scene);
+
+  std::vector<InstanceRecord> ownRecords_;
+  const std::vector<InstanceRecord>* records_ = nullptr;
+  InstancePath path_;
+  std::vector<EmbreeHandle<RTCSceneTy>> prototypes_;  // index = Scene prototype
+  std::vector<std::unique_ptr<InstanceArray>> arrays_;
+  EmbreeHandle<RTCSceneTy> top_;  // last: released before the arrays it points into
   double buildSeconds_ = 0.0;
   std::int64_t embreeBytes_ = 0;
 };

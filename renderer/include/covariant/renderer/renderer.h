@@ -46,6 +46,8 @@ struct RenderSettings {
   // on coherent views (bench: showcase 800x600 2.0x, 10,000 instances at 1024x1024 1.5x) and lose
   // when instances are a few pixels wide (10,000 instances at 256x256: 0.8x).
   bool packets = true;
+  // Native Embree instances or instance arrays (embree_scene.h); kAuto picks by the count.
+  InstancePath instancePath = InstancePath::kAuto;
   // Optional test on primary-ray hits (back-face culling); shadow rays never use it.
   std::function<HitFilter(const Scene& traced, const std::vector<InstanceTransforms>&)>
       primaryFilter;
