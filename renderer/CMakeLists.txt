@@ -51,8 +51,28 @@ add_executable(covariant_cli
   app/bench_harness.cpp
   app/bench_micro.cpp
   app/bench_macro.cpp
-  app/bench_plot.cpp)
+  app/bench_plot.cpp
+  app/failure.cpp
+  app/cluster.cpp
+  app/tile_exchange.cpp)
 set_target_properties(covariant_cli PROPERTIES OUTPUT_NAME covariant RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 find_package(benchmark REQUIRED)
 target_link_libraries(covariant_cli PRIVATE covariant_renderer benchmark::benchmark CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb covariant_warnings)
 install(TARGETS covariant_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Open MPI for `mpirun -n N covariant render|validate` (docs/distributed.md), in a module that
+# the command loads only when mpirun started it: a plain run neither loads nor starts MPI.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, from C++
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(covariant_mpi MODULE app/mpi_transport.cpp)
+target_link_libraries(covariant_mpi PRIVATE MPI::MPI_CXX covariant_warnings)
+set_target_properties(covariant_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS covariant_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/covariant)
+file(RELATIVE_PATH covariant_mpi_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
+  ${CMAKE_INSTALL_FULL_LIBDIR}/covariant/covariant_mpi.so)
+add_dependencies(covariant_cli covariant_mpi)
+target_link_libraries(covariant_cli PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(covariant_cli PRIVATE
+  COVARIANT_VERSION="${PROJECT_VERSION}"
+  COVARIANT_MPI_MODULE_NAME="covariant_mpi.so"
+  COVARIANT_MPI_MODULE_FROM_BINDIR="${covariant_mpi_from_bindir}")

@@ -19,10 +19,12 @@
 #include <string>
 #include <system_error>
 
+#include "cluster.h"
 #include "commands.h"
 #include "interrupt.h"
 #include "progress_bar.h"
 #include "resolution_option.h"
+#include "tile_exchange.h"
 
 namespace covariant {
 
@@ -42,6 +44,15 @@ struct RenderOptions {
   bool quiet = false;
 };
 
+// ", 2 ranks, parallel efficiency 0.97" after a distributed render's summary.
+std::string distributedSummary(const RenderStats& stats) {
+  if (stats.ranks.empty()) return {};
+  char text[64];
+  std::snprintf(text, sizeof text, ", %zu ranks, parallel efficiency %.2f", stats.ranks.size(),
+                stats.parallelEfficiency());
+  return text;
+}
+
 int runRender(const RenderOptions& options) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo* variant = registry.find(options.shading);
@@ -55,7 +66,8 @@ int runRender(const RenderOptions& options) {
   settings.spp = options.spp;
   settings.threads = options.threads;
   settings.seed = options.seed;
-  installInterruptHandler();
+  Cluster& cluster = Cluster::current();
+  installInterruptHandler(cluster.distributed());
   settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   settings.aovs = parseAovList(options.aov);
   if (!options.cull.empty()) {
@@ -67,26 +79,40 @@ int runRender(const RenderOptions& options) {
   if (!options.resolution.empty())
     parseResolution(options.resolution, settings.width, settings.height);
 
-  const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
+  const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory());
   const std::string output = options.output.empty()
                                  ? std::filesystem::path(options.scene).stem().string() + ".png"
                                  : options.output;
-  // Every output is checked before the work starts, so that a bad path costs nothing.
-  checkOutputPath(output, settings.aovs != 0);
-  if (!options.stats.empty()) checkWritableTarget(options.stats, true);
+  // Every output is checked before the work starts, so that a bad path costs nothing. Only
+  // rank 0 of a distributed run writes.
+  cluster.agree(
+      [&] {
+        checkOutputPath(output, settings.aovs != 0);
+        if (!options.stats.empty()) checkWritableTarget(options.stats, true);
+      },
+      true);
 
-  ProgressBar progress("rendering", !options.quiet);
+  ProgressBar progress("rendering", !options.quiet && cluster.root());
   if (progress.enabled()) settings.progress = [&progress](double f) { progress.update(f); };
-  Renderer renderer(scene, settings);
-  const Image image = renderer.render(*variant);
+  TileExchange exchange(cluster);
+  exchange.prepare(settings);
+  Image image;
+  RenderStats stats;
+  exchange.run([&] {
+    Renderer renderer(scene, settings);
+    image = renderer.render(*variant);
+    stats = renderer.stats();
+  });
   progress.finish();
+  stats = exchange.combine(std::move(stats));
+  if (!cluster.root()) return 0;
   writeImage(image, output);
-  const RenderStats& stats = renderer.stats();
   if (!options.stats.empty()) writeFileAtomically(options.stats, renderStatsJson(stats));
   if (!options.quiet)
-    std::printf("%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s\n",
+    std::printf("%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s%s\n",
                 output.c_str(), stats.width, stats.height, stats.spp, stats.instances,
-                stats.buildSeconds, stats.renderSeconds, stats.mraysPerSecond());
+                stats.buildSeconds, stats.renderSeconds, stats.mraysPerSecond(),
+                distributedSummary(stats).c_str());
   return 0;
 }
 

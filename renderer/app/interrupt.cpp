@@ -16,12 +16,13 @@ extern "C" void onInterrupt(int) {
 
 }  // namespace
 
-void installInterruptHandler() {
+void installInterruptHandler(bool terminateToo) {
   struct sigaction action {};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESETHAND;  // the second SIGINT gets the default action
   sigaction(SIGINT, &action, nullptr);
+  if (terminateToo) sigaction(SIGTERM, &action, nullptr);
 }
 
 const std::atomic<bool>& interruptRequested() {

@@ -11,7 +11,8 @@ namespace covariant {
 // building). The other commands (info, cull, bench) do not install it: SIGINT ends them at once,
 // as it would any program. Either way no output is partial: each is written to a temporary file
 // and renamed into place whole.
-void installInterruptHandler();
+// terminateToo: SIGTERM as well, which is how mpirun passes Ctrl-C on to every rank.
+void installInterruptHandler(bool terminateToo = false);
 
 // True once SIGINT has arrived.
 const std::atomic<bool>& interruptRequested();

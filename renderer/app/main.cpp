@@ -8,15 +8,28 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
-#include <new>
+#include <memory>
 
+#include "cluster.h"
 #include "commands.h"
+#include "failure.h"
 
 int main(int argc, char** argv) {
+  std::unique_ptr<covariant::Cluster> cluster;
+  try {
+    // Under mpirun, MPI starts before anything else reads the command line.
+    cluster = std::make_unique<covariant::Cluster>(argc, argv, COVARIANT_VERSION);
+    cluster->checkVersions();
+  } catch (...) {
+    const covariant::Failure failure = covariant::describeFailure(std::current_exception());
+    if (!cluster || cluster->root()) std::cerr << failure.message << "\n";
+    return failure.code;
+  }
+  const bool root = cluster->root();
   CLI::App app{
       "covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "covariant 0.1.0");
+  app.set_version_flag("--version", "covariant " COVARIANT_VERSION);
   covariant::CommandAction run;
   covariant::addRenderCommand(app, run);
   covariant::addInfoCommand(app, run);
@@ -27,28 +40,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" with exit code 0; every other parse error is usage (2).
-    const int code = app.exit(e);
+    // Every rank of a distributed run parses the same line; rank 0 says what is wrong.
+    const int code = root ? app.exit(e) : e.get_exit_code();
     return code == 0 ? 0 : 2;
   }
   try {
     return run();
-  } catch (const covariant::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const covariant::RenderCancelled& e) {
-    std::cerr << "interrupted: nothing was written\n";
-    return 130;  // 128 + SIGINT, as the shell reports an interrupted command
-  } catch (const covariant::ResourceError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  } catch (const covariant::EmbreeError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
+  } catch (...) {
+    // A distributed run's failure was decided by every rank together; rank 0 prints it.
+    const covariant::Failure failure = covariant::describeFailure(std::current_exception());
+    if (root) std::cerr << failure.message << "\n";
+    return failure.code;
   }
 }

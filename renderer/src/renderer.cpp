@@ -183,6 +183,20 @@ void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transf
 
 }  // namespace
 
+TileGrid::Rect TileGrid::rect(int index) const {
+  const int x0 = (index % columns()) * tile, y0 = (index / columns()) * tile;
+  return {x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height)};
+}
+
+double RenderStats::parallelEfficiency() const {
+  double busy = 0.0, threads = 0.0;
+  for (const RankStats& rank : ranks) {
+    busy += rank.busySeconds;
+    threads += rank.threads;
+  }
+  return threads > 0 && renderSeconds > 0 ? busy / (threads * renderSeconds) : 0.0;
+}
+
 Renderer::Renderer(const Scene& scene, RenderSettings settings)
     : scene_(scene), settings_(std::move(settings)) {
   width_ = settings_.width > 0 ? settings_.width : scene.camera.width;
@@ -290,9 +304,8 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter();
   const EmbreeScene& embree = *t.embree;
 
-  const int tile = std::max(1, settings_.tileSize);
-  const int tilesX = (width_ + tile - 1) / tile, tilesY = (height_ + tile - 1) / tile;
-  const int tileCount = tilesX * tilesY;
+  const TileGrid grid{width_, height_, std::max(1, settings_.tileSize)};
+  const int tileCount = grid.count();
   const int spp = settings_.spp;
   const unsigned aovs = settings_.aovs;
   const std::size_t variantCount = shaders.size();
@@ -312,9 +325,13 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
   };
 
   // Rows of a tile go in runs of neighbouring pixels: one Embree packet each, or one ray at a time.
+  auto tileFinished = [&] {
+    const int done = ++tilesDone;
+    if (settings_.progress) settings_.progress(progressBase + progressShare * done / tileCount);
+  };
+  // False when cancelled part-way: the tile is incomplete.
   auto renderTile = [&](int tileIndex) {
-    const int x0 = (tileIndex % tilesX) * tile, y0 = (tileIndex / tilesX) * tile;
-    const int x1 = std::min(x0 + tile, width_), y1 = std::min(y0 + tile, height_);
+    const auto [x0, y0, x1, y1] = grid.rect(tileIndex);
     std::vector<signed char> cache(context.lights.size());
     std::uint64_t primary = 0, shadow = 0;
     ShadowRays shadows(embree, context, cache, shadow);
@@ -324,7 +341,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     for (int j = y0; j < y1; ++j) {
       if (settings_.cancel && settings_.cancel->load()) {  // a tile of many samples takes long
         cancelled = true;
-        return;
+        return false;
       }
       for (int i0 = x0; i0 < x1; i0 += kPacket) {
         const int n = std::min(kPacket, x1 - i0);
@@ -371,24 +388,43 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     }
     primaryTotal += primary;
     shadowTotal += shadow;
-    const int done = ++tilesDone;
-    if (settings_.progress) settings_.progress(progressBase + progressShare * done / tileCount);
+    return true;
+  };
+  auto isCancelled = [&] {
+    if (settings_.cancel && settings_.cancel->load()) cancelled = true;
+    return cancelled.load();
   };
 
   tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1),
-                      [&](const tbb::blocked_range<int>& range) {
-                        for (int index = range.begin(); index != range.end(); ++index) {
-                          if (settings_.cancel && settings_.cancel->load()) {
-                            cancelled = true;
-                            return;
+  if (TileSchedule* schedule = settings_.tiles) {
+    schedule->beginPass(TilePass{grid, images, tileFinished});
+    struct EndPass {  // also when a worker throws: the schedule must let go of the images
+      TileSchedule* schedule;
+      ~EndPass() { schedule->endPass(); }
+    } endPass{schedule};
+    // Each worker pulls tiles until the schedule has none left for this process.
+    arena.execute([&] {
+      tbb::parallel_for(0, arena.max_concurrency(), [&](int) {
+        for (int index = schedule->nextTile(); index >= 0 && !isCancelled();
+             index = schedule->nextTile()) {
+          if (!renderTile(index)) return;
+          schedule->tileDone(index);
+          tileFinished();
+        }
+      });
+    });
+  } else {
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1),
+                        [&](const tbb::blocked_range<int>& range) {
+                          for (int index = range.begin(); index != range.end(); ++index) {
+                            if (isCancelled() || !renderTile(index)) return;
+                            tileFinished();
                           }
-                          renderTile(index);
-                        }
-                      });
-  });
-  if (cancelled) throw RenderCancelled();
+                        });
+    });
+  }
+  if (isCancelled()) throw RenderCancelled();
   stats_.raysPrimary += primaryTotal;
   stats_.raysShadow += shadowTotal;
 }

@@ -26,6 +26,21 @@ std::string renderStatsJson(const RenderStats& stats) {
   j["triangles_unique"] = stats.trianglesUnique;
   j["triangles_instanced"] = stats.trianglesInstanced;
   j["peak_rss_bytes"] = peakRssBytes();
+  if (!stats.ranks.empty()) {
+    j["ranks"] = stats.ranks.size();
+    nlohmann::ordered_json ranks = nlohmann::ordered_json::array();
+    std::uint64_t bytes = 0;
+    for (const RankStats& rank : stats.ranks) {
+      ranks.push_back({{"tiles", rank.tiles},
+                       {"threads", rank.threads},
+                       {"busy_seconds", rank.busySeconds},
+                       {"bytes_sent", rank.bytesSent}});
+      bytes += rank.bytesSent;
+    }
+    j["per_rank"] = std::move(ranks);
+    j["bytes_sent"] = bytes;
+    j["parallel_efficiency"] = stats.parallelEfficiency();
+  }
   return j.dump(2) + "\n";
 }
 

@@ -1,5 +1,6 @@
 #include "gltf_document_check.h"
 
+#include <covariant/geometry/file_source.h>
 #include <covariant/geometry/input_error.h>
 
 #include <cctype>
@@ -273,16 +274,16 @@ class DocumentCheck {
     if (std::string problem = relativeUriProblem(*decoded); !problem.empty())
       fail(pointer, problem);
     const std::filesystem::path path = context_.folder / *decoded;
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
+    FileSource& files = fileSource();
+    if (!files.status(path.string()).exists)
       fail(pointer, "buffer file \"" + *decoded + "\" not found next to the model");
     const std::optional<std::filesystem::path> inside = resolveInside(context_.folder, path);
     if (!inside)
       fail(pointer, "buffer file \"" + *decoded + "\" resolves outside the model's folder");
-    if (!std::filesystem::is_regular_file(*inside, ec))
-      fail(pointer, "buffer file \"" + *decoded + "\" is not a regular file");
-    const std::uintmax_t size = std::filesystem::file_size(*inside, ec);
-    if (ec) fail(pointer, "cannot read the size of buffer file \"" + *decoded + "\"");
+    const FileStatus status = files.status(inside->string());
+    if (!status.regular) fail(pointer, "buffer file \"" + *decoded + "\" is not a regular file");
+    if (!status.size) fail(pointer, "cannot read the size of buffer file \"" + *decoded + "\"");
+    const std::uint64_t size = *status.size;
     if (size > context_.limits.maxFileBytes)
       fail(pointer, "buffer file \"" + *decoded + "\" exceeds the limit of " +
                         std::to_string(context_.limits.maxFileBytes) + " bytes");

@@ -1,5 +1,6 @@
 #include "gltf_file.h"
 
+#include <covariant/geometry/file_source.h>
 #include <covariant/geometry/input_error.h>
 
 #include <algorithm>
@@ -53,35 +54,32 @@ bool hasGlbExtension(const std::string& path) {
 // Reads a whole file if it is a regular file within the size cap; `error` says why not.
 bool readCapped(const fs::path& path, std::uint64_t maxBytes, std::string& bytes,
                 std::string& error) {
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (!fs::exists(status)) {
+  FileSource& files = fileSource();
+  const FileStatus status = files.status(path.string());
+  if (!status.exists) {
     error = "no such file";
     return false;
   }
-  if (!fs::is_regular_file(status)) {
+  if (!status.regular) {
     error = "not a regular file";
     return false;
   }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) {
-    error = "cannot read its size: " + ec.message();
+  if (!status.size) {
+    error = "cannot read its size";
     return false;
   }
-  if (size > maxBytes) {
-    error = "the file has " + std::to_string(size) + " bytes, more than the limit of " +
+  if (*status.size > maxBytes) {
+    error = "the file has " + std::to_string(*status.size) + " bytes, more than the limit of " +
             std::to_string(maxBytes);
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = std::string("cannot be opened: ") + std::strerror(errno);
+  try {
+    bytes = files.read(path.string(), maxBytes);
+  } catch (const InputError& e) {
+    error = e.what() + (e.location().empty() ? 0 : e.location().size() + 2);
     return false;
-  }
-  bytes.resize(static_cast<std::size_t>(size));
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
-    error = "read failed";
+  } catch (const ResourceError& e) {
+    error = e.what();
     return false;
   }
   return true;
@@ -192,8 +190,7 @@ std::string parseErrorMessage(const std::string& what) {
 bool fileExists(const std::string& path, void* user) {
   const auto& context = *static_cast<const FsContext*>(user);
   const std::optional<fs::path> inside = resolveInside(context.folder, path);
-  std::error_code ec;
-  return inside && fs::is_regular_file(*inside, ec);
+  return inside && fileSource().status(inside->string()).regular;
 }
 
 std::string expandNothing(const std::string& path, void*) {
@@ -239,9 +236,11 @@ tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
                               std::uint64_t memoryBudget) {
   std::string bytes, error;
   if (!readCapped(path, limits.maxFileBytes, bytes, error)) throw InputError(path, error);
-  std::error_code ec;
-  const fs::path folder = fs::weakly_canonical(fs::absolute(fs::path(path)).parent_path(), ec);
-  if (ec) throw InputError(path, "cannot resolve the model's folder: " + ec.message());
+  const fs::path parent = fs::path(path).parent_path();
+  const std::optional<std::string> canonical =
+      fileSource().canonical(parent.empty() ? std::string(".") : parent.string());
+  if (!canonical) throw InputError(path, "cannot resolve the model's folder");
+  const fs::path folder = *canonical;
 
   const bool binary = hasGlbExtension(path) || bytes.compare(0, 4, "glTF") == 0;
   GlbChunks chunks;

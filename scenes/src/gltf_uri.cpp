@@ -1,5 +1,7 @@
 #include "gltf_uri.h"
 
+#include <covariant/geometry/file_source.h>
+
 #include <cctype>
 #include <system_error>
 
@@ -55,9 +57,9 @@ std::string relativeUriProblem(const std::string& decoded) {
 
 std::optional<std::filesystem::path> resolveInside(const std::filesystem::path& folder,
                                                    const std::filesystem::path& path) {
-  std::error_code ec;
-  const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
-  if (ec) return std::nullopt;
+  const std::optional<std::string> canonical = fileSource().canonical(path.string());
+  if (!canonical) return std::nullopt;
+  const std::filesystem::path resolved = *canonical;
   const std::filesystem::path relative = resolved.lexically_relative(folder);
   if (relative.empty() || relative == ".") return std::nullopt;
   if (*relative.begin() == "..") return std::nullopt;

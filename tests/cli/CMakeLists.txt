@@ -24,3 +24,8 @@ add_dependencies(cli_runtime_test covariant_cli)
 covariant_add_test(validate_cli_test validate_cli_test.cpp LIBS covariant_renderer nlohmann_json::nlohmann_json)
 target_compile_definitions(validate_cli_test PRIVATE COVARIANT_CLI="$<TARGET_FILE:covariant_cli>")
 add_dependencies(validate_cli_test covariant_cli)
+# mpirun -n N covariant: identical outputs and the fault cases (docs/distributed.md).
+covariant_add_test(distributed_test distributed_test.cpp LIBS covariant_renderer nlohmann_json::nlohmann_json)
+target_compile_definitions(distributed_test PRIVATE COVARIANT_CLI="$<TARGET_FILE:covariant_cli>"
+  COVARIANT_MPIEXEC="${MPIEXEC_EXECUTABLE}" COVARIANT_VERSION="${PROJECT_VERSION}")
+add_dependencies(distributed_test covariant_cli covariant_mpi)

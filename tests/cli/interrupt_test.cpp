@@ -2,28 +2,24 @@
 // temporary file behind, and what an earlier run left at the output paths is untouched. The
 // commands that do not poll (bench here) are ended by SIGINT at once, writing nothing.
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "cli_runner.h"
-
-extern char** environ;
 
 namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::catchesSigint;
+using testing::ChildGuard;
+using testing::folderListing;
 using testing::ScratchFolder;
+using testing::threadCount;
+using testing::waitFor;
 
 // A render that takes many minutes: 4096x4096 pixels at 256 samples each.
 const char* kLongScene = R"({
@@ -33,64 +29,10 @@ const char* kLongScene = R"({
   "instances": [{"mesh": "ball", "transform": {"scale": [2, 1, 1]}}]
 })";
 
-// A field of /proc/PID/status, e.g. "SigCgt" (caught signals, hex mask).
-std::string statusField(pid_t pid, const std::string& key) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(key + ":", 0) == 0) return line.substr(key.size() + 1);
-  return {};
-}
-
-bool catchesSigint(pid_t pid) {
-  const std::string mask = statusField(pid, "SigCgt");
-  return !mask.empty() && (std::stoull(mask, nullptr, 16) >> (SIGINT - 1) & 1u) != 0;
-}
-
-int threadCount(pid_t pid) {
-  const std::string threads = statusField(pid, "Threads");
-  return threads.empty() ? 0 : std::stoi(threads);
-}
-
-// Polls for the child's exit for up to `seconds`; -1 if it is still running.
-int waitFor(pid_t pid, int seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid)
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return -1;
-}
-
-// Kills and reaps the child unless it was reaped: a failed assertion must not leave a render
-// running.
-struct ChildGuard {
-  pid_t pid;
-  bool reaped = false;
-  ~ChildGuard() {
-    if (reaped) return;
-    kill(pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
-  }
-};
-
 // Starts the command with stdin and stdout on /dev/null and stderr into `err`.
 pid_t spawnCli(std::vector<std::string> args, const fs::path& err) {
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
   args.insert(args.begin(), COVARIANT_CLI);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t child = 0;
-  const int failed = posix_spawn(&child, COVARIANT_CLI, &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  return failed ? -1 : child;
+  return testing::spawnProcess(COVARIANT_CLI, std::move(args), err);
 }
 
 // Waits until worker threads run (building or rendering), at most two minutes.
@@ -99,14 +41,6 @@ void waitForWorkers(pid_t child, bool handler) {
   while (!((!handler || catchesSigint(child)) && threadCount(child) > 1) &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-}
-
-std::vector<std::string> folderListing(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 // Runs a polling command (`args`, on the long scene) whose one output, `output`, already holds

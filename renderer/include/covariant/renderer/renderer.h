@@ -4,6 +4,7 @@
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_variant.h>
+#include <covariant/renderer/tile_schedule.h>
 #include <covariant/scenes/scene.h>
 #include <atomic>
 #include <cstdint>
@@ -53,6 +54,16 @@ struct RenderSettings {
       primaryFilter;
   std::function<void(double fractionDone)> progress;  // called from worker threads
   const std::atomic<bool>* cancel = nullptr;
+  // Null: every tile is rendered here. Otherwise it decides which tiles this process renders.
+  TileSchedule* tiles = nullptr;
+};
+
+// One rank of a distributed run (docs/distributed.md).
+struct RankStats {
+  int tiles = 0;             // rendered by this rank
+  int threads = 0;           // its worker threads
+  double busySeconds = 0.0;  // thread time spent rendering tiles, summed over its threads
+  std::uint64_t bytesSent = 0;
 };
 
 struct RenderStats {
@@ -64,9 +75,13 @@ struct RenderStats {
   std::size_t instances = 0, prototypes = 0;
   std::size_t trianglesUnique = 0, trianglesInstanced = 0;
   std::int64_t embreeBytes = 0;
+  std::vector<RankStats> ranks;  // empty unless distributed; rays above are then every rank's
   double mraysPerSecond() const {
     return renderSeconds > 0 ? double(raysPrimary + raysShadow) / renderSeconds / 1e6 : 0.0;
   }
+  // Busy thread time over the thread time the ranks had while rank 0 rendered: 1 when no thread
+  // ever waited for a tile or for the network.
+  double parallelEfficiency() const;
 };
 
 // Renders a Scene with Embree instances. One trace serves several shading variants: each image
