@@ -57,7 +57,12 @@ if(COVARIANT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installed package: find_package(covariant) gives covariant::covariant.
+# Installed package: find_package(covariant) gives covariant::covariant, and the public headers
+# are those <covariant/covariant.h> includes.
+get_property(COVARIANT_INCLUDE_ROOTS GLOBAL PROPERTY COVARIANT_INCLUDE_ROOTS)
+set(COVARIANT_UMBRELLA ${PROJECT_SOURCE_DIR}/renderer/include/covariant/covariant.h)
+configure_file(cmake/install_public_headers.cmake.in install_public_headers.cmake @ONLY)
+install(SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/install_public_headers.cmake)
 include(CMakePackageConfigHelpers)
 install(EXPORT covariantTargets NAMESPACE covariant:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covariant)
 configure_package_config_file(cmake/covariantConfig.cmake.in

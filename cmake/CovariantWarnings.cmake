@@ -5,8 +5,8 @@ target_compile_options(covariant_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Woverloaded-virtual -Wdouble-promotion)
 
-# covariant_add_library(NAME dir SOURCES ...): a static library with public headers under
-# include/ and the warnings kept private.
+# covariant_add_library(NAME dir SOURCES ...): a static library with its headers under include/
+# (the installed ones are those <covariant/covariant.h> reaches) and the warnings kept private.
 function(covariant_add_library name export_name)
   add_library(${name} STATIC ${ARGN})
   add_library(covariant::${export_name} ALIAS ${name})
@@ -19,5 +19,5 @@ function(covariant_add_library name export_name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set_property(GLOBAL APPEND PROPERTY COVARIANT_INCLUDE_ROOTS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endfunction()

@@ -26,7 +26,8 @@ covariant_add_library(covariant_renderer renderer
   src/cull_filter.cpp
   src/primary_rays.cpp
   src/render_limits.cpp
-  src/versions.cpp)
+  src/versions.cpp
+  src/render_settings.cpp)
 set_source_files_properties(src/versions.cpp PROPERTIES COMPILE_DEFINITIONS COVARIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm

@@ -10,5 +10,6 @@ covariant_add_library(covariant_scenes scenes
   src/gltf_document_check.cpp
   src/gltf_file.cpp
   src/gltf_accessor.cpp
-  src/gltf_loader.cpp)
+  src/gltf_loader.cpp
+  src/nearest_name.cpp)
 target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

@@ -21,6 +21,7 @@ add_subdirectory(docs)
 add_test(NAME consumer.find_package COMMAND ${CMAKE_COMMAND}
   -DCOVARIANT_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DSCENE=${PROJECT_SOURCE_DIR}/scenes/showcase.json
+  -DREADME=${PROJECT_SOURCE_DIR}/README.md
   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 900)
 

@@ -1,5 +1,6 @@
 # Installs the build into a scratch prefix, builds tests/consumer against it with
-# find_package(covariant), and runs the result.
+# find_package(covariant), and runs the result. The consumer's main.cpp is the README's C++
+# example, so the example always compiles and runs.
 file(REMOVE_RECURSE "${WORK}")
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -8,7 +9,33 @@ function(run)
   endif()
   message(STATUS "${out}")
 endfunction()
+
+file(READ "${README}" readme)
+string(FIND "${readme}" "\n```cpp\n" start)
+if(start EQUAL -1)
+  message(FATAL_ERROR "${README} has no ```cpp example")
+endif()
+math(EXPR start "${start} + 8")
+string(SUBSTRING "${readme}" ${start} -1 rest)
+string(FIND "${rest}" "\n```" end)
+math(EXPR end "${end} + 1")
+string(SUBSTRING "${rest}" 0 ${end} example)
+file(WRITE "${WORK}/source/main.cpp" "${example}")
+file(COPY "${CONSUMER_SOURCE}/CMakeLists.txt" DESTINATION "${WORK}/source")
+
 run(${CMAKE_COMMAND} --install "${COVARIANT_BUILD}" --prefix "${WORK}/prefix")
-run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${WORK}/build" -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
+# Only what <covariant/covariant.h> reaches is installed: nothing else under include/covariant.
+file(GLOB_RECURSE installed RELATIVE "${WORK}/prefix/include" "${WORK}/prefix/include/*")
+foreach(header IN LISTS installed)
+  if(NOT header MATCHES "^covariant/(covariant\\.h|(geometry|scenes|renderer)/[a-z_]+\\.h)$")
+    message(FATAL_ERROR "installed a file that is not a public header: include/${header}")
+  endif()
+endforeach()
+foreach(internal renderer/sample_witness.h renderer/shading_benchmark.h renderer/light_loop.h)
+  if(EXISTS "${WORK}/prefix/include/covariant/${internal}")
+    message(FATAL_ERROR "installed the internal header include/covariant/${internal}")
+  endif()
+endforeach()
+run(${CMAKE_COMMAND} -S "${WORK}/source" -B "${WORK}/build" -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${WORK}/build" -j2)
 run("${WORK}/build/consumer" "${SCENE}")

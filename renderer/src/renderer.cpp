@@ -199,10 +199,24 @@ double RenderStats::parallelEfficiency() const {
 
 Renderer::Renderer(const Scene& scene, RenderSettings settings)
     : scene_(scene), settings_(std::move(settings)) {
+  prepare();
+}
+
+Renderer::Renderer(Scene&& scene, RenderSettings settings)
+    : owned_(std::make_unique<const Scene>(std::move(scene))),
+      scene_(*owned_),
+      settings_(std::move(settings)) {
+  prepare();
+}
+
+void Renderer::prepare() {
+  checkRenderSettings(settings_);
+  const Scene& scene = scene_;
   width_ = settings_.width > 0 ? settings_.width : scene.camera.width;
   height_ = settings_.height > 0 ? settings_.height : scene.camera.height;
-  if (width_ <= 0 || height_ <= 0) throw InputError("--resolution", "resolution must be positive");
-  if (settings_.spp < 1) throw InputError("--spp", "samples per pixel must be at least 1");
+  if (width_ <= 0 || height_ <= 0)
+    throw InputError(scene.path.empty() ? std::string("scene") : scene.path,
+                     "the camera's resolution must be positive");
   // Checked before any per-instance allocation: too large a scene is exit 3, not the OOM killer.
   requireMemory(estimateTracedSceneBytes(scene, false),
                 (scene.path.empty() ? std::string("scene") : scene.path) +

@@ -1,4 +1,5 @@
-# An application outside the covariant tree that uses it as a library.
+# An application outside the covariant tree that uses it as a library: its main.cpp is the
+# README's C++ example, written beside this file by tests/consumer_test.cmake.
 cmake_minimum_required(VERSION 3.25)
 project(covariant_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)

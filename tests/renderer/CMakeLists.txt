@@ -14,4 +14,5 @@ covariant_add_test(renderer_test
   ellipsoid_normal_test.cpp
   validation_test.cpp
   shading_benchmark_test.cpp
+  render_settings_test.cpp
   LIBS covariant_renderer)

@@ -3,4 +3,5 @@ covariant_add_test(scenes_test
   scene_loader_limits_test.cpp
   flatten_scene_test.cpp
   gltf_loader_test.cpp
+  nearest_name_test.cpp
   LIBS covariant_scenes nlohmann_json::nlohmann_json)

@@ -24,6 +24,8 @@ CullCamera cullCameraOf(const Camera& camera);
 class CullWorkload {
  public:
   explicit CullWorkload(const Scene& scene);
+  explicit CullWorkload(Scene&&) = delete;  // it would outlive a temporary
+  explicit CullWorkload(const Scene&&) = delete;
 
   std::size_t triangles() const { return triangles_; }
   std::size_t instances() const { return instances_.size(); }

@@ -4,10 +4,9 @@
 // TBB and Embree are never asked for 100,000 threads (Embree crashes), nor a pixel for more
 // samples than its sums keep exact.
 
-namespace covariant {
+#include <covariant/renderer/renderer.h>  // kMaxSamplesPerPixel, kMaxThreads
 
-constexpr int kMaxSamplesPerPixel = 65536;
-constexpr int kMaxThreads = 1024;
+namespace covariant {
 
 // InputError at "--spp" unless 1 <= spp <= kMaxSamplesPerPixel.
 void checkSamplesPerPixel(int spp);

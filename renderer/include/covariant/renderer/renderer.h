@@ -1,5 +1,6 @@
 #pragma once
 
+#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/instance_transforms.h>
@@ -35,14 +36,22 @@ class RenderCancelled : public std::runtime_error {
   RenderCancelled() : std::runtime_error("render interrupted") {}
 };
 
+// What the renderer accepts: Embree crashes when asked for 100,000 threads, and a pixel's sums
+// stay exact up to 65,536 samples.
+constexpr int kMaxSamplesPerPixel = 65536;
+constexpr int kMaxThreads = 1024;
+constexpr int kMaxImageSide = 16384;
+
+// Checked by the Renderer (checkRenderSettings): a value out of range is a SettingError naming
+// the member.
 struct RenderSettings {
-  int width = 0;  // 0: the camera's resolution
+  int width = 0;  // 0 with height 0: the camera's resolution; else both 1..kMaxImageSide
   int height = 0;
-  int spp = 1;
-  int threads = 0;  // 0: every core
+  int spp = 1;      // 1..kMaxSamplesPerPixel
+  int threads = 0;  // 0: every core; at most kMaxThreads
   std::uint64_t seed = 0;
   unsigned aovs = 0;
-  int tileSize = 16;
+  int tileSize = 16;  // 1..kMaxImageSide
   // Primary rays through rtcIntersect8 packets of neighbouring pixels, or one by one. Packets win
   // on coherent views (bench: showcase 800x600 2.0x, 10,000 instances at 1024x1024 1.5x) and lose
   // when instances are a few pixels wide (10,000 instances at 256x256: 0.8x).
@@ -84,13 +93,37 @@ struct RenderStats {
   double parallelEfficiency() const;
 };
 
+// A RenderSettings member out of range. `setting()` is the member's name ("spp", "height"), so
+// that a command can report it under its own option name; what() reads "RenderSettings::spp:
+// ...".
+class SettingError : public InputError {
+ public:
+  SettingError(std::string setting, const std::string& message)
+      : InputError("RenderSettings::" + setting, message), setting_(std::move(setting)) {}
+  const std::string& setting() const { return setting_; }
+
+ private:
+  std::string setting_;
+};
+
+// Throws SettingError unless every member is in range (the comments of RenderSettings); a width
+// without a height (or the reverse) is an error, not a mix with the camera's resolution.
+void checkRenderSettings(const RenderSettings& settings);
+
 // Renders a Scene with Embree instances. One trace serves several shading variants: each image
 // of render() comes from the same rays, samples and shadow tests; variants that trace the
 // flattened (baked) scene get their own trace over the same samples.
 class Renderer {
  public:
+  // Keeps a reference: `scene` must outlive the renderer.
   Renderer(const Scene& scene, RenderSettings settings);
+  // Takes the scene over, e.g. straight from loadAnyScene(path): the renderer keeps it.
+  Renderer(Scene&& scene, RenderSettings settings);
+  // A const temporary can be neither kept by reference nor moved from.
+  Renderer(const Scene&& scene, RenderSettings settings) = delete;
   ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
 
   std::vector<Image> render(const std::vector<const ShadingVariantInfo*>& variants);
   Image render(const ShadingVariantInfo& variant) { return std::move(render({&variant}).front()); }
@@ -107,6 +140,9 @@ class Renderer {
   void trace(Traced& traced, const std::vector<const ShadingVariantInfo*>& variants,
              std::vector<Image*>& images, double progressBase, double progressShare);
 
+  void prepare();  // what both constructors do once the scene is in place
+
+  std::unique_ptr<const Scene> owned_;  // set when constructed from a temporary
   const Scene& scene_;
   RenderSettings settings_;
   int width_ = 0, height_ = 0;
