@@ -106,15 +106,16 @@ void Cluster::agree(const std::function<void()>& step, bool rootOnly) {
   throw ClusterStop(Failure{std::atoi(text.c_str()), text.substr(space + 1)});
 }
 
-Scene Cluster::loadScene(const std::string& path, const LoadLimits& limits) {
-  if (!distributed()) return loadAnyScene(path, limits);
+Scene Cluster::loadScene(const std::string& path, const LoadLimits& limits,
+                         const SceneFileOptions& options) {
+  if (!distributed()) return loadAnyScene(path, limits, options);
   Scene scene;
   std::string files;
   agree(
       [&] {
         RecordingFileSource recording(localFiles());
         const ScopedFileSource scope(recording);
-        scene = loadAnyScene(path, limits);
+        scene = loadAnyScene(path, limits, options);
         files = recording.serialize();
       },
       true);
@@ -123,7 +124,7 @@ Scene Cluster::loadScene(const std::string& path, const LoadLimits& limits) {
     if (root()) return;
     ReplayFileSource replay(files);
     const ScopedFileSource scope(replay);
-    scene = loadAnyScene(path, limits);
+    scene = loadAnyScene(path, limits, {options.gltfScene, nullptr});
   });
   return scene;
 }

@@ -4,6 +4,7 @@
 // a cluster of one: nothing is loaded or started, and every call does what one process does.
 
 #include <covariant/scenes/scene.h>
+#include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <functional>
@@ -43,7 +44,9 @@ class Cluster {
 
   // Rank 0 reads the scene and every file it names and sends their bytes to the other ranks,
   // which load from those bytes (file_source.h): no rank needs to see rank 0's files.
-  Scene loadScene(const std::string& path, const LoadLimits& limits);
+  // `options` as loadAnyScene takes them; only rank 0 prints the warnings.
+  Scene loadScene(const std::string& path, const LoadLimits& limits,
+                  const SceneFileOptions& options = {});
 
  private:
   void* module_ = nullptr;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <thread>
 
@@ -34,7 +35,7 @@ int runBench(const BenchCommandOptions& o) {
   // The traversal scene: the one given, or the 10,000-instance anisotropic grid.
   const Scene scene = o.scene.empty()
                           ? makeInstanceGrid(10000, GridTransform::kAnisotropic, 1, 24, 1024, 1024)
-                          : loadAnyScene(o.scene, loadLimitsForAvailableMemory());
+                          : loadAnyScene(o.scene, loadLimitsForAvailableMemory(), {-1, &std::cerr});
   std::string plot = o.plot;
   if (plot.empty())
     plot = o.json.empty()

@@ -5,6 +5,7 @@
 #include <covariant/scenes/scene_loader.h>
 
 #include <cstdio>
+#include <iostream>
 #include <memory>
 
 #include "commands.h"
@@ -15,11 +16,13 @@ namespace {
 
 struct CullOptions {
   std::string scene;
+  int gltfScene = -1;
   std::string json;
 };
 
 int runCull(const CullOptions& options) {
-  const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
+  const Scene scene =
+      loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
   if (!options.json.empty()) checkWritableTarget(options.json, true);
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
 
@@ -48,6 +51,10 @@ void addCullCommand(CLI::App& app, CommandAction& run) {
       "Classify every triangle as back- or front-facing from the camera eye in four spaces");
   auto options = std::make_shared<CullOptions>();
   command->add_option("SCENE", options->scene, "Scene file (JSON)")->required();
+  command
+      ->add_option("--gltf-scene", options->gltfScene,
+                   "glTF: render the file's scene N instead of its default scene")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--json", options->json,
                       "Write the classification and timings as JSON to this file");
   command->callback([&run, options] { run = [options] { return runCull(*options); }; });

@@ -4,6 +4,7 @@
 #include <covariant/scenes/scene_loader.h>
 
 #include <cstdio>
+#include <iostream>
 #include <memory>
 
 #include "commands.h"
@@ -15,9 +16,16 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
       app.add_subcommand("info", "Print prototypes, instances, triangles and transform classes");
   auto scenePath = std::make_shared<std::string>();
   command->add_option("SCENE", *scenePath, "Scene file")->required();
-  command->callback([&run, scenePath] {
-    run = [scenePath] {
-      const Scene scene = loadAnyScene(*scenePath, loadLimitsForAvailableMemory());
+  auto gltfScene = std::make_shared<int>(-1);
+  command
+      ->add_option("--gltf-scene", *gltfScene,
+                   "glTF: render the file's scene N instead of its default scene")
+      ->check(CLI::NonNegativeNumber);
+
+  command->callback([&run, scenePath, gltfScene] {
+    run = [scenePath, gltfScene] {
+      const Scene scene =
+          loadAnyScene(*scenePath, loadLimitsForAvailableMemory(), {*gltfScene, &std::cerr});
       const SceneInfo info = describeScene(scene);
       std::printf("scene                 %s\n", scenePath->c_str());
       std::printf("prototypes            %zu\n", info.prototypes);

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <regex>
 #include <string>
@@ -32,6 +33,7 @@ namespace {
 
 struct RenderOptions {
   std::string scene;
+  int gltfScene = -1;
   std::string output;
   int spp = 16;  // antialiased by default; AOVs stay point-sampled at the pixel centre
   int threads = 0;
@@ -79,7 +81,8 @@ int runRender(const RenderOptions& options) {
   if (!options.resolution.empty())
     parseResolution(options.resolution, settings.width, settings.height);
 
-  const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory());
+  const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
+                                        {options.gltfScene, &std::cerr});
   const std::string output = options.output.empty()
                                  ? std::filesystem::path(options.scene).stem().string() + ".png"
                                  : options.output;
@@ -129,6 +132,10 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
       ->add_option("--spp", options->spp,
                    "Samples per pixel, stratified and deterministic (1 = the pixel centre)")
       ->capture_default_str();
+  command
+      ->add_option("--gltf-scene", options->gltfScene,
+                   "glTF: render the file's scene N instead of its default scene")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");
   command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
   command->add_option(

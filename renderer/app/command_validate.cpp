@@ -42,6 +42,10 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
   auto options = std::make_shared<ValidateCliOptions>();
   ValidateOptions& v = options->validate;
   command->add_option("SCENE", v.scene, "Scene file (JSON)")->required();
+  command
+      ->add_option("--gltf-scene", v.gltfScene,
+                   "glTF: render the file's scene N instead of its default scene")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--json", v.json, "Write the comparison report as JSON to this file");
   command->add_option("--out-dir", v.outDir,
                       "Write each variant's image (NAME.png) and a heat map of its difference to "

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 namespace covariant {
 
@@ -64,7 +65,8 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
 
-  const Scene scene = loadAnyScene(options.scene, loadLimitsForAvailableMemory());
+  const Scene scene =
+      loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
   checkTargets(options, registry);
 
   ValidationSettings settings;

@@ -86,6 +86,52 @@ T load(const unsigned char* p) {
   return value;
 }
 
+// One component by the glTF rules: normalized signed integers are max(c / max, -1), unsigned
+// c / max; integers that are not normalized are their value (KHR_mesh_quantization).
+float decode(const unsigned char* p, int componentType, bool normalized) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const float c = load<std::int8_t>(p);
+      return normalized ? std::max(c / 127.f, -1.f) : c;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+      const float c = *p;
+      return normalized ? c / 255.f : c;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      const float c = load<std::int16_t>(p);
+      return normalized ? std::max(c / 32767.f, -1.f) : c;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      const float c = load<std::uint16_t>(p);
+      return normalized ? c / 65535.f : c;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return static_cast<float>(load<std::uint32_t>(p));
+    default:
+      return load<float>(p);
+  }
+}
+
+std::uint32_t decodeIndex(const unsigned char* p, int componentType) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return load<std::uint16_t>(p);
+    default:
+      return load<std::uint32_t>(p);
+  }
+}
+
+bool isInteger(int componentType) {
+  return componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
+}
+
+std::string accessorPointer(int accessor) {
+  return "/accessors/" + std::to_string(accessor);
+}
+
 }  // namespace
 
 AccessorReader::AccessorReader(const tinygltf::Model& model, std::string file,
@@ -96,137 +142,219 @@ void AccessorReader::fail(const std::string& pointer, const std::string& message
   throw InputError(file_ + ": " + pointer, message);
 }
 
-AccessorReader::Layout AccessorReader::layout(int index, int type,
-                                              std::initializer_list<int> componentTypes,
-                                              const std::string& use) const {
-  const std::string pointer = "/accessors/" + std::to_string(index);
-  if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
-    fail(pointer, "accessor does not exist (the file has " +
-                      std::to_string(model_.accessors.size()) + " accessors)");
-  const tinygltf::Accessor& accessor = model_.accessors[static_cast<std::size_t>(index)];
-  if (accessor.type != type)
-    fail(pointer + "/type",
-         std::string(use) + " needs " + typeName(type) + ", got " + typeName(accessor.type));
-  if (std::find(componentTypes.begin(), componentTypes.end(), accessor.componentType) ==
-      componentTypes.end())
-    fail(pointer + "/componentType", use + " cannot be " + componentName(accessor.componentType));
-  if (accessor.sparse.isSparse) fail(pointer + "/sparse", "sparse accessors are not supported");
-  if (accessor.count == 0) fail(pointer + "/count", "an accessor has at least 1 element");
-  const std::size_t elementBytes =
-      componentBytes(accessor.componentType) * static_cast<std::size_t>(componentsOf(type));
-
-  Layout layout;
-  layout.count = accessor.count;
-  layout.componentType = accessor.componentType;
-  layout.stride = elementBytes;
-  if (accessor.bufferView < 0) {
-    // All zeros, by the spec; the count alone decides the allocation, so it is capped.
-    if (accessor.count > maxBytes_ / elementBytes)
-      fail(pointer + "/count", "an accessor without a bufferView of " +
-                                   std::to_string(accessor.count) + " elements exceeds the limit");
-    return layout;
-  }
-  const std::string viewPointer = "/bufferViews/" + std::to_string(accessor.bufferView);
-  if (static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size())
+const unsigned char* AccessorReader::viewData(int viewIndex, std::size_t byteOffset,
+                                              std::size_t count, std::size_t elementBytes,
+                                              std::size_t& stride,
+                                              const std::string& pointer) const {
+  if (viewIndex < 0 || static_cast<std::size_t>(viewIndex) >= model_.bufferViews.size())
     fail(pointer + "/bufferView", "buffer view does not exist");
-  const tinygltf::BufferView& view =
-      model_.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+  const std::string viewPointer = "/bufferViews/" + std::to_string(viewIndex);
+  const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(viewIndex)];
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
     fail(viewPointer + "/buffer", "buffer does not exist");
   const std::vector<unsigned char>& buffer =
       model_.buffers[static_cast<std::size_t>(view.buffer)].data;
   if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
     fail(viewPointer, "the view runs past the end of buffer " + std::to_string(view.buffer));
+  stride = elementBytes;
   if (view.byteStride != 0) {
     if (view.byteStride < elementBytes)
       fail(viewPointer + "/byteStride", "byteStride " + std::to_string(view.byteStride) +
                                             " is smaller than the " + std::to_string(elementBytes) +
                                             "-byte elements of " + pointer);
-    layout.stride = view.byteStride;
+    stride = view.byteStride;
   }
   // byteOffset + stride * (count - 1) + elementBytes <= byteLength, without overflow.
   const std::size_t available = view.byteLength;
-  if (accessor.byteOffset > available || available - accessor.byteOffset < elementBytes ||
-      (accessor.count - 1) > (available - accessor.byteOffset - elementBytes) / layout.stride)
-    fail(pointer, std::to_string(accessor.count) + " elements of " + std::to_string(elementBytes) +
-                      " bytes (stride " + std::to_string(layout.stride) + ") from byteOffset " +
-                      std::to_string(accessor.byteOffset) + " do not fit in " + viewPointer + " (" +
+  if (byteOffset > available || available - byteOffset < elementBytes ||
+      (count - 1) > (available - byteOffset - elementBytes) / stride)
+    fail(pointer, std::to_string(count) + " elements of " + std::to_string(elementBytes) +
+                      " bytes (stride " + std::to_string(stride) + ") from byteOffset " +
+                      std::to_string(byteOffset) + " do not fit in " + viewPointer + " (" +
                       std::to_string(view.byteLength) + " bytes)");
-  layout.data = buffer.data() + view.byteOffset + accessor.byteOffset;
+  return buffer.data() + view.byteOffset + byteOffset;
+}
+
+AccessorReader::Layout AccessorReader::layout(int index, std::initializer_list<int> types,
+                                              std::initializer_list<int> componentTypes,
+                                              const std::string& use) const {
+  const std::string pointer = accessorPointer(index);
+  if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
+    fail(pointer, "accessor does not exist (the file has " +
+                      std::to_string(model_.accessors.size()) + " accessors)");
+  const tinygltf::Accessor& accessor = model_.accessors[static_cast<std::size_t>(index)];
+  if (std::find(types.begin(), types.end(), accessor.type) == types.end())
+    fail(pointer + "/type",
+         use + " needs " + typeName(*types.begin()) + ", got " + typeName(accessor.type));
+  if (std::find(componentTypes.begin(), componentTypes.end(), accessor.componentType) ==
+      componentTypes.end())
+    fail(pointer + "/componentType", use + " cannot be " + componentName(accessor.componentType));
+  if (accessor.count == 0) fail(pointer + "/count", "an accessor has at least 1 element");
+  Layout layout;
+  layout.count = accessor.count;
+  layout.componentType = accessor.componentType;
+  layout.components = componentsOf(accessor.type);
+  layout.normalized = accessor.normalized;
+  const std::size_t elementBytes =
+      componentBytes(accessor.componentType) * static_cast<std::size_t>(layout.components);
+  layout.stride = elementBytes;
+  // The decoded copy is at least 4 bytes a component, whatever is stored.
+  if (accessor.count > maxBytes_ / (4 * static_cast<std::size_t>(layout.components)))
+    fail(pointer + "/count",
+         "an accessor of " + std::to_string(accessor.count) + " elements exceeds the limit");
+  if (accessor.bufferView < 0) return layout;  // all zeros, by the spec (or sparse over zeros)
+  layout.data = viewData(accessor.bufferView, accessor.byteOffset, accessor.count, elementBytes,
+                         layout.stride, pointer);
   return layout;
 }
 
-std::vector<glm::vec3> AccessorReader::vec3(int accessor, const std::string& use) const {
-  const Layout l = layout(accessor, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, use);
-  std::vector<glm::vec3> out(l.count, glm::vec3(0.f));
-  if (!l.data) return out;
-  for (std::size_t i = 0; i < l.count; ++i) {
-    const unsigned char* p = l.data + i * l.stride;
-    const glm::vec3 v(load<float>(p), load<float>(p + 4), load<float>(p + 8));
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-      fail("/accessors/" + std::to_string(accessor),
-           "element " + std::to_string(i) + " is not finite");
-    out[i] = v;
+std::vector<std::uint32_t> AccessorReader::sparseIndices(int index) const {
+  const tinygltf::Accessor& accessor = model_.accessors[static_cast<std::size_t>(index)];
+  const std::string pointer = accessorPointer(index) + "/sparse";
+  const auto count = static_cast<std::size_t>(std::max(accessor.sparse.count, 0));
+  if (count < 1) fail(pointer + "/count", "a sparse accessor has at least 1 element");
+  if (count > accessor.count)
+    fail(pointer + "/count", std::to_string(count) + " sparse elements, more than the " +
+                                 std::to_string(accessor.count) + " of the accessor");
+  const int type = accessor.sparse.indices.componentType;
+  if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    fail(pointer + "/indices/componentType",
+         "sparse indices are UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  std::size_t stride = 0;
+  const unsigned char* data =
+      viewData(accessor.sparse.indices.bufferView,
+               static_cast<std::size_t>(std::max(accessor.sparse.indices.byteOffset, 0)), count,
+               componentBytes(type), stride, pointer + "/indices");
+  std::vector<std::uint32_t> out(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    out[k] = decodeIndex(data + k * componentBytes(type), type);
+    if (out[k] >= accessor.count)
+      fail(pointer + "/indices", "sparse index " + std::to_string(out[k]) + " (element " +
+                                     std::to_string(k) + ") is out of range: the accessor has " +
+                                     std::to_string(accessor.count) + " elements");
+    if (k > 0 && out[k] <= out[k - 1])
+      fail(pointer + "/indices", "sparse indices must strictly increase (element " +
+                                     std::to_string(k) + " is " + std::to_string(out[k]) +
+                                     " after " + std::to_string(out[k - 1]) + ")");
   }
   return out;
 }
 
-std::vector<glm::dvec4> AccessorReader::quaternions(int accessor, const std::string& use) const {
-  const Layout l = layout(
-      accessor, TINYGLTF_TYPE_VEC4,
-      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
-      use);
-  const std::string pointer = "/accessors/" + std::to_string(accessor);
-  if (l.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
-      !model_.accessors[static_cast<std::size_t>(accessor)].normalized)
+std::vector<float> AccessorReader::floats(int accessor, std::initializer_list<int> types,
+                                          std::initializer_list<int> componentTypes,
+                                          IntegerRule rule, const std::string& use,
+                                          int& components) const {
+  const Layout l = layout(accessor, types, componentTypes, use);
+  const std::string pointer = accessorPointer(accessor);
+  if (isInteger(l.componentType) && rule == IntegerRule::kNormalized && !l.normalized)
     fail(pointer + "/normalized", use + " stored as integers must be normalized");
-  std::vector<glm::dvec4> out(l.count, glm::dvec4(0.0));
-  if (!l.data) return out;
-  for (std::size_t i = 0; i < l.count; ++i) {
-    const unsigned char* p = l.data + i * l.stride;
-    glm::dvec4 q;
-    for (int c = 0; c < 4; ++c) {
-      const std::size_t k = static_cast<std::size_t>(c);
-      switch (l.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT:
-          q[c] = static_cast<double>(load<float>(p + 4 * k));
-          break;
-        case TINYGLTF_COMPONENT_TYPE_BYTE:  // the glTF rule: max(c / 127, -1)
-          q[c] = std::max(load<std::int8_t>(p + k) / 127.0, -1.0);
-          break;
-        default:
-          q[c] = std::max(load<std::int16_t>(p + 2 * k) / 32767.0, -1.0);
-          break;
-      }
-    }
-    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w))
-      fail(pointer, "element " + std::to_string(i) + " is not finite");
-    out[i] = q;
+  components = l.components;
+  const auto c = static_cast<std::size_t>(l.components);
+  const std::size_t bytes = componentBytes(l.componentType);
+  std::vector<float> out(l.count * c, 0.f);
+  if (l.data)
+    for (std::size_t i = 0; i < l.count; ++i)
+      for (std::size_t k = 0; k < c; ++k)
+        out[i * c + k] = decode(l.data + i * l.stride + k * bytes, l.componentType, l.normalized);
+  const tinygltf::Accessor& source = model_.accessors[static_cast<std::size_t>(accessor)];
+  if (source.sparse.isSparse) {
+    const std::vector<std::uint32_t> where = sparseIndices(accessor);
+    std::size_t stride = 0;
+    const unsigned char* values =
+        viewData(source.sparse.values.bufferView,
+                 static_cast<std::size_t>(std::max(source.sparse.values.byteOffset, 0)),
+                 where.size(), bytes * c, stride, pointer + "/sparse/values");
+    for (std::size_t j = 0; j < where.size(); ++j)
+      for (std::size_t k = 0; k < c; ++k)
+        out[where[j] * c + k] =
+            decode(values + j * bytes * c + k * bytes, l.componentType, l.normalized);
   }
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!std::isfinite(out[i]))
+      fail(pointer, "element " + std::to_string(i / c) + " is not finite");
+  return out;
+}
+
+std::vector<glm::vec3> AccessorReader::vec3(int accessor, std::initializer_list<int> componentTypes,
+                                            IntegerRule rule, const std::string& use) const {
+  int components = 0;
+  const std::vector<float> v =
+      floats(accessor, {TINYGLTF_TYPE_VEC3}, componentTypes, rule, use, components);
+  std::vector<glm::vec3> out(v.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+  return out;
+}
+
+std::vector<glm::vec3> AccessorReader::vec3(int accessor, const std::string& use) const {
+  return vec3(accessor, {TINYGLTF_COMPONENT_TYPE_FLOAT}, IntegerRule::kNone, use);
+}
+
+std::vector<glm::vec2> AccessorReader::texcoords(int accessor, bool quantized,
+                                                 const std::string& use) const {
+  int components = 0;
+  const std::vector<float> v =
+      quantized ? floats(accessor, {TINYGLTF_TYPE_VEC2},
+                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                         IntegerRule::kAny, use, components)
+                : floats(accessor, {TINYGLTF_TYPE_VEC2},
+                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                         IntegerRule::kNormalized, use, components);
+  std::vector<glm::vec2> out(v.size() / 2);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {v[2 * i], v[2 * i + 1]};
+  return out;
+}
+
+std::vector<glm::vec3> AccessorReader::colors(int accessor, const std::string& use) const {
+  int components = 0;
+  const std::vector<float> v =
+      floats(accessor, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+             {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+             IntegerRule::kNormalized, use, components);
+  const auto c = static_cast<std::size_t>(components);
+  std::vector<glm::vec3> out(v.size() / c);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {v[c * i], v[c * i + 1], v[c * i + 2]};
+  return out;
+}
+
+std::vector<glm::dvec4> AccessorReader::quaternions(int accessor, const std::string& use) const {
+  int components = 0;
+  const std::vector<float> v = floats(
+      accessor, {TINYGLTF_TYPE_VEC4},
+      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
+      IntegerRule::kNormalized, use, components);
+  std::vector<glm::dvec4> out(v.size() / 4);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = glm::dvec4(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
   return out;
 }
 
 std::vector<std::uint32_t> AccessorReader::indices(int accessor, const std::string& use) const {
   const Layout l =
-      layout(accessor, TINYGLTF_TYPE_SCALAR,
+      layout(accessor, {TINYGLTF_TYPE_SCALAR},
              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
              use);
   std::vector<std::uint32_t> out(l.count, 0u);
-  if (!l.data) return out;
-  for (std::size_t i = 0; i < l.count; ++i) {
-    const unsigned char* p = l.data + i * l.stride;
-    switch (l.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        out[i] = *p;
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        out[i] = load<std::uint16_t>(p);
-        break;
-      default:
-        out[i] = load<std::uint32_t>(p);
-        break;
-    }
+  if (l.data)
+    for (std::size_t i = 0; i < l.count; ++i)
+      out[i] = decodeIndex(l.data + i * l.stride, l.componentType);
+  const tinygltf::Accessor& source = model_.accessors[static_cast<std::size_t>(accessor)];
+  if (source.sparse.isSparse) {
+    const std::vector<std::uint32_t> where = sparseIndices(accessor);
+    const std::size_t bytes = componentBytes(l.componentType);
+    std::size_t stride = 0;
+    const unsigned char* values =
+        viewData(source.sparse.values.bufferView,
+                 static_cast<std::size_t>(std::max(source.sparse.values.byteOffset, 0)),
+                 where.size(), bytes, stride, accessorPointer(accessor) + "/sparse/values");
+    for (std::size_t j = 0; j < where.size(); ++j)
+      out[where[j]] = decodeIndex(values + j * bytes, l.componentType);
   }
   return out;
 }

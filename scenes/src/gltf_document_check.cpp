@@ -30,8 +30,9 @@ const char* const kBufferDataUriPrefixes[] = {"data:application/octet-stream;bas
 // anyway (textures, PBR parameters). Anything else, e.g. mesh compression, changes geometry.
 bool supportedRequiredExtension(const std::string& name) {
   return name == "EXT_mesh_gpu_instancing" || name == "KHR_lights_punctual" ||
-         name.rfind("KHR_materials_", 0) == 0 || name == "KHR_texture_transform" ||
-         name == "KHR_texture_basisu" || name == "EXT_texture_webp";
+         name == "KHR_mesh_quantization" || name.rfind("KHR_materials_", 0) == 0 ||
+         name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
+         name == "EXT_texture_webp";
 }
 
 bool isBase64Char(char c) {
@@ -377,7 +378,9 @@ class DocumentCheck {
           index(item.value(), here + "/attributes/" + item.key(), "accessors");
         optionalIndex(primitive, "indices", here, "accessors");
         optionalIndex(primitive, "material", here, "materials");
-        if (const Json* mode = member(primitive, "mode")) unsignedInteger(*mode, here + "/mode");
+        if (const Json* mode = member(primitive, "mode"))
+          if (unsignedInteger(*mode, here + "/mode") > 6)
+            fail(here + "/mode", "mode " + mode->dump() + " is not one of 0-6");
       }
     }
   }

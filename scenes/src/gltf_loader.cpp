@@ -41,6 +41,16 @@ Affine composeTrs(const glm::dvec3& t, const glm::dvec4& q, const glm::dvec3& s)
   return m;
 }
 
+// A matrix T * R * S has orthogonal columns (R's columns scaled); anything else has shear.
+bool hasShear(const glm::dmat3& a) {
+  constexpr double kTolerance = 1e-5;  // relative: exporters write float matrices
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      if (std::abs(glm::dot(a[i], a[j])) > kTolerance * glm::length(a[i]) * glm::length(a[j]))
+        return true;
+  return false;
+}
+
 glm::dvec3 vec3Of(const std::vector<double>& v, double fallback) {
   return v.empty() ? glm::dvec3(fallback) : glm::dvec3(v[0], v[1], v[2]);
 }
@@ -48,9 +58,10 @@ glm::dvec3 vec3Of(const std::vector<double>& v, double fallback) {
 class Importer {
  public:
   Importer(const std::string& file, const tinygltf::Model& model, const LoadLimits& limits,
-           const GltfLimits& gltfLimits)
+           const GltfLimits& gltfLimits, int sceneIndex)
       : file_(file),
         model_(model),
+        sceneIndex_(sceneIndex),
         limits_(limits),
         reader_(model, file, gltfLimits.maxBufferBytes),
         materialIndex_(model.materials.size(), kNone) {}
@@ -59,7 +70,10 @@ class Importer {
     const std::vector<std::size_t> roots = checkHierarchy();
     walk(roots);
     if (result_.instances.empty())
-      throw InputError(file_, "the scene draws no meshes: there is nothing to render");
+      throw InputError(file_, result_.warnings.empty()
+                                  ? "the scene draws no meshes: there is nothing to render"
+                                  : "the scene draws only points and lines, which are not "
+                                    "rendered: there is nothing to render");
     return std::move(result_);
   }
 
@@ -109,7 +123,9 @@ class Importer {
 
     std::vector<std::size_t> roots;
     const int sceneIndex =
-        model_.defaultScene >= 0 ? model_.defaultScene : (model_.scenes.empty() ? -1 : 0);
+        sceneIndex_ >= 0
+            ? sceneIndex_
+            : (model_.defaultScene >= 0 ? model_.defaultScene : (model_.scenes.empty() ? -1 : 0));
     if (sceneIndex < 0) {
       // No scenes: every node that has no parent.
       for (std::size_t i = 0; i < n; ++i)
@@ -167,7 +183,7 @@ class Importer {
   }
 
   // The node's own matrix; nullopt when a zero scale factor hides it.
-  std::optional<Affine> localTransform(const tinygltf::Node& node, std::size_t n) const {
+  std::optional<Affine> localTransform(const tinygltf::Node& node, std::size_t n) {
     const std::string pointer = nodePointer(n);
     Affine m;
     std::string where = pointer;
@@ -180,6 +196,12 @@ class Importer {
       for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) m.A[c][r] = e[static_cast<std::size_t>(4 * c + r)];
       m.t = glm::dvec3(e[12], e[13], e[14]);
+      if (hasShear(m.A))
+        result_.warnings.push_back(
+            file_ + ": " + where +
+            ": the matrix has shear, which glTF forbids in a node matrix (it must be a "
+            "translation, rotation and scale); rendered as written, though other importers "
+            "drop the shear");
     } else {
       if ((!node.translation.empty() && node.translation.size() != 3) ||
           (!node.rotation.empty() && node.rotation.size() != 4) ||
@@ -259,6 +281,7 @@ class Importer {
     const bool instanced = node.extensions.count("EXT_mesh_gpu_instancing") > 0;
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const std::uint32_t prototype = prototypeOf(node.mesh, p);
+      if (prototype == kNone) continue;  // points or lines
       const std::uint32_t material = materialOf(mesh.primitives[p].material);
       for (std::size_t k = 0; k < local.size(); ++k) {
         Instance instance;
@@ -276,67 +299,123 @@ class Importer {
     }
   }
 
+  // The prototype of a primitive, built once; kNone for points and lines, which are skipped with
+  // one warning.
   std::uint32_t prototypeOf(int meshIndex, std::size_t p) {
     const auto key = std::make_pair(meshIndex, p);
     if (const auto it = prototypeIndex_.find(key); it != prototypeIndex_.end()) return it->second;
     const tinygltf::Mesh& source = model_.meshes[static_cast<std::size_t>(meshIndex)];
     const tinygltf::Primitive& primitive = source.primitives[p];
     const std::string here = primitivePointer(meshIndex, p);
-    if (primitive.mode != TINYGLTF_MODE_TRIANGLES)
-      fail(here + "/mode", "mode " + std::to_string(primitive.mode) +
-                               " is not supported: only triangle lists (mode 4)");
-    const auto position = primitive.attributes.find("POSITION");
-    if (position == primitive.attributes.end()) fail(here + "/attributes", "missing POSITION");
-
+    if (primitive.mode < 0 || primitive.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+      fail(here + "/mode", "mode " + std::to_string(primitive.mode) + " is not a glTF mode (0-6)");
+    if (primitive.mode < TINYGLTF_MODE_TRIANGLES) {
+      static const char* const kModes[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
+      result_.warnings.push_back(file_ + ": " + here + ": mode " + std::to_string(primitive.mode) +
+                                 " (" + kModes[primitive.mode] +
+                                 ") is not rendered; the primitive is skipped");
+      prototypeIndex_.emplace(key, kNone);
+      return kNone;
+    }
     Prototype prototype;
     prototype.name = source.name.empty() ? "mesh " + std::to_string(meshIndex) : source.name;
     if (source.primitives.size() > 1) prototype.name += " primitive " + std::to_string(p);
-    TriangleMesh& mesh = prototype.mesh;
-    mesh.positions = reader_.vec3(position->second, "POSITION of " + here);
-    const std::size_t vertices = mesh.positions.size();
-    if (vertices > std::numeric_limits<std::uint32_t>::max())
-      fail(here + "/attributes/POSITION", "more than 2^32 - 1 vertices");
-    if (const auto normal = primitive.attributes.find("NORMAL");
-        normal != primitive.attributes.end()) {
-      mesh.normals = reader_.vec3(normal->second, "NORMAL of " + here);
-      if (mesh.normals.size() != vertices)
-        fail(here + "/attributes/NORMAL", "NORMAL has " + std::to_string(mesh.normals.size()) +
-                                              " entries but POSITION has " +
-                                              std::to_string(vertices));
-    }
-    if (primitive.indices >= 0) {
-      const std::vector<std::uint32_t> indices =
-          reader_.indices(primitive.indices, "the indices of " + here);
-      if (indices.size() % 3 != 0)
-        fail(here + "/indices",
-             std::to_string(indices.size()) + " indices do not make whole triangles");
-      for (std::size_t k = 0; k < indices.size(); ++k)
-        if (indices[k] >= vertices)
-          fail(here + "/indices",
-               "index " + std::to_string(indices[k]) + " (element " + std::to_string(k) +
-                   " of /accessors/" + std::to_string(primitive.indices) +
-                   ") is out of range: POSITION has " + std::to_string(vertices) + " vertices");
-      mesh.triangles.reserve(indices.size() / 3);
-      for (std::size_t k = 0; k < indices.size(); k += 3)
-        mesh.triangles.emplace_back(indices[k], indices[k + 1], indices[k + 2]);
-    } else {
-      if (vertices % 3 != 0)
-        fail(here + "/attributes/POSITION", std::to_string(vertices) +
-                                                " vertices without indices do not make whole "
-                                                "triangles");
-      mesh.triangles.reserve(vertices / 3);
-      for (std::size_t k = 0; k < vertices; k += 3) {
-        const auto v = static_cast<std::uint32_t>(k);
-        mesh.triangles.emplace_back(v, v + 1, v + 2);
-      }
-    }
-    prototype.skippedDegenerate = removeDegenerateTriangles(mesh);
-    if (mesh.triangles.empty()) fail(here, "every triangle has zero area");
+    prototype.mesh = primitiveMesh(primitive, here);
+    prototype.skippedDegenerate = removeDegenerateTriangles(prototype.mesh);
+    if (prototype.mesh.triangles.empty()) fail(here, "every triangle has zero area");
 
     const auto index = static_cast<std::uint32_t>(result_.prototypes.size());
     result_.prototypes.push_back(std::move(prototype));
     prototypeIndex_.emplace(key, index);
     return index;
+  }
+
+  bool uses(const char* extension) const {
+    return std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), extension) !=
+           model_.extensionsUsed.end();
+  }
+
+  // The vertex attributes (KHR_mesh_quantization allows integer positions and normals).
+  TriangleMesh primitiveMesh(const tinygltf::Primitive& primitive, const std::string& here) const {
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) fail(here + "/attributes", "missing POSITION");
+    const bool quantized = uses("KHR_mesh_quantization");
+    TriangleMesh mesh;
+    if (quantized)
+      mesh.positions =
+          reader_.vec3(position->second,
+                       {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                       IntegerRule::kAny, "POSITION of " + here);
+    else
+      mesh.positions = reader_.vec3(position->second, "POSITION of " + here);
+    const std::size_t vertices = mesh.positions.size();
+    if (vertices > std::numeric_limits<std::uint32_t>::max())
+      fail(here + "/attributes/POSITION", "more than 2^32 - 1 vertices");
+    if (const auto normal = primitive.attributes.find("NORMAL");
+        normal != primitive.attributes.end()) {
+      if (quantized)
+        mesh.normals = reader_.vec3(normal->second,
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_SHORT},
+                                    IntegerRule::kNormalized, "NORMAL of " + here);
+      else
+        mesh.normals = reader_.vec3(normal->second, "NORMAL of " + here);
+      if (mesh.normals.size() != vertices)
+        fail(here + "/attributes/NORMAL", "NORMAL has " + std::to_string(mesh.normals.size()) +
+                                              " entries but POSITION has " +
+                                              std::to_string(vertices));
+    }
+    mesh.triangles =
+        assembleTriangles(primitive.mode, vertexSequence(primitive, vertices, here),
+                          here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"));
+    return mesh;
+  }
+
+  // The vertices in drawing order: the indices, checked against the vertex count, or 0 .. n-1.
+  std::vector<std::uint32_t> vertexSequence(const tinygltf::Primitive& primitive,
+                                            std::size_t vertices, const std::string& here) const {
+    if (primitive.indices < 0) {
+      std::vector<std::uint32_t> sequence(vertices);
+      for (std::size_t k = 0; k < vertices; ++k) sequence[k] = static_cast<std::uint32_t>(k);
+      return sequence;
+    }
+    std::vector<std::uint32_t> indices =
+        reader_.indices(primitive.indices, "the indices of " + here);
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      if (indices[k] >= vertices)
+        fail(here + "/indices",
+             "index " + std::to_string(indices[k]) + " (element " + std::to_string(k) +
+                 " of /accessors/" + std::to_string(primitive.indices) +
+                 ") is out of range: POSITION has " + std::to_string(vertices) + " vertices");
+    return indices;
+  }
+
+  // Triangles by the spec's rules for each mode: lists take three vertices at a time; strips
+  // alternate their winding, p_i = (v_i, v_{i+1+i%2}, v_{i+2-i%2}); fans p_i = (v_{i+1}, v_{i+2},
+  // v_0). `where` names the sequence in messages.
+  std::vector<glm::uvec3> assembleTriangles(int mode, const std::vector<std::uint32_t>& v,
+                                            const std::string& where) const {
+    const std::size_t n = v.size();
+    std::vector<glm::uvec3> triangles;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (n % 3 != 0)
+        fail(where, std::to_string(n) + " vertices do not make whole triangles (mode 4 takes " +
+                        "them three at a time)");
+      triangles.reserve(n / 3);
+      for (std::size_t k = 0; k < n; k += 3) triangles.emplace_back(v[k], v[k + 1], v[k + 2]);
+      return triangles;
+    }
+    if (n < 3) fail(where, std::to_string(n) + " vertices make no triangle (at least 3)");
+    triangles.reserve(n - 2);
+    for (std::size_t i = 0; i + 2 < n; ++i) {
+      if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+        triangles.emplace_back(v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]);
+      else
+        triangles.emplace_back(v[i + 1], v[i + 2], v[0]);
+    }
+    return triangles;
   }
 
   std::uint32_t materialOf(int index) {
@@ -408,6 +487,7 @@ class Importer {
 
   const std::string& file_;
   const tinygltf::Model& model_;
+  int sceneIndex_;  // -1: the default scene
   const LoadLimits& limits_;
   AccessorReader reader_;
   std::string scenePointer_;
@@ -469,14 +549,18 @@ bool isGltfPath(const std::string& path) {
 }
 
 GltfImport importGltf(const std::string& path, const LoadLimits& limits,
-                      const GltfLimits& gltfLimits) {
+                      const GltfLimits& gltfLimits, int sceneIndex) {
   const tinygltf::Model model = readGltfModel(path, gltfLimits, limits.maxBytes);
-  return Importer(path, model, limits, gltfLimits).run();
+  if (sceneIndex >= 0 && static_cast<std::size_t>(sceneIndex) >= model.scenes.size())
+    throw InputError(path, "scene " + std::to_string(sceneIndex) +
+                               " does not exist (the file has " +
+                               std::to_string(model.scenes.size()) + " scenes)");
+  return Importer(path, model, limits, gltfLimits, sceneIndex).run();
 }
 
-Scene loadGltfScene(const std::string& path, const LoadLimits& limits,
-                    const GltfLimits& gltfLimits) {
-  GltfImport imported = importGltf(path, limits, gltfLimits);
+Scene loadGltfScene(const std::string& path, const LoadLimits& limits, const GltfLimits& gltfLimits,
+                    int sceneIndex) {
+  GltfImport imported = importGltf(path, limits, gltfLimits, sceneIndex);
   Scene scene;
   scene.path = path;
   scene.prototypes = std::move(imported.prototypes);
@@ -484,6 +568,7 @@ Scene loadGltfScene(const std::string& path, const LoadLimits& limits,
   scene.instances = std::move(imported.instances);
   scene.camera = imported.camera ? *imported.camera : framingCamera(scene);
   scene.lights = imported.lights.empty() ? defaultLights(scene.camera) : std::move(imported.lights);
+  scene.warnings = std::move(imported.warnings);
   return scene;
 }
 

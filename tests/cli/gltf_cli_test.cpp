@@ -291,3 +291,42 @@ TEST(GltfCli, SceneFileReferencingABadGlbNamesBoth) {
 
 }  // namespace
 }  // namespace covariant
+
+namespace covariant {
+namespace {
+
+// --gltf-scene picks another of the file's scenes; warnings (a line primitive here) go to
+// stderr and do not stop the command.
+TEST(GltfCli, GltfScenePicksASceneAndWarningsGoToStderr) {
+  ScratchFolder scratch("gltf_scene_option");
+  GltfWriter w;
+  const auto cube = testing::cubeData();
+  nlohmann::json lines = w.primitive(cube.positions, {});
+  lines["mode"] = 1;
+  w.addMesh({w.primitive(cube.positions, cube.indices), lines});
+  w.addNode({{"mesh", 0}});
+  w.addNode({{"mesh", 0}, {"translation", {3, 0, 0}}});
+  w.doc["scenes"] = {{{"nodes", {0}}}, {{"nodes", {0, 1}}}};
+  w.doc["scene"] = 0;
+  const fs::path model = scratch.write("two.gltf", w.gltf());
+  auto r = runCli("info " + quoted(model), scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("instances             1"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("warning: " + model.string() + ": /meshes/0/primitives/1: mode 1 (LINES)"),
+            std::string::npos)
+      << r.err;
+  r = runCli("info " + quoted(model) + " --gltf-scene 1", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("instances             2"), std::string::npos) << r.out;
+
+  const fs::path out = scratch.path / "out.png";
+  r = runCli("render " + quoted(model) + " --gltf-scene 2 -o " + quoted(out), scratch.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(model.string() + ": scene 2 does not exist (the file has 2 scenes)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace covariant

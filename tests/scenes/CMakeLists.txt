@@ -4,4 +4,5 @@ covariant_add_test(scenes_test
   flatten_scene_test.cpp
   gltf_loader_test.cpp
   nearest_name_test.cpp
+  gltf_primitive_test.cpp
   LIBS covariant_scenes nlohmann_json::nlohmann_json)

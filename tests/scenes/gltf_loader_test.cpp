@@ -606,13 +606,15 @@ std::vector<Corrupt> corpus() {
        ": /accessors/0/type", "needs VEC3"},
       {"sparse accessor", gltfJson([](json& d) {
          d["accessors"][0]["sparse"] = {
-             {"count", 1},
+             {"count", 4},
              {"indices", {{"bufferView", 2}, {"componentType", testing::kUnsignedShort}}},
              {"values", {{"bufferView", 0}}}};
        }),
-       ": /accessors/0/sparse", "not supported"},
-      {"lines", gltfJson([](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 1; }),
-       ": /meshes/0/primitives/0/mode", "only triangle lists"},
+       ": /accessors/0/sparse/indices", "must strictly increase (element 3 is 0 after 2)"},
+      {"only lines", gltfJson([](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 1; }), "",
+       "only points and lines"},
+      {"mode out of range", gltfJson([](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 7; }),
+       ": /meshes/0/primitives/0/mode", "not one of 0-6"},
       {"normal count differs", gltfWith([](GltfWriter& w) {
          w.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = w.addVec3({{0, 0, 1}});
        }),

@@ -11,6 +11,7 @@ namespace covariant {
 
 struct ValidateOptions {
   std::string scene;
+  int gltfScene = -1;      // a glTF file's scene; -1: its default
   std::string json;        // empty: no JSON report
   std::string outDir;      // empty: no images
   double tolerance = 0.0;  // 0: kDefaultRelativeTolerance times the image range

@@ -16,7 +16,11 @@
 // - Materials: baseColorFactor (rgb) as the diffuse albedo; a primitive without a material
 //   gets a grey diffuse "default". Textures, skins, animations and morph targets are ignored.
 // - Normals: NORMAL when present (smooth), else flat (geometric normals).
-// - Only triangle lists (mode 4), indexed or not; other modes are an error.
+// - Primitive modes 4 (triangles), 5 (strip, alternating winding) and 6 (fan), indexed or not;
+//   points and lines (modes 0-3) are skipped with one warning per primitive, and a scene left
+//   with nothing to draw is an error.
+// - A node `matrix` with shear (the spec forbids it) is used as written, with a warning.
+// - Accessors may be sparse; KHR_mesh_quantization allows integer positions and normals.
 // - A node whose scale has a zero component is hidden, with its subtree (exporters hide nodes
 //   this way); any other singular or extreme matrix is an error, as in scene files.
 //
@@ -48,22 +52,25 @@ struct GltfLimits {
 struct GltfImport {
   std::vector<Prototype> prototypes;
   std::vector<Material> materials;
-  std::vector<Instance> instances;  // depth-first; `pointer` names the node, e.g. "/nodes/3"
-  std::optional<Camera> camera;     // the first perspective camera, depth-first
-  std::vector<Light> lights;        // KHR_lights_punctual; spot lights become point lights
+  std::vector<Instance> instances;    // depth-first; `pointer` names the node, e.g. "/nodes/3"
+  std::optional<Camera> camera;       // the first perspective camera, depth-first
+  std::vector<Light> lights;          // KHR_lights_punctual; spot lights become point lights
+  std::vector<std::string> warnings;  // "FILE: /pointer: ..." for what is not rendered as written
 };
 
 // True for the extensions .gltf and .glb, in any case.
 bool isGltfPath(const std::string& path);
 
+// `sceneIndex` picks one of the file's scenes; -1 takes the default (see above). A scene that
+// does not exist is an InputError located at the file.
 GltfImport importGltf(const std::string& path, const LoadLimits& limits = {},
-                      const GltfLimits& gltfLimits = {});
+                      const GltfLimits& gltfLimits = {}, int sceneIndex = -1);
 
 // A renderable Scene from a glTF file: its camera and lights when it has them; otherwise a
 // camera that frames the world-space bounds of every instance (from a fixed diagonal, far
 // enough back that the bounding sphere fits the field of view) and a directional key light
 // from above the camera's left shoulder plus a dim ambient light.
 Scene loadGltfScene(const std::string& path, const LoadLimits& limits = {},
-                    const GltfLimits& gltfLimits = {});
+                    const GltfLimits& gltfLimits = {}, int sceneIndex = -1);
 
 }  // namespace covariant

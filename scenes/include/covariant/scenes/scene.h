@@ -68,6 +68,9 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Prototype> prototypes;
   std::vector<Instance> instances;  // depth-first in the order written
+  // What the loader accepted but does not render as written, one "FILE: /pointer: ..." each
+  // (glTF points and lines, sheared node matrices); the commands print them as warnings.
+  std::vector<std::string> warnings;
 
   std::size_t trianglesUnique() const;     // sum over prototypes
   std::size_t trianglesInstanced() const;  // sum over instances of their prototype's triangles
