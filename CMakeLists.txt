@@ -41,6 +41,7 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_subdirectory(geometry)
 add_subdirectory(scenes)
 add_subdirectory(renderer)
+add_subdirectory(app)
 if(COVARIANT_SANITIZE)
   # Instrumented static libraries need the sanitizer runtimes wherever they are linked, in
   # applications built against the installed package too.

@@ -4,9 +4,6 @@ covariant_add_library(covariant_geometry geometry
   src/transform_class.cpp
   src/triangle_mesh.cpp
   src/shapes.cpp
-  src/obj_reader.cpp
-  src/input_file.cpp
-  src/file_source.cpp
   src/plane.cpp
   src/backface.cpp)
-target_link_libraries(covariant_geometry PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(covariant_geometry PUBLIC glm::glm)

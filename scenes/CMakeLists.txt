@@ -1,5 +1,8 @@
 covariant_add_library(covariant_scenes scenes
   src/scene.cpp
+  src/file_source.cpp
+  src/input_file.cpp
+  src/obj_reader.cpp
   src/scene_loader.cpp
   src/instance_grid.cpp
   src/instance_record.cpp
@@ -12,4 +15,4 @@ covariant_add_library(covariant_scenes scenes
   src/gltf_accessor.cpp
   src/gltf_loader.cpp
   src/nearest_name.cpp)
-target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)

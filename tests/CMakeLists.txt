@@ -20,7 +20,7 @@ add_subdirectory(docs)
 # A tiny outside project built against the installed package: covariant used as a plugin.
 add_test(NAME consumer.find_package COMMAND ${CMAKE_COMMAND}
   -DCOVARIANT_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DSCENE=${PROJECT_SOURCE_DIR}/scenes/showcase.json
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DSCENE=${PROJECT_SOURCE_DIR}/scenes/examples/showcase.json
   -DREADME=${PROJECT_SOURCE_DIR}/README.md
   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 900)
@@ -33,6 +33,7 @@ if(COVARIANT_CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/geometry/*.h ${PROJECT_SOURCE_DIR}/geometry/*.cpp
     ${PROJECT_SOURCE_DIR}/scenes/*.h ${PROJECT_SOURCE_DIR}/scenes/*.cpp
     ${PROJECT_SOURCE_DIR}/renderer/*.h ${PROJECT_SOURCE_DIR}/renderer/*.cpp
+    ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp
     ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_test(NAME format.clang_format
     COMMAND ${COVARIANT_CLANG_FORMAT} --dry-run --Werror ${format_sources})

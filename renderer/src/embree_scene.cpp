@@ -1,7 +1,7 @@
 #include <covariant/renderer/embree_scene.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/instance_transforms.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene.h>
 
 #include <embree3/rtcore.h>

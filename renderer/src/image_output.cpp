@@ -1,7 +1,7 @@
 #include <covariant/renderer/image_output.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/scenes/input_error.h>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>

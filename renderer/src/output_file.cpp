@@ -1,6 +1,6 @@
 #include <covariant/renderer/output_file.h>
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 
 #include <unistd.h>
 #include <cerrno>

@@ -1,8 +1,8 @@
 #include <covariant/renderer/renderer.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
+#include <covariant/scenes/input_error.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

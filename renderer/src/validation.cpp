@@ -1,8 +1,8 @@
 #include <covariant/renderer/validation.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/sample_witness.h>
 #include <covariant/renderer/versions.h>
+#include <covariant/scenes/input_error.h>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,6 +1,6 @@
 #include "gltf_accessor.h"
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include <covariant/scenes/gltf_loader.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/geometry/triangle_mesh.h>
+#include <covariant/scenes/input_error.h>
 
 #include <algorithm>
 #include <cctype>

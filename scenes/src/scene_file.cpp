@@ -1,7 +1,7 @@
 #include <covariant/scenes/scene_file.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/input_error.h>
 
 #include <ostream>
 

@@ -1,11 +1,11 @@
 #include <covariant/scenes/scene_loader.h>
 
-#include <covariant/geometry/input_error.h>
-#include <covariant/geometry/input_file.h>
-#include <covariant/geometry/obj_reader.h>
 #include <covariant/geometry/shapes.h>
 #include <covariant/geometry/transform_class.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/input_error.h>
+#include <covariant/scenes/input_file.h>
+#include <covariant/scenes/obj_reader.h>
 
 #include "transform_check.h"
 

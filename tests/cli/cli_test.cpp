@@ -31,7 +31,8 @@ const char* kMinimalScene = R"({
 
 std::vector<fs::path> exampleScenes() {
   std::vector<fs::path> scenes;
-  for (const auto& entry : fs::directory_iterator(fs::path(COVARIANT_SOURCE_DIR) / "scenes"))
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples"))
     if (entry.path().extension() == ".json") scenes.push_back(entry.path());
   std::sort(scenes.begin(), scenes.end());
   return scenes;
@@ -61,7 +62,7 @@ TEST(Cli, RendersEveryExampleScene) {
 
 TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
   ScratchFolder scratch("cli_showcase");
-  const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "showcase.json";
+  const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json";
   const fs::path out = scratch.path / "showcase.exr";
   const fs::path stats = scratch.path / "stats.json";
   const auto r =

@@ -27,7 +27,7 @@ const char* kClosedScene = R"({
 })";
 
 fs::path scenePath(const char* name) {
-  return fs::path(COVARIANT_SOURCE_DIR) / "scenes" / name;
+  return fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / name;
 }
 
 TEST(CullCli, ShowcaseWritesTheSpecJson) {

@@ -37,7 +37,7 @@ constexpr bool kAddressSanitizer = false;
 constexpr bool kAddressSanitizer = false;
 #endif
 
-const fs::path kScenes = fs::path(COVARIANT_SOURCE_DIR) / "scenes";
+const fs::path kScenes = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples";
 
 // A render that takes many minutes on any number of ranks.
 const char* kLongScene = R"({

@@ -88,7 +88,8 @@ TEST(GltfCli, RendersGltfAndGlb) {
 
 TEST(GltfCli, RendersTheExampleModelDirectly) {
   ScratchFolder scratch("gltf_example");
-  const fs::path model = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "gltf" / "instanced.gltf";
+  const fs::path model =
+      fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "gltf" / "instanced.gltf";
   const fs::path out = scratch.path / "example.png";
   const auto r =
       runCli("render " + quoted(model) + " -o " + quoted(out) + " --resolution 80x60 --quiet",
@@ -121,7 +122,8 @@ TEST(GltfCli, InfoAndCullReadGlb) {
 
 TEST(GltfCli, ValidatePassesOnImportedScenes) {
   ScratchFolder scratch("gltf_validate");
-  const fs::path example = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "gltf" / "instanced.gltf";
+  const fs::path example =
+      fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "gltf" / "instanced.gltf";
   for (const fs::path& model : {scratch.write("scene.gltf", instancedScene().gltf()), example}) {
     SCOPED_TRACE(model.string());
     const fs::path report = scratch.path / "validate.json";

@@ -19,7 +19,7 @@ using testing::ScratchFolder;
 
 TEST(RenderDeterminism, ThreadCountDoesNotChangeTheOutput) {
   ScratchFolder scratch("determinism");
-  const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "showcase.json";
+  const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json";
   const std::string common = " --resolution 96x72 --seed 5 --quiet";  // default spp;
   std::string png;
   Image exr;

@@ -23,14 +23,15 @@ const char* kVariants[] = {"world",   "adjoint", "model",    "model-euclidean",
 
 std::vector<fs::path> exampleScenes() {
   std::vector<fs::path> scenes;
-  for (const auto& entry : fs::directory_iterator(fs::path(COVARIANT_SOURCE_DIR) / "scenes"))
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples"))
     if (entry.path().extension() == ".json") scenes.push_back(entry.path());
   std::sort(scenes.begin(), scenes.end());
   return scenes;
 }
 
 fs::path scenePath(const char* name) {
-  return fs::path(COVARIANT_SOURCE_DIR) / "scenes" / name;
+  return fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / name;
 }
 
 TEST(ValidateCli, PassesOnEveryExampleScene) {

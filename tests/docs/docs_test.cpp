@@ -1,7 +1,7 @@
 // The documentation cannot rot: every JSON example in README.md and docs/*.md is loaded (scenes)
 // or parsed, and every `sh` example is run against the built command.
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ using testing::FencedBlock;
 
 const fs::path kSource = COVARIANT_SOURCE_DIR;
 // Scene examples are loaded as if they were files here, so that relative mesh paths resolve.
-const fs::path kExamples = kSource / "scenes";
+const fs::path kExamples = kSource / "scenes" / "examples";
 
 std::string where(const FencedBlock& block) {
   return block.document.string() + ":" + std::to_string(block.line);

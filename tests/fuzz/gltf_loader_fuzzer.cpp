@@ -5,8 +5,8 @@
 // every instance names an existing prototype and material, every mesh is valid. The limits keep
 // one input cheap.
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/input_error.h>
 
 #include <cstddef>
 #include <cstdint>

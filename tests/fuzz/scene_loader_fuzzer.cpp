@@ -3,7 +3,7 @@
 // bug (tests/corpus/README.md: how a crash becomes a corpus case). Whatever loads must be
 // usable: every instance names an existing prototype and material, every mesh is valid.
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <cstddef>

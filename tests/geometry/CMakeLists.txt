@@ -3,7 +3,5 @@ covariant_add_test(geometry_test
   normal_matrix_test.cpp
   transform_class_test.cpp
   shapes_test.cpp
-  obj_reader_test.cpp
-  input_file_test.cpp
   backface_test.cpp
   LIBS covariant_geometry)

@@ -15,4 +15,4 @@ covariant_add_test(renderer_test
   validation_test.cpp
   shading_benchmark_test.cpp
   render_settings_test.cpp
-  LIBS covariant_renderer)
+  LIBS covariant_renderer covariant_app)

@@ -1,6 +1,6 @@
 #include <covariant/renderer/embree_scene.h>
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 
 #include <gtest/gtest.h>
 

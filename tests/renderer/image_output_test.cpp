@@ -1,6 +1,6 @@
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/scenes/input_error.h>
 
 #include <gtest/gtest.h>
 #include <filesystem>

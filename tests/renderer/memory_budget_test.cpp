@@ -1,8 +1,8 @@
 #include <covariant/renderer/memory_budget.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/input_error.h>
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -3,8 +3,8 @@
 
 #include <covariant/renderer/output_file.h>
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/image_output.h>
+#include <covariant/scenes/input_error.h>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

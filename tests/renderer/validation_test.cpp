@@ -1,12 +1,12 @@
 // validate as a library: the comparison, the tie rule, the JSON, and the command's exit code with
 // a deliberately wrong variant registered only here.
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/sample_witness.h>
-#include <covariant/renderer/validate_command.h>
 #include <covariant/renderer/validation.h>
+#include <covariant/scenes/input_error.h>
+#include "validate_command.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -277,7 +277,7 @@ struct Scratch {
 };
 
 std::string sceneFile(const char* name) {
-  return std::string(COVARIANT_SOURCE_DIR) + "/scenes/" + name;
+  return std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/" + name;
 }
 
 TEST(ValidateCommand, ReturnsOneWhenAVariantExpectedEqualDiffers) {

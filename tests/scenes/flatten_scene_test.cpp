@@ -185,7 +185,8 @@ TEST(FlattenScene, AnalyticSpheresStayInstanced) {
 
 TEST(FlattenScene, LoadedShowcaseFlattens) {
   const Scene scene = loadScene(
-      (std::filesystem::path(COVARIANT_SOURCE_DIR) / "scenes" / "showcase.json").string());
+      (std::filesystem::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json")
+          .string());
   const Scene flat = flattenScene(scene);
   ASSERT_EQ(flat.instances.size(), scene.instances.size());
   std::size_t analytic = 0;

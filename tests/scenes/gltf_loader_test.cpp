@@ -2,9 +2,9 @@
 // composed independently with GLM, plus a corpus of malformed files that must each fail with an
 // InputError naming the offending element.
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/geometry/transform_class.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
@@ -941,7 +941,8 @@ TEST(GltfLimits, InstanceLimitIsAResourceError) {
 }
 
 TEST(GltfExample, TheExampleModelImports) {
-  const std::string path = std::string(COVARIANT_SOURCE_DIR) + "/scenes/gltf/instanced.gltf";
+  const std::string path =
+      std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/gltf/instanced.gltf";
   const Scene scene = loadGltfScene(path);
   EXPECT_GE(scene.instances.size(), 8u);
   std::size_t mirrors = 0, anisotropic = 0;

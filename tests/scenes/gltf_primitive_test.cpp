@@ -1,8 +1,8 @@
 // glTF primitives as real assets write them: every mode, indexed or not, sparse accessors,
 // KHR_mesh_quantization, and the warnings for what is not rendered as written.
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/input_error.h>
 
 #include <gtest/gtest.h>
 #include <algorithm>

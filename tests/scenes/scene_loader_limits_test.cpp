@@ -2,7 +2,7 @@
 // instances, the meshes) and fails with ResourceError before allocating, at the place that
 // crosses the limit.
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include <covariant/geometry/input_error.h>
 #include <covariant/geometry/shapes.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <gtest/gtest.h>
@@ -631,7 +631,7 @@ bool projects(const Camera& camera, const glm::dvec3& p, glm::dvec2& pixel) {
 }
 
 TEST(ExampleScenes, AllLoadAndAreFramed) {
-  const fs::path folder = fs::path(COVARIANT_SOURCE_DIR) / "scenes";
+  const fs::path folder = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples";
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folder))
     if (entry.path().extension() == ".json") files.push_back(entry.path());

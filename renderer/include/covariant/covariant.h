@@ -6,9 +6,7 @@
 
 #include <covariant/geometry/affine.h>
 #include <covariant/geometry/backface.h>
-#include <covariant/geometry/input_error.h>
 #include <covariant/geometry/normal_matrix.h>
-#include <covariant/geometry/obj_reader.h>
 #include <covariant/geometry/plane.h>
 #include <covariant/geometry/shapes.h>
 #include <covariant/geometry/transform_class.h>
@@ -24,7 +22,9 @@
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/instance_grid.h>
+#include <covariant/scenes/obj_reader.h>
 #include <covariant/scenes/scene.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>

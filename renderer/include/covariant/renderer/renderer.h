@@ -1,11 +1,11 @@
 #pragma once
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_variant.h>
 #include <covariant/renderer/tile_schedule.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene.h>
 #include <atomic>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include <covariant/renderer/run_stats.h>
+#include "run_stats.h"
 
 #include <sys/resource.h>
 #include <nlohmann/json.hpp>

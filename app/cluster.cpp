@@ -1,8 +1,8 @@
 #include "cluster.h"
 
-#include <covariant/geometry/file_source.h>
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/renderer.h>
+#include <covariant/scenes/file_source.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
 
 #include <dlfcn.h>

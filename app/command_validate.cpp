@@ -1,5 +1,5 @@
 #include <covariant/renderer/shading_registry.h>
-#include <covariant/renderer/validate_command.h>
+#include "validate_command.h"
 
 #include <cstdio>
 #include <memory>

@@ -1,5 +1,5 @@
-#include <covariant/geometry/input_error.h>
-#include <covariant/geometry/obj_reader.h>
+#include <covariant/scenes/input_error.h>
+#include <covariant/scenes/obj_reader.h>
 
 #include <gtest/gtest.h>
 

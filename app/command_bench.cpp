@@ -1,10 +1,10 @@
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
-#include <covariant/renderer/render_limits.h>
-#include <covariant/renderer/run_stats.h>
 #include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include "render_limits.h"
+#include "run_stats.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // The `covariant` command: every user error is an exception carrying its location, caught here
 // once and turned into the SPEC exit codes.
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>
+#include <covariant/scenes/input_error.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>

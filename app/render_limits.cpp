@@ -1,6 +1,6 @@
-#include <covariant/renderer/render_limits.h>
+#include "render_limits.h"
 
-#include <covariant/geometry/input_error.h>
+#include <covariant/scenes/input_error.h>
 
 #include <string>
 

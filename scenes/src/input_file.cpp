@@ -1,6 +1,6 @@
-#include <covariant/geometry/input_file.h>
+#include <covariant/scenes/input_file.h>
 
-#include <covariant/geometry/file_source.h>
+#include <covariant/scenes/file_source.h>
 
 namespace covariant {
 

@@ -1,14 +1,14 @@
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
-#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/renderer.h>
-#include <covariant/renderer/run_stats.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include "render_limits.h"
+#include "run_stats.h"
 
 #include <charconv>
 #include <cstdint>

@@ -1,7 +1,7 @@
-#include <covariant/geometry/obj_reader.h>
+#include <covariant/scenes/obj_reader.h>
 
-#include <covariant/geometry/input_error.h>
-#include <covariant/geometry/input_file.h>
+#include <covariant/scenes/input_error.h>
+#include <covariant/scenes/input_file.h>
 
 #include <tiny_obj_loader.h>
 #include <cctype>

@@ -1,14 +1,14 @@
-#include <covariant/renderer/validate_command.h>
+#include "validate_command.h"
 
-#include <covariant/geometry/input_error.h>
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
-#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/validation.h>
+#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include "render_limits.h"
 
 #include <cmath>
 #include <filesystem>

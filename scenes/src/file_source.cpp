@@ -1,7 +1,7 @@
-#include <covariant/geometry/file_source.h>
+#include <covariant/scenes/file_source.h>
 
-#include <covariant/geometry/input_error.h>
-#include <covariant/geometry/input_file.h>
+#include <covariant/scenes/input_error.h>
+#include <covariant/scenes/input_file.h>
 
 #include <algorithm>
 #include <cerrno>
