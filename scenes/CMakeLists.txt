@@ -3,6 +3,11 @@ covariant_add_library(covariant_scenes scenes
   src/file_source.cpp
   src/input_file.cpp
   src/obj_reader.cpp
+  src/json_document.cpp
+  src/json_node.cpp
+  src/transform_grammar.cpp
+  src/mesh_spec.cpp
+  src/load_estimates.cpp
   src/scene_loader.cpp
   src/instance_grid.cpp
   src/instance_record.cpp

@@ -2,6 +2,7 @@
 
 #include <covariant/scenes/file_source.h>
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/input_file.h>
 
 #include <algorithm>
 #include <cctype>
@@ -15,7 +16,7 @@
 
 #include "gltf_document_check.h"
 #include "gltf_uri.h"
-#include "text_location.h"
+#include "json_document.h"
 
 namespace covariant {
 
@@ -42,13 +43,6 @@ std::uint32_t readU32(const std::string& bytes, std::size_t offset) {
 
 void appendU32(std::string& out, std::uint32_t value) {
   for (int k = 0; k < 4; ++k) out += static_cast<char>((value >> (8 * k)) & 0xFF);
-}
-
-bool hasGlbExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".glb";
 }
 
 // Reads a whole file if it is a regular file within the size cap; `error` says why not.
@@ -151,40 +145,6 @@ std::string buildGlb(std::string json, std::string bin, const std::string& file)
   return out;
 }
 
-// Where parsing fails, by a second pass over the text: json::parse reports a number overflow
-// without a position. Overflowing numbers are reported after the token; point at its start.
-struct ErrorPosition : nlohmann::json_sax<nlohmann::json> {
-  using Json = nlohmann::json;
-  std::size_t offset = 0;
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(Json::number_integer_t) override { return true; }
-  bool number_unsigned(Json::number_unsigned_t) override { return true; }
-  bool number_float(Json::number_float_t, const Json::string_t&) override { return true; }
-  bool string(Json::string_t&) override { return true; }
-  bool binary(Json::binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return true; }
-  bool key(Json::string_t&) override { return true; }
-  bool end_object() override { return true; }
-  bool start_array(std::size_t) override { return true; }
-  bool end_array() override { return true; }
-  bool parse_error(std::size_t position, const std::string& token,
-                   const Json::exception& e) override {
-    const bool overflow = e.id == 406 && token.size() <= position;
-    offset = overflow ? position - token.size() : (position > 0 ? position - 1 : 0);
-    return false;
-  }
-};
-
-// nlohmann's text repeats its own position; keep only the description.
-std::string parseErrorMessage(const std::string& what) {
-  const std::size_t column = what.find("column ");
-  const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
-  if (column != std::string::npos && colon != std::string::npos) return what.substr(colon + 2);
-  const std::size_t bracket = what.find("] ");
-  return bracket == std::string::npos ? what : what.substr(bracket + 2);
-}
-
 // --- tinygltf callbacks: no shell expansion, nothing outside the folder, nothing written.
 
 bool fileExists(const std::string& path, void* user) {
@@ -242,22 +202,15 @@ tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
   if (!canonical) throw InputError(path, "cannot resolve the model's folder");
   const fs::path folder = *canonical;
 
-  const bool binary = hasGlbExtension(path) || bytes.compare(0, 4, "glTF") == 0;
+  const bool binary = fileExtension(path) == ".glb" || bytes.compare(0, 4, "glTF") == 0;
   GlbChunks chunks;
   if (binary)
     chunks = splitGlb(bytes, path);
   else
     chunks.json = std::move(bytes);
 
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(chunks.json);
-  } catch (const nlohmann::json::exception& e) {
-    ErrorPosition position;
-    nlohmann::json::sax_parse(chunks.json, &position);
-    throw InputError(textLocation(path, chunks.json, position.offset),
-                     (binary ? "in the GLB's JSON chunk: " : "") + parseErrorMessage(e.what()));
-  }
+  nlohmann::json document = parseJsonDocument<nlohmann::json>(
+      chunks.json, path, binary ? "in the GLB's JSON chunk: " : "");
   const std::uint64_t fileBytes = binary ? bytes.size() : chunks.json.size();
   checkGltfDocument(document, GltfDocumentContext{path, folder, binary, chunks.bin.size(), limits,
                                                   fileBytes, memoryBudget});

@@ -2,6 +2,7 @@
 
 #include <covariant/geometry/triangle_mesh.h>
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/input_file.h>
 
 #include <algorithm>
 #include <cctype>
@@ -542,9 +543,7 @@ std::vector<Light> defaultLights(const Camera& camera) {
 }  // namespace
 
 bool isGltfPath(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = fileExtension(path);
   return ext == ".gltf" || ext == ".glb";
 }
 

@@ -17,4 +17,7 @@ constexpr std::uint64_t kMaxStreamInputBytes = std::uint64_t{256} << 20;
 // read), or, for a pipe or device, more than the smaller of maxBytes and kMaxStreamInputBytes.
 std::string readInputFile(const std::string& path, std::uint64_t maxBytes);
 
+// The extension of `path` in lower case, with its dot (".obj"); empty when it has none.
+std::string fileExtension(const std::string& path);
+
 }  // namespace covariant

@@ -1,0 +1,160 @@
+#include "json_document.h"
+
+#include <covariant/scenes/input_error.h>
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "text_location.h"
+
+namespace covariant {
+
+namespace {
+
+// nlohmann's text repeats its own position; keep only the description.
+std::string parseErrorMessage(const std::string& what) {
+  const std::size_t column = what.find("column ");
+  const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
+  if (column != std::string::npos && colon != std::string::npos) return what.substr(colon + 2);
+  const std::size_t bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+// Builds the document from nlohmann's SAX events. Unlike json::parse it keeps the byte position
+// of every error (number overflow included) and rejects duplicate keys.
+template <class Json>
+class DomBuilder {
+ public:
+  Json root;
+  std::optional<std::size_t> errorOffset;  // 0-based byte of the syntax error
+  std::string errorMessage;
+  std::optional<std::string> duplicatePointer;
+
+  bool null() { return add(Json(nullptr)); }
+  bool boolean(bool value) { return add(Json(value)); }
+  bool number_integer(typename Json::number_integer_t value) { return add(Json(value)); }
+  bool number_unsigned(typename Json::number_unsigned_t value) { return add(Json(value)); }
+  bool number_float(typename Json::number_float_t value, const typename Json::string_t&) {
+    return add(Json(value));
+  }
+  bool string(typename Json::string_t& value) { return add(Json(std::move(value))); }
+  bool binary(typename Json::binary_t& value) { return add(Json::binary(std::move(value))); }
+
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(typename Json::string_t& key) {
+    Json& object = *open_.back().container;
+    if (object.contains(key)) {
+      duplicatePointer = pointerOfOpen() + "/" + escapePointerToken(key);
+      errorMessage = "duplicate key \"" + key + "\"";
+      return false;
+    }
+    open_.back().key = key;
+    slot_ = &object[key];
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string& lastToken,
+                   const typename Json::exception& e) {
+    // Overflowing numbers are reported after the token; point at its first character instead.
+    const bool overflow = e.id == 406 && lastToken.size() <= position;
+    errorOffset = overflow ? position - lastToken.size() : (position > 0 ? position - 1 : 0);
+    errorMessage = parseErrorMessage(e.what());
+    return false;
+  }
+
+ private:
+  struct Open {
+    Json* container;
+    std::string key;  // objects: the key of the member being read
+  };
+
+  Json* place(Json&& value) {
+    if (open_.empty()) {
+      root = std::move(value);
+      return &root;
+    }
+    Json& parent = *open_.back().container;
+    if (parent.is_array()) {
+      parent.push_back(std::move(value));
+      return &parent.back();
+    }
+    *slot_ = std::move(value);
+    return slot_;
+  }
+
+  bool add(Json&& value) {
+    place(std::move(value));
+    return true;
+  }
+
+  bool open(Json&& container) {
+    // Pointers into a parent stay valid: it gains no members while this child is open.
+    open_.push_back(Open{place(std::move(container)), {}});
+    return true;
+  }
+
+  bool close() {
+    open_.pop_back();
+    return true;
+  }
+
+  std::string pointerOfOpen() const {
+    std::string out;
+    for (std::size_t i = 0; i + 1 < open_.size(); ++i) {
+      const Json& c = *open_[i].container;
+      out +=
+          "/" + (c.is_object() ? escapePointerToken(open_[i].key) : std::to_string(c.size() - 1));
+    }
+    return out;
+  }
+
+  std::vector<Open> open_;
+  Json* slot_ = nullptr;
+};
+
+}  // namespace
+
+std::string escapePointerToken(std::string_view token) {
+  std::string out;
+  out.reserve(token.size());
+  for (char c : token) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string locationOf(const std::string& file, const std::string& pointer) {
+  if (file.empty()) return pointer;
+  return pointer.empty() ? file : file + ": " + pointer;
+}
+
+template <class Json>
+Json parseJsonDocument(const std::string& text, const std::string& file,
+                       const std::string& context) {
+  DomBuilder<Json> builder;
+  if (!Json::sax_parse(text, &builder)) {
+    if (builder.duplicatePointer)
+      throw InputError(locationOf(file, *builder.duplicatePointer), context + builder.errorMessage);
+    throw InputError(textLocation(file, text, builder.errorOffset.value_or(text.size())),
+                     context + builder.errorMessage);
+  }
+  return std::move(builder.root);
+}
+
+template nlohmann::json parseJsonDocument<nlohmann::json>(const std::string&, const std::string&,
+                                                          const std::string&);
+template nlohmann::ordered_json parseJsonDocument<nlohmann::ordered_json>(const std::string&,
+                                                                          const std::string&,
+                                                                          const std::string&);
+
+}  // namespace covariant

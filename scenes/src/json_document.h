@@ -1,0 +1,26 @@
+#pragma once
+
+// The JSON document under both loaders (scene files and glTF): strict syntax, no duplicate keys
+// (nlohmann would keep the last silently), errors located FILE:LINE:COL for syntax and
+// FILE: /json/pointer for a duplicate key.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace covariant {
+
+// The document of `text`, as nlohmann::json or (keeping objects in file order)
+// nlohmann::ordered_json. Iterative, so nesting depth is bounded by memory only. InputError names
+// `file`; `context` starts the message ("in the GLB's JSON chunk: ").
+template <class Json>
+Json parseJsonDocument(const std::string& text, const std::string& file,
+                       const std::string& context = "");
+
+// One reference token of a JSON pointer: "~" as "~0", "/" as "~1".
+std::string escapePointerToken(std::string_view token);
+
+// "FILE: /pointer", or either alone when the other is empty.
+std::string locationOf(const std::string& file, const std::string& pointer);
+
+}  // namespace covariant
