@@ -46,7 +46,7 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
   Renderer renderer(primaryOnly, settings);  // the default: packets
   settings.packets = false;
   Renderer single(primaryOnly, settings);
-  const ShadingVariantInfo world = worldShading();
+  const ShadingVariantInfo world = ShadingRegistry::builtIn().get("world");
   renderer.render(world);  // builds, and warms up
   single.render(world);
   EmbreeDevice device(options.threads);
@@ -106,7 +106,7 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
 
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options) {
   const int cores = std::max(2u, std::thread::hardware_concurrency());
-  const ShadingVariantInfo world = worldShading();
+  const ShadingVariantInfo world = ShadingRegistry::builtIn().get("world");
   auto makeSettings = [&](int threads) {
     RenderSettings s;
     s.threads = threads;

@@ -138,9 +138,8 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");
   command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
-  command->add_option(
-      "--shading", options->shading,
-      "Shading variant: world|adjoint|model|model-euclidean|tangent|clip|flattened");
+  command->add_option("--shading", options->shading,
+                      "Shading variant: " + ShadingRegistry::builtIn().names());
   command->add_option("--aov", options->aov,
                       "Extra EXR channels: normal,geometric-normal,depth,position,instance");
   command->add_option(

@@ -1,16 +1,12 @@
+# A shading variant is one file in src/variants/ and one line in src/variants/variants.h.
+file(GLOB shading_variants CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/variants/*.cpp)
 covariant_add_library(covariant_renderer renderer
+  ${shading_variants}
   src/embree_scene.cpp
   src/instance_transforms.cpp
   src/camera.cpp
   src/shading_context.cpp
   src/shading_registry.cpp
-  src/shading_world.cpp
-  src/shading_adjoint.cpp
-  src/shading_model.cpp
-  src/shading_model_euclidean.cpp
-  src/shading_tangent.cpp
-  src/shading_clip.cpp
-  src/shading_flattened.cpp
   src/validation.cpp
   src/sample_witness.cpp
   src/difference_heat_map.cpp

@@ -38,9 +38,11 @@ class SampleWitness final : public ShadingVariant {
 }  // namespace
 
 ShadingVariantInfo sampleWitness(bool tracesFlattenedScene) {
-  return {tracesFlattenedScene ? "(witness, baked scene)" : "(witness)", Agreement::kAlways,
-          tracesFlattenedScene,
-          [](const ShadingContext& context) { return std::make_unique<SampleWitness>(context); }};
+  ShadingVariantInfo info = makeShadingVariantInfo<SampleWitness>(
+      tracesFlattenedScene ? "(witness, baked scene)" : "(witness)",
+      "which surface and which lights each sample sees, for the tie rule", {}, Agreement::kAlways);
+  info.tracesFlattenedScene = tracesFlattenedScene;
+  return info;
 }
 
 std::vector<std::uint8_t> geometricTies(const Image& witnessA, const Image& witnessB) {

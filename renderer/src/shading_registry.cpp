@@ -1,16 +1,19 @@
 #include <covariant/renderer/shading_registry.h>
 
+#include <stdexcept>
+
 namespace covariant {
+
+// Each built-in variant's entry, defined in its own file under variants/.
+#define COVARIANT_SHADING_VARIANT(function) ShadingVariantInfo function();
+#include "variants/variants.h"
+#undef COVARIANT_SHADING_VARIANT
 
 ShadingRegistry ShadingRegistry::builtIn() {
   ShadingRegistry registry;
-  registry.add(worldShading());
-  registry.add(adjointShading());
-  registry.add(modelShading());
-  registry.add(modelEuclideanShading());
-  registry.add(tangentShading());
-  registry.add(clipShading());
-  registry.add(flattenedShading());
+#define COVARIANT_SHADING_VARIANT(function) registry.add(function());
+#include "variants/variants.h"
+#undef COVARIANT_SHADING_VARIANT
   return registry;
 }
 
@@ -30,6 +33,11 @@ const ShadingVariantInfo* ShadingRegistry::find(std::string_view name) const {
   return nullptr;
 }
 
+const ShadingVariantInfo& ShadingRegistry::get(std::string_view name) const {
+  if (const ShadingVariantInfo* info = find(name)) return *info;
+  throw std::out_of_range("no shading variant named " + std::string(name));
+}
+
 std::string ShadingRegistry::names(std::string_view separator) const {
   std::string result;
   for (const ShadingVariantInfo& info : variants_) {
@@ -37,6 +45,17 @@ std::string ShadingRegistry::names(std::string_view separator) const {
     result += info.name;
   }
   return result;
+}
+
+std::string equationList(const ShadingVariantInfo& info) {
+  std::string result;
+  for (int equation : info.equations)
+    result += (result.empty() ? "eq. " : ", ") + std::to_string(equation);
+  return result;
+}
+
+std::string_view toString(Agreement agreement) {
+  return agreement == Agreement::kAlways ? "always" : "similarities only";
 }
 
 }  // namespace covariant

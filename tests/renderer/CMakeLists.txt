@@ -16,3 +16,19 @@ covariant_add_test(renderer_test
   shading_benchmark_test.cpp
   render_settings_test.cpp
   LIBS covariant_renderer covariant_app)
+
+# "A variant is one file and one line", tried: the registry compiled again beside a copy of the
+# built-in list with one more line, and the new variant's file; the rest is the renderer library.
+set(extra_variant_dir ${CMAKE_CURRENT_BINARY_DIR}/extra_variant)
+configure_file(${PROJECT_SOURCE_DIR}/renderer/src/shading_registry.cpp
+  ${extra_variant_dir}/shading_registry.cpp COPYONLY)
+file(READ ${PROJECT_SOURCE_DIR}/renderer/src/variants/variants.h built_in_variants)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/renderer/src/variants/variants.h)
+file(CONFIGURE OUTPUT ${extra_variant_dir}/variants/variants.h
+  CONTENT "${built_in_variants}COVARIANT_SHADING_VARIANT(worldHalvedShading)\n" @ONLY)
+covariant_add_test(extra_variant_test
+  extra_variant/extra_variant_test.cpp
+  extra_variant/world_halved.cpp
+  ${extra_variant_dir}/shading_registry.cpp
+  LIBS covariant_renderer)

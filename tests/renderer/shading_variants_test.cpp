@@ -88,7 +88,7 @@ Fixture makeFixture(const std::vector<glm::dmat3>& matrices, std::mt19937_64& rn
 
 // Largest |variant - world| over the fixture's points, per instance.
 std::vector<double> worstDifference(const Fixture& f, const ShadingVariantInfo& variant) {
-  const auto world = worldShading().create(f.context);
+  const auto world = ShadingRegistry::builtIn().get("world").create(f.context);
   const auto other = variant.create(f.context);
   std::vector<double> worst(f.scene.instances.size(), 0.0);
   for (std::size_t i = 0; i < f.points.size(); ++i) {
@@ -120,8 +120,17 @@ TEST(ShadingVariants, RegistryHoldsTheSpecVariantsInOrder) {
     EXPECT_EQ(registry.find(name)->agreement, Agreement::kAlways) << name;
   for (const char* name : {"model-euclidean", "tangent"})
     EXPECT_EQ(registry.find(name)->agreement, Agreement::kSimilarityOnly) << name;
-  for (const ShadingVariantInfo& info : registry.all())
+  for (const ShadingVariantInfo& info : registry.all()) {
     EXPECT_EQ(info.tracesFlattenedScene, info.name == "flattened") << info.name;
+    // What help and the validate report show: a line and the derivation's equations.
+    EXPECT_FALSE(info.description.empty()) << info.name;
+    EXPECT_EQ(info.description.find('\n'), std::string::npos) << info.name;
+    EXPECT_FALSE(info.equations.empty()) << info.name;
+    for (int equation : info.equations) EXPECT_TRUE(equation >= 1 && equation <= 33) << info.name;
+  }
+  EXPECT_EQ(equationList(registry.get("model")), "eq. 15, 16, 17, 18, 19");
+  EXPECT_EQ(toString(registry.get("tangent").agreement), "similarities only");
+  EXPECT_THROW(registry.get("no-such-variant"), std::out_of_range);
 }
 
 TEST(ShadingVariants, AlwaysVariantsEqualWorldForEveryClass) {
@@ -145,6 +154,7 @@ TEST(ShadingVariants, AlwaysVariantsEqualWorldForEveryClass) {
 }
 
 TEST(ShadingVariants, NaiveVariantsEqualWorldForSimilaritiesOnly) {
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
   const std::uint64_t seed = testSeed();
   SCOPED_TRACE(seedTrace(seed));
   std::mt19937_64 rng(seed);
@@ -153,7 +163,8 @@ TEST(ShadingVariants, NaiveVariantsEqualWorldForSimilaritiesOnly) {
       SCOPED_TRACE(testutil::describe(kind, mirror));
       const bool similarity = kind == MatrixKind::kRigid || kind == MatrixKind::kSimilarity;
       const Fixture f = makeFixture(sceneLikeMatrices(rng, kind, mirror), rng);
-      for (const ShadingVariantInfo& info : {modelEuclideanShading(), tangentShading()}) {
+      for (const ShadingVariantInfo& info : registry.all()) {
+        if (info.agreement != Agreement::kSimilarityOnly) continue;
         const std::vector<double> worst = worstDifference(f, info);
         for (std::size_t i = 0; i < worst.size(); ++i) {
           SCOPED_TRACE(describe(f.scene.instances[i].worldFromObject.A));
@@ -170,7 +181,8 @@ TEST(ShadingVariants, FlattenedShadesLikeWorldOnTheBakedScene) {
   // Its arithmetic is world's; what differs is the scene the Renderer traces for it.
   std::mt19937_64 rng(testSeed());
   const Fixture f = makeFixture({testing::shearMatrix(), testing::mirrorMatrix()}, rng);
-  for (double w : worstDifference(f, flattenedShading())) EXPECT_EQ(w, 0.0);
+  for (double w : worstDifference(f, ShadingRegistry::builtIn().get("flattened")))
+    EXPECT_EQ(w, 0.0);
 }
 
 }  // namespace

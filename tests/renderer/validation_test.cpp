@@ -57,7 +57,7 @@ const VariantComparison& find(const ValidationReport& report, const std::string&
 
 // A variant that is world with every colour scaled: wrong, but claims to agree always.
 ShadingVariantInfo scaledWorld(const std::string& name, float factor, bool flattened) {
-  ShadingVariantInfo world = worldShading();
+  ShadingVariantInfo world = ShadingRegistry::builtIn().get("world");
   auto create = world.create;
   struct Scaled final : ShadingVariant {
     std::unique_ptr<ShadingVariant> inner;
@@ -66,12 +66,16 @@ ShadingVariantInfo scaledWorld(const std::string& name, float factor, bool flatt
       return inner->shade(p, v) * factor;
     }
   };
-  return {name, Agreement::kAlways, flattened, [create, factor](const ShadingContext& context) {
-            auto scaled = std::make_unique<Scaled>();
-            scaled->inner = create(context);
-            scaled->factor = factor;
-            return std::unique_ptr<ShadingVariant>(std::move(scaled));
-          }};
+  world.name = name;
+  world.agreement = Agreement::kAlways;
+  world.tracesFlattenedScene = flattened;
+  world.create = [create, factor](const ShadingContext& context) {
+    auto scaled = std::make_unique<Scaled>();
+    scaled->inner = create(context);
+    scaled->factor = factor;
+    return std::unique_ptr<ShadingVariant>(std::move(scaled));
+  };
+  return world;
 }
 
 TEST(Validation, EveryBuiltInVariantAgreesOnEveryTransformClass) {
@@ -137,7 +141,8 @@ TEST(Validation, NaiveVariantsAreExpectedEqualWhenEveryInstanceIsASimilarity) {
 
 TEST(Validation, AWrongVariantClaimingAgreementFails) {
   ShadingRegistry registry = ShadingRegistry::builtIn();
-  ShadingVariantInfo wrongNormals = tangentShading();  // the classic bug, claiming kAlways
+  ShadingVariantInfo wrongNormals =
+      ShadingRegistry::builtIn().get("tangent");  // the classic bug, claiming kAlways
   wrongNormals.name = "wrong-normals";
   wrongNormals.agreement = Agreement::kAlways;
   registry.add(wrongNormals);

@@ -6,28 +6,21 @@
 
 namespace covariant {
 
-// The shading variants by name. builtIn() holds the SPEC variants; a host (or a test) may add
-// its own.
+// The shading variants by name. builtIn() holds the SPEC variants, one line each in
+// src/variants/variants.h; a host (or a test) may add its own. Help strings, option checks,
+// `validate` and the tests take the names from here.
 class ShadingRegistry {
  public:
   static ShadingRegistry builtIn();
 
   void add(ShadingVariantInfo info);  // replaces a variant of the same name
   const ShadingVariantInfo* find(std::string_view name) const;
+  const ShadingVariantInfo& get(std::string_view name) const;  // std::out_of_range if missing
   const std::vector<ShadingVariantInfo>& all() const { return variants_; }
   std::string names(std::string_view separator = "|") const;
 
  private:
   std::vector<ShadingVariantInfo> variants_;
 };
-
-// One function per built-in variant, each in its own shading_<name>.cpp.
-ShadingVariantInfo worldShading();
-ShadingVariantInfo adjointShading();
-ShadingVariantInfo modelShading();
-ShadingVariantInfo modelEuclideanShading();
-ShadingVariantInfo tangentShading();
-ShadingVariantInfo clipShading();
-ShadingVariantInfo flattenedShading();
 
 }  // namespace covariant

@@ -7,6 +7,8 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace covariant {
@@ -72,11 +74,32 @@ enum class Agreement {
   kSimilarityOnly,  // equals `world` only when every instance is a similarity
 };
 
+// A registry entry (shading_registry.h): what the variant is, for help, `validate` and its report.
 struct ShadingVariantInfo {
   std::string name;
-  Agreement agreement = Agreement::kAlways;
-  bool tracesFlattenedScene = false;  // renders the baked scene instead of the instanced one
+  std::string description;                   // one line
+  std::vector<int> equations;                // the derivation's equations it implements, by number
+  Agreement agreement = Agreement::kAlways;  // its expected relation to `world`
+  bool tracesFlattenedScene = false;         // renders the baked scene instead of the instanced one
   std::function<std::unique_ptr<ShadingVariant>(const ShadingContext&)> create;
 };
+
+// The entry of a variant class constructible from a ShadingContext.
+template <class Variant>
+ShadingVariantInfo makeShadingVariantInfo(std::string name, std::string description,
+                                          std::vector<int> equations, Agreement agreement) {
+  return {std::move(name),
+          std::move(description),
+          std::move(equations),
+          agreement,
+          false,
+          [](const ShadingContext& context) { return std::make_unique<Variant>(context); }};
+}
+
+// "eq. 9, 14": the equations of `info`, for messages and reports.
+std::string equationList(const ShadingVariantInfo& info);
+
+// "always" or "similarities only".
+std::string_view toString(Agreement agreement);
 
 }  // namespace covariant

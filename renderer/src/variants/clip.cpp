@@ -1,6 +1,6 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_math.h>
-#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shading_variant.h>
 
 #include <vector>
 
@@ -31,13 +31,11 @@ class ClipShading final : public ShadingVariant {
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    const PreparedMaterial& material =
-        context_.materials[context_.scene->instances[point.instance].material];
     const glm::dvec3 nObject(point.nObject);
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
                                   glm::dmat3(m.normalWorldFromObject()) * nObject,
                                   glm::dvec3(context_.eye - point.pWorld));
-    return shadeLights(context_, material, frame, visibility,
+    return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
                          worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
                        });
@@ -52,8 +50,9 @@ class ClipShading final : public ShadingVariant {
 }  // namespace
 
 ShadingVariantInfo clipShading() {
-  return {"clip", Agreement::kAlways, false,
-          [](const ShadingContext& context) { return std::make_unique<ClipShading>(context); }};
+  return makeShadingVariantInfo<ClipShading>(
+      "clip", "numerator in clipping space with Q^{-T} and Q = C V M, world norms", {21},
+      Agreement::kAlways);
 }
 
 }  // namespace covariant

@@ -1,6 +1,6 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_math.h>
-#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shading_variant.h>
 
 namespace covariant {
 
@@ -15,11 +15,9 @@ class TangentShading final : public ShadingVariant {
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    const PreparedMaterial& material =
-        context_.materials[context_.scene->instances[point.instance].material];
     const EuclideanFrame<float> frame(m.worldFromObject * point.nObject,
                                       context_.eye - point.pWorld);
-    return shadeLights(context_, material, frame, visibility,
+    return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
                          worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
                        });
@@ -32,8 +30,9 @@ class TangentShading final : public ShadingVariant {
 }  // namespace
 
 ShadingVariantInfo tangentShading() {
-  return {"tangent", Agreement::kSimilarityOnly, false,
-          [](const ShadingContext& context) { return std::make_unique<TangentShading>(context); }};
+  return makeShadingVariantInfo<TangentShading>(
+      "tangent", "n_w = normalize(A n_m): the normal treated like a tangent, the classic bug",
+      {6, 13}, Agreement::kSimilarityOnly);
 }
 
 }  // namespace covariant

@@ -1,6 +1,6 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_math.h>
-#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shading_variant.h>
 
 #include <vector>
 
@@ -45,11 +45,9 @@ class ModelShading final : public ShadingVariant {
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const PerInstance& m = perInstance_[point.instance];
     const glm::vec3* lights = &lights_[point.instance * lightCount_];
-    const PreparedMaterial& material =
-        context_.materials[context_.scene->instances[point.instance].material];
     const RiemannianFrame<float> frame(m.metric, m.inverseMetric, point.nObject,
                                        m.eye - point.pObject);
-    return shadeLights(context_, material, frame, visibility,
+    return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
                          if (context_.lights[k].type != LightType::kPoint) {
                            l = lights[k];
@@ -79,8 +77,10 @@ class ModelShading final : public ShadingVariant {
 }  // namespace
 
 ShadingVariantInfo modelShading() {
-  return {"model", Agreement::kAlways, false,
-          [](const ShadingContext& context) { return std::make_unique<ModelShading>(context); }};
+  return makeShadingVariantInfo<ModelShading>(
+      "model",
+      "lights and view moved into modeling space with A^{-1}; norms from the metric G = A^T A",
+      {15, 16, 17, 18, 19}, Agreement::kAlways);
 }
 
 }  // namespace covariant

@@ -1,7 +1,7 @@
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_math.h>
-#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shading_variant.h>
 
 #include <vector>
 
@@ -20,11 +20,9 @@ class AdjointShading final : public ShadingVariant {
   }
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const PreparedMaterial& material =
-        context_.materials[context_.scene->instances[point.instance].material];
     const EuclideanFrame<float> frame(normalMatrices_[point.instance] * point.nObject,
                                       context_.eye - point.pWorld);
-    return shadeLights(context_, material, frame, visibility,
+    return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
                          worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
                        });
@@ -38,8 +36,9 @@ class AdjointShading final : public ShadingVariant {
 }  // namespace
 
 ShadingVariantInfo adjointShading() {
-  return {"adjoint", Agreement::kAlways, false,
-          [](const ShadingContext& context) { return std::make_unique<AdjointShading>(context); }};
+  return makeShadingVariantInfo<AdjointShading>(
+      "adjoint", "n_w = normalize(sign(det A) cof(A) n_m): the adjoint, no division", {10, 11, 14},
+      Agreement::kAlways);
 }
 
 }  // namespace covariant

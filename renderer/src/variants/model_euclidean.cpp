@@ -1,6 +1,6 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_math.h>
-#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shading_variant.h>
 
 #include <vector>
 
@@ -39,10 +39,8 @@ class ModelEuclideanShading final : public ShadingVariant {
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const glm::vec3* lights = &lights_[point.instance * lightCount_];
-    const PreparedMaterial& material =
-        context_.materials[context_.scene->instances[point.instance].material];
     const EuclideanFrame<float> frame(point.nObject, eyes_[point.instance] - point.pObject);
-    return shadeLights(context_, material, frame, visibility,
+    return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
                          const PreparedLight& light = context_.lights[k];
                          if (light.type != LightType::kPoint) {
@@ -68,9 +66,10 @@ class ModelEuclideanShading final : public ShadingVariant {
 }  // namespace
 
 ShadingVariantInfo modelEuclideanShading() {
-  return {"model-euclidean", Agreement::kSimilarityOnly, false, [](const ShadingContext& context) {
-            return std::make_unique<ModelEuclideanShading>(context);
-          }};
+  return makeShadingVariantInfo<ModelEuclideanShading>(
+      "model-euclidean",
+      "as model, but with Euclidean norms in modeling space: the metric forgotten", {15},
+      Agreement::kSimilarityOnly);
 }
 
 }  // namespace covariant

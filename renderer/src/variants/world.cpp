@@ -1,0 +1,36 @@
+#include <covariant/renderer/light_loop.h>
+#include <covariant/renderer/shading_math.h>
+#include <covariant/renderer/shading_variant.h>
+
+namespace covariant {
+
+namespace {
+
+// The reference: n_w = normalize(A^{-T} n_m), everything else in world space.
+class WorldShading final : public ShadingVariant {
+ public:
+  explicit WorldShading(const ShadingContext& context) : context_(context) {}
+
+  glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
+    const InstanceTransforms& m = (*context_.transforms)[point.instance];
+    const EuclideanFrame<float> frame(point.nObject * m.objectFromWorld,
+                                      context_.eye - point.pWorld);
+    return shadeLights(context_, point, frame, visibility,
+                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
+                       });
+  }
+
+ private:
+  const ShadingContext& context_;
+};
+
+}  // namespace
+
+ShadingVariantInfo worldShading() {
+  return makeShadingVariantInfo<WorldShading>(
+      "world", "n_w = normalize(A^{-T} n_m), shading in world space: the reference", {9, 14, 20},
+      Agreement::kAlways);
+}
+
+}  // namespace covariant
