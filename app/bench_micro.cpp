@@ -53,8 +53,7 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
       {"inverse-4x4", n,
        [&](benchmark::State& state) {
          for (auto _ : state) {
-           for (std::size_t i = 0; i < kBatch; ++i)
-             out[i] = glm::mat3(glm::transpose(glm::inverse(full[i])));
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = inverseTransposeVia4x4(full[i]);
            benchmark::DoNotOptimize(out.data());
            benchmark::ClobberMemory();
          }
@@ -62,8 +61,7 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
       {"inverse-3x3", n,
        [&](benchmark::State& state) {
          for (auto _ : state) {
-           for (std::size_t i = 0; i < kBatch; ++i)
-             out[i] = glm::transpose(glm::inverse(anisotropic[i]));
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = inverseTranspose(anisotropic[i]);
            benchmark::DoNotOptimize(out.data());
            benchmark::ClobberMemory();
          }
@@ -78,9 +76,10 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
        }},
       {"rigid", n,
        [&](benchmark::State& state) {
-         // A^T A = I: the normal matrix is A itself, a copy.
+         // A^T A = I: the normal matrix is A itself (eq. 13), what makeInstanceRecord does.
+         const TransformClass rigidClass{MetricClass::kRigid, false};
          for (auto _ : state) {
-           for (std::size_t i = 0; i < kBatch; ++i) out[i] = rigid[i];
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = normalMatrixOf(rigid[i], rigidClass);
            benchmark::DoNotOptimize(out.data());
            benchmark::ClobberMemory();
          }

@@ -1,6 +1,5 @@
 covariant_add_library(covariant_geometry geometry
   src/affine.cpp
-  src/normal_matrix.cpp
   src/transform_class.cpp
   src/triangle_mesh.cpp
   src/shapes.cpp

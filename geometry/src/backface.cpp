@@ -1,5 +1,7 @@
 #include <covariant/geometry/backface.h>
 
+#include <covariant/geometry/shading_math.h>
+
 namespace covariant {
 
 std::string_view toString(CullSpace space) {
@@ -44,7 +46,8 @@ CullCamera makeCullCamera(const glm::dvec3& eyeWorld, const glm::dmat4& viewFrom
 
 // (eq. 25) M^{-1} (e_w, 1) = (A^{-1} (e_w - t), 1).
 glm::dvec4 eyeInModelingSpace(const Affine& worldFromModeling, const glm::dvec3& eyeWorld) {
-  return glm::dvec4(glm::inverse(worldFromModeling.A) * (eyeWorld - worldFromModeling.t), 1.0);
+  return glm::dvec4(
+      objectFromWorldPoint(glm::inverse(worldFromModeling.A), worldFromModeling.t, eyeWorld), 1.0);
 }
 
 // (eq. 26) (M^{-1})^T with M^{-1} = [A^{-1}, -A^{-1} t; 0 1].
@@ -64,8 +67,7 @@ Affine partitionView(const glm::dmat4& viewFromWorld) {
 
 // (eq. 32) [B s] [A t] = [B A, B t + s].
 Affine viewFromModeling(const Affine& viewFromWorld, const Affine& worldFromModeling) {
-  return Affine{viewFromWorld.A * worldFromModeling.A,
-                viewFromWorld.A * worldFromModeling.t + viewFromWorld.t};
+  return viewFromWorld * worldFromModeling;
 }
 
 // C (0,0,0,1)^T is C's last column.

@@ -1,10 +1,12 @@
 #include <covariant/geometry/plane.h>
 
+#include <covariant/geometry/surface_normal.h>
+
 namespace covariant {
 
 // pi = (n, -n . p0) with n from the triangle's winding.
 Plane planeOfTriangle(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2) {
-  const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+  const glm::dvec3 n = triangleNormal(p0, p1, p2);
   return Plane(n, -glm::dot(n, p0));
 }
 

@@ -1,5 +1,7 @@
 #include <covariant/geometry/shapes.h>
 
+#include <covariant/geometry/surface_normal.h>
+
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 #include <map>
@@ -110,7 +112,7 @@ TriangleMesh makeBezierPatch(const std::array<glm::dvec3, 16>& P, int resolution
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 3; ++j) dpdv += 3.0 * Bu[i] * Dv[j] * (P[4 * i + j + 1] - P[4 * i + j]);
       // The gradient route (eq. 12): the normal of a parametric surface is dp/du x dp/dv.
-      glm::dvec3 normal = glm::cross(dpdu, dpdv);
+      const glm::dvec3 normal = gradientNormal(dpdu, dpdv);
       const double len = glm::length(normal);
       mesh.positions.emplace_back(p);
       mesh.normals.emplace_back(len > 0.0 ? normal / len : glm::dvec3(0.0));

@@ -1,5 +1,7 @@
 #include <covariant/geometry/transform_class.h>
 
+#include <covariant/geometry/shading_math.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,7 +12,7 @@ namespace covariant {
 TransformClass classify(const glm::dmat3& A, double tolerance) {
   TransformClass result;
   result.mirror = glm::determinant(A) < 0.0;
-  const glm::dmat3 G = glm::transpose(A) * A;  // the metric of modeling space
+  const glm::dmat3 G = firstFundamentalMatrix(A);  // the metric of modeling space
   const double s2 = (G[0][0] + G[1][1] + G[2][2]) / 3.0;
   double deviation = 0.0;
   for (int c = 0; c < 3; ++c)

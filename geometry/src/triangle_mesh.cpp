@@ -1,12 +1,14 @@
 #include <covariant/geometry/triangle_mesh.h>
 
+#include <covariant/geometry/surface_normal.h>
+
 namespace covariant {
 
 glm::dvec3 faceNormal(const TriangleMesh& mesh, std::size_t i) {
   const glm::uvec3 tri = mesh.triangles[i];
   const glm::dvec3 p0 = mesh.positions[tri.x], p1 = mesh.positions[tri.y],
                    p2 = mesh.positions[tri.z];
-  return glm::cross(p1 - p0, p2 - p0);
+  return triangleNormal(p0, p1, p2);
 }
 
 std::size_t removeDegenerateTriangles(TriangleMesh& mesh) {

@@ -1,5 +1,7 @@
 #include <covariant/renderer/renderer.h>
 
+#include <covariant/geometry/shading_math.h>
+
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/scenes/input_error.h>
@@ -146,7 +148,7 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
   const InstanceTransforms& m = transforms[hit.instance];
   const Prototype& prototype = scene.prototypes[scene.instances[hit.instance].prototype];
   point.pWorld = ray.origin + hit.t * ray.direction;
-  point.pObject = m.objectFromWorld * (point.pWorld - m.translation);  // p_m = A^{-1}(p_w - t)
+  point.pObject = objectFromWorldPoint(m.objectFromWorld, m.translation, point.pWorld);
   point.ngObject = hit.ngObject;
   point.nObject = hit.ngObject;
   if (prototype.kind == PrototypeKind::kTriangles && prototype.mesh.hasVertexNormals()) {

@@ -1,16 +1,18 @@
 #include <covariant/scenes/instance_record.h>
 
+#include <covariant/geometry/normal_matrix.h>
+
 namespace covariant {
 
 InstanceRecord makeInstanceRecord(std::uint32_t prototype, std::uint32_t material,
                                   const Affine& worldFromObject) {
   InstanceRecord m;
   m.worldFromObject = glm::mat3(worldFromObject.A);
-  m.objectFromWorld = glm::mat3(glm::inverse(worldFromObject.A));
+  m.transformClass = classify(worldFromObject.A);
+  m.objectFromWorld = glm::mat3(objectFromWorldOf(worldFromObject.A, m.transformClass));
   m.translation = glm::vec3(worldFromObject.t);
   m.prototype = prototype;
   m.material = material;
-  m.transformClass = classify(worldFromObject.A);
   return m;
 }
 

@@ -4,4 +4,5 @@ covariant_add_test(geometry_test
   transform_class_test.cpp
   shapes_test.cpp
   backface_test.cpp
+  shading_math_test.cpp
   LIBS covariant_geometry)

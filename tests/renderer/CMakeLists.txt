@@ -9,7 +9,6 @@ covariant_add_test(renderer_test
   output_file_test.cpp
   memory_budget_test.cpp
   culling_test.cpp
-  shading_math_test.cpp
   shading_variants_test.cpp
   ellipsoid_normal_test.cpp
   validation_test.cpp

@@ -1,5 +1,5 @@
+#include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/light_loop.h>
-#include <covariant/renderer/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
 
 #include <vector>
@@ -25,8 +25,9 @@ class ModelShading final : public ShadingVariant {
       const glm::dmat3 metric = firstFundamentalMatrix(worldFromObject.A);
       PerInstance& m = perInstance_[i];
       m.metric = glm::mat3(metric);
-      m.inverseMetric = glm::mat3(objectFromWorld * glm::transpose(objectFromWorld));  // G^{-1}
-      m.eye = glm::vec3(objectFromWorld * (glm::dvec3(context.eye) - worldFromObject.t));
+      m.inverseMetric = glm::mat3(inverseFirstFundamentalMatrix(objectFromWorld));
+      m.eye = glm::vec3(
+          objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(context.eye)));
       for (std::size_t k = 0; k < lightCount_; ++k) {
         const PreparedLight& light = context.lights[k];
         glm::dvec3 l(0.0);
@@ -35,7 +36,7 @@ class ModelShading final : public ShadingVariant {
           l = objectFromWorld * glm::dvec3(light.toLight);
           l /= std::sqrt(metricLengthSquared(metric, l));
         } else if (light.type == LightType::kPoint) {
-          l = objectFromWorld * (glm::dvec3(light.position) - worldFromObject.t);
+          l = objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(light.position));
         }
         lights_[i * lightCount_ + k] = glm::vec3(l);
       }

@@ -1,5 +1,5 @@
+#include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/light_loop.h>
-#include <covariant/renderer/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
 
 #include <vector>
@@ -24,14 +24,15 @@ class ModelEuclideanShading final : public ShadingVariant {
     for (std::size_t i = 0; i < instances.size(); ++i) {
       const Affine& worldFromObject = instances[i].worldFromObject;
       const glm::dmat3 objectFromWorld = glm::inverse(worldFromObject.A);
-      eyes_[i] = glm::vec3(objectFromWorld * (glm::dvec3(context.eye) - worldFromObject.t));
+      eyes_[i] = glm::vec3(
+          objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(context.eye)));
       for (std::size_t k = 0; k < lightCount_; ++k) {
         const PreparedLight& light = context.lights[k];
         glm::dvec3 l(0.0);
         if (light.type == LightType::kDirectional)
           l = glm::normalize(objectFromWorld * glm::dvec3(light.toLight));
         else if (light.type == LightType::kPoint)
-          l = objectFromWorld * (glm::dvec3(light.position) - worldFromObject.t);
+          l = objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(light.position));
         lights_[i * lightCount_ + k] = glm::vec3(l);
       }
     }

@@ -1,5 +1,5 @@
+#include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/light_loop.h>
-#include <covariant/renderer/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
 
 namespace covariant {

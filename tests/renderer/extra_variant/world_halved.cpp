@@ -1,8 +1,8 @@
 // A variant as a newcomer adds one: this file, and one line in variants/variants.h. The test
 // build (tests/renderer/CMakeLists.txt) compiles it with the registry and the built-in list plus
 // that line. Half of world's light: expected to differ from world, and it does.
+#include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/light_loop.h>
-#include <covariant/renderer/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
 
 namespace covariant {

@@ -7,8 +7,8 @@
 
 #include <covariant/geometry/affine.h>
 #include <covariant/geometry/normal_matrix.h>
+#include <covariant/geometry/shading_math.h>
 #include <covariant/geometry/transform_class.h>
-#include <covariant/renderer/shading_math.h>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>

@@ -7,30 +7,33 @@
 // the Blinn half vector h. `l` is always the unit vector towards the light, unit in the frame's
 // own norm.
 
+#include <covariant/geometry/normal_matrix.h>
+
 #include <cmath>
 #include <glm/glm.hpp>
 
 namespace covariant {
 
+// eq. 15 and 25: a world point into object space, A^{-1}(x - t), from A^{-1} and t.
 template <typename T>
-using Vec3T = glm::vec<3, T, glm::defaultp>;
-template <typename T>
-using Vec4T = glm::vec<4, T, glm::defaultp>;
-template <typename T>
-using Mat3T = glm::mat<3, 3, T, glm::defaultp>;
-template <typename T>
-using Mat4T = glm::mat<4, 4, T, glm::defaultp>;
-// Three columns of a 4x4 matrix: what it does to directions (w = 0).
-template <typename T>
-using Mat3x4T = glm::mat<3, 4, T, glm::defaultp>;
+Vec3T<T> objectFromWorldPoint(const Mat3T<T>& objectFromWorld, const Vec3T<T>& translation,
+                              const Vec3T<T>& pWorld) {
+  return objectFromWorld * (pWorld - translation);
+}
 
-// eq. 18: the first fundamental matrix (metric) of modeling space, G = A^T A.
+// eq. 18: the first fundamental matrix (metric) of object space, G = A^T A.
 template <typename T>
 Mat3T<T> firstFundamentalMatrix(const Mat3T<T>& A) {
   return glm::transpose(A) * A;
 }
 
-// eq. 17: the length of a modeling-space vector measured in world space, sqrt(v^T G v) (and with
+// The inverse metric G^{-1} = A^{-1} A^{-T}, from A^{-1}: the norm of covectors (eq. 17).
+template <typename T>
+Mat3T<T> inverseFirstFundamentalMatrix(const Mat3T<T>& objectFromWorld) {
+  return objectFromWorld * glm::transpose(objectFromWorld);
+}
+
+// eq. 17: the length of an object-space vector measured in world space, sqrt(v^T G v) (and with
 // G^{-1}, the world length of a modeling-space covector).
 template <typename T>
 T metricLengthSquared(const Mat3T<T>& metric, const Vec3T<T>& v) {
