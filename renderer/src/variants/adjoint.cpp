@@ -22,10 +22,7 @@ class AdjointShading final : public ShadingVariant {
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const EuclideanFrame<float> frame(normalMatrices_[point.instance] * point.nObject,
                                       context_.eye - point.pWorld);
-    return shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
-                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
-                       });
+    return shadeWorldLights(context_, point, frame, visibility);
   }
 
  private:

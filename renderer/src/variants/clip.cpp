@@ -35,10 +35,7 @@ class ClipShading final : public ShadingVariant {
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
                                   glm::dmat3(m.normalWorldFromObject()) * nObject,
                                   glm::dvec3(context_.eye - point.pWorld));
-    return shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
-                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
-                       });
+    return shadeWorldLights(context_, point, frame, visibility);
   }
 
  private:

@@ -15,10 +15,7 @@ class WorldShading final : public ShadingVariant {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
     const EuclideanFrame<float> frame(point.nObject * m.objectFromWorld,
                                       context_.eye - point.pWorld);
-    return shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
-                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
-                       });
+    return shadeWorldLights(context_, point, frame, visibility);
   }
 
  private:

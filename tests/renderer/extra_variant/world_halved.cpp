@@ -17,11 +17,7 @@ class WorldHalved final : public ShadingVariant {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
     const EuclideanFrame<float> frame(point.nObject * m.objectFromWorld,
                                       context_.eye - point.pWorld);
-    return 0.5f *
-           shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
-                         worldLightDirection(context_.lights[k], point.pWorld, l, distanceSquared);
-                       });
+    return 0.5f * shadeWorldLights(context_, point, frame, visibility);
   }
 
  private:

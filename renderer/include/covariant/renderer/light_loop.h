@@ -50,4 +50,14 @@ inline void worldLightDirection(const PreparedLight& light, const glm::vec3& pWo
   l = d / std::sqrt(distanceSquared);
 }
 
+// shadeLights with world-space light vectors, for the variants whose frame is in world space.
+template <typename Frame>
+glm::vec3 shadeWorldLights(const ShadingContext& context, const SurfacePoint& point,
+                           const Frame& frame, LightVisibility& visibility) {
+  return shadeLights(context, point, frame, visibility,
+                     [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                       worldLightDirection(context.lights[k], point.pWorld, l, distanceSquared);
+                     });
+}
+
 }  // namespace covariant
