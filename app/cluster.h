@@ -32,7 +32,8 @@ class Cluster {
   Cluster& operator=(const Cluster&) = delete;
   static Cluster& current();
 
-  bool distributed() const { return transport_ != nullptr && transport_->size() > 1; }
+  bool started() const { return transport_ != nullptr; }  // MPI runs (even on one rank)
+  bool distributed() const { return started() && transport_->size() > 1; }
   int rank() const { return transport_ ? transport_->rank() : 0; }
   int size() const { return transport_ ? transport_->size() : 1; }
   bool root() const { return rank() == 0; }

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -14,18 +15,9 @@
 #include "commands.h"
 #include "failure.h"
 
-int main(int argc, char** argv) {
-  std::unique_ptr<covariant::Cluster> cluster;
-  try {
-    // Under mpirun, MPI starts before anything else reads the command line.
-    cluster = std::make_unique<covariant::Cluster>(argc, argv, COVARIANT_VERSION);
-    cluster->checkVersions();
-  } catch (...) {
-    const covariant::Failure failure = covariant::describeFailure(std::current_exception());
-    if (!cluster || cluster->root()) std::cerr << failure.message << "\n";
-    return failure.code;
-  }
-  const bool root = cluster->root();
+namespace {
+
+int runCommand(int argc, char** argv, bool root) {
   CLI::App app{
       "covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
   app.require_subcommand(1);
@@ -44,12 +36,33 @@ int main(int argc, char** argv) {
     const int code = root ? app.exit(e) : e.get_exit_code();
     return code == 0 ? 0 : 2;
   }
+  return run();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::unique_ptr<covariant::Cluster> cluster;
+  int code = 0;
   try {
-    return run();
+    // Under mpirun, MPI starts before anything else reads the command line.
+    cluster = std::make_unique<covariant::Cluster>(argc, argv, COVARIANT_VERSION);
+    cluster->checkVersions();
+    code = runCommand(argc, argv, cluster->root());
   } catch (...) {
     // A distributed run's failure was decided by every rank together; rank 0 prints it.
     const covariant::Failure failure = covariant::describeFailure(std::current_exception());
-    if (root) std::cerr << failure.message << "\n";
-    return failure.code;
+    if (!cluster || cluster->root()) std::cerr << failure.message << "\n";
+    code = failure.code;
   }
+  if (cluster && cluster->started()) {
+    // MPI is finalized, then the process ends without the exit-time work: Open MPI's libraries
+    // keep what they allocated until exit and unload their plugins first, so LeakSanitizer
+    // (sanitizer builds) would report leaks that no suppression can name.
+    cluster.reset();
+    std::cout.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  return code;
 }
