@@ -11,6 +11,7 @@
 #include "run_stats.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -43,8 +44,24 @@ struct RenderOptions {
   std::string cull;  // empty: no culling
   std::string stats;
   std::uint64_t seed = 0;
+  double exposure = 0.0;
+  std::string toneMap;  // empty: the output format's default
   bool quiet = false;
 };
+
+// Checked before the work starts, like every other option.
+DisplayMapping displayMapping(const RenderOptions& options) {
+  DisplayMapping mapping;
+  if (!std::isfinite(options.exposure) || std::abs(options.exposure) > 64.0)
+    throw InputError("--exposure", "exposure must be a number of stops between -64 and 64");
+  mapping.exposure = options.exposure;
+  if (options.toneMap.empty()) return mapping;
+  mapping.toneMap = parseToneMap(options.toneMap);
+  if (!mapping.toneMap)
+    throw InputError("--tonemap",
+                     "unknown tone map '" + options.toneMap + "' (" + toneMapNames() + ")");
+  return mapping;
+}
 
 // ", 2 ranks, parallel efficiency 0.97" after a distributed render's summary.
 std::string distributedSummary(const RenderStats& stats) {
@@ -63,6 +80,7 @@ int runRender(const RenderOptions& options) {
                      "unknown variant '" + options.shading + "' (" + registry.names() + ")");
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
+  const DisplayMapping mapping = displayMapping(options);
 
   RenderSettings settings;
   settings.spp = options.spp;
@@ -109,7 +127,7 @@ int runRender(const RenderOptions& options) {
   progress.finish();
   stats = exchange.combine(std::move(stats));
   if (!cluster.root()) return 0;
-  writeImage(image, output);
+  writeImage(image, output, mapping);
   if (!options.stats.empty()) writeFileAtomically(options.stats, renderStatsJson(stats));
   if (!options.quiet)
     std::printf("%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s%s\n",
@@ -145,6 +163,11 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
   command->add_option(
       "--cull", options->cull,
       "Primary rays skip back faces, tested in this space: modeling|world|viewing|clipping");
+  command->add_option("--exposure", options->exposure,
+                      "Exposure in stops: R, G, B scaled by 2^EV before the tone map");
+  command->add_option("--tonemap", options->toneMap,
+                      "Tone map: clamp|pbr-neutral (default: pbr-neutral for 8-bit outputs, none "
+                      "for float outputs)");
   command->add_option("--stats", options->stats, "Write render statistics as JSON to this file");
   command->add_option("--seed", options->seed, "Seed of the sample jitter (same seed, same image)")
       ->check(

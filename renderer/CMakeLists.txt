@@ -13,6 +13,7 @@ covariant_add_library(covariant_renderer renderer
   src/shading_benchmark.cpp
   src/renderer.cpp
   src/image_output.cpp
+  src/tone_mapping.cpp
   src/scene_info.cpp
   src/output_file.cpp
   src/memory_budget.cpp

@@ -1,6 +1,7 @@
 #include <covariant/renderer/image_output.h>
 
 #include <covariant/renderer/output_file.h>
+#include <covariant/renderer/tone_mapping.h>
 #include <covariant/scenes/input_error.h>
 
 #include <OpenImageIO/imagebuf.h>
@@ -28,6 +29,19 @@ float srgbEncode(float linear) {
   return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.f / 2.4f) - 0.055f;
 }
 
+// R, G, B of every pixel scaled by 2^exposure and tone mapped, in place; the other channels as
+// they were.
+void mapColours(std::vector<float>& data, int channels, const DisplayMapping& mapping,
+                std::optional<ToneMap> toneMap) {
+  const float scale = static_cast<float>(std::exp2(mapping.exposure));
+  if (scale == 1.f && !toneMap) return;
+  for (std::size_t p = 0; p + channels <= data.size(); p += channels) {
+    glm::vec3 colour = glm::vec3(data[p], data[p + 1], data[p + 2]) * scale;
+    if (toneMap) colour = applyToneMap(*toneMap, colour);
+    std::copy_n(&colour.x, 3, &data[p]);
+  }
+}
+
 }  // namespace
 
 bool isDisplayFormat(const std::string& path) {
@@ -49,7 +63,7 @@ void checkOutputPath(const std::string& path, bool needsExtraChannels) {
   checkWritableTarget(path);
 }
 
-void writeImage(const Image& image, const std::string& path) {
+void writeImage(const Image& image, const std::string& path, const DisplayMapping& mapping) {
   checkOutputPath(path, image.channelCount() > 3);
   const bool display = isDisplayFormat(path);
   const int channels = display ? 3 : static_cast<int>(image.channelCount());
@@ -60,10 +74,10 @@ void writeImage(const Image& image, const std::string& path) {
 
   std::vector<float> data(static_cast<std::size_t>(image.width) * image.height * channels);
   for (std::size_t p = 0, n = static_cast<std::size_t>(image.width) * image.height; p < n; ++p)
-    for (int c = 0; c < channels; ++c) {
-      const float value = image.pixels[p * image.channelCount() + c];
-      data[p * channels + c] = display ? srgbEncode(value) : value;
-    }
+    std::copy_n(&image.pixels[p * image.channelCount()], channels, &data[p * channels]);
+  mapColours(data, channels, mapping,
+             display ? mapping.toneMap.value_or(ToneMap::kPbrNeutral) : mapping.toneMap);
+  if (display) std::transform(data.begin(), data.end(), data.begin(), srgbEncode);
 
   const std::string temporary = temporarySibling(path);
   auto output = OIIO::ImageOutput::create(temporary);

@@ -99,6 +99,35 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
   EXPECT_GT(hits, image.width * image.height / 4);
 }
 
+// The showcase is lit for display: at the default tone map nothing clips, and even clamped only
+// the specular peaks would (well under 1% of the pixels).
+TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
+  ScratchFolder scratch("cli_showcase_clip");
+  const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json";
+  auto clippedFraction = [&](const std::string& args, float& brightest) {
+    const fs::path out = scratch.path / "showcase.png";
+    const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() +
+                              "' --resolution 200x150 --quiet " + args,
+                          scratch.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const Image image = readImage(out.string());
+    int clipped = 0;
+    brightest = 0.f;
+    for (std::size_t p = 0; p < image.pixels.size(); p += 3) {
+      const float peak = std::max({image.pixels[p], image.pixels[p + 1], image.pixels[p + 2]});
+      brightest = std::max(brightest, peak);
+      clipped += peak >= 1.f;
+    }
+    return double(clipped) / (image.width * image.height);
+  };
+  float brightest = 0.f;
+  EXPECT_EQ(clippedFraction("", brightest), 0.0);
+  EXPECT_GT(brightest, 0.85f) << "highlights still reach near white";
+  EXPECT_LT(clippedFraction("--tonemap clamp", brightest), 0.005);
+  EXPECT_GT(clippedFraction("--tonemap clamp --exposure 2", brightest), 0.05)
+      << "the exposure reaches the image";
+}
+
 TEST(Cli, InfoCountsTransformClasses) {
   ScratchFolder scratch("cli_info");
   const auto scene = scratch.write("s.json", R"({

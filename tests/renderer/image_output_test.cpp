@@ -1,5 +1,6 @@
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/renderer/tone_mapping.h>
 #include <covariant/scenes/input_error.h>
 
 #include <gtest/gtest.h>
@@ -57,10 +58,56 @@ TEST_F(ImageOutputTest, PngIsSrgbEncoded) {
   image.at(0, 0)[0] = 0.5f;  // sRGB(0.5) = 0.7354
   image.at(1, 0)[1] = 2.0f;  // clamped
   const std::string path = (folder / "a.png").string();
-  writeImage(image, path);
+  writeImage(image, path, {0.0, ToneMap::kClamp});
   const Image back = readImage(path);
   EXPECT_NEAR(back.at(0, 0)[0], 0.7354f, 1.f / 255.f);
   EXPECT_EQ(back.at(1, 0)[1], 1.f);
+}
+
+// Values from the published GLSL (KhronosGroup/ToneMapping, PBR_Neutral.md), worked by hand.
+TEST(ToneMapping, PbrNeutralIsThePublishedCurve) {
+  auto expectNear = [](glm::vec3 a, glm::vec3 b) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 1e-5f) << c;
+  };
+  expectNear(pbrNeutral({0.5f, 0.5f, 0.5f}), {0.46f, 0.46f, 0.46f});         // below the shoulder
+  expectNear(pbrNeutral({0.02f, 0.5f, 0.5f}), {0.0025f, 0.4825f, 0.4825f});  // the toe
+  expectNear(pbrNeutral({2.f, 1.f, 0.5f}), {0.96f, 0.5340905f, 0.3211358f});
+  expectNear(pbrNeutral({100.f, 100.f, 100.f}), glm::vec3(0.9994208f));
+  float previous = 0.f;
+  for (float x = 0.f; x < 50.f; x += 0.01f) {  // monotone and below 1: nothing clips
+    const float y = pbrNeutral(glm::vec3(x)).r;
+    EXPECT_GE(y, previous);
+    EXPECT_LT(y, 1.f);
+    previous = y;
+  }
+  EXPECT_EQ(parseToneMap("pbr-neutral"), ToneMap::kPbrNeutral);
+  EXPECT_EQ(parseToneMap("clamp"), ToneMap::kClamp);
+  EXPECT_FALSE(parseToneMap("aces"));
+}
+
+TEST_F(ImageOutputTest, PngDefaultsToPbrNeutralAndFloatOutputsStayLinear) {
+  Image image(2, 1, {"R", "G", "B", "Z"});
+  image.at(0, 0)[0] = 2.f;
+  image.at(0, 0)[1] = 1.f;
+  image.at(0, 0)[2] = 0.5f;
+  image.at(1, 0)[0] = image.at(1, 0)[1] = image.at(1, 0)[2] = 10.f;
+  image.at(0, 0)[3] = 7.f;
+  const std::string png = (folder / "a.png").string(), exr = (folder / "a.exr").string();
+  Image colour(2, 1, {"R", "G", "B"});
+  for (int x = 0; x < 2; ++x) std::copy_n(image.at(x, 0), 3, colour.at(x, 0));
+  writeImage(colour, png);
+  const Image back = readImage(png);
+  EXPECT_NEAR(back.at(0, 0)[0], 0.9822f, 0.5f / 255.f) << "sRGB(0.96)";
+  EXPECT_LT(back.at(1, 0)[0], 1.f) << "10 is not clipped";
+
+  writeImage(image, exr);
+  EXPECT_EQ(readImage(exr).pixels, image.pixels) << "float outputs untouched by default";
+  writeImage(image, exr, {1.0, std::nullopt});
+  const Image brighter = readImage(exr);
+  EXPECT_EQ(brighter.at(0, 0)[0], 4.f) << "exposure +1 doubles";
+  EXPECT_EQ(brighter.at(0, 0)[3], 7.f) << "AOV channels are not colours";
+  writeImage(image, exr, {0.0, ToneMap::kPbrNeutral});
+  EXPECT_NEAR(readImage(exr).at(0, 0)[1], 0.5340905f, 1e-6f) << "a tone map when asked";
 }
 
 TEST_F(ImageOutputTest, BadTargetsAreInputErrorsAndTouchNothing) {

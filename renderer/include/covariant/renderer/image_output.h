@@ -1,6 +1,7 @@
 #pragma once
 
 #include <covariant/renderer/image.h>
+#include <covariant/renderer/tone_mapping.h>
 #include <string>
 
 namespace covariant {
@@ -10,13 +11,15 @@ namespace covariant {
 // Called before rendering, so that no work is wasted on an output that cannot be written.
 void checkOutputPath(const std::string& path, bool needsExtraChannels = false);
 
-// True for formats stored as 8-bit display values (PNG, JPEG ...): written sRGB-encoded and
-// clamped. Float formats (EXR, HDR, PFM, TIFF) get the linear values.
+// True for formats stored as 8-bit display values (PNG, JPEG ...): written tone mapped (PBR
+// Neutral unless `DisplayMapping` says otherwise) and sRGB-encoded. Float formats (EXR, HDR, PFM,
+// TIFF) get the linear values unless an exposure or a tone map is asked for.
 bool isDisplayFormat(const std::string& path);
 
 // Writes to a temporary file in the target folder and renames it into place, so that a failure
 // never leaves a partial file nor touches an existing one. Throws InputError / std::runtime_error.
-void writeImage(const Image& image, const std::string& path);
+// `mapping` applies to R, G, B only; AOV channels are written as they are.
+void writeImage(const Image& image, const std::string& path, const DisplayMapping& mapping = {});
 
 // Reads an image (tests and tools); channels named as in the file.
 Image readImage(const std::string& path);
