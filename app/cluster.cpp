@@ -61,12 +61,14 @@ Cluster::Cluster(int& argc, char**& argv, std::string version) : version_(std::m
 Cluster::~Cluster() {
   if (transport_) transport_->finish();
   transport_.reset();
-  instance = nullptr;
+  if (instance == this) instance = nullptr;
   // The module stays loaded: Open MPI's atexit handlers live in it.
 }
 
 Cluster& Cluster::current() {
-  return *instance;
+  if (instance) return *instance;
+  static Cluster single;
+  return single;
 }
 
 void Cluster::checkVersions() {

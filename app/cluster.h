@@ -30,6 +30,7 @@ class Cluster {
   ~Cluster();
   Cluster(const Cluster&) = delete;
   Cluster& operator=(const Cluster&) = delete;
+  // The cluster main() started; a cluster of one where none was (commands called by tests).
   static Cluster& current();
 
   bool started() const { return transport_ != nullptr; }  // MPI runs (even on one rank)
@@ -50,6 +51,7 @@ class Cluster {
                   const SceneFileOptions& options = {});
 
  private:
+  Cluster() = default;
   void* module_ = nullptr;
   std::unique_ptr<Transport> transport_;
   std::string version_;

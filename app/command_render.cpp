@@ -63,15 +63,6 @@ DisplayMapping displayMapping(const RenderOptions& options) {
   return mapping;
 }
 
-// ", 2 ranks, parallel efficiency 0.97" after a distributed render's summary.
-std::string distributedSummary(const RenderStats& stats) {
-  if (stats.ranks.empty()) return {};
-  char text[64];
-  std::snprintf(text, sizeof text, ", %zu ranks, parallel efficiency %.2f", stats.ranks.size(),
-                stats.parallelEfficiency());
-  return text;
-}
-
 int runRender(const RenderOptions& options) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo* variant = registry.find(options.shading);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cluster.h"
 #include "commands.h"
 #include "interrupt.h"
 #include "progress_bar.h"
@@ -28,7 +29,7 @@ int runValidate(ValidateCliOptions& options) {
       progress.update(f);
       if (f >= 1.0) progress.finish();
     };
-  installInterruptHandler();
+  installInterruptHandler(Cluster::current().distributed());
   options.validate.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   return runValidateCommand(options.validate, registry, stdout);

@@ -1,6 +1,7 @@
 #include "run_stats.h"
 
 #include <sys/resource.h>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 namespace covariant {
@@ -42,6 +43,14 @@ std::string renderStatsJson(const RenderStats& stats) {
     j["parallel_efficiency"] = stats.parallelEfficiency();
   }
   return j.dump(2) + "\n";
+}
+
+std::string distributedSummary(const RenderStats& stats) {
+  if (stats.ranks.empty()) return {};
+  char text[64];
+  std::snprintf(text, sizeof text, ", %zu ranks, parallel efficiency %.2f", stats.ranks.size(),
+                stats.parallelEfficiency());
+  return text;
 }
 
 }  // namespace covariant

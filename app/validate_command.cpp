@@ -8,7 +8,10 @@
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include "cluster.h"
 #include "render_limits.h"
+#include "run_stats.h"
+#include "tile_exchange.h"
 
 #include <cmath>
 #include <filesystem>
@@ -65,9 +68,12 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
 
-  const Scene scene =
-      loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
-  checkTargets(options, registry);
+  // Under mpirun every rank loads the scene from rank 0's bytes and renders the tiles it is
+  // handed; rank 0 alone holds the complete images, compares them and writes (distributed.md).
+  Cluster& cluster = Cluster::current();
+  const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
+                                        {options.gltfScene, &std::cerr});
+  cluster.agree([&] { checkTargets(options, registry); }, true);
 
   ValidationSettings settings;
   settings.tolerance = options.tolerance;
@@ -77,12 +83,18 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   settings.render.height = options.height;
   settings.render.progress = options.progress;
   settings.render.cancel = options.cancel;
-  const ValidationReport report = validateShading(scene, registry, settings);
+  TileExchange exchange(cluster);
+  exchange.prepare(settings.render);
+  ValidationReport report;
+  exchange.run([&] { report = validateShading(scene, registry, settings); });
+  report.stats = exchange.combine(std::move(report.stats));
+  if (!cluster.root()) return 0;
 
   if (!options.quiet)
-    std::fprintf(out, "%s: %dx%d, %d spp, %zu variants, build %.3f s, render %.3f s\n",
+    std::fprintf(out, "%s: %dx%d, %d spp, %zu variants, build %.3f s, render %.3f s%s\n",
                  options.scene.c_str(), report.stats.width, report.stats.height, report.stats.spp,
-                 report.images.size(), report.stats.buildSeconds, report.stats.renderSeconds);
+                 report.images.size(), report.stats.buildSeconds, report.stats.renderSeconds,
+                 distributedSummary(report.stats).c_str());
   std::fputs(validationTable(report).c_str(), out);
   std::fflush(out);
 

@@ -1,5 +1,6 @@
 #include "load_estimates.h"
 
+#include <covariant/scenes/file_source.h>
 #include <covariant/scenes/input_error.h>
 
 #include <filesystem>
@@ -59,11 +60,8 @@ std::uint64_t estimateMeshBytes(const MeshSpec& spec) {
       return grid(std::uint64_t(spec.around), std::uint64_t(spec.down));
     case MeshSource::kBezierPatch:
       return grid(std::uint64_t(spec.resolution), std::uint64_t(spec.resolution));
-    case MeshSource::kFile: {
-      std::error_code ec;
-      const std::uintmax_t size = std::filesystem::file_size(spec.file, ec);
-      return ec ? 0 : std::uint64_t{size} * 10;
-    }
+    case MeshSource::kFile:
+      return fileSource().status(spec.file).size.value_or(0) * 10;
     default:
       return 4096;  // cube, plane, analytic sphere; glTF imports have their own GltfLimits
   }

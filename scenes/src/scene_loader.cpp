@@ -4,6 +4,7 @@
 
 #include <covariant/scenes/scene_loader.h>
 
+#include <covariant/scenes/file_source.h>
 #include <covariant/scenes/gltf_loader.h>
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/input_file.h>
@@ -375,11 +376,9 @@ Scene loadSceneFromString(const std::string& text, const std::string& path,
 }
 
 Scene loadScene(const std::string& path, const LoadLimits& limits) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw InputError(path, "no such file");
-  if (std::filesystem::is_directory(status))
-    throw InputError(path, "is a folder, not a scene file");
+  const FileStatus status = fileSource().status(path);
+  if (!status.exists) throw InputError(path, "no such file");
+  if (status.directory) throw InputError(path, "is a folder, not a scene file");
   // Half the budget: the text and the parsed document are in memory at once.
   return loadSceneFromString(readInputFile(path, limits.maxBytes / 2), path, limits);
 }

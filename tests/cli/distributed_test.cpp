@@ -96,8 +96,8 @@ TEST_F(Distributed, RenderIsTheSameAsOneProcess) {
   ScratchFolder scratch("distributed_render");
   const std::string common =
       " --spp 16 --resolution 56x40 --quiet --aov normal,geometric-normal,depth,position,instance";
-  for (const fs::path scene : {kScenes / "showcase.json", kScenes / "obj_mesh.json",
-                               kScenes / "gltf" / "instanced.gltf"}) {
+  for (const fs::path& scene : {kScenes / "showcase.json", kScenes / "obj_mesh.json",
+                                kScenes / "gltf" / "instanced.gltf"}) {
     SCOPED_TRACE(scene.string());
     const fs::path single = scratch.path / "single.exr";
     CliResult r =
@@ -127,6 +127,75 @@ TEST_F(Distributed, RenderIsTheSameAsOneProcess) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(testing::slurp(distributed), testing::slurp(single)) << ranks << " ranks";
   }
+}
+
+// validate on 2 and 3 ranks: the ranks share the work, and the JSON report and every variant's
+// image and heat map are the same bytes as one process's.
+TEST_F(Distributed, ValidateIsTheSameAsOneProcess) {
+  ScratchFolder scratch("distributed_validate");
+  const std::string common = " --spp 16 --resolution 48x32";
+  for (const fs::path& scene : {kScenes / "showcase.json", kScenes / "nested_groups.json",
+                                kScenes / "gltf" / "instanced.gltf"}) {
+    SCOPED_TRACE(scene.string());
+    auto validate = [&](int ranks, const std::string& threads) {
+      const fs::path folder = scratch.path / ("ranks" + std::to_string(ranks));
+      const CliResult r =
+          run(ranks,
+              "validate " + quoted(scene) + common + " --threads " + threads + " --out-dir " +
+                  quoted(folder) + " --json " +
+                  quoted(scratch.path / ("ranks" + std::to_string(ranks) + ".json")),
+              scratch.path);
+      EXPECT_EQ(r.code, 0) << r.err;
+      const std::string shared = ", " + std::to_string(ranks) + " ranks, parallel efficiency";
+      EXPECT_EQ(r.out.find(shared) != std::string::npos, ranks > 0) << r.out;
+      return folder;
+    };
+    const fs::path single = validate(0, "2");
+    const std::vector<std::string> files = folderListing(single);
+    ASSERT_FALSE(files.empty());
+    for (const auto& [ranks, threads] : {std::pair{2, "1"}, std::pair{3, "2"}}) {
+      SCOPED_TRACE(std::to_string(ranks) + " ranks");
+      const fs::path folder = validate(ranks, threads);
+      ASSERT_EQ(folderListing(folder), files);
+      for (const std::string& file : files)
+        EXPECT_EQ(testing::slurp(folder / file), testing::slurp(single / file)) << file;
+      auto report = [&](int r) {
+        auto j = nlohmann::json::parse(
+            testing::slurp(scratch.path / ("ranks" + std::to_string(r) + ".json")));
+        j.erase("threads");  // the threads of one rank
+        return j;
+      };
+      EXPECT_EQ(report(ranks), report(0));
+    }
+    fs::remove_all(scratch.path / "ranks0");
+    fs::remove_all(scratch.path / "ranks2");
+    fs::remove_all(scratch.path / "ranks3");
+  }
+}
+
+// No shared file system: rank 1 starts in an empty folder, where neither the scene nor its OBJ
+// mesh exists under the relative path both ranks are given, and renders the same bytes.
+TEST_F(Distributed, RankNeedsNoFiles) {
+  ScratchFolder scratch("distributed_no_files");
+  const fs::path files = scratch.path / "files", empty = scratch.path / "empty";
+  fs::create_directories(empty);
+  fs::create_directories(files);
+  fs::copy(kScenes / "obj_mesh.json", files / "obj_mesh.json");
+  fs::copy(kScenes / "models", files / "models", fs::copy_options::recursive);
+  const std::string args = "render obj_mesh.json --resolution 64x48 --spp 4 --threads 1 --quiet";
+  auto in = [](const fs::path& folder) {
+    return "sh -c 'cd \"" + folder.string() + "\" && exec \"$0\" \"$@\"'";
+  };
+  CliResult r =
+      runCli(args + " -o " + quoted(scratch.path / "single.png"), scratch.path, in(files));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string both = args + " -o " + quoted(scratch.path / "two.png");
+  r = runCli(
+      both, scratch.path,
+      mpirun(1) + " " + in(files) + " '" + COVARIANT_CLI + "' " + both + " : -n 1 " + in(empty));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(testing::slurp(scratch.path / "two.png"), testing::slurp(scratch.path / "single.png"));
+  EXPECT_TRUE(folderListing(empty).empty());
 }
 
 // --stats counts every rank: the rays of all ranks (as many as one process traces), every tile

@@ -76,6 +76,9 @@ class ShellBlocks : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(ShellBlocks, Run) {
   const fs::path& document = GetParam();
+  // The mpirun examples: CI runs as root, which Open MPI refuses unless told.
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
   testing::ScratchFolder scratch("docs_" + fs::path(document).stem().string());
   fs::create_directory_symlink(kSource / "scenes", scratch.path / "scenes");
   fs::create_directories(scratch.path / ".bin");
