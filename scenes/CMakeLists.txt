@@ -15,6 +15,8 @@ covariant_add_library(covariant_scenes scenes
   src/scene_file.cpp
   src/transform_check.cpp
   src/gltf_uri.cpp
+  src/gltf_schema_table.cpp
+  src/gltf_schema.cpp
   src/gltf_document_check.cpp
   src/gltf_file.cpp
   src/gltf_accessor.cpp

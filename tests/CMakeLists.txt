@@ -17,6 +17,7 @@ add_subdirectory(scenes)
 add_subdirectory(renderer)
 add_subdirectory(cli)
 add_subdirectory(docs)
+add_subdirectory(gltf_validator)
 # A tiny outside project built against the installed package: covariant used as a plugin.
 add_test(NAME consumer.find_package COMMAND ${CMAKE_COMMAND}
   -DCOVARIANT_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer

@@ -11,6 +11,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace covariant {
 
@@ -30,7 +31,9 @@ struct GltfDocumentContext {
 // the model's folder, is missing, or has the wrong size; buffer views outside their buffer;
 // and every index reference (node, mesh, accessor, material, camera, light) of the wrong type
 // or out of range, plus node transforms of the wrong shape. Throws ResourceError when the
-// declared buffers, by estimate, need more memory than context.memoryBudget.
-void checkGltfDocument(const nlohmann::json& document, const GltfDocumentContext& context);
+// declared buffers, by estimate, need more memory than context.memoryBudget. Returns a note
+// "FILE: /extensionsUsed/N: ..." for each extension used (not required) that the importer ignores.
+std::vector<std::string> checkGltfDocument(const nlohmann::json& document,
+                                           const GltfDocumentContext& context);
 
 }  // namespace covariant

@@ -193,7 +193,7 @@ std::string trimmed(std::string text) {
 }  // namespace
 
 tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
-                              std::uint64_t memoryBudget) {
+                              std::uint64_t memoryBudget, std::vector<std::string>& notes) {
   std::string bytes, error;
   if (!readCapped(path, limits.maxFileBytes, bytes, error)) throw InputError(path, error);
   const fs::path parent = fs::path(path).parent_path();
@@ -212,8 +212,8 @@ tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
   nlohmann::json document = parseJsonDocument<nlohmann::json>(
       chunks.json, path, binary ? "in the GLB's JSON chunk: " : "");
   const std::uint64_t fileBytes = binary ? bytes.size() : chunks.json.size();
-  checkGltfDocument(document, GltfDocumentContext{path, folder, binary, chunks.bin.size(), limits,
-                                                  fileBytes, memoryBudget});
+  notes = checkGltfDocument(document, GltfDocumentContext{path, folder, binary, chunks.bin.size(),
+                                                          limits, fileBytes, memoryBudget});
   for (const char* ignored : {"images", "textures", "samplers", "animations", "skins"})
     document.erase(ignored);
 

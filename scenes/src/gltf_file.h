@@ -11,12 +11,14 @@
 #include <tiny_gltf.h>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace covariant {
 
 // Throws InputError located "FILE", "FILE:LINE:COL" (JSON syntax) or "FILE: /pointer", and
 // ResourceError when loading would need more than `memoryBudget` bytes (LoadLimits::maxBytes).
+// Appends to `notes` one line per extension the file uses that the importer ignores.
 tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
-                              std::uint64_t memoryBudget);
+                              std::uint64_t memoryBudget, std::vector<std::string>& notes);
 
 }  // namespace covariant

@@ -73,8 +73,8 @@ class Importer {
     if (result_.instances.empty())
       throw InputError(file_, result_.warnings.empty()
                                   ? "the scene draws no meshes: there is nothing to render"
-                                  : "the scene draws only points and lines, which are not "
-                                    "rendered: there is nothing to render");
+                                  : "the scene draws only primitives that are not rendered "
+                                    "(see the warnings): there is nothing to render");
     return std::move(result_);
   }
 
@@ -282,7 +282,7 @@ class Importer {
     const bool instanced = node.extensions.count("EXT_mesh_gpu_instancing") > 0;
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const std::uint32_t prototype = prototypeOf(node.mesh, p);
-      if (prototype == kNone) continue;  // points or lines
+      if (prototype == kNone) continue;  // points, lines, too few vertices
       const std::uint32_t material = materialOf(mesh.primitives[p].material);
       for (std::size_t k = 0; k < local.size(); ++k) {
         Instance instance;
@@ -300,8 +300,8 @@ class Importer {
     }
   }
 
-  // The prototype of a primitive, built once; kNone for points and lines, which are skipped with
-  // one warning.
+  // The prototype of a primitive, built once; kNone for points, lines and primitives without a
+  // whole triangle, which are skipped with one warning.
   std::uint32_t prototypeOf(int meshIndex, std::size_t p) {
     const auto key = std::make_pair(meshIndex, p);
     if (const auto it = prototypeIndex_.find(key); it != prototypeIndex_.end()) return it->second;
@@ -321,7 +321,11 @@ class Importer {
     Prototype prototype;
     prototype.name = source.name.empty() ? "mesh " + std::to_string(meshIndex) : source.name;
     if (source.primitives.size() > 1) prototype.name += " primitive " + std::to_string(p);
-    prototype.mesh = primitiveMesh(primitive, here);
+    prototype.mesh = primitiveMesh(primitive, here, result_.warnings);
+    if (prototype.mesh.triangles.empty()) {  // too few vertices: warned about
+      prototypeIndex_.emplace(key, kNone);
+      return kNone;
+    }
     prototype.skippedDegenerate = removeDegenerateTriangles(prototype.mesh);
     if (prototype.mesh.triangles.empty()) fail(here, "every triangle has zero area");
 
@@ -337,7 +341,8 @@ class Importer {
   }
 
   // The vertex attributes (KHR_mesh_quantization allows integer positions and normals).
-  TriangleMesh primitiveMesh(const tinygltf::Primitive& primitive, const std::string& here) const {
+  TriangleMesh primitiveMesh(const tinygltf::Primitive& primitive, const std::string& here,
+                             std::vector<std::string>& warnings) const {
     const auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end()) fail(here + "/attributes", "missing POSITION");
     const bool quantized = uses("KHR_mesh_quantization");
@@ -368,9 +373,9 @@ class Importer {
                                               " entries but POSITION has " +
                                               std::to_string(vertices));
     }
-    mesh.triangles =
-        assembleTriangles(primitive.mode, vertexSequence(primitive, vertices, here),
-                          here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"));
+    mesh.triangles = assembleTriangles(
+        primitive.mode, vertexSequence(primitive, vertices, here),
+        here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"), warnings);
     return mesh;
   }
 
@@ -395,20 +400,28 @@ class Importer {
 
   // Triangles by the spec's rules for each mode: lists take three vertices at a time; strips
   // alternate their winding, p_i = (v_i, v_{i+1+i%2}, v_{i+2-i%2}); fans p_i = (v_{i+1}, v_{i+2},
-  // v_0). `where` names the sequence in messages.
+  // v_0). `where` names the sequence in messages. Vertices that make no whole triangle are
+  // skipped with a warning, as glTF-Validator only warns about them.
   std::vector<glm::uvec3> assembleTriangles(int mode, const std::vector<std::uint32_t>& v,
-                                            const std::string& where) const {
+                                            const std::string& where,
+                                            std::vector<std::string>& warnings) const {
     const std::size_t n = v.size();
     std::vector<glm::uvec3> triangles;
     if (mode == TINYGLTF_MODE_TRIANGLES) {
       if (n % 3 != 0)
-        fail(where, std::to_string(n) + " vertices do not make whole triangles (mode 4 takes " +
-                        "them three at a time)");
+        warnings.push_back(file_ + ": " + where + ": " + std::to_string(n) +
+                           " vertices do not make whole triangles (mode 4 takes them three at a "
+                           "time); the last " +
+                           std::to_string(n % 3) + " are skipped");
       triangles.reserve(n / 3);
-      for (std::size_t k = 0; k < n; k += 3) triangles.emplace_back(v[k], v[k + 1], v[k + 2]);
+      for (std::size_t k = 0; k + 2 < n; k += 3) triangles.emplace_back(v[k], v[k + 1], v[k + 2]);
       return triangles;
     }
-    if (n < 3) fail(where, std::to_string(n) + " vertices make no triangle (at least 3)");
+    if (n < 3) {
+      warnings.push_back(file_ + ": " + where + ": " + std::to_string(n) +
+                         " vertices make no triangle (at least 3); the primitive is skipped");
+      return triangles;
+    }
     triangles.reserve(n - 2);
     for (std::size_t i = 0; i + 2 < n; ++i) {
       if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
@@ -549,12 +562,15 @@ bool isGltfPath(const std::string& path) {
 
 GltfImport importGltf(const std::string& path, const LoadLimits& limits,
                       const GltfLimits& gltfLimits, int sceneIndex) {
-  const tinygltf::Model model = readGltfModel(path, gltfLimits, limits.maxBytes);
+  std::vector<std::string> notes;
+  const tinygltf::Model model = readGltfModel(path, gltfLimits, limits.maxBytes, notes);
   if (sceneIndex >= 0 && static_cast<std::size_t>(sceneIndex) >= model.scenes.size())
     throw InputError(path, "scene " + std::to_string(sceneIndex) +
                                " does not exist (the file has " +
                                std::to_string(model.scenes.size()) + " scenes)");
-  return Importer(path, model, limits, gltfLimits, sceneIndex).run();
+  GltfImport imported = Importer(path, model, limits, gltfLimits, sceneIndex).run();
+  imported.notes = std::move(notes);
+  return imported;
 }
 
 Scene loadGltfScene(const std::string& path, const LoadLimits& limits, const GltfLimits& gltfLimits,
@@ -568,6 +584,7 @@ Scene loadGltfScene(const std::string& path, const LoadLimits& limits, const Glt
   scene.camera = imported.camera ? *imported.camera : framingCamera(scene);
   scene.lights = imported.lights.empty() ? defaultLights(scene.camera) : std::move(imported.lights);
   scene.warnings = std::move(imported.warnings);
+  scene.notes = std::move(imported.notes);
   return scene;
 }
 

@@ -20,6 +20,8 @@ Scene loadAnyScene(const std::string& path, const LoadLimits& limits,
   if (options.warnings)
     for (const std::string& warning : scene.warnings)
       *options.warnings << "warning: " << warning << "\n";
+  if (options.warnings)
+    for (const std::string& note : scene.notes) *options.warnings << "note: " << note << "\n";
   return scene;
 }
 

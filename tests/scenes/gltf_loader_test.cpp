@@ -588,17 +588,13 @@ std::vector<Corrupt> corpus() {
       {"missing bin file", gltfJson([](json& d) { d["buffers"][0]["uri"] = "nowhere.bin"; }),
        ": /buffers/0/uri", "not found"},
       {"negative offset", gltfJson([](json& d) { d["accessors"][0]["byteOffset"] = -12; }),
-       ": /accessors/0/byteOffset", "non-negative integer"},
+       ": /accessors/0/byteOffset", "value -12 is out of range (expected >= 0)"},
       {"index out of range", gltfWith([](GltfWriter& w) {
          const int bad = w.addIndices({0, 1, 24});
          w.doc["meshes"][0]["primitives"][0]["indices"] = bad;
        }),
        ": /meshes/0/primitives/0/indices",
        "index 24 (element 2 of /accessors/3) is out of range: POSITION has 24"},
-      {"indices not whole triangles", gltfWith([](GltfWriter& w) {
-         w.doc["meshes"][0]["primitives"][0]["indices"] = w.addIndices({0, 1, 2, 3});
-       }),
-       ": /meshes/0/primitives/0/indices", "whole triangles"},
       {"position as integers",
        gltfJson([](json& d) { d["accessors"][0]["componentType"] = testing::kUnsignedShort; }),
        ": /accessors/0/componentType", "UNSIGNED_SHORT"},
@@ -612,9 +608,9 @@ std::vector<Corrupt> corpus() {
        }),
        ": /accessors/0/sparse/indices", "must strictly increase (element 3 is 0 after 2)"},
       {"only lines", gltfJson([](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 1; }), "",
-       "only points and lines"},
+       "only primitives that are not rendered"},
       {"mode out of range", gltfJson([](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 7; }),
-       ": /meshes/0/primitives/0/mode", "not one of 0-6"},
+       ": /meshes/0/primitives/0/mode", "value 7 is out of range (expected from 0 to 6)"},
       {"normal count differs", gltfWith([](GltfWriter& w) {
          w.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = w.addVec3({{0, 0, 1}});
        }),
@@ -633,10 +629,10 @@ std::vector<Corrupt> corpus() {
       {"node of a missing mesh", gltfJson([](json& d) { d["nodes"][0]["mesh"] = 5; }),
        ": /nodes/0/mesh", "mesh 5 does not exist (the file has 1 mesh)"},
       {"mesh index as a string", gltfJson([](json& d) { d["nodes"][0]["mesh"] = "0"; }),
-       ": /nodes/0/mesh", "non-negative integer"},
+       ": /nodes/0/mesh", "expected an index (an integer >= 0), got \"0\""},
       {"matrix with 15 numbers",
        gltfJson([](json& d) { d["nodes"][0]["matrix"] = std::vector<double>(15, 0.0); }),
-       ": /nodes/0/matrix", "16 numbers"},
+       ": /nodes/0/matrix", "expected an array of 16 elements, got 15"},
       {"projective matrix", gltfJson([](json& d) {
          d["nodes"][0]["matrix"] = {1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
        }),
@@ -651,13 +647,13 @@ std::vector<Corrupt> corpus() {
        }),
        ": /nodes/0", "not both"},
       {"non-unit quaternion", gltfJson([](json& d) {
-         d["nodes"][0]["rotation"] = {0, 0, 0, 2};
+         d["nodes"][0]["rotation"] = {0, 0, 0.6, 0.9};
        }),
        ": /nodes/0/rotation", "unit quaternion"},
       {"short translation", gltfJson([](json& d) {
          d["nodes"][0]["translation"] = {1, 2};
        }),
-       ": /nodes/0/translation", "3 numbers"},
+       ": /nodes/0/translation", "expected an array of 3 elements, got 2"},
       {"cycle", gltfJson([](json& d) {
          d["nodes"][0]["children"] = {1};
          d["nodes"][1] = {{"children", {0}}};
@@ -726,8 +722,10 @@ std::vector<Corrupt> corpus() {
       {"data uri of another type",
        gltfJson([](json& d) { d["buffers"][0]["uri"] = "data:text/html;base64,AAAA"; }),
        ": /buffers/0/uri", "unsupported data URI"},
-      {"empty scene", gltfJson([](json& d) { d["scenes"][0]["nodes"] = json::array(); }), "",
+      {"scene without nodes", gltfJson([](json& d) { d["scenes"][0].erase("nodes"); }), "",
        "nothing to render"},
+      {"empty scene", gltfJson([](json& d) { d["scenes"][0]["nodes"] = json::array(); }),
+       ": /scenes/0/nodes", "an empty array is not allowed"},
   };
 }
 

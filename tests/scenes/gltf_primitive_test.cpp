@@ -110,6 +110,30 @@ TEST(GltfPrimitiveModes, TriangleListsTakeThreeVerticesAtATimeIndexedOrNot) {
   }
 }
 
+// Vertices left over after the last whole triangle (glTF-Validator only warns about them) are
+// skipped with a warning naming the sequence; a strip or fan of two vertices draws nothing.
+TEST(GltfPrimitiveModes, LeftoverVerticesAreSkippedWithAWarning) {
+  testing::ScratchFolder dir("gltf_leftover");
+  const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {3, 0, 0}};
+  for (const bool indexed : {false, true}) {
+    const std::string path = writePrimitive(dir, indexed ? "i.gltf" : "n.gltf", 4, v, indexed);
+    const GltfImport imported = importGltf(path);
+    EXPECT_EQ(imported.prototypes.at(0).mesh.triangles.size(), 1u);
+    ASSERT_EQ(imported.warnings.size(), 1u);
+    EXPECT_EQ(imported.warnings[0],
+              path + ": /meshes/0/primitives/0/" + (indexed ? "indices" : "attributes/POSITION") +
+                  ": 5 vertices do not make whole triangles (mode 4 takes them three at a time); "
+                  "the last 2 are skipped");
+  }
+  const std::string strip = writePrimitive(dir, "strip.gltf", 5, stripVertices(2), false);
+  try {
+    importGltf(strip);
+    ADD_FAILURE() << "a strip of two vertices loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing to render"), std::string::npos) << e.what();
+  }
+}
+
 // Modes 0-3 draw nothing here: each such primitive is skipped with one warning naming it, even
 // when several nodes draw its mesh; a file left with nothing to draw is refused.
 TEST(GltfPrimitiveModes, PointsAndLinesAreSkippedWithOneWarningEach) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <glm/glm.hpp>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -104,6 +105,20 @@ struct GltfWriter {
   int addVec3(const std::vector<glm::vec3>& v) {
     return addAccessor(addView(bytesOf(v)), kFloat, v.size(), "VEC3");
   }
+  // Positions with the min and max glTF requires of them.
+  int addPositions(const std::vector<glm::vec3>& v) {
+    const int accessor = addVec3(v);
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const glm::vec3& p : v) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    if (!v.empty()) {
+      doc["accessors"][accessor]["min"] = {lo.x, lo.y, lo.z};
+      doc["accessors"][accessor]["max"] = {hi.x, hi.y, hi.z};
+    }
+    return accessor;
+  }
+  int addVec2(const std::vector<glm::vec2>& v) {
+    return addAccessor(addView(bytesOf(v)), kFloat, v.size(), "VEC2");
+  }
   int addVec4(const std::vector<glm::vec4>& v) {
     return addAccessor(addView(bytesOf(v)), kFloat, v.size(), "VEC4");
   }
@@ -122,7 +137,7 @@ struct GltfWriter {
   nlohmann::json primitive(const std::vector<glm::vec3>& positions,
                            const std::vector<std::uint16_t>& indices,
                            const std::vector<glm::vec3>& normals = {}, int material = -1) {
-    nlohmann::json p = {{"attributes", {{"POSITION", addVec3(positions)}}}};
+    nlohmann::json p = {{"attributes", {{"POSITION", addPositions(positions)}}}};
     if (!normals.empty()) p["attributes"]["NORMAL"] = addVec3(normals);
     if (!indices.empty()) p["indices"] = addIndices(indices);
     if (material >= 0) p["material"] = material;

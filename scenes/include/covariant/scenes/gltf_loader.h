@@ -18,7 +18,10 @@
 // - Normals: NORMAL when present (smooth), else flat (geometric normals).
 // - Primitive modes 4 (triangles), 5 (strip, alternating winding) and 6 (fan), indexed or not;
 //   points and lines (modes 0-3) are skipped with one warning per primitive, and a scene left
-//   with nothing to draw is an error.
+//   with nothing to draw is an error. Vertices after the last whole triangle are skipped with a
+//   warning.
+// - The document is checked against the glTF 2.0 JSON schema first (gltf_schema_table.cpp):
+//   every property's type and range, used or not. Extensions the importer ignores get a note.
 // - A node `matrix` with shear (the spec forbids it) is used as written, with a warning.
 // - Accessors may be sparse; KHR_mesh_quantization allows integer positions and normals.
 // - A node whose scale has a zero component is hidden, with its subtree (exporters hide nodes
@@ -56,6 +59,7 @@ struct GltfImport {
   std::optional<Camera> camera;       // the first perspective camera, depth-first
   std::vector<Light> lights;          // KHR_lights_punctual; spot lights become point lights
   std::vector<std::string> warnings;  // "FILE: /pointer: ..." for what is not rendered as written
+  std::vector<std::string> notes;     // "FILE: /extensionsUsed/N: ..." for ignored extensions
 };
 
 // True for the extensions .gltf and .glb, in any case.

@@ -71,6 +71,9 @@ struct Scene {
   // What the loader accepted but does not render as written, one "FILE: /pointer: ..." each
   // (glTF points and lines, sheared node matrices); the commands print them as warnings.
   std::vector<std::string> warnings;
+  // What the loader ignores by design, "FILE: /pointer: ..." (glTF extensions that are used but
+  // not supported); the commands print them as notes.
+  std::vector<std::string> notes;
 
   std::size_t trianglesUnique() const;     // sum over prototypes
   std::size_t trianglesInstanced() const;  // sum over instances of their prototype's triangles
