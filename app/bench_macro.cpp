@@ -24,9 +24,9 @@ double seconds(const std::function<void()>& work) {
 
 std::size_t instanceBytes(const Scene& scene) {
   std::size_t bytes = scene.instances.size() * (sizeof(Instance) + sizeof(InstanceTransforms));
-  for (const Instance& instance : scene.instances)
-    if (instance.pointer.capacity() > 15)
-      bytes += instance.pointer.capacity() + 1;  // beyond the SSO buffer
+  for (const InstanceSource& source : scene.instanceSources)
+    bytes +=
+        sizeof(InstanceSource) + source.prefix.size() + source.glue.size() + source.suffix.size();
   return bytes;
 }
 

@@ -1,5 +1,6 @@
 #include <covariant/renderer/memory_budget.h>
 
+#include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene.h>
@@ -22,6 +23,10 @@ constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max();
 // 10^4..10^6 triangles), rounded up: an instance costs its geometry object, build primitive and
 // BVH share; a triangle its BVH leaf share, index and padded vertex buffers.
 constexpr double kEmbreeBytesPerInstance = 450.0;
+// An instance of an instance array (kInstanceArrayThreshold instances and more) is one user
+// primitive: its build reference and BVH share. Measured as peak RSS of 10^6 minus 10^3
+// glTF instances less the scene's and the records' bytes (about 115), rounded up.
+constexpr double kEmbreeBytesPerArrayInstance = 160.0;
 constexpr double kEmbreeBytesPerTriangle = 100.0;
 constexpr double kEmbreeBytesPerVertex = 16.0;
 // A flattened instance is a whole Embree triangle geometry plus a baked Prototype.
@@ -86,7 +91,9 @@ std::uint64_t estimateTracedSceneBytes(const Scene& scene, bool flattened) {
   const double instances = static_cast<double>(scene.instances.size());
   double bytes = instances * static_cast<double>(sizeof(InstanceTransforms));
   if (!flattened) {
-    bytes += instances * kEmbreeBytesPerInstance;
+    bytes += instances * (scene.instances.size() >= kInstanceArrayThreshold
+                              ? kEmbreeBytesPerArrayInstance
+                              : kEmbreeBytesPerInstance);
     for (const Prototype& p : scene.prototypes)
       bytes += static_cast<double>(p.mesh.triangles.size()) * kEmbreeBytesPerTriangle +
                static_cast<double>(p.mesh.positions.size()) * kEmbreeBytesPerVertex;

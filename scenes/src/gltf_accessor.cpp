@@ -322,15 +322,15 @@ std::vector<glm::vec3> AccessorReader::colors(int accessor, const std::string& u
   return out;
 }
 
-std::vector<glm::dvec4> AccessorReader::quaternions(int accessor, const std::string& use) const {
+std::vector<glm::vec4> AccessorReader::quaternions(int accessor, const std::string& use) const {
   int components = 0;
   const std::vector<float> v = floats(
       accessor, {TINYGLTF_TYPE_VEC4},
       {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
       IntegerRule::kNormalized, use, components);
-  std::vector<glm::dvec4> out(v.size() / 4);
+  std::vector<glm::vec4> out(v.size() / 4);
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = glm::dvec4(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
+    out[i] = glm::vec4(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
   return out;
 }
 

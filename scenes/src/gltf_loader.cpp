@@ -223,79 +223,97 @@ class Importer {
     return m;
   }
 
-  // EXT_mesh_gpu_instancing: T_k * R_k * S_k per entry, relative to the node; {identity} without.
-  std::vector<Affine> placements(const tinygltf::Node& node, std::size_t n) const {
+  // EXT_mesh_gpu_instancing's accessors as decoded; without the extension one identity entry.
+  struct Placements {
+    std::vector<glm::vec3> translations, scales;
+    std::vector<glm::vec4> rotations;  // quaternions (x, y, z, w) within tolerance of unit length
+    std::size_t count = 1;
+
+    bool hidden(std::size_t k) const {  // a zero scale factor hides the entry, as for nodes
+      return !scales.empty() && (scales[k].x == 0.f || scales[k].y == 0.f || scales[k].z == 0.f);
+    }
+    // T_k * R_k * S_k, relative to the node.
+    Affine at(std::size_t k) const {
+      if (translations.empty() && rotations.empty() && scales.empty()) return Affine{};
+      const glm::dvec3 t = translations.empty() ? glm::dvec3(0.0) : glm::dvec3(translations[k]);
+      const glm::dvec4 q = rotations.empty()
+                               ? glm::dvec4(0.0, 0.0, 0.0, 1.0)
+                               : glm::dvec4(rotations[k]) / glm::length(glm::dvec4(rotations[k]));
+      const glm::dvec3 s = scales.empty() ? glm::dvec3(1.0) : glm::dvec3(scales[k]);
+      return composeTrs(t, q, s);
+    }
+  };
+
+  // The accessors are decoded once and composed per entry while the instances are written, so
+  // that no array of matrices is held beside the instances.
+  Placements placements(const tinygltf::Node& node, std::size_t n) const {
+    Placements out;
     const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
-    if (ext == node.extensions.end()) return {Affine{}};
+    if (ext == node.extensions.end()) return out;
     const std::string pointer = nodePointer(n) + "/extensions/EXT_mesh_gpu_instancing/attributes";
     const tinygltf::Value& attributes = ext->second.Get("attributes");
-    std::vector<glm::vec3> translations, scales;
-    std::vector<glm::dvec4> rotations;
-    std::size_t count = 0;
     std::string first;
     auto agree = [&](const char* name, std::size_t size) {
       if (first.empty()) {
         first = name;
-        count = size;
-      } else if (size != count) {
+        out.count = size;
+      } else if (size != out.count) {
         fail(pointer + "/" + name, std::string(name) + " has " + std::to_string(size) +
-                                       " entries but " + first + " has " + std::to_string(count));
+                                       " entries but " + first + " has " +
+                                       std::to_string(out.count));
       }
     };
     const std::string use = "EXT_mesh_gpu_instancing of " + nodePointer(n);
     if (attributes.Has("TRANSLATION")) {
-      translations =
+      out.translations =
           reader_.vec3(attributes.Get("TRANSLATION").GetNumberAsInt(), "TRANSLATION of " + use);
-      agree("TRANSLATION", translations.size());
+      agree("TRANSLATION", out.translations.size());
     }
     if (attributes.Has("ROTATION")) {
       const int accessor = attributes.Get("ROTATION").GetNumberAsInt();
-      rotations = reader_.quaternions(accessor, "ROTATION of " + use);
-      for (glm::dvec4& q : rotations)
-        q = unitQuaternion(q, "/accessors/" + std::to_string(accessor));
-      agree("ROTATION", rotations.size());
+      out.rotations = reader_.quaternions(accessor, "ROTATION of " + use);
+      const std::string where = "/accessors/" + std::to_string(accessor);
+      for (const glm::vec4& q : out.rotations)  // normalised in double where composed
+        unitQuaternion(glm::dvec4(q), where);
+      agree("ROTATION", out.rotations.size());
     }
     if (attributes.Has("SCALE")) {
-      scales = reader_.vec3(attributes.Get("SCALE").GetNumberAsInt(), "SCALE of " + use);
-      agree("SCALE", scales.size());
+      out.scales = reader_.vec3(attributes.Get("SCALE").GetNumberAsInt(), "SCALE of " + use);
+      agree("SCALE", out.scales.size());
     }
     if (first.empty()) fail(pointer, "needs TRANSLATION, ROTATION or SCALE");
-    std::vector<Affine> out;
-    out.reserve(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const glm::dvec3 t = translations.empty() ? glm::dvec3(0.0) : glm::dvec3(translations[k]);
-      const glm::dvec4 q = rotations.empty() ? glm::dvec4(0.0, 0.0, 0.0, 1.0) : rotations[k];
-      const glm::dvec3 s = scales.empty() ? glm::dvec3(1.0) : glm::dvec3(scales[k]);
-      if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) continue;  // hidden, as for nodes
-      out.push_back(composeTrs(t, q, s));
-    }
     return out;
   }
 
   void addMeshInstances(const tinygltf::Node& node, std::size_t n, const Affine& world) {
-    const std::vector<Affine> local = placements(node, n);
+    const Placements local = placements(node, n);
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(node.mesh)];
-    const std::size_t adding = local.size() * mesh.primitives.size();
+    const std::size_t adding = local.count * mesh.primitives.size();
     if (adding > limits_.maxInstances - std::min(limits_.maxInstances, result_.instances.size()))
       throw ResourceError(file_ + ": " + nodePointer(n) + ": the scene expands to more than " +
                           std::to_string(limits_.maxInstances) + " instances");
     const bool instanced = node.extensions.count("EXT_mesh_gpu_instancing") > 0;
+    const auto source = static_cast<std::uint32_t>(result_.instanceSources.size());
+    result_.instanceSources.push_back({nodePointer(n), " instance ", ""});
+    result_.instances.reserve(result_.instances.size() + adding);
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const std::uint32_t prototype = prototypeOf(node.mesh, p);
       if (prototype == kNone) continue;  // points, lines, too few vertices
       const std::uint32_t material = materialOf(mesh.primitives[p].material);
-      for (std::size_t k = 0; k < local.size(); ++k) {
+      for (std::size_t k = 0; k < local.count; ++k) {
+        if (local.hidden(k)) continue;
         Instance instance;
         instance.prototype = prototype;
         instance.material = material;
-        instance.worldFromObject = world * local[k];  // world * instanceTRS
-        instance.pointer = nodePointer(n) + (instanced ? " instance " + std::to_string(k) : "");
+        instance.source = source;
+        instance.element = instanced ? static_cast<std::uint32_t>(k) : Instance::kNoElement;
+        instance.worldFromObject = world * local.at(k);  // world * instanceTRS
         if (std::string problem =
                 transformProblem(instance.worldFromObject, limits_,
                                  "the transform composed with the parent nodes' transforms");
             !problem.empty())
           fail(nodePointer(n), problem);
-        result_.instances.push_back(std::move(instance));
+        result_.instances.push_back(instance);
       }
     }
   }
@@ -581,6 +599,7 @@ Scene loadGltfScene(const std::string& path, const LoadLimits& limits, const Glt
   scene.prototypes = std::move(imported.prototypes);
   scene.materials = std::move(imported.materials);
   scene.instances = std::move(imported.instances);
+  scene.instanceSources = std::move(imported.instanceSources);
   scene.camera = imported.camera ? *imported.camera : framingCamera(scene);
   scene.lights = imported.lights.empty() ? defaultLights(scene.camera) : std::move(imported.lights);
   scene.warnings = std::move(imported.warnings);

@@ -98,6 +98,7 @@ Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed
   scene.prototypes.push_back(std::move(sphere));
 
   std::mt19937_64 rng(seed);
+  scene.instanceSources = {{"/instances", "/", ""}};
   scene.instances.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t x = k % side, y = (k / side) % side, z = k / (side * side);
@@ -105,7 +106,7 @@ Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed
         (glm::dvec3(double(x), double(y), double(z)) - 0.5 * double(side - 1)) * spacing;
     Instance& instance = scene.instances[k];
     instance.worldFromObject = Affine{randomLinear(kind, rng), centre};
-    instance.pointer = "/instances/" + std::to_string(k);
+    instance.element = static_cast<std::uint32_t>(k);
   }
   return scene;
 }

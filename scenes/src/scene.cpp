@@ -23,6 +23,17 @@ std::size_t Scene::trianglesInstanced() const {
   return total;
 }
 
+std::string Scene::pointerOf(std::size_t instance) const {
+  return instancePointer(instanceSources, instances[instance]);
+}
+
+std::string instancePointer(const std::vector<InstanceSource>& sources, const Instance& instance) {
+  if (instance.source >= sources.size()) return std::string();
+  const InstanceSource& source = sources[instance.source];
+  if (instance.element == Instance::kNoElement) return source.prefix + source.suffix;
+  return source.prefix + source.glue + std::to_string(instance.element) + source.suffix;
+}
+
 namespace {
 
 TriangleMesh bake(const TriangleMesh& mesh, const Affine& m) {
@@ -50,6 +61,7 @@ Scene flattenScene(const Scene& scene) {
   flat.camera = scene.camera;
   flat.lights = scene.lights;
   flat.materials = scene.materials;
+  flat.instanceSources = scene.instanceSources;
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> sharedSphere(scene.prototypes.size(), kNone);
   try {

@@ -197,7 +197,8 @@ class Loader {
     if (pointerBytes > kMaxPointerBytes)
       throw ResourceError(locationOf(file_, "/instances") +
                           ": groups are nested too deeply for this many instances");
-    budget_.commit(std::uint64_t{leaves} * (sizeof(Instance) + 16) + pointerBytes, "/instances",
+    // Pointers are not stored per leaf: one source per list, bounded by the leaves' share here.
+    budget_.commit(std::uint64_t{leaves} * (sizeof(Instance) + 16), "/instances",
                    "the " + std::to_string(leaves) + " leaf instances");
     return leaves;
   }
@@ -243,39 +244,56 @@ class Loader {
       instance.material = gltf ? kFileMaterials : defaultMaterial();
     }
     instance.worldFromObject = worldFromGroup * parseOwnTransform(node, limits_);
-    instance.pointer = node.pointer();
-    if (nested) checkComposedTransform(instance.worldFromObject, limits_, file_, instance.pointer);
+    const std::string& pointer = node.pointer();
+    if (nested) checkComposedTransform(instance.worldFromObject, limits_, file_, pointer);
     if (gltf) {
-      addGltfInstances(instance);
+      addGltfInstances(instance, pointer);
     } else {
+      placeInList(instance, pointer);
       scene_.instances.push_back(std::move(instance));
       localPrototype_.push_back(0);
     }
   }
 
+  // A leaf's pointer is its list's pointer, shared by the list's leaves, plus its index.
+  void placeInList(Instance& instance, const std::string& pointer) {
+    const std::size_t slash = pointer.rfind('/');
+    const std::string list = pointer.substr(0, slash);
+    auto [it, added] =
+        listSource_.try_emplace(list, static_cast<std::uint32_t>(scene_.instanceSources.size()));
+    if (added) scene_.instanceSources.push_back({list, "/", ""});
+    instance.source = it->second;
+    instance.element = static_cast<std::uint32_t>(std::stoul(pointer.substr(slash + 1)));
+  }
+
   // A glTF mesh entry: the file's nodes become leaf instances composed under the referencing
   // instance's transform, with the file's materials unless the instance names one. The file's
   // cameras and lights are ignored.
-  void addGltfInstances(const Instance& reference) {
+  void addGltfInstances(const Instance& reference, const std::string& pointer) {
     const std::uint32_t mesh = reference.prototype;
     const GltfImport& imported = gltfImport(mesh);
     if (imported.instances.size() >
         limits_.maxInstances - std::min(limits_.maxInstances, scene_.instances.size()))
-      throw ResourceError(locationOf(file_, reference.pointer) +
-                          ": the scene expands to more than " +
+      throw ResourceError(locationOf(file_, pointer) + ": the scene expands to more than " +
                           std::to_string(limits_.maxInstances) + " leaf instances");
     const bool fileMaterials = reference.material == kFileMaterials;
     const std::uint32_t materialBase = fileMaterials ? gltfMaterials(mesh) : 0;
+    // The file's sources, each under the referencing instance: "/instances/1 (glTF /nodes/0)".
+    const auto sourceBase = static_cast<std::uint32_t>(scene_.instanceSources.size());
+    for (const InstanceSource& part : imported.instanceSources)
+      scene_.instanceSources.push_back(
+          {pointer + " (glTF " + part.prefix, part.glue, part.suffix + ")"});
     for (const Instance& part : imported.instances) {
       Instance instance;
       instance.prototype = mesh;
       instance.material = fileMaterials ? materialBase + part.material : reference.material;
+      instance.source = sourceBase + part.source;
+      instance.element = part.element;
       instance.worldFromObject = reference.worldFromObject * part.worldFromObject;
-      instance.pointer = reference.pointer + " (glTF " + part.pointer + ")";
-      const std::string problem = transformProblem(instance.worldFromObject, limits_,
-                                                   "transform composed with glTF " + part.pointer);
-      if (!problem.empty())
-        throw InputError(locationOf(file_, reference.pointer + "/transform"), problem);
+      const std::string problem = transformProblem(
+          instance.worldFromObject, limits_,
+          "transform composed with glTF " + instancePointer(imported.instanceSources, part));
+      if (!problem.empty()) throw InputError(locationOf(file_, pointer + "/transform"), problem);
       scene_.instances.push_back(std::move(instance));
       localPrototype_.push_back(part.prototype);
     }
@@ -360,6 +378,7 @@ class Loader {
   std::unordered_map<std::uint32_t, std::uint32_t> gltfMaterialBase_;
   // Per instance: its prototype within a glTF import (0 for every other mesh).
   std::vector<std::uint32_t> localPrototype_;
+  std::unordered_map<std::string, std::uint32_t> listSource_;  // list pointer -> its source
 };
 
 }  // namespace

@@ -54,7 +54,8 @@ inline void addInstance(Scene& scene, std::uint32_t prototype, const Affine& m,
   instance.prototype = prototype;
   instance.material = material;
   instance.worldFromObject = m;
-  instance.pointer = "/instances/" + std::to_string(scene.instances.size());
+  if (scene.instanceSources.empty()) scene.instanceSources = {{"/instances", "/", ""}};
+  instance.element = static_cast<std::uint32_t>(scene.instances.size());
   scene.instances.push_back(instance);
 }
 

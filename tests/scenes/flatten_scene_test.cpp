@@ -36,11 +36,12 @@ Scene sceneOf(const std::vector<Prototype>& prototypes,
   scene.path = "test";
   scene.materials.push_back(Material{});
   scene.prototypes = prototypes;
+  scene.instanceSources = {{"/instances", "/", ""}};
   for (std::size_t i = 0; i < uses.size(); ++i) {
     Instance instance;
     instance.prototype = static_cast<std::uint32_t>(uses[i].first);
     instance.worldFromObject = uses[i].second;
-    instance.pointer = "/instances/" + std::to_string(i);
+    instance.element = static_cast<std::uint32_t>(i);
     scene.instances.push_back(instance);
   }
   return scene;
@@ -80,7 +81,7 @@ TEST(FlattenScene, VerticesAreBakedToWorld) {
     const Instance& before = scene.instances[i];
     const Instance& after = flat.instances[i];
     EXPECT_EQ(after.prototype, i);
-    EXPECT_EQ(after.pointer, before.pointer);
+    EXPECT_EQ(flat.pointerOf(i), scene.pointerOf(i));
     EXPECT_EQ(after.material, before.material);
     EXPECT_EQ(after.worldFromObject.A, glm::dmat3(1.0));
     EXPECT_EQ(after.worldFromObject.t, glm::dvec3(0.0));

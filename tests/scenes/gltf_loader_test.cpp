@@ -9,6 +9,7 @@
 #include <covariant/scenes/scene_loader.h>
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <atomic>
 #include <cmath>
@@ -121,7 +122,7 @@ TEST(GltfLoader, NonUniformScaleAndRotationComposeIntoShear) {
   // Scale after rotation: the metric G = A^T A is not diagonal, i.e. a shear.
   const glm::dmat3 G = glm::transpose(m.A) * m.A;
   EXPECT_GT(std::abs(G[0][1]), 0.5) << "off-diagonal metric term";
-  EXPECT_EQ(imported.instances[0].pointer, "/nodes/0");
+  EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[0]), "/nodes/0");
 }
 
 TEST(GltfLoader, MatrixNodesAreColumnMajorAndComposeWithTrsChildren) {
@@ -204,7 +205,8 @@ TEST(GltfLoader, GpuInstancingComposesEveryEntryWithTheNodeWorldMatrix) {
     expectAffineNear(imported.instances[k].worldFromObject,
                      world * trs(glm::dvec3(translations[k]), rotations[k], glm::dvec3(scales[k])),
                      1e-5);
-    EXPECT_EQ(imported.instances[k].pointer, "/nodes/0 instance " + std::to_string(k));
+    EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[k]),
+              "/nodes/0 instance " + std::to_string(k));
   }
 }
 
@@ -224,6 +226,51 @@ TEST(GltfLoader, GpuInstancingAcceptsNormalizedShortRotations) {
   expectAffineNear(imported.instances[0].worldFromObject, glm::mat4_cast(axisAngle(90, {0, 1, 0})),
                    1e-4);
   expectAffineNear(imported.instances[1].worldFromObject, glm::dmat4(1.0), 1e-4);
+}
+
+long peakRssKiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+// A million instances of one node: no string per instance (one source for the node), the
+// instance array written once at its size, and peak memory well under a kilobyte per instance
+// (loosely: the figure that matters is measured by bench and scripts/instanced-gltf).
+TEST(GltfLoader, AMillionGpuInstancesLoadCompactly) {
+  constexpr std::size_t kCount = 1000000;
+  TempFolder dir;
+  GltfWriter w = cubeWriter();
+  std::vector<glm::vec3> translations(kCount), scales(kCount);
+  for (std::size_t k = 0; k < kCount; ++k) {
+    translations[k] = glm::vec3(float(k % 100), float(k / 100 % 100), float(k / 10000)) * 3.f;
+    scales[k] = glm::vec3(1.f, 0.5f + float(k % 7) * 0.1f, 0.7f);
+  }
+  const int t = w.addVec3(translations), s = w.addVec3(scales);
+  translations = {};
+  scales = {};
+  w.addNode(
+      {{"mesh", 0},
+       {"extensions",
+        {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}, {"SCALE", s}}}}}}}});
+  w.setScene({0});
+  w.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+  const std::string path = dir.write("million.gltf", w.gltfWithExternalBuffer("million.bin"));
+  dir.write("million.bin", w.bin);
+  w = GltfWriter();
+  const long before = peakRssKiB();
+  const GltfImport imported = importGltf(path);
+  const long grown = peakRssKiB() - before;
+  ASSERT_EQ(imported.instances.size(), kCount);
+  EXPECT_EQ(imported.instances.capacity(), kCount);
+  ASSERT_EQ(imported.instanceSources.size(), 1u);
+  EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[kCount - 1]),
+            "/nodes/0 instance 999999");
+  expectAffineNear(imported.instances[123456].worldFromObject,
+                   trs(glm::dvec3(56, 34, 12) * 3.0, glm::dquat(1, 0, 0, 0),
+                       glm::dvec3(1.0, 0.5 + 4 * 0.1f, 0.7f)),
+                   1e-5);
+  EXPECT_LT(grown * 1024, long(kCount) * 400) << grown << " KiB";
 }
 
 TEST(GltfLoader, GlbEmbeddedAndExternalBuffersLoadTheSameScene) {
@@ -376,7 +423,7 @@ TEST(GltfLoader, ZeroScaleHidesANodeAndItsSubtree) {
   w.setScene({1, 2});
   const GltfImport imported = importGltf(dir.write("hidden.gltf", w.gltf()));
   ASSERT_EQ(imported.instances.size(), 1u);
-  EXPECT_EQ(imported.instances[0].pointer, "/nodes/2");
+  EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[0]), "/nodes/2");
 }
 
 TEST(GltfLoader, WithoutScenesEveryParentlessNodeIsARoot) {
@@ -387,9 +434,9 @@ TEST(GltfLoader, WithoutScenesEveryParentlessNodeIsARoot) {
   w.addNode({{"mesh", 0}});
   const GltfImport imported = importGltf(dir.write("noscene.gltf", w.gltf()));
   ASSERT_EQ(imported.instances.size(), 2u);
-  EXPECT_EQ(imported.instances[0].pointer, "/nodes/0");
+  EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[0]), "/nodes/0");
   EXPECT_EQ(imported.instances[0].worldFromObject.t, glm::dvec3(0, 1, 0));
-  EXPECT_EQ(imported.instances[1].pointer, "/nodes/2");
+  EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[1]), "/nodes/2");
 }
 
 TEST(GltfLoader, LoadAnySceneDispatchesOnTheExtension) {
@@ -441,7 +488,7 @@ TEST(GltfSceneFile, MeshEntryImportsTheFileAsAGroup) {
   expectAffineNear(scene.instances[3].worldFromObject, second * node0);
   expectAffineNear(scene.instances[4].worldFromObject, second * node1);
   for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(scene.instances[k].prototype, 1u);
-  EXPECT_EQ(scene.instances[1].pointer, "/instances/1 (glTF /nodes/0)");
+  EXPECT_EQ(scene.pointerOf(1), "/instances/1 (glTF /nodes/0)");
   // Materials: the file's unless the scene instance names one.
   EXPECT_EQ(scene.materials[scene.instances[1].material].name, "pair/red");
   EXPECT_EQ(scene.materials[scene.instances[3].material].name, "clay");

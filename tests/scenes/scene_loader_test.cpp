@@ -244,8 +244,9 @@ TEST(SceneLoaderInstances, NestedGroupsComposeDepthFirst) {
   const std::vector<std::string> pointers = {"/instances/0", "/instances/1/group/0",
                                              "/instances/1/group/1/group/0", "/instances/1/group/2",
                                              "/instances/2"};
-  for (std::size_t i = 0; i < pointers.size(); ++i)
-    EXPECT_EQ(scene.instances[i].pointer, pointers[i]);
+  for (std::size_t i = 0; i < pointers.size(); ++i) EXPECT_EQ(scene.pointerOf(i), pointers[i]);
+  // One source per list, not one string per instance.
+  EXPECT_EQ(scene.instanceSources.size(), 3u);
 
   const Affine outer = rowMajor({1, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1, 5});
   const Affine ry90 = rowMajor({0, 0, 1, 0, 0, 1, 0, 0, -1, 0, 0, 0});
@@ -271,7 +272,7 @@ TEST(SceneLoaderInstances, DeepNestingDoesNotCrash) {
     const Scene scene = load(text);
     ASSERT_EQ(scene.instances.size(), 1u);
     EXPECT_NEAR(scene.instances[0].worldFromObject.t.x, kDepth, 1e-6);
-    EXPECT_EQ(scene.instances[0].pointer.size(), std::string("/instances/0").size() + kDepth * 8);
+    EXPECT_EQ(scene.pointerOf(0).size(), std::string("/instances/0").size() + kDepth * 8);
   } catch (const InputError& e) {
     SUCCEED() << "rejected cleanly: " << e.what();
   }
@@ -659,11 +660,13 @@ TEST(ExampleScenes, AllLoadAndAreFramed) {
                                 k & 4 ? box.hi.z : box.lo.z);
         glm::dvec2 pixel;
         ASSERT_TRUE(projects(scene.camera, instance.worldFromObject.applyPoint(corner), pixel))
-            << instance.pointer;
-        EXPECT_GE(pixel.x, 0.0) << instance.pointer;
-        EXPECT_LE(pixel.x, scene.camera.width) << instance.pointer;
-        EXPECT_GE(pixel.y, 0.0) << instance.pointer;
-        EXPECT_LE(pixel.y, scene.camera.height) << instance.pointer;
+            << scene.pointerOf(std::size_t(&instance - scene.instances.data()));
+        EXPECT_GE(pixel.x, 0.0) << scene.pointerOf(std::size_t(&instance - scene.instances.data()));
+        EXPECT_LE(pixel.x, scene.camera.width)
+            << scene.pointerOf(std::size_t(&instance - scene.instances.data()));
+        EXPECT_GE(pixel.y, 0.0) << scene.pointerOf(std::size_t(&instance - scene.instances.data()));
+        EXPECT_LE(pixel.y, scene.camera.height)
+            << scene.pointerOf(std::size_t(&instance - scene.instances.data()));
       }
     }
   }

@@ -55,8 +55,9 @@ struct GltfLimits {
 struct GltfImport {
   std::vector<Prototype> prototypes;
   std::vector<Material> materials;
-  std::vector<Instance> instances;    // depth-first; `pointer` names the node, e.g. "/nodes/3"
-  std::optional<Camera> camera;       // the first perspective camera, depth-first
+  std::vector<Instance> instances;  // depth-first; their source names the node, e.g. "/nodes/3"
+  std::vector<InstanceSource> instanceSources;  // one per node that draws a mesh
+  std::optional<Camera> camera;                 // the first perspective camera, depth-first
   std::vector<Light> lights;          // KHR_lights_punctual; spot lights become point lights
   std::vector<std::string> warnings;  // "FILE: /pointer: ..." for what is not rendered as written
   std::vector<std::string> notes;     // "FILE: /extensionsUsed/N: ..." for ignored extensions

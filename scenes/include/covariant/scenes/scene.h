@@ -53,13 +53,28 @@ struct Prototype {
   std::size_t skippedDegenerate = 0;  // zero-area triangles dropped while loading
 };
 
+// Where a run of instances was written, for messages: instance `element` of the source is
+// prefix + glue + element + suffix ("/instances/2/group" "/" 7, "/nodes/3" " instance " 12), or
+// prefix + suffix for an instance that is no element of a list. One source serves many
+// instances, so that the scene keeps no string per instance.
+struct InstanceSource {
+  std::string prefix;
+  std::string glue;
+  std::string suffix;
+};
+
 // A leaf instance: nested groups are already flattened, so worldFromObject is the composed matrix.
 struct Instance {
+  static constexpr std::uint32_t kNoElement = 0xFFFFFFFFu;
   std::uint32_t prototype = 0;
   std::uint32_t material = 0;
+  std::uint32_t source = 0;  // into the owner's instanceSources
+  std::uint32_t element = kNoElement;
   Affine worldFromObject;
-  std::string pointer;  // JSON pointer of the instance in the scene file, for messages
 };
+
+// The JSON pointer (or glTF node) of `instance` in its file.
+std::string instancePointer(const std::vector<InstanceSource>& sources, const Instance& instance);
 
 struct Scene {
   std::string path;  // where it was loaded from, for messages; empty when built in code
@@ -67,7 +82,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Material> materials;
   std::vector<Prototype> prototypes;
-  std::vector<Instance> instances;  // depth-first in the order written
+  std::vector<Instance> instances;              // depth-first in the order written
+  std::vector<InstanceSource> instanceSources;  // where instances were written, for messages
   // What the loader accepted but does not render as written, one "FILE: /pointer: ..." each
   // (glTF points and lines, sheared node matrices); the commands print them as warnings.
   std::vector<std::string> warnings;
@@ -77,6 +93,7 @@ struct Scene {
 
   std::size_t trianglesUnique() const;     // sum over prototypes
   std::size_t trianglesInstanced() const;  // sum over instances of their prototype's triangles
+  std::string pointerOf(std::size_t instance) const;  // instancePointer of instances[instance]
 };
 
 // Every instance baked into world space: one prototype per instance, vertices A p + t, vertex
