@@ -6,6 +6,7 @@
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_benchmark.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shadow_start.h>
 #include <covariant/scenes/instance_grid.h>
 
 #include <cstdio>
@@ -34,6 +35,42 @@ void printRows(const char* title, const char* unit, const std::vector<std::strin
   for (std::size_t i = 0; i < names.size(); ++i)
     std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median,
                 spreads[i].min, spreads[i].max);
+}
+
+// The shadow-terminator fix's own cost, paid once per shaded point that casts a shadow ray (the
+// same start serves every light): vertices and normals fetched and mapped to world space, then
+// projected (shadow_start.h). Random triangles of the grid's smooth spheres, random barycentrics.
+Spread benchSmoothShadowStart(const Scene& grid, const std::vector<InstanceTransforms>& transforms,
+                              const std::vector<std::uint32_t>& instance, bool quick) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  const std::size_t triangles = grid.prototypes[0].mesh.triangles.size();
+  std::vector<SurfacePoint> points(kBatch);
+  std::vector<glm::vec2> uvs(kBatch);
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    SurfacePoint& p = points[i];
+    p.instance = instance[i];
+    p.primitive = static_cast<std::uint32_t>(rng() % triangles);
+    const float u = unit(rng), v = unit(rng) * (1.f - u);
+    uvs[i] = {u, v};
+    const TriangleMesh& mesh = grid.prototypes[0].mesh;
+    const glm::uvec3 t = mesh.triangles[p.primitive];
+    const InstanceTransforms& m = transforms[p.instance];
+    p.pWorld = m.worldFromObject * ((1.f - u - v) * mesh.positions[t.x] + u * mesh.positions[t.y] +
+                                    v * mesh.positions[t.z]) +
+               m.translation;
+  }
+  std::vector<glm::vec3> out(kBatch);
+  const std::vector<MicroCase> cases = {
+      {"smooth_start", static_cast<std::int64_t>(kBatch), [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i)
+             out[i] = smoothShadowStart(grid, transforms, points[i], uvs[i], 1.f);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }}};
+  return runMicroBenchmarks(cases, quick).front();
 }
 
 }  // namespace
@@ -123,7 +160,14 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
   const Spread spread = runMicroBenchmarks(cases, options.quick).front();
   if (options.print)
     printRows("hit_transform", "ns per hit, A^{-T} Ng then normalise", {"hit_transform"}, {spread});
-  return {{"ns_per_hit", spread.median}, {"spread", toJson(spread)}};
+  const Spread smooth = benchSmoothShadowStart(grid, transforms, instance, options.quick);
+  if (options.print)
+    printRows("smooth_shadow_start", "ns per shaded point, the terminator fix's extra work",
+              {"smooth_start"}, {smooth});
+  return {{"ns_per_hit", spread.median},
+          {"spread", toJson(spread)},
+          {"smooth_shadow_start_ns", smooth.median},
+          {"smooth_shadow_start_spread", toJson(smooth)}};
 }
 
 nlohmann::ordered_json benchShading(const BenchOptions& options) {

@@ -1,3 +1,4 @@
+#include <covariant/renderer/aov_pictures.h>
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
@@ -46,6 +47,7 @@ struct RenderOptions {
   std::uint64_t seed = 0;
   double exposure = 0.0;
   std::string toneMap;  // empty: the output format's default
+  bool oneSided = false;
   bool quiet = false;
 };
 
@@ -63,6 +65,20 @@ DisplayMapping displayMapping(const RenderOptions& options) {
   return mapping;
 }
 
+// An 8-bit output with --aov: one false-colour picture per AOV beside it, and what its colours
+// mean on stdout.
+void writeAovPictures(const Image& image, const std::string& output, bool quiet) {
+  DisplayMapping asIs;
+  asIs.displayReferred = true;
+  for (const AovPicture& picture : aovPictures(image)) {
+    const std::string path = aovPicturePath(output, picture.aov);
+    writeImage(picture.image, path, asIs);
+    if (!quiet)
+      std::printf("%s%s%s\n", path.c_str(), picture.legend.empty() ? "" : ": ",
+                  picture.legend.c_str());
+  }
+}
+
 int runRender(const RenderOptions& options) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo* variant = registry.find(options.shading);
@@ -71,12 +87,13 @@ int runRender(const RenderOptions& options) {
                      "unknown variant '" + options.shading + "' (" + registry.names() + ")");
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
-  const DisplayMapping mapping = displayMapping(options);
+  DisplayMapping mapping = displayMapping(options);
 
   RenderSettings settings;
   settings.spp = options.spp;
   settings.threads = options.threads;
   settings.seed = options.seed;
+  settings.twoSided = !options.oneSided;
   Cluster& cluster = Cluster::current();
   installInterruptHandler(cluster.distributed());
   settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
@@ -99,7 +116,10 @@ int runRender(const RenderOptions& options) {
   // rank 0 of a distributed run writes.
   cluster.agree(
       [&] {
-        checkOutputPath(output, settings.aovs != 0);
+        checkOutputPath(output, settings.aovs != 0 && !isDisplayFormat(output));
+        if (isDisplayFormat(output))
+          for (const std::string& aov : aovNames(settings.aovs))
+            checkOutputPath(aovPicturePath(output, aov));
         if (!options.stats.empty()) checkWritableTarget(options.stats, true);
       },
       true);
@@ -118,7 +138,14 @@ int runRender(const RenderOptions& options) {
   progress.finish();
   stats = exchange.combine(std::move(stats));
   if (!cluster.root()) return 0;
-  writeImage(image, output, mapping);
+  // A background colour is meant to be seen: an 8-bit picture of it is opaque.
+  mapping.keepAlpha = !(scene.background && isDisplayFormat(output));
+  if (isDisplayFormat(output) && settings.aovs) {
+    writeImage(colourOnly(image), output, mapping);
+    writeAovPictures(image, output, options.quiet);
+  } else {
+    writeImage(image, output, mapping);
+  }
   if (!options.stats.empty()) writeFileAtomically(options.stats, renderStatsJson(stats));
   if (!options.quiet)
     std::printf("%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s%s\n",
@@ -149,8 +176,10 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
   command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
   command->add_option("--shading", options->shading,
                       "Shading variant: " + ShadingRegistry::builtIn().names());
-  command->add_option("--aov", options->aov,
-                      "Extra EXR channels: normal,geometric-normal,depth,position,instance");
+  command->add_option(
+      "--aov", options->aov,
+      "AOVs: normal,geometric-normal,depth,position,instance; extra channels of an EXR output, "
+      "or one false-colour picture each beside an 8-bit output (NAME.depth.png ...)");
   command->add_option(
       "--cull", options->cull,
       "Primary rays skip back faces, tested in this space: modeling|world|viewing|clipping");
@@ -172,6 +201,9 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
                        : "the seed must be a whole number from 0 to 2^64 - 1, got '" + text + "'";
           },
           "UINT64");
+  command->add_flag("--one-sided", options->oneSided,
+                    "Shade the back of a surface with its outward normal (shows wrongly "
+                    "oriented normals dark) instead of as a surface facing the viewer");
   command->add_flag("--quiet", options->quiet, "Print results only: no progress bar, no summary");
   command->callback([&run, options] { run = [options] { return runRender(*options); }; });
 }

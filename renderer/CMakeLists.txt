@@ -14,6 +14,8 @@ covariant_add_library(covariant_renderer renderer
   src/renderer.cpp
   src/image_output.cpp
   src/tone_mapping.cpp
+  src/aov_pictures.cpp
+  src/shadow_start.cpp
   src/scene_info.cpp
   src/output_file.cpp
   src/memory_budget.cpp

@@ -63,21 +63,49 @@ void checkOutputPath(const std::string& path, bool needsExtraChannels) {
   checkWritableTarget(path);
 }
 
+namespace {
+
+bool holdsAlpha(const std::string& path) {
+  auto output = OIIO::ImageOutput::create(path);
+  return output && output->supports("alpha");
+}
+
+// 8-bit formats store colour unassociated from alpha: an edge pixel's colour is the surface's,
+// not its blend with black, before the tone map and the sRGB encoding.
+void unassociateAlpha(std::vector<float>& data, int channels) {
+  for (std::size_t p = 0; p + channels <= data.size(); p += channels)
+    if (data[p + 3] > 0.f)
+      for (int c = 0; c < 3; ++c) data[p + c] /= data[p + 3];
+}
+
+}  // namespace
+
 void writeImage(const Image& image, const std::string& path, const DisplayMapping& mapping) {
-  checkOutputPath(path, image.channelCount() > 3);
+  const bool hasAlpha = image.channelCount() > 3 && image.channels[3] == "A";
+  const std::size_t colourChannels = hasAlpha ? 4 : 3;
+  checkOutputPath(path, image.channelCount() > colourChannels);
   const bool display = isDisplayFormat(path);
-  const int channels = display ? 3 : static_cast<int>(image.channelCount());
+  const bool alpha = hasAlpha && mapping.keepAlpha && holdsAlpha(path);
+  const int channels = image.channelCount() > colourChannels
+                           ? static_cast<int>(image.channelCount())
+                           : (alpha ? 4 : 3);
   OIIO::ImageSpec spec(image.width, image.height, channels,
                        display ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   spec.channelnames.assign(image.channels.begin(), image.channels.begin() + channels);
+  spec.alpha_channel = alpha ? 3 : -1;
   if (!display) spec.attribute("compression", "zip");
+  if (display && alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
 
   std::vector<float> data(static_cast<std::size_t>(image.width) * image.height * channels);
   for (std::size_t p = 0, n = static_cast<std::size_t>(image.width) * image.height; p < n; ++p)
     std::copy_n(&image.pixels[p * image.channelCount()], channels, &data[p * channels]);
-  mapColours(data, channels, mapping,
-             display ? mapping.toneMap.value_or(ToneMap::kPbrNeutral) : mapping.toneMap);
-  if (display) std::transform(data.begin(), data.end(), data.begin(), srgbEncode);
+  if (display && alpha) unassociateAlpha(data, channels);
+  if (!mapping.displayReferred)
+    mapColours(data, channels, mapping,
+               display ? mapping.toneMap.value_or(ToneMap::kPbrNeutral) : mapping.toneMap);
+  if (display && !mapping.displayReferred)
+    for (std::size_t p = 0; p < data.size(); p += channels)
+      for (int c = 0; c < 3; ++c) data[p + c] = srgbEncode(data[p + c]);
 
   const std::string temporary = temporarySibling(path);
   auto output = OIIO::ImageOutput::create(temporary);

@@ -4,6 +4,7 @@
 
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
+#include <covariant/renderer/shadow_start.h>
 #include <covariant/scenes/input_error.h>
 
 #include <tbb/blocked_range.h>
@@ -61,6 +62,13 @@ unsigned parseAovList(const std::string& list) {
   return aovs;
 }
 
+std::vector<std::string> aovNames(unsigned aovs) {
+  std::vector<std::string> names;
+  for (const AovName& aov : kAovNames)
+    if (aovs & aov.bit) names.push_back(aov.name);
+  return names;
+}
+
 std::vector<std::string> aovChannelNames(unsigned aovs) {
   std::vector<std::string> names;
   if (aovs & kAovNormal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
@@ -97,14 +105,22 @@ namespace {
 class ShadowRays final : public LightVisibility {
  public:
   ShadowRays(const EmbreeScene& scene, const ShadingContext& context,
-             std::vector<signed char>& cache, std::uint64_t& counter)
-      : scene_(scene), context_(context), cache_(cache), counter_(counter) {}
+             std::vector<signed char>& cache, std::uint64_t& counter, bool smoothStart)
+      : scene_(scene),
+        context_(context),
+        cache_(cache),
+        counter_(counter),
+        smoothStart_(smoothStart) {}
 
-  void reset(const glm::vec3& p, const glm::vec3& ngWorld) {
-    p_ = p;
+  void reset(const SurfacePoint& point, const glm::vec2& uv, const glm::vec3& ngWorld,
+             float facing) {
+    point_ = &point;
+    uv_ = uv;
+    facing_ = facing;
     ng_ = ngWorld;
-    const glm::vec3 a = glm::abs(p);
+    const glm::vec3 a = glm::abs(point.pWorld);
     epsilon_ = 1e-4f * std::max(1.f, std::max(a.x, std::max(a.y, a.z)));
+    started_ = false;
     std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
   }
 
@@ -113,17 +129,23 @@ class ShadowRays final : public LightVisibility {
     const PreparedLight& light = context_.lights[k];
     bool result = true;
     if (light.shadows && light.type != LightType::kAmbient) {
+      if (!started_) {  // only points that a light's shadow test reaches pay for the smooth start
+        start_ = smoothStart_ ? smoothShadowStart(*context_.scene, *context_.transforms, *point_,
+                                                  uv_, facing_)
+                              : point_->pWorld;
+        started_ = true;
+      }
       Ray ray;
       ray.direction = light.toLight;
       if (light.type == LightType::kPoint) {
-        const glm::vec3 d = light.position - p_;
+        const glm::vec3 d = light.position - start_;
         const float distance = glm::length(d);
         ray.direction = d / distance;
         ray.tfar = distance * (1.f - 1e-4f);
       }
       // Step off the surface on the light's side so the ray cannot hit its own triangle.
       const float side = glm::dot(ng_, ray.direction) >= 0.f ? 1.f : -1.f;
-      ray.origin = p_ + ng_ * (side * epsilon_);
+      ray.origin = start_ + ng_ * (side * epsilon_);
       ++counter_;
       result = !scene_.occluded(ray);
     }
@@ -136,7 +158,12 @@ class ShadowRays final : public LightVisibility {
   const ShadingContext& context_;
   std::vector<signed char>& cache_;
   std::uint64_t& counter_;
-  glm::vec3 p_{0.f}, ng_{0.f};
+  const bool smoothStart_;
+  const SurfacePoint* point_ = nullptr;
+  glm::vec2 uv_{0.f};
+  float facing_ = 1.f;
+  glm::vec3 ng_{0.f}, start_{0.f};
+  bool started_ = false;
   float epsilon_ = 1e-4f;
 };
 
@@ -161,7 +188,18 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
   return point;
 }
 
-// The AOV channels of one pixel, from its centre ray, into every image after R, G, B.
+// Two-sided shading: a hit on the back of a surface is shaded as the front of a surface facing
+// the other way. Decided once here, from the world geometric normal, and passed to every variant
+// as object-space normals of the opposite sign, which every normal map (linear) keeps opposite.
+// Returns -1 where it turned the normals round, else 1.
+float faceTheViewer(SurfacePoint& point, const glm::vec3& ngWorld, const glm::vec3& direction) {
+  if (!(glm::dot(ngWorld, direction) > 0.f)) return 1.f;
+  point.nObject = -point.nObject;
+  point.ngObject = -point.ngObject;
+  return -1.f;
+}
+
+// The AOV channels of one pixel, from its centre ray, into every image after R, G, B, A.
 void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
                const Ray& ray, const Hit& hit, unsigned aovs, std::vector<Image*>& images, int i,
                int j) {
@@ -180,7 +218,7 @@ void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transf
   if (aovs & kAovDepth) *aov++ = hit.valid() ? hit.t : std::numeric_limits<float>::infinity();
   if (aovs & kAovPosition) aov = std::copy_n(&point.pWorld.x, 3, aov);
   if (aovs & kAovInstance) *aov++ = hit.valid() ? float(hit.instance) : -1.f;
-  for (Image* image : images) std::copy(values, aov, image->at(i, j) + 3);
+  for (Image* image : images) std::copy(values, aov, image->at(i, j) + kColourChannels);
 }
 
 }  // namespace
@@ -270,7 +308,7 @@ Renderer::Traced& Renderer::traced(bool flattened) {
 }
 
 std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>& variants) {
-  std::vector<std::string> channels = {"R", "G", "B"};
+  std::vector<std::string> channels = {"R", "G", "B", "A"};
   for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
   requireMemory(estimateImageBytes(width_, height_, channels.size(), variants.size()),
                 std::to_string(variants.size()) + " image(s) of " + std::to_string(width_) + "x" +
@@ -325,6 +363,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
   const int spp = settings_.spp;
   const unsigned aovs = settings_.aovs;
   const std::size_t variantCount = shaders.size();
+  const glm::vec3 background(scene_.background.value_or(glm::dvec3(0.0)));
   std::atomic<std::uint64_t> primaryTotal{0}, shadowTotal{0};
   std::atomic<int> tilesDone{0};
   std::atomic<bool> cancelled{false};
@@ -350,8 +389,9 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     const auto [x0, y0, x1, y1] = grid.rect(tileIndex);
     std::vector<signed char> cache(context.lights.size());
     std::uint64_t primary = 0, shadow = 0;
-    ShadowRays shadows(embree, context, cache, shadow);
+    ShadowRays shadows(embree, context, cache, shadow, settings_.smoothShadowStart);
     std::vector<glm::vec3> sum(variantCount * kPacket);
+    int covered[kPacket];
     Ray rays[kPacket], centreRays[kPacket];
     Hit hits[kPacket], centreHits[kPacket];
     for (int j = y0; j < y1; ++j) {
@@ -362,6 +402,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       for (int i0 = x0; i0 < x1; i0 += kPacket) {
         const int n = std::min(kPacket, x1 - i0);
         std::fill(sum.begin(), sum.end(), glm::vec3(0.f));
+        std::fill_n(covered, n, 0);
         for (int s = 0; s < spp; ++s) {
           for (int k = 0; k < n; ++k) {
             const glm::dvec2 offset = sampleOffset(settings_.seed, i0 + k, j, width_, s, spp);
@@ -370,10 +411,17 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
           traceRays(rays, hits, n);
           primary += static_cast<std::uint64_t>(n);
           for (int k = 0; k < n; ++k) {
-            if (!hits[k].valid()) continue;
-            const SurfacePoint point = surfacePoint(*t.scene, *t.transforms, rays[k], hits[k]);
-            shadows.reset(point.pWorld,
-                          normalWorldFromObject((*t.transforms)[hits[k].instance], point.ngObject));
+            if (!hits[k].valid()) {
+              for (std::size_t v = 0; v < variantCount; ++v) sum[v * kPacket + k] += background;
+              continue;
+            }
+            ++covered[k];
+            SurfacePoint point = surfacePoint(*t.scene, *t.transforms, rays[k], hits[k]);
+            const glm::vec3 ngWorld =
+                normalWorldFromObject((*t.transforms)[hits[k].instance], point.ngObject);
+            const float facing =
+                settings_.twoSided ? faceTheViewer(point, ngWorld, rays[k].direction) : 1.f;
+            shadows.reset(point, {hits[k].u, hits[k].v}, ngWorld, facing);
             for (std::size_t v = 0; v < variantCount; ++v)
               sum[v * kPacket + k] += shaders[v]->shade(point, shadows);
           }
@@ -395,6 +443,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
             out[0] = color.r;
             out[1] = color.g;
             out[2] = color.b;
+            out[3] = float(covered[k]) / float(spp);
           }
           if (aovs)
             writeAovs(*t.scene, *t.transforms, centreRays[k], centreHits[k], aovs, images, i0 + k,

@@ -145,9 +145,10 @@ class Loader {
   Scene load(const Json& json) {
     const std::string empty;
     const JsonNode root(json, file_, &empty, "");
-    root.expectObject({"camera", "lights", "materials", "meshes", "instances"});
+    root.expectObject({"camera", "background", "lights", "materials", "meshes", "instances"});
     scene_.path = file_;
     scene_.camera = parseCamera(root.at("camera"));
+    if (auto background = root.find("background")) scene_.background = background->colour();
     if (auto lights = root.find("lights")) {
       const std::size_t n = lights->arraySize();
       for (std::size_t i = 0; i < n; ++i) scene_.lights.push_back(parseLight(lights->at(i)));

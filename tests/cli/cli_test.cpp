@@ -8,9 +8,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <future>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 
 #include "cli_runner.h"
 
@@ -72,7 +74,7 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
              scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const Image image = readImage(out.string());
-  for (const char* c : {"R", "G", "B", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X",
+  for (const char* c : {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X",
                         "P.Y", "P.Z", "instance"})
     EXPECT_GE(image.channelIndex(c), 0) << c;
   const auto j = nlohmann::json::parse(testing::slurp(stats));
@@ -113,7 +115,7 @@ TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
     const Image image = readImage(out.string());
     int clipped = 0;
     brightest = 0.f;
-    for (std::size_t p = 0; p < image.pixels.size(); p += 3) {
+    for (std::size_t p = 0; p < image.pixels.size(); p += image.channelCount()) {
       const float peak = std::max({image.pixels[p], image.pixels[p + 1], image.pixels[p + 2]});
       brightest = std::max(brightest, peak);
       clipped += peak >= 1.f;
@@ -126,6 +128,137 @@ TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
   EXPECT_LT(clippedFraction("--tonemap clamp", brightest), 0.005);
   EXPECT_GT(clippedFraction("--tonemap clamp --exposure 2", brightest), 0.05)
       << "the exposure reaches the image";
+}
+
+// A plane seen from below: two-sided shading lights it only from the viewer's side, --one-sided
+// shades its underside with the outward (upward) normal, as before.
+TEST(Cli, PlaneSeenFromBelowIsLitOnlyFromBelow) {
+  ScratchFolder scratch("cli_two_sided");
+  auto centre = [&](const std::string& lightDirection, const std::string& args) {
+    const fs::path scene = scratch.path / "plane.json", out = scratch.path / "plane.exr";
+    std::ofstream(scene) << R"({
+      "camera": {"eye": [0.2, -3, 0.1], "look_at": [0, 0, 0], "up": [0, 0, 1],
+                 "resolution": [16, 16]},
+      "lights": [{"type": "directional", "direction": )"
+                         << lightDirection << R"(}],
+      "materials": {"clay": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]}},
+      "meshes": {"floor": {"shape": "plane"}},
+      "instances": [{"mesh": "floor", "material": "clay", "transform": {"scale": 4}}]})";
+    const auto r = runCli("render '" + scene.string() + "' -o '" + out.string() +
+                              "' --spp 1 --quiet --aov normal " + args,
+                          scratch.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const Image image = readImage(out.string());
+    EXPECT_NEAR(image.at(8, 8)[image.channelIndex("N.Y")], 1.f, 1e-6f) << "AOVs never flip";
+    return image.at(8, 8)[0];
+  };
+  const std::string fromAbove = "[0, -1, 0]", fromBelow = "[0, 1, 0]";
+  EXPECT_EQ(centre(fromAbove, ""), 0.f) << "no light reaches the underside";
+  EXPECT_NEAR(centre(fromBelow, ""), 0.8f, 1e-5f) << "lit from the viewer's side";
+  EXPECT_NEAR(centre(fromAbove, "--one-sided"), 0.8f, 1e-5f) << "one-sided: the outward normal";
+  EXPECT_EQ(centre(fromBelow, "--one-sided"), 0.f);
+}
+
+// A: 0 where nothing is hit, 1 inside, the covered fraction at edges; an optional background
+// colour fills R, G, B there and makes an 8-bit picture opaque.
+TEST(Cli, AlphaIsCoverageAndTheBackgroundColourFillsTheRest) {
+  ScratchFolder scratch("cli_alpha");
+  auto render = [&](const std::string& background, const std::string& name) {
+    const fs::path scene = scratch.path / "box.json", out = scratch.path / name;
+    std::ofstream(scene) << R"({
+      "camera": {"eye": [0, 1, -5], "look_at": [0, 0, 0], "resolution": [32, 24]},)"
+                         << background << R"(
+      "lights": [{"type": "directional", "direction": [0, -1, 1]}],
+      "materials": {"clay": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]}},
+      "meshes": {"box": {"shape": "cube"}},
+      "instances": [{"mesh": "box", "material": "clay"}]})";
+    const auto r =
+        runCli("render '" + scene.string() + "' -o '" + out.string() + "' --quiet", scratch.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return readImage(out.string());
+  };
+  const Image exr = render("", "box.exr");
+  ASSERT_EQ(exr.channelCount(), 4u);
+  ASSERT_EQ(exr.channels[3], "A");
+  int edges = 0;
+  for (int y = 0; y < exr.height; ++y)
+    for (int x = 0; x < exr.width; ++x) {
+      const float* p = exr.at(x, y);
+      EXPECT_GE(p[3], 0.f);
+      EXPECT_LE(p[3], 1.f);
+      if (p[3] == 0.f) EXPECT_EQ(p[0] + p[1] + p[2], 0.f) << "premultiplied: nothing, black";
+      edges += p[3] > 0.f && p[3] < 1.f;
+    }
+  EXPECT_EQ(exr.at(0, 0)[3], 0.f) << "background";
+  EXPECT_EQ(exr.at(16, 12)[3], 1.f) << "the box";
+  EXPECT_GT(edges, 10) << "16 spp: partly covered pixels along the silhouette";
+  const Image png = render("", "box.png");
+  ASSERT_EQ(png.channelCount(), 4u) << "PNG holds alpha";
+  EXPECT_EQ(png.at(0, 0)[3], 0.f);
+  EXPECT_EQ(png.at(16, 12)[3], 1.f);
+
+  const std::string blue = R"("background": [0.2, 0.4, 0.6],)";
+  const Image coloured = render(blue, "blue.exr");
+  EXPECT_FLOAT_EQ(coloured.at(0, 0)[2], 0.6f);
+  EXPECT_EQ(coloured.at(0, 0)[3], 0.f) << "A stays the coverage";
+  const Image opaque = render(blue, "blue.png");
+  EXPECT_EQ(opaque.channelCount(), 3u) << "a background colour is meant to be seen";
+  EXPECT_GT(opaque.at(0, 0)[2], opaque.at(0, 0)[0]);
+}
+
+// --aov with an 8-bit output: one picture per AOV beside the image, normals as 0.5 + 0.5 n (the
+// EXR's normals), depth through a colour map with its range printed, instances in distinct
+// colours, the background transparent.
+TEST(Cli, AovPicturesBesideAnEightBitOutput) {
+  ScratchFolder scratch("cli_aov_pictures");
+  const fs::path scene = scratch.write("two.json", R"({
+    "camera": {"eye": [0, 1, -6], "look_at": [0, 0, 0], "resolution": [48, 32]},
+    "lights": [{"type": "directional", "direction": [0, -1, 1]}],
+    "materials": {"clay": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]}},
+    "meshes": {"box": {"shape": "cube"}, "ball": {"shape": "sphere"}},
+    "instances": [{"mesh": "box", "material": "clay", "transform": {"translate": [-1.5, 0, 0]}},
+                  {"mesh": "ball", "material": "clay", "transform": {"translate": [1.5, 0, 2]}}]})");
+  const std::string aovs = " --aov normal,depth,instance --spp 1";
+  const auto r = runCli(
+      "render '" + scene.string() + "' -o '" + (scratch.path / "two.png").string() + "'" + aovs,
+      scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(
+      std::regex_search(r.out, std::regex(R"(two\.depth\.png: depth [0-9.]+ .* to [0-9.]+)")))
+      << r.out;
+  ASSERT_EQ(runCli("render '" + scene.string() + "' -o '" + (scratch.path / "two.exr").string() +
+                       "' --quiet" + aovs,
+                   scratch.path)
+                .code,
+            0);
+  const Image exr = readImage((scratch.path / "two.exr").string());
+  const Image image = readImage((scratch.path / "two.png").string());
+  EXPECT_EQ(image.channelCount(), 4u) << "the image itself keeps R, G, B, A only";
+  const Image normals = readImage((scratch.path / "two.normal.png").string());
+  const Image depth = readImage((scratch.path / "two.depth.png").string());
+  const Image ids = readImage((scratch.path / "two.instance.png").string());
+  const int n = exr.channelIndex("N.X"), id = exr.channelIndex("instance");
+  std::set<std::vector<float>> idColours[2];
+  for (int y = 0; y < exr.height; ++y)
+    for (int x = 0; x < exr.width; ++x) {
+      const float* e = exr.at(x, y);
+      if (e[id] < 0) {
+        EXPECT_EQ(normals.at(x, y)[3], 0.f) << "background transparent";
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(normals.at(x, y)[c], 0.5f + 0.5f * e[n + c], 0.6f / 255.f);
+      idColours[int(e[id])].insert({ids.at(x, y), ids.at(x, y) + 3});
+    }
+  ASSERT_EQ(idColours[0].size(), 1u) << "one colour per instance";
+  ASSERT_EQ(idColours[1].size(), 1u);
+  EXPECT_NE(*idColours[0].begin(), *idColours[1].begin());
+  // Depth: the nearer box and the farther ball get different colours.
+  const float* nearPixel = depth.at(36, 16);  // +x is on the left, looking along +z
+  const float* farPixel = depth.at(12, 16);
+  EXPECT_EQ(exr.at(36, 16)[id], 0.f);
+  EXPECT_EQ(exr.at(12, 16)[id], 1.f);
+  EXPECT_GT(std::abs(nearPixel[2] - farPixel[2]) + std::abs(nearPixel[1] - farPixel[1]), 0.2f);
 }
 
 TEST(Cli, InfoCountsTransformClasses) {
@@ -183,7 +316,6 @@ TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
       {"bad spp", "", "--spp 0", std::regex("--spp")},
       {"unknown shading", "", "--shading sideways", std::regex("--shading")},
       {"unknown aov", "", "--aov colour", std::regex("--aov")},
-      {"aov needs exr", "", "--aov normal", std::regex("EXR")},
       {"unknown option", "", "--frobnicate", std::regex("frobnicate")},
   };
   ScratchFolder scratch("cli_bad");

@@ -38,7 +38,7 @@ TEST(RenderDeterminism, ThreadCountDoesNotChangeTheOutput) {
     const std::string bytes = testing::slurp(pngPath);
     const Image image = readImage(exrPath.string());
     ASSERT_GT(bytes.size(), 1000u);
-    ASSERT_EQ(image.channelCount(), 14u);
+    ASSERT_EQ(image.channelCount(), 15u);
     if (png.empty()) {
       png = bytes;
       exr = image;

@@ -5,4 +5,5 @@ covariant_add_test(geometry_test
   shapes_test.cpp
   backface_test.cpp
   shading_math_test.cpp
+  shadow_terminator_test.cpp
   LIBS covariant_geometry)

@@ -6,6 +6,19 @@
 
 namespace covariant {
 
+// What an output gets done to its R, G, B (and A) before it is written. Unset `toneMap`: the format
+// decides, PBR Neutral for 8-bit display formats and none (linear) for float formats.
+struct DisplayMapping {
+  double exposure = 0.0;  // EV: R, G, B scaled by 2^exposure
+  std::optional<ToneMap> toneMap;
+  // An image's A channel goes into formats that hold alpha (EXR, PNG, TIFF, TGA); false leaves it
+  // out, for an opaque picture (a scene background colour shown in an 8-bit output).
+  bool keepAlpha = true;
+  // R, G, B are display values already (false-colour AOV pictures): no exposure, no tone map, no
+  // sRGB encoding.
+  bool displayReferred = false;
+};
+
 // Throws InputError (exit 2) unless `path` can be written: a format OpenImageIO knows by the
 // extension, an existing writable folder, and (for extra channels) a format that can hold them.
 // Called before rendering, so that no work is wasted on an output that cannot be written.

@@ -17,7 +17,12 @@
 
 namespace covariant {
 
-// Extra output channels (SPEC --aov), point-sampled at each pixel centre.
+// Every rendered image starts with R, G, B and A: the mean over the pixel's samples of the shaded
+// colour (the scene's background colour where a sample hits nothing, else 0) and the fraction of
+// samples that hit a surface. With no background colour R, G, B are premultiplied by A.
+constexpr int kColourChannels = 4;
+
+// Extra output channels (--aov), after R, G, B, A, point-sampled at each pixel centre.
 enum Aov : unsigned {
   kAovNormal = 1u << 0,           // N.X N.Y N.Z: world shading normal, unit
   kAovGeometricNormal = 1u << 1,  // Ng.X Ng.Y Ng.Z: world geometric normal, unit, outward
@@ -29,6 +34,7 @@ enum Aov : unsigned {
 // Parses "normal,depth,..."; throws InputError naming the bad entry.
 unsigned parseAovList(const std::string& list);
 std::vector<std::string> aovChannelNames(unsigned aovs);
+std::vector<std::string> aovNames(unsigned aovs);  // "normal", "depth" ..., in channel order
 
 // Thrown when RenderSettings::cancel becomes true; the command exits without writing anything.
 class RenderCancelled : public std::runtime_error {
@@ -51,6 +57,14 @@ struct RenderSettings {
   int threads = 0;  // 0: every core; at most kMaxThreads
   std::uint64_t seed = 0;
   unsigned aovs = 0;
+  // A surface seen from behind is shaded as if it faced the viewer, so it is lit only by lights on
+  // the viewer's side (pbrt, Mitsuba, Cycles). False: one-sided, the back of a surface is shaded
+  // with its outward normal, which shows wrongly oriented normals as dark. AOVs are never flipped.
+  bool twoSided = true;
+  // Shadow rays from triangles with vertex normals start on the smooth surface the normals
+  // describe (Hanika 2021), which removes the stepped shadow terminator of coarse meshes. False:
+  // they start on the flat triangle, as before (for comparisons).
+  bool smoothShadowStart = true;
   int tileSize = 16;  // 1..kMaxImageSide
   // Primary rays through rtcIntersect8 packets of neighbouring pixels, or one by one. Packets win
   // on coherent views (bench: showcase 800x600 2.0x, 10,000 instances at 1024x1024 1.5x) and lose

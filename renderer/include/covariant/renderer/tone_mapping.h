@@ -12,13 +12,6 @@ enum class ToneMap {
   kPbrNeutral,  // Khronos PBR Neutral: linear below 0.76, then a soft shoulder towards 1
 };
 
-// What an output gets done to its R, G, B before it is written. Unset `toneMap`: the format
-// decides, PBR Neutral for 8-bit display formats and none (linear) for float formats.
-struct DisplayMapping {
-  double exposure = 0.0;  // EV: R, G, B scaled by 2^exposure
-  std::optional<ToneMap> toneMap;
-};
-
 // "clamp" or "pbr-neutral"; nullopt for any other name.
 std::optional<ToneMap> parseToneMap(const std::string& name);
 std::string toneMapNames();  // "clamp, pbr-neutral", for messages

@@ -4,6 +4,7 @@
 #include <covariant/geometry/triangle_mesh.h>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,8 @@ struct Scene {
   std::vector<Prototype> prototypes;
   std::vector<Instance> instances;              // depth-first in the order written
   std::vector<InstanceSource> instanceSources;  // where instances were written, for messages
+  // The colour of rays that hit nothing; unset, they are black and the alpha channel alone says so.
+  std::optional<glm::dvec3> background;
   // What the loader accepted but does not render as written, one "FILE: /pointer: ..." each
   // (glTF points and lines, sheared node matrices); the commands print them as warnings.
   std::vector<std::string> warnings;
