@@ -17,6 +17,9 @@ add_library(covariant_app STATIC
   bench_macro.cpp
   bench_plot.cpp
   failure.cpp
+  usage_error.cpp
+  common_options.cpp
+  report_output.cpp
   cluster.cpp
   tile_exchange.cpp)
 target_include_directories(covariant_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

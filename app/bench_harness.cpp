@@ -18,11 +18,28 @@ Spread summarize(std::vector<double> samples) {
   return s;
 }
 
-nlohmann::ordered_json toJson(const Spread& spread) {
-  return {{"median", spread.median},
-          {"min", spread.min},
-          {"max", spread.max},
-          {"repetitions", spread.repetitions}};
+bool isNoisy(const Spread& spread) {
+  return spread.max - spread.min > kNoisySpread * std::abs(spread.median);
+}
+
+nlohmann::ordered_json toJson(const Spread& spread, bool magnitude) {
+  nlohmann::ordered_json j = {{"median", spread.median},
+                              {"min", spread.min},
+                              {"max", spread.max},
+                              {"repetitions", spread.repetitions}};
+  if (magnitude) j["noisy"] = isNoisy(spread);
+  return j;
+}
+
+std::vector<std::string> noisyFigures(const nlohmann::ordered_json& report) {
+  const std::string key = "/noisy";
+  std::vector<std::string> noisy;
+  const nlohmann::ordered_json flat = report.flatten();
+  for (const auto& [pointer, value] : flat.items())
+    if (pointer.size() > key.size() &&
+        pointer.compare(pointer.size() - key.size(), key.size(), key) == 0 && value == true)
+      noisy.push_back(pointer.substr(0, pointer.size() - key.size()));
+  return noisy;
 }
 
 Spread measureRepeated(int warmups, int repetitions, const std::function<double()>& once) {

@@ -21,7 +21,18 @@ struct Spread {
 };
 
 Spread summarize(std::vector<double> samples);
-nlohmann::ordered_json toJson(const Spread& spread);
+
+// A figure whose repetitions range over more than this fraction of its median was measured on
+// a busy machine: the median is not to be trusted.
+constexpr double kNoisySpread = 0.10;
+bool isNoisy(const Spread& spread);
+
+// {"median", "min", "max", "repetitions"}, and "noisy" for a magnitude (a time, a rate); a
+// difference such as an overhead may be near 0, where a relative spread means nothing.
+nlohmann::ordered_json toJson(const Spread& spread, bool magnitude = true);
+
+// The JSON pointers of the spreads marked noisy in a bench report, in report order.
+std::vector<std::string> noisyFigures(const nlohmann::ordered_json& report);
 
 // Runs `once` `warmups` times unmeasured, then `repetitions` times; each call returns its figure.
 Spread measureRepeated(int warmups, int repetitions, const std::function<double()>& once);

@@ -76,18 +76,19 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
   const Spread overhead = summarize(ratios);
   const Spread singleSpread = summarize(singleRates), singleOverhead = summarize(singleRatios);
   if (options.print) {
-    std::printf(
+    std::fprintf(
+        options.out,
         "\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
         renderer.width(), renderer.height(), scene.instances.size(), repetitions);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1", bareSpread.median,
-                bareSpread.min, bareSpread.max);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets", rendererSpread.median,
-                rendererSpread.min, rendererSpread.max);
-    std::printf("  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead", 100 * overhead.median,
-                100 * overhead.min, 100 * overhead.max);
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1",
-                singleSpread.median, singleSpread.min, singleSpread.max,
-                100 * singleOverhead.median);
+    std::fprintf(options.out, "  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1",
+                 bareSpread.median, bareSpread.min, bareSpread.max);
+    std::fprintf(options.out, "  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets",
+                 rendererSpread.median, rendererSpread.min, rendererSpread.max);
+    std::fprintf(options.out, "  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead",
+                 100 * overhead.median, 100 * overhead.min, 100 * overhead.max);
+    std::fprintf(options.out, "  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1",
+                 singleSpread.median, singleSpread.min, singleSpread.max,
+                 100 * singleOverhead.median);
   }
   return {{"width", renderer.width()},
           {"height", renderer.height()},
@@ -100,7 +101,7 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
           {"spread",
            {{"bare", toJson(bareSpread)},
             {"renderer", toJson(rendererSpread)},
-            {"overhead", toJson(overhead)},
+            {"overhead", toJson(overhead, false)},
             {"renderer_single_ray", toJson(singleSpread)}}}};
 }
 
@@ -127,7 +128,8 @@ nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& opti
   }
   const Spread speedup = summarize(speedups);
   if (options.print)
-    std::printf(
+    std::fprintf(
+        options.out,
         "\nthreads (full render with shadows): %d threads are %.2fx as fast as 1  [%.2f, %.2f]\n",
         cores, speedup.median, speedup.min, speedup.max);
   return {{"threads", cores},
@@ -144,7 +146,8 @@ nlohmann::ordered_json benchScaling(const BenchOptions& options) {
   const int resolution = options.quick ? 128 : 256;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   if (options.print)
-    std::printf(
+    std::fprintf(
+        options.out,
         "\nscaling (sphere of 528 triangles per instance; build s and Mrays/s are medians)\n"
         "  %-12s %9s %10s %10s %12s %16s\n",
         "class", "instances", "build s", "Mrays/s", "B/instance", "flattened MB");
@@ -194,9 +197,9 @@ nlohmann::ordered_json benchScaling(const BenchOptions& options) {
            {"flattened_bytes_computed", true},
            {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}});
       if (options.print)
-        std::printf("  %-12s %9zu %10.4f %10.3f %12.1f %16.1f\n",
-                    std::string(toString(kind)).c_str(), count, build.median, rate.median,
-                    bytesPerInstance, flattenedBytes / 1e6);
+        std::fprintf(options.out, "  %-12s %9zu %10.4f %10.3f %12.1f %16.1f\n",
+                     std::string(toString(kind)).c_str(), count, build.median, rate.median,
+                     bytesPerInstance, flattenedBytes / 1e6);
     }
   }
   return rows;

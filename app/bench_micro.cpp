@@ -28,13 +28,13 @@ std::vector<glm::mat3> linearParts(GridTransform kind, std::size_t count) {
   return result;
 }
 
-void printRows(const char* title, const char* unit, const std::vector<std::string>& names,
-               const std::vector<Spread>& spreads) {
-  std::printf("\n%s (%s, median [min, max] of %d)\n", title, unit,
-              spreads.empty() ? 0 : spreads[0].repetitions);
+void printRows(std::FILE* out, const char* title, const char* unit,
+               const std::vector<std::string>& names, const std::vector<Spread>& spreads) {
+  std::fprintf(out, "\n%s (%s, median [min, max] of %d)\n", title, unit,
+               spreads.empty() ? 0 : spreads[0].repetitions);
   for (std::size_t i = 0; i < names.size(); ++i)
-    std::printf("  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median,
-                spreads[i].min, spreads[i].max);
+    std::fprintf(out, "  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median,
+                 spreads[i].min, spreads[i].max);
 }
 
 // The shadow-terminator fix's own cost, paid once per shaded point that casts a shadow ray (the
@@ -131,7 +131,7 @@ nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
                     {"spread", toJson(spreads[i])}});
     names.push_back(cases[i].name);
   }
-  if (options.print) printRows("normal_matrix", "ns per instance", names, spreads);
+  if (options.print) printRows(options.out, "normal_matrix", "ns per instance", names, spreads);
   return rows;
 }
 
@@ -159,10 +159,11 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
        }}};
   const Spread spread = runMicroBenchmarks(cases, options.quick).front();
   if (options.print)
-    printRows("hit_transform", "ns per hit, A^{-T} Ng then normalise", {"hit_transform"}, {spread});
+    printRows(options.out, "hit_transform", "ns per hit, A^{-T} Ng then normalise",
+              {"hit_transform"}, {spread});
   const Spread smooth = benchSmoothShadowStart(grid, transforms, instance, options.quick);
   if (options.print)
-    printRows("smooth_shadow_start", "ns per shaded point, the terminator fix's extra work",
+    printRows(options.out, "smooth_shadow_start", "ns per shaded point, the terminator fix's extra work",
               {"smooth_start"}, {smooth});
   return {{"ns_per_hit", spread.median},
           {"spread", toJson(spread)},
@@ -206,7 +207,7 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
     spreads.push_back(spread);
   }
   if (options.print)
-    printRows("shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
+    printRows(options.out, "shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
   return rows;
 }
 
@@ -239,7 +240,7 @@ nlohmann::ordered_json benchCulling(const BenchOptions& options) {
   }
   if (options.print)
     printRows(
-        "culling",
+        options.out, "culling",
         ("ns per triangle, " + std::to_string(workload.triangles()) + " triangles, setup included")
             .c_str(),
         names, spreads);

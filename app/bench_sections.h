@@ -4,6 +4,7 @@
 // traversal, scaling), each returning its JSON and printing its table.
 
 #include <covariant/scenes/scene.h>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -11,7 +12,8 @@ namespace covariant {
 
 struct BenchOptions {
   bool quick = false;
-  bool print = true;  // tables on stdout
+  bool print = true;  // tables on `out`
+  std::FILE* out = stdout;
   int threads = 0;
 };
 

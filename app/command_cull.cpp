@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "commands.h"
+#include "common_options.h"
+#include "report_output.h"
 
 namespace covariant {
 
@@ -23,22 +25,25 @@ struct CullOptions {
 int runCull(const CullOptions& options) {
   const Scene scene =
       loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
-  if (!options.json.empty()) checkWritableTarget(options.json, true);
+  checkReportTarget(options.json);
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
+  std::FILE* out = textStream(options.json);
 
-  std::printf("scene          %s\n", options.scene.c_str());
-  std::printf("triangles      %zu in %zu instances\n", report.triangles, report.instances);
+  std::fprintf(out, "scene          %s\n", options.scene.c_str());
+  std::fprintf(out, "triangles      %zu in %zu instances\n", report.triangles, report.instances);
   if (report.skippedInstances)
-    std::printf("skipped        %zu analytic-sphere instances (no triangles, not classified)\n",
-                report.skippedInstances);
-  std::printf("%-14s %12s %12s %18s\n", "space", "back-facing", "ns/triangle", "setup ns/instance");
+    std::fprintf(out,
+                 "skipped        %zu analytic-sphere instances (no triangles, not classified)\n",
+                 report.skippedInstances);
+  std::fprintf(out, "%-14s %12s %12s %18s\n", "space", "back-facing", "ns/triangle",
+               "setup ns/instance");
   for (const CullSpaceResult& space : report.spaces)
-    std::printf("%-14s %12zu %12.3f %18.2f\n", std::string(toString(space.space)).c_str(),
-                space.backFacing, space.nsPerTriangle, space.setupNsPerInstance);
-  std::printf("disagreements  %zu\n", report.disagreements);
-  std::printf("ties           %zu (eye on the plane: |pi.e| <= %g of its terms)\n", report.ties,
-              kTieEpsilon);
-  if (!options.json.empty()) writeFileAtomically(options.json, cullReportJson(report));
+    std::fprintf(out, "%-14s %12zu %12.3f %18.2f\n", std::string(toString(space.space)).c_str(),
+                 space.backFacing, space.nsPerTriangle, space.setupNsPerInstance);
+  std::fprintf(out, "disagreements  %zu\n", report.disagreements);
+  std::fprintf(out, "ties           %zu (eye on the plane: |pi.e| <= %g of its terms)\n",
+               report.ties, kTieEpsilon);
+  writeReport(options.json, cullReportJson(report));
   // Like validate: a disagreement between spaces is a failed check (exit 1).
   return report.disagreements ? 1 : 0;
 }
@@ -50,13 +55,10 @@ void addCullCommand(CLI::App& app, CommandAction& run) {
       "cull",
       "Classify every triangle as back- or front-facing from the camera eye in four spaces");
   auto options = std::make_shared<CullOptions>();
-  command->add_option("SCENE", options->scene, "Scene file (JSON)")->required();
-  command
-      ->add_option("--gltf-scene", options->gltfScene,
-                   "glTF: render the file's scene N instead of its default scene")
-      ->check(CLI::NonNegativeNumber);
+  addSceneArgument(*command, options->scene);
+  addGltfSceneOption(*command, options->gltfScene);
   command->add_option("--json", options->json,
-                      "Write the classification and timings as JSON to this file");
+                      "Write the classification and timings as JSON to this file (- for stdout)");
   command->callback([&run, options] { run = [options] { return runCull(*options); }; });
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "common_options.h"
 
 namespace covariant {
 
@@ -15,12 +16,9 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
   auto* command =
       app.add_subcommand("info", "Print prototypes, instances, triangles and transform classes");
   auto scenePath = std::make_shared<std::string>();
-  command->add_option("SCENE", *scenePath, "Scene file")->required();
+  addSceneArgument(*command, *scenePath);
   auto gltfScene = std::make_shared<int>(-1);
-  command
-      ->add_option("--gltf-scene", *gltfScene,
-                   "glTF: render the file's scene N instead of its default scene")
-      ->check(CLI::NonNegativeNumber);
+  addGltfSceneOption(*command, *gltfScene);
 
   command->callback([&run, scenePath, gltfScene] {
     run = [scenePath, gltfScene] {

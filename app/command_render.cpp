@@ -6,6 +6,7 @@
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/nearest_name.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 #include "render_limits.h"
@@ -24,8 +25,11 @@
 
 #include "cluster.h"
 #include "commands.h"
+#include "common_options.h"
 #include "interrupt.h"
+#include "option_value.h"
 #include "progress_bar.h"
+#include "report_output.h"
 #include "resolution_option.h"
 #include "tile_exchange.h"
 
@@ -79,12 +83,37 @@ void writeAovPictures(const Image& image, const std::string& output, bool quiet)
   }
 }
 
+std::vector<std::string> variantNames(const ShadingRegistry& registry) {
+  std::vector<std::string> names;
+  for (const ShadingVariantInfo& info : registry.all()) names.push_back(info.name);
+  return names;
+}
+
+std::vector<std::string> spaceNames() {
+  std::vector<std::string> names;
+  for (CullSpace space : kAllCullSpaces) names.emplace_back(toString(space));
+  return names;
+}
+
+// The image's path: -o, else the scene's name with .png in the current folder. A folder is
+// refused with a name in it to use instead.
+std::string outputPath(const RenderOptions& options) {
+  const std::string image = std::filesystem::path(options.scene).stem().string() + ".png";
+  if (options.output.empty()) return image;
+  std::error_code ec;
+  if (options.output.back() == '/' || std::filesystem::is_directory(options.output, ec))
+    throw InputError("-o", "'" + options.output +
+                               "' names a folder; name the image file in it, e.g. -o " +
+                               (std::filesystem::path(options.output) / image).string());
+  return options.output;
+}
+
 int runRender(const RenderOptions& options) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo* variant = registry.find(options.shading);
   if (!variant)
-    throw InputError("--shading",
-                     "unknown variant '" + options.shading + "' (" + registry.names() + ")");
+    throw InputError("--shading", "unknown variant '" + options.shading + "' " +
+                                      nameHint(options.shading, variantNames(registry)));
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
   DisplayMapping mapping = displayMapping(options);
@@ -97,11 +126,12 @@ int runRender(const RenderOptions& options) {
   Cluster& cluster = Cluster::current();
   installInterruptHandler(cluster.distributed());
   settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
-  settings.aovs = parseAovList(options.aov);
+  settings.aovs = parseOptionValue("--aov", [&] { return parseAovList(options.aov); });
   if (!options.cull.empty()) {
     const auto space = parseCullSpace(options.cull);
     if (!space)
-      throw InputError("--cull", "unknown space '" + options.cull + "' (" + cullSpaceNames() + ")");
+      throw InputError(
+          "--cull", "unknown space '" + options.cull + "' " + nameHint(options.cull, spaceNames()));
     settings.primaryFilter = backFaceCullingFilter(*space);
   }
   if (!options.resolution.empty())
@@ -109,9 +139,7 @@ int runRender(const RenderOptions& options) {
 
   const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
                                         {options.gltfScene, &std::cerr});
-  const std::string output = options.output.empty()
-                                 ? std::filesystem::path(options.scene).stem().string() + ".png"
-                                 : options.output;
+  const std::string output = outputPath(options);
   // Every output is checked before the work starts, so that a bad path costs nothing. Only
   // rank 0 of a distributed run writes.
   cluster.agree(
@@ -120,7 +148,7 @@ int runRender(const RenderOptions& options) {
         if (isDisplayFormat(output))
           for (const std::string& aov : aovNames(settings.aovs))
             checkOutputPath(aovPicturePath(output, aov));
-        if (!options.stats.empty()) checkWritableTarget(options.stats, true);
+        checkReportTarget(options.stats);
       },
       true);
 
@@ -146,13 +174,49 @@ int runRender(const RenderOptions& options) {
   } else {
     writeImage(image, output, mapping);
   }
-  if (!options.stats.empty()) writeFileAtomically(options.stats, renderStatsJson(stats));
+  if (!options.stats.empty()) writeReport(options.stats, renderStatsJson(stats));
   if (!options.quiet)
-    std::printf("%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s%s\n",
-                output.c_str(), stats.width, stats.height, stats.spp, stats.instances,
-                stats.buildSeconds, stats.renderSeconds, stats.mraysPerSecond(),
-                distributedSummary(stats).c_str());
+    std::fprintf(textStream(options.stats),
+                 "%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s%s\n",
+                 output.c_str(), stats.width, stats.height, stats.spp, stats.instances,
+                 stats.buildSeconds, stats.renderSeconds, stats.mraysPerSecond(),
+                 distributedSummary(stats).c_str());
   return 0;
+}
+
+// CLI11 would wrap "-1" around to 2^64 - 1 and let 2^64 through.
+std::string checkSeed(const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  return !text.empty() && error == std::errc() && stop == end
+             ? std::string()
+             : "the seed must be a whole number from 0 to 2^64 - 1, got '" + text + "'";
+}
+
+void addOutputOptions(CLI::App& command, RenderOptions& options) {
+  command.add_option("-o,--output", options.output,
+                     "Output image; the format follows the extension (default: SCENE's name "
+                     "with .png, in the current folder)");
+  command.add_option(
+      "--aov", options.aov,
+      "AOVs, comma-separated: " + listNames(aovNames()) +
+          ", or all (default: none): extra channels of an EXR output, or one false-colour "
+          "picture each beside an 8-bit output (NAME.depth.png ...)");
+  command.add_option("--stats", options.stats,
+                     "Write render statistics as JSON to this file (- for stdout)");
+  command.add_flag("--quiet", options.quiet, "Print results only: no progress bar, no summary");
+}
+
+void addDisplayOptions(CLI::App& command, RenderOptions& options) {
+  command
+      .add_option("--exposure", options.exposure,
+                  "Exposure in stops: R, G, B scaled by 2^EV before the tone map")
+      ->capture_default_str();
+  command.add_option("--tonemap", options.toneMap,
+                     "Tone map: " + toneMapNames() +
+                         " (default: pbr-neutral for 8-bit outputs, none "
+                         "for float outputs)");
 }
 
 }  // namespace
@@ -160,51 +224,26 @@ int runRender(const RenderOptions& options) {
 void addRenderCommand(CLI::App& app, CommandAction& run) {
   auto* command = app.add_subcommand("render", "Render a scene to an image");
   auto options = std::make_shared<RenderOptions>();
-  command->add_option("SCENE", options->scene, "Scene file (JSON, or glTF .gltf/.glb)")->required();
-  command->add_option(
-      "-o,--output", options->output,
-      "Output image; the format follows the extension (default: SCENE's name .png)");
+  addSceneArgument(*command, options->scene);
+  addOutputOptions(*command, *options);
+  addSppOption(*command, options->spp);
+  addGltfSceneOption(*command, options->gltfScene);
+  addThreadsOption(*command, options->threads);
+  addResolutionOption(*command, options->resolution);
   command
-      ->add_option("--spp", options->spp,
-                   "Samples per pixel, stratified and deterministic (1 = the pixel centre)")
+      ->add_option("--shading", options->shading,
+                   "Shading variant: " + ShadingRegistry::builtIn().names())
       ->capture_default_str();
-  command
-      ->add_option("--gltf-scene", options->gltfScene,
-                   "glTF: render the file's scene N instead of its default scene")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--threads", options->threads, "Worker threads (0 = all cores)");
-  command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
-  command->add_option("--shading", options->shading,
-                      "Shading variant: " + ShadingRegistry::builtIn().names());
-  command->add_option(
-      "--aov", options->aov,
-      "AOVs: normal,geometric-normal,depth,position,instance; extra channels of an EXR output, "
-      "or one false-colour picture each beside an 8-bit output (NAME.depth.png ...)");
-  command->add_option(
-      "--cull", options->cull,
-      "Primary rays skip back faces, tested in this space: modeling|world|viewing|clipping");
-  command->add_option("--exposure", options->exposure,
-                      "Exposure in stops: R, G, B scaled by 2^EV before the tone map");
-  command->add_option("--tonemap", options->toneMap,
-                      "Tone map: clamp|pbr-neutral (default: pbr-neutral for 8-bit outputs, none "
-                      "for float outputs)");
-  command->add_option("--stats", options->stats, "Write render statistics as JSON to this file");
+  command->add_option("--cull", options->cull,
+                      "Primary rays skip back faces, tested in this space: " + cullSpaceNames() +
+                          " (default: no culling)");
+  addDisplayOptions(*command, *options);
   command->add_option("--seed", options->seed, "Seed of the sample jitter (same seed, same image)")
-      ->check(
-          [](const std::string& text) {
-            // CLI11 would wrap "-1" around to 2^64 - 1 and let 2^64 through.
-            std::uint64_t value = 0;
-            const char* end = text.data() + text.size();
-            const auto [stop, error] = std::from_chars(text.data(), end, value);
-            return !text.empty() && error == std::errc() && stop == end
-                       ? std::string()
-                       : "the seed must be a whole number from 0 to 2^64 - 1, got '" + text + "'";
-          },
-          "UINT64");
+      ->capture_default_str()
+      ->check(checkSeed, "UINT64");
   command->add_flag("--one-sided", options->oneSided,
                     "Shade the back of a surface with its outward normal (shows wrongly "
                     "oriented normals dark) instead of as a surface facing the viewer");
-  command->add_flag("--quiet", options->quiet, "Print results only: no progress bar, no summary");
   command->callback([&run, options] { run = [options] { return runRender(*options); }; });
 }
 

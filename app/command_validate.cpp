@@ -6,8 +6,10 @@
 
 #include "cluster.h"
 #include "commands.h"
+#include "common_options.h"
 #include "interrupt.h"
 #include "progress_bar.h"
+#include "report_output.h"
 #include "resolution_option.h"
 
 namespace covariant {
@@ -32,7 +34,7 @@ int runValidate(ValidateCliOptions& options) {
   installInterruptHandler(Cluster::current().distributed());
   options.validate.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   const ShadingRegistry registry = ShadingRegistry::builtIn();
-  return runValidateCommand(options.validate, registry, stdout);
+  return runValidateCommand(options.validate, registry, textStream(options.validate.json));
 }
 
 }  // namespace
@@ -42,21 +44,21 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
       "validate", "Render with every shading variant over the same rays and compare each to world");
   auto options = std::make_shared<ValidateCliOptions>();
   ValidateOptions& v = options->validate;
-  command->add_option("SCENE", v.scene, "Scene file (JSON)")->required();
-  command
-      ->add_option("--gltf-scene", v.gltfScene,
-                   "glTF: render the file's scene N instead of its default scene")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--json", v.json, "Write the comparison report as JSON to this file");
+  addSceneArgument(*command, v.scene);
+  addGltfSceneOption(*command, v.gltfScene);
+  command->add_option("--json", v.json,
+                      "Write the comparison report as JSON to this file (- for stdout)");
   command->add_option("--out-dir", v.outDir,
                       "Write each variant's image (NAME.png) and a heat map of its difference to "
                       "world (NAME-diff.png) into this folder");
-  command->add_option("--tolerance", v.tolerance,
-                      "Largest absolute difference per channel that counts as equal (default 0: "
-                      "1e-4 times the brightest value of the world image, at least 1e-4)");
-  command->add_option("--spp", v.spp, "Samples per pixel (stratified; 1 = pixel centre)");
-  command->add_option("--threads", v.threads, "Worker threads (0 = all cores)");
-  command->add_option("--resolution", options->resolution, "WxH, overriding the camera's");
+  command
+      ->add_option("--tolerance", v.tolerance,
+                   "Largest absolute difference per channel that counts as equal (0: 1e-4 "
+                   "times the brightest value of the world image, at least 1e-4)")
+      ->capture_default_str();
+  addSppOption(*command, v.spp);
+  addThreadsOption(*command, v.threads);
+  addResolutionOption(*command, options->resolution);
   command->add_flag("--quiet", v.quiet, "Print results only: the table, no progress bar");
   command->callback([&run, options] { run = [options] { return runValidate(*options); }; });
 }

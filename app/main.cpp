@@ -3,6 +3,7 @@
 
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>
+#include <covariant/renderer/versions.h>
 #include <covariant/scenes/input_error.h>
 
 #include <CLI/CLI.hpp>
@@ -14,14 +15,23 @@
 #include "cluster.h"
 #include "commands.h"
 #include "failure.h"
+#include "usage_error.h"
 
 namespace {
+
+// "covariant 0.1.0 (Embree 3.13.5, OpenImageIO 2.4.7)": what a bug report needs to name.
+std::string versionLine() {
+  const covariant::LibraryVersions v = covariant::libraryVersions();
+  return "covariant " + v.covariant + " (Embree " + v.embree + ", OpenImageIO " + v.openImageIO +
+         ")";
+}
 
 int runCommand(int argc, char** argv, bool root) {
   CLI::App app{
       "covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "covariant " COVARIANT_VERSION);
+  app.set_version_flag("--version", versionLine(),
+                       "Print the versions of covariant, Embree and OpenImageIO");
   covariant::CommandAction run;
   covariant::addRenderCommand(app, run);
   covariant::addInfoCommand(app, run);
@@ -31,10 +41,11 @@ int runCommand(int argc, char** argv, bool root) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" with exit code 0; every other parse error is usage (2).
-    // Every rank of a distributed run parses the same line; rank 0 says what is wrong.
-    const int code = root ? app.exit(e) : e.get_exit_code();
-    return code == 0 ? 0 : 2;
+    // --help and --version are "errors" with exit code 0; every other parse error is usage (2),
+    // reported by main like every input error (on rank 0 of a distributed run).
+    if (e.get_exit_code() != 0)
+      throw covariant::InputError("", covariant::usageErrorMessage(app, e));
+    return root ? app.exit(e) : 0;
   }
   return run();
 }

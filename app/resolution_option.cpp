@@ -7,7 +7,7 @@
 namespace covariant {
 
 void parseResolution(const std::string& text, int& width, int& height) {
-  static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
+  static const std::regex pattern(R"((\d{1,6})[xX](\d{1,6}))");
   std::smatch m;
   if (!std::regex_match(text, m, pattern))
     throw InputError("--resolution", "expected WxH, e.g. 640x480, got '" + text + "'");

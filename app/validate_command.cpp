@@ -10,6 +10,7 @@
 #include <covariant/scenes/scene_loader.h>
 #include "cluster.h"
 #include "render_limits.h"
+#include "report_output.h"
 #include "run_stats.h"
 #include "tile_exchange.h"
 
@@ -44,7 +45,7 @@ bool jsonInNewOutDir(const ValidateOptions& options) {
 // Every file the command will write, checked before any rendering. The output folder may be
 // new (it is created after rendering), but then its parent must be a writable folder.
 void checkTargets(const ValidateOptions& options, const ShadingRegistry& registry) {
-  if (!options.json.empty() && !jsonInNewOutDir(options)) checkWritableTarget(options.json, true);
+  if (!jsonInNewOutDir(options)) checkReportTarget(options.json);
   if (options.outDir.empty()) return;
   std::error_code ec;
   if (!fs::exists(options.outDir, ec)) {
@@ -99,7 +100,7 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   std::fflush(out);
 
   if (!options.outDir.empty()) fs::create_directories(options.outDir);
-  if (!options.json.empty()) writeFileAtomically(options.json, validationJson(report));
+  writeReport(options.json, validationJson(report));
   if (!options.outDir.empty()) {
     std::size_t reference = 0;
     for (std::size_t v = 0; v < report.images.size(); ++v) {

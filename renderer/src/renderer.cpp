@@ -6,6 +6,7 @@
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/shadow_start.h>
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/nearest_name.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -42,22 +43,33 @@ constexpr AovName kAovNames[] = {{"normal", kAovNormal},
 
 }  // namespace
 
+std::vector<std::string> aovNames() {
+  std::vector<std::string> names;
+  for (const AovName& aov : kAovNames) names.push_back(aov.name);
+  return names;
+}
+
+namespace {
+
+unsigned parseAov(const std::string& name) {
+  if (name == "all") return kAllAovs;
+  for (const AovName& aov : kAovNames)
+    if (name == aov.name) return aov.bit;
+  std::vector<std::string> known = aovNames();
+  known.push_back("all");
+  throw InputError("", "unknown AOV '" + name + "' " + nameHint(name, known));
+}
+
+}  // namespace
+
 unsigned parseAovList(const std::string& list) {
   unsigned aovs = 0;
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
-    bool known = false;
-    for (const AovName& aov : kAovNames)
-      if (item == aov.name) {
-        aovs |= aov.bit;
-        known = true;
-      }
-    if (!known)
-      throw InputError("--aov",
-                       "unknown AOV '" + item +
-                           "' (known: normal, geometric-normal, depth, position, instance)");
+    const auto first = item.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    aovs |= parseAov(item.substr(first, item.find_last_not_of(" \t") + 1 - first));
   }
   return aovs;
 }

@@ -55,4 +55,9 @@ std::string listNames(const std::vector<std::string>& names, std::size_t shown) 
   return list;
 }
 
+std::string nameHint(std::string_view typed, const std::vector<std::string>& known) {
+  const auto nearest = nearestName(typed, known);
+  return nearest ? "(did you mean '" + *nearest + "'?)" : "(known: " + listNames(known) + ")";
+}
+
 }  // namespace covariant

@@ -12,12 +12,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Every spread marked noisy, by its JSON pointer.
+std::vector<std::string> noisySpreads(const nlohmann::json& report) {
+  std::vector<std::string> noisy;
+  const nlohmann::json flat = report.flatten();
+  for (const auto& [pointer, value] : flat.items())
+    if (pointer.size() > 6 && pointer.substr(pointer.size() - 6) == "/noisy" && value == true)
+      noisy.push_back(pointer.substr(0, pointer.size() - 6));
+  return noisy;
+}
+
+// The JSON on stdout (`--json -`), the tables on stderr, the plot only where --plot says.
 TEST(BenchCli, QuickRunWritesEverySection) {
   testing::ScratchFolder scratch("bench_cli");
-  const fs::path json = scratch.path / "bench.json";
-  const auto r = testing::runCli("bench --quick --json '" + json.string() + "'", scratch.path);
+  const fs::path plot = scratch.path / "plots" / "scaling.png";
+  fs::create_directories(plot.parent_path());
+  const auto r = testing::runCli("bench --quick --json - --plot '" + plot.string() + "'",
+                                 scratch.path, "cd '" + scratch.path.string() + "' &&");
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = nlohmann::json::parse(testing::slurp(json));
+  ASSERT_TRUE(nlohmann::json::accept(r.out)) << "stdout holds the JSON alone:\n" << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NE(r.err.find("normal_matrix ("), std::string::npos) << "the tables go to stderr";
 
   std::vector<std::string> methods;
   for (const auto& row : j.at("normal_matrix")) {
@@ -58,8 +73,16 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   EXPECT_EQ(classes, (std::set<std::string>{"rigid", "uniform", "anisotropic", "shear", "mirror"}));
   EXPECT_EQ(j.at("scaling").size(), 15u) << "5 classes x 3 instance counts in --quick";
 
-  // The scaling plot beside the JSON, unless gnuplot is missing, which the run must say.
-  const fs::path plot = scratch.path / "bench-scaling.png";
+  // A busy machine is named: every noisy spread is listed, and the run warns when there is one.
+  const std::vector<std::string> noisy = noisySpreads(j);
+  EXPECT_EQ(j.at("noisy_figures").get<std::vector<std::string>>().size(), noisy.size());
+  EXPECT_EQ(r.err.find("warning: " + std::to_string(noisy.size()) + " figures spread over 10%") !=
+                std::string::npos,
+            !noisy.empty())
+      << r.err;
+
+  // The scaling plot only where --plot names it, unless gnuplot is missing, which the run says.
+  EXPECT_FALSE(fs::exists(scratch.path / "bench-scaling.png")) << "no plot unless asked";
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     ASSERT_TRUE(fs::exists(plot));
     EXPECT_EQ(testing::slurp(plot).substr(1, 3), "PNG");

@@ -30,8 +30,13 @@ enum Aov : unsigned {
   kAovPosition = 1u << 3,         // P.X P.Y P.Z: world hit point
   kAovInstance = 1u << 4,         // instance: leaf instance index, -1 where nothing was hit
 };
+constexpr unsigned kAllAovs = (1u << 5) - 1;
 
-// Parses "normal,depth,..."; throws InputError naming the bad entry.
+// The AOV names in channel order: normal, geometric-normal, depth, position, instance.
+std::vector<std::string> aovNames();
+
+// Parses "normal, depth,..." (blanks around the names allowed; "all" is every AOV); throws
+// InputError naming the bad entry and the nearest known name.
 unsigned parseAovList(const std::string& list);
 std::vector<std::string> aovChannelNames(unsigned aovs);
 std::vector<std::string> aovNames(unsigned aovs);  // "normal", "depth" ..., in channel order

@@ -14,6 +14,10 @@ namespace covariant {
 std::optional<std::string> nearestName(std::string_view typed,
                                        const std::vector<std::string>& known);
 
+// "(did you mean 'render'?)" when a known name is near the typed one, else "(known: render,
+// info, ...)": the end of an "unknown name" message.
+std::string nameHint(std::string_view typed, const std::vector<std::string>& known);
+
 // "box, ball, cone": the names in order, at most `shown` of them ("..., (40 in all)" after).
 std::string listNames(const std::vector<std::string>& names, std::size_t shown = 12);
 
