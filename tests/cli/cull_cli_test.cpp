@@ -81,7 +81,7 @@ TEST(CullCli, BadInputExitsTwo) {
              scratch.path);
   EXPECT_EQ(badSpace.code, 2);
   EXPECT_NE(badSpace.err.find("--cull"), std::string::npos) << badSpace.err;
-  EXPECT_NE(badSpace.err.find("modeling|world|viewing|clipping"), std::string::npos)
+  EXPECT_NE(badSpace.err.find("unknown space 'clip' (did you mean 'clipping'?)"), std::string::npos)
       << badSpace.err;
   EXPECT_FALSE(fs::exists(out));
 }
