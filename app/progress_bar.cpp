@@ -1,10 +1,65 @@
 #include "progress_bar.h"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace covariant {
+
+namespace {
+
+// "0:07", "12:34", "1:02:03".
+std::string clock(double seconds) {
+  const long s = std::lround(std::max(0.0, std::min(seconds, 359999.0)));
+  char text[64];
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
+  return text;
+}
+
+// The remaining time at the rate so far; unknown until some work is done.
+std::string eta(double fraction, double elapsed) {
+  if (fraction <= 0.0 || elapsed <= 0.0) return "ETA --:--";
+  return "ETA " + clock(elapsed * (1.0 - fraction) / fraction);
+}
+
+}  // namespace
+
+std::string progressLine(const std::string& label, double fraction, double elapsedSeconds,
+                         int columns) {
+  fraction = std::clamp(fraction, 0.0, 1.0);
+  char percent[8];
+  std::snprintf(percent, sizeof percent, "%3d%%", static_cast<int>(fraction * 100.0));
+  const std::string times = clock(elapsedSeconds) + " elapsed, " + eta(fraction, elapsedSeconds);
+  const std::string tail = std::string(percent) + "  " + times;
+  const int room = columns - 1 - static_cast<int>(label.size() + tail.size()) - 4;  // " [] "
+  const int bar = std::min(40, room);
+  std::string line = label + " ";
+  if (bar >= 10) {
+    const int filled = static_cast<int>(fraction * bar);
+    line += "[" + std::string(filled, '#') + std::string(bar - filled, ' ') + "] ";
+  }
+  line += tail;
+  if (columns < 2) return {};
+  if (static_cast<int>(line.size()) > columns - 1)
+    line.resize(static_cast<std::size_t>(columns - 1));
+  return line;
+}
+
+int terminalColumns() {
+  winsize size{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+  if (const char* columns = std::getenv("COLUMNS")) {
+    const int value = std::atoi(columns);
+    if (value > 0) return value;
+  }
+  return 80;
+}
 
 ProgressBar::ProgressBar(std::string label, bool enabled)
     : label_(std::move(label)), enabled_(enabled && ::isatty(STDERR_FILENO)) {}
@@ -19,10 +74,10 @@ void ProgressBar::update(double fraction) {
   const auto now = std::chrono::steady_clock::now();
   if (finished_ || (now - last_ < std::chrono::milliseconds(100) && fraction < 1.0)) return;
   last_ = now;
-  const int width = 40;
-  const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
-  std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(), std::string(filled, '#').c_str(),
-               std::string(width - filled, ' ').c_str(), static_cast<int>(fraction * 100.0));
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  // \033[K clears what a longer line, drawn before the terminal narrowed, left behind.
+  std::fprintf(stderr, "\r%s\033[K",
+               progressLine(label_, fraction, elapsed, terminalColumns()).c_str());
   std::fflush(stderr);
 }
 

@@ -7,8 +7,18 @@
 
 namespace covariant {
 
+// One progress line, at most `columns - 1` characters so that the terminal never wraps it:
+// "rendering [#####     ]  42%  0:12 elapsed, ETA 0:16". The bar shrinks first, then goes; what
+// still does not fit is cut off.
+std::string progressLine(const std::string& label, double fraction, double elapsedSeconds,
+                         int columns);
+
+// The width of the terminal on stderr (TIOCGWINSZ), else $COLUMNS, else 80.
+int terminalColumns();
+
 // A one-line progress bar on stderr, drawn only when stderr is a terminal and not --quiet.
-// update() may be called from any thread; it redraws at most every 100 ms.
+// update() may be called from any thread; it redraws at most every 100 ms, at the terminal's
+// width of that moment, clearing the rest of the line.
 class ProgressBar {
  public:
   ProgressBar(std::string label, bool enabled);
@@ -22,6 +32,7 @@ class ProgressBar {
   bool enabled_;
   bool finished_ = false;
   std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_{};
 };
 

@@ -41,3 +41,13 @@ if(COVARIANT_CLANG_FORMAT)
 else()
   message(WARNING "clang-format not found: the format check is not part of this build's tests")
 endif()
+
+# scripts/demo installs only what the command's build needs: none of the suite's packages.
+add_test(NAME scripts.install_deps_demo COMMAND bash -c "
+  set -e; cd '${PROJECT_SOURCE_DIR}'
+  grep -q 'install-deps --demo' scripts/demo
+  demo=$(scripts/install-deps --demo --list); all=$(scripts/install-deps --list)
+  for p in libgtest-dev libgmock-dev gnuplot-nox clang-format openimageio-tools; do
+    if grep -qx $p <<< \"$demo\"; then echo \"demo installs $p\"; exit 1; fi
+    grep -qx $p <<< \"$all\"; done
+  for p in $demo; do grep -qx $p <<< \"$all\"; done")

@@ -16,6 +16,7 @@ covariant_add_test(renderer_test
   render_settings_test.cpp
   shadow_terminator_test.cpp
   bench_harness_test.cpp
+  progress_line_test.cpp
   LIBS covariant_renderer covariant_app)
 
 # "A variant is one file and one line", tried: the registry compiled again beside a copy of the
