@@ -6,6 +6,7 @@ add_library(covariant_app STATIC
   render_limits.cpp
   run_stats.cpp
   validate_command.cpp
+  file_sha256.cpp
   command_render.cpp
   command_info.cpp
   resolution_option.cpp
@@ -24,9 +25,11 @@ add_library(covariant_app STATIC
   tile_exchange.cpp)
 target_include_directories(covariant_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(benchmark REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the scene in validate's reports
 target_link_libraries(covariant_app
   PUBLIC covariant_renderer CLI11::CLI11
-  PRIVATE benchmark::benchmark nlohmann_json::nlohmann_json TBB::tbb covariant_warnings)
+  PRIVATE benchmark::benchmark nlohmann_json::nlohmann_json TBB::tbb OpenSSL::Crypto
+  covariant_warnings)
 
 add_executable(covariant_cli main.cpp)
 set_target_properties(covariant_cli PROPERTIES OUTPUT_NAME covariant RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

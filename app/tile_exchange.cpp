@@ -233,8 +233,13 @@ void TileExchange::handleResult(int source, const std::string& bytes) {
   const std::lock_guard<std::mutex> lock(mutex_);
   const int pass = intAt(bytes, 0), tile = intAt(bytes, 4);
   if (!active_ || pass != pass_) return;  // stopping: the images are gone
-  if (tile < 0 || tile >= current_.grid.count() ||
-      bytes.size() != 8 + tileFloats(current_, tile) * sizeof(float)) {
+  const std::size_t floatBytes =
+      tile >= 0 && tile < current_.grid.count() ? tileFloats(current_, tile) * sizeof(float) : 0;
+  const TileGrid::Rect r =
+      tile >= 0 && tile < current_.grid.count() ? current_.grid.rect(tile) : TileGrid::Rect{};
+  const std::size_t recordBytes =
+      current_.records ? current_.records->rectBytes(r.x0, r.y0, r.x1, r.y1) : 0;
+  if (tile < 0 || tile >= current_.grid.count() || bytes.size() != 8 + floatBytes + recordBytes) {
     stop_ = true;
     if (!firstFailure_)
       firstFailure_ =
@@ -244,6 +249,9 @@ void TileExchange::handleResult(int source, const std::string& bytes) {
   eachTileRow(current_, tile, [&](float* pixels, std::size_t offset, std::size_t count) {
     std::memcpy(pixels, bytes.data() + 8 + offset * sizeof(float), count * sizeof(float));
   });
+  if (current_.records)
+    current_.records->unpackRect(r.x0, r.y0, r.x1, r.y1, bytes.data() + 8 + floatBytes,
+                                 recordBytes);
   ++completed_;
   if (current_.tileFinished) current_.tileFinished();
   changed_.notify_all();
@@ -323,6 +331,10 @@ std::string TileExchange::packTile(int index) const {
   eachTileRow(current_, index, [&](const float* pixels, std::size_t offset, std::size_t count) {
     std::memcpy(out.data() + header + offset * sizeof(float), pixels, count * sizeof(float));
   });
+  if (current_.records) {  // the tile's hit records follow its pixels
+    const TileGrid::Rect r = current_.grid.rect(index);
+    out += current_.records->packRect(r.x0, r.y0, r.x1, r.y1);
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 #include "cluster.h"
+#include "file_sha256.h"
 #include "render_limits.h"
 #include "report_output.h"
 #include "run_stats.h"
@@ -75,6 +76,8 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
                                         {options.gltfScene, &std::cerr});
   cluster.agree([&] { checkTargets(options, registry); }, true);
+  // Rank 0 read the file; the others have its bytes only.
+  const std::string sceneSha256 = cluster.root() ? fileSha256(options.scene) : std::string();
 
   ValidationSettings settings;
   settings.tolerance = options.tolerance;
@@ -90,6 +93,7 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   exchange.run([&] { report = validateShading(scene, registry, settings); });
   report.stats = exchange.combine(std::move(report.stats));
   if (!cluster.root()) return 0;
+  report.sceneSha256 = sceneSha256;
 
   if (!options.quiet)
     std::fprintf(out, "%s: %dx%d, %d spp, %zu variants, build %.3f s, render %.3f s%s\n",

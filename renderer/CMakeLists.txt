@@ -8,7 +8,7 @@ covariant_add_library(covariant_renderer renderer
   src/shading_context.cpp
   src/shading_registry.cpp
   src/validation.cpp
-  src/sample_witness.cpp
+  src/hit_records.cpp
   src/difference_heat_map.cpp
   src/shading_benchmark.cpp
   src/renderer.cpp

@@ -319,7 +319,8 @@ Renderer::Traced& Renderer::traced(bool flattened) {
   return *slot;
 }
 
-std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>& variants) {
+std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>& variants,
+                                    TraceHitRecords* records) {
   std::vector<std::string> channels = {"R", "G", "B", "A"};
   for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
   requireMemory(estimateImageBytes(width_, height_, channels.size(), variants.size()),
@@ -348,8 +349,14 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
       }
     if (selected.empty()) continue;
     Traced& t = traced(flattened);
+    HitRecords* hits = records ? &records->of(flattened) : nullptr;
+    if (hits) {
+      requireMemory(estimateHitRecordBytes(width_, height_, t.scene->lights.size()),
+                    "the hit records of every pixel");
+      *hits = HitRecords(width_, height_, settings_.spp, t.scene->lights.size());
+    }
     const auto traceStart = std::chrono::steady_clock::now();
-    trace(t, selected, targets, double(group) / groups, 1.0 / groups);
+    trace(t, selected, targets, hits, double(group) / groups, 1.0 / groups);
     renderSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - traceStart).count();
     ++group;
@@ -359,7 +366,8 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
 }
 
 void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& variants,
-                     std::vector<Image*>& images, double progressBase, double progressShare) {
+                     std::vector<Image*>& images, HitRecords* records, double progressBase,
+                     double progressShare) {
   const PinholeCamera camera(scene_.camera, width_, height_);
   const glm::mat4 clipFromWorld(camera.clipFromView() * camera.viewFromWorld());
   const ShadingContext context =
@@ -404,6 +412,10 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     ShadowRays shadows(embree, context, cache, shadow, settings_.smoothShadowStart);
     std::vector<glm::vec3> sum(variantCount * kPacket);
     int covered[kPacket];
+    // This packet's hit records, every sample of each pixel, kept until its pixels are done.
+    const std::size_t litWords = litWordsFor(context.lights.size());
+    std::vector<SampleHit> sampleHits(records ? std::size_t(kPacket) * spp : 0);
+    std::vector<std::uint64_t> sampleLit(sampleHits.size() * litWords);
     Ray rays[kPacket], centreRays[kPacket];
     Hit hits[kPacket], centreHits[kPacket];
     for (int j = y0; j < y1; ++j) {
@@ -423,6 +435,11 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
           traceRays(rays, hits, n);
           primary += static_cast<std::uint64_t>(n);
           for (int k = 0; k < n; ++k) {
+            const std::size_t sample = std::size_t(k) * spp + s;
+            if (records) {  // a miss: no hit, no lights
+              sampleHits[sample] = SampleHit{};
+              std::fill_n(sampleLit.data() + sample * litWords, litWords, 0);
+            }
             if (!hits[k].valid()) {
               for (std::size_t v = 0; v < variantCount; ++v) sum[v * kPacket + k] += background;
               continue;
@@ -436,6 +453,9 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
             shadows.reset(point, {hits[k].u, hits[k].v}, ngWorld, facing);
             for (std::size_t v = 0; v < variantCount; ++v)
               sum[v * kPacket + k] += shaders[v]->shade(point, shadows);
+            if (records)
+              sampleHits[sample] =
+                  recordSample(context, point, shadows, sampleLit.data() + sample * litWords);
           }
         }
         if (aovs) {
@@ -460,6 +480,9 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
           if (aovs)
             writeAovs(*t.scene, *t.transforms, centreRays[k], centreHits[k], aovs, images, i0 + k,
                       j);
+          if (records)
+            records->setPixel(i0 + k, j, sampleHits.data() + std::size_t(k) * spp,
+                              sampleLit.data() + std::size_t(k) * spp * litWords);
         }
       }
     }
@@ -474,7 +497,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
 
   tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
   if (TileSchedule* schedule = settings_.tiles) {
-    schedule->beginPass(TilePass{grid, images, tileFinished});
+    schedule->beginPass(TilePass{grid, images, tileFinished, records});
     struct EndPass {  // also when a worker throws: the schedule must let go of the images
       TileSchedule* schedule;
       ~EndPass() { schedule->endPass(); }

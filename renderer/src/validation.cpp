@@ -1,6 +1,6 @@
 #include <covariant/renderer/validation.h>
 
-#include <covariant/renderer/sample_witness.h>
+#include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/versions.h>
 #include <covariant/scenes/input_error.h>
 
@@ -170,17 +170,12 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
   std::vector<const ShadingVariantInfo*> variants;
   for (const ShadingVariantInfo& info : registry.all()) variants.push_back(&info);
   const std::size_t variantCount = variants.size();
-  // One witness per trace, shaded from the same hits as the variants of that trace.
-  const ShadingVariantInfo witnesses[2] = {sampleWitness(false), sampleWitness(true)};
-  std::size_t witnessIndex[2] = {0, 0};
-  for (const bool flattened : {false, true}) {
-    if (std::none_of(
-            variants.begin(), variants.begin() + static_cast<std::ptrdiff_t>(variantCount),
-            [&](const ShadingVariantInfo* v) { return v->tracesFlattenedScene == flattened; }))
-      continue;
-    witnessIndex[flattened] = variants.size();
-    variants.push_back(&witnesses[flattened]);
-  }
+  // Hit records only when some variant traces other geometry than the reference: the tie rule
+  // compares the two traces sample by sample.
+  const bool twoTraces =
+      std::any_of(variants.begin(), variants.end(), [&](const ShadingVariantInfo* v) {
+        return v->tracesFlattenedScene != reference->tracesFlattenedScene;
+      });
   RenderSettings render = settings.render;
   render.aovs = 0;
   Renderer renderer(scene, render);
@@ -189,7 +184,8 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
   report.scene = scene.path;
   report.reference = reference->name;
   report.transforms = describeScene(scene);
-  std::vector<Image> images = renderer.render(variants);
+  TraceHitRecords records;
+  std::vector<Image> images = renderer.render(variants, twoTraces ? &records : nullptr);
   report.stats = renderer.stats();
   report.width = report.stats.width;
   report.height = report.stats.height;
@@ -214,9 +210,10 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
     // Only a variant that traced other geometry can see another surface through a pixel.
     std::vector<std::uint8_t> ties;
     if (info.tracesFlattenedScene != reference->tracesFlattenedScene)
-      ties = geometricTies(images[witnessIndex[reference->tracesFlattenedScene]],
-                           images[witnessIndex[info.tracesFlattenedScene]]);
+      ties = geometricTies(records.of(reference->tracesFlattenedScene),
+                           records.of(info.tracesFlattenedScene));
     VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties);
+    c.ties = std::move(ties);
     c.name = info.name;
     c.expectedEqual = info.agreement == Agreement::kAlways || allSimilarity;
     judge(c, info, report.transforms, reference->name);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "cli_runner.h"
 
@@ -28,6 +29,17 @@ std::vector<fs::path> exampleScenes() {
     if (entry.path().extension() == ".json") scenes.push_back(entry.path());
   std::sort(scenes.begin(), scenes.end());
   return scenes;
+}
+
+// What coreutils' sha256sum prints for the file: 64 hex digits.
+std::string sha256sum(const fs::path& file) {
+  const std::string command = "sha256sum '" + file.string() + "'";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  char digest[65] = {};
+  if (!pipe) return "";
+  const std::size_t read = std::fread(digest, 1, 64, pipe);
+  pclose(pipe);
+  return std::string(digest, read);
 }
 
 fs::path scenePath(const char* name) {
@@ -104,6 +116,8 @@ TEST(ValidateCli, JsonInsideANewOutDirIsWritten) {
   EXPECT_TRUE(fs::is_regular_file(dir / "world.png"));
   const nlohmann::json report = nlohmann::json::parse(testing::slurp(dir / "report.json"));
   EXPECT_EQ(report.at("scene").get<std::string>(), scenePath("rigid.json").string());
+  // The digest coreutils computes of the same bytes.
+  EXPECT_EQ(report.at("scene_sha256").get<std::string>(), sha256sum(scenePath("rigid.json")));
 
   // Anywhere else inside a missing folder is still refused before rendering.
   const auto bad =

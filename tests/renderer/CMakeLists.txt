@@ -12,6 +12,7 @@ covariant_add_test(renderer_test
   shading_variants_test.cpp
   ellipsoid_normal_test.cpp
   validation_test.cpp
+  hit_records_test.cpp
   shading_benchmark_test.cpp
   render_settings_test.cpp
   shadow_terminator_test.cpp

@@ -3,7 +3,6 @@
 
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
-#include <covariant/renderer/sample_witness.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/scenes/input_error.h>
 #include "validate_command.h"
@@ -217,30 +216,6 @@ TEST(CompareImages, NonFiniteVariantPixelsFail) {
   const VariantComparison c = compareImages(a, b, 1e-4);
   EXPECT_GE(c.pixelsOverTolerance, 1u);
   EXPECT_TRUE(std::isinf(c.maxAbsError));
-}
-
-TEST(GeometricTies, DifferentSurfacesLightsOrGrazingHitsAreTies) {
-  Image a = constant(4, 1, 0.f), b = a;
-  for (Image* image : {&a, &b}) {
-    image->at(0, 0)[0] = 1025.f;  // the same triangle and instance in both
-    image->at(1, 0)[1] = 3.f;     // lights 0 and 1 lit in both
-  }
-  b.at(2, 0)[0] = 2049.f;  // another triangle
-  a.at(3, 0)[2] = 0.25f;   // a grazing sample in one trace only
-  const std::vector<std::uint8_t> ties = geometricTies(a, b);
-  EXPECT_EQ(ties, (std::vector<std::uint8_t>{0, 0, 1, 1}));
-}
-
-TEST(GeometricTies, WitnessesOfTheSameTraceAgreeEverywhere) {
-  // Two witnesses shaded from the same hits are bit-identical: only grazing hits could make the
-  // tie rule fire for a variant that shares world's trace, and validation never applies it there.
-  const Scene scene = everyTransformClass();
-  Renderer renderer(scene, {});
-  ShadingVariantInfo twin = sampleWitness(false);
-  twin.name = "twin";
-  const ShadingVariantInfo witness = sampleWitness(false);
-  const std::vector<Image> images = renderer.render({&witness, &twin});
-  EXPECT_EQ(images[0].pixels, images[1].pixels);
 }
 
 TEST(ValidationJson, HasTheSpecFields) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <covariant/renderer/embree_scene.h>
+#include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_variant.h>
@@ -144,7 +145,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  std::vector<Image> render(const std::vector<const ShadingVariantInfo*>& variants);
+  // With `records`, each trace made also records every sample's hit (hit_records.h); under a
+  // TileSchedule the records travel with the tiles (TilePass::records).
+  std::vector<Image> render(const std::vector<const ShadingVariantInfo*>& variants,
+                            TraceHitRecords* records = nullptr);
   Image render(const ShadingVariantInfo& variant) { return std::move(render({&variant}).front()); }
 
   const RenderStats& stats() const { return stats_; }
@@ -157,7 +161,8 @@ class Renderer {
   struct Traced;  // an Embree scene with its Scene and per-instance transforms
   Traced& traced(bool flattened);
   void trace(Traced& traced, const std::vector<const ShadingVariantInfo*>& variants,
-             std::vector<Image*>& images, double progressBase, double progressShare);
+             std::vector<Image*>& images, HitRecords* records, double progressBase,
+             double progressShare);
 
   void prepare();  // what both constructors do once the scene is in place
 

@@ -4,6 +4,7 @@
 // tile itself; a distributed run (docs/distributed.md) hands tiles out from rank 0 and sends
 // each finished tile back to it.
 
+#include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/image.h>
 
 #include <functional>
@@ -31,6 +32,7 @@ struct TilePass {
   TileGrid grid;
   std::vector<Image*> images;          // what the pass writes, in the same order on every process
   std::function<void()> tileFinished;  // counts one tile towards the progress; thread-safe
+  HitRecords* records = nullptr;       // the pass's hit records, when asked for: sent with the tile
 };
 
 class TileSchedule {

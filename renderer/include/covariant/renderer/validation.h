@@ -52,9 +52,10 @@ struct VariantComparison {
   std::uint64_t pixelsOverTolerance = 0;
   // Pixels left out of the comparison because the variant traced other geometry (the baked
   // scene) and some sample of the pixel saw another instance, or another set of lights, than the
-  // reference's sample did (sample_witness.h): a tie between two surfaces, or a shadow edge,
+  // reference's sample did (hit_records.h): a tie between two surfaces, or a shadow edge,
   // decided by float rounding in the two traces, not a shading error.
   std::uint64_t geometricTies = 0;
+  std::vector<std::uint8_t> ties;  // per pixel, 1 for a tie; empty when it shares the trace
   VariantStatus status = VariantStatus::kPass;
   std::string reason;  // one sentence: why the status, in the scene's terms
 };
@@ -76,13 +77,13 @@ struct ValidationReport {
 };
 
 // Compares the RGB channels of `variant` to `reference` with ImageBufAlgo::compare, leaving out
-// the pixels flagged in `ties` (geometricTies of sample_witness.h; empty: none).
+// the pixels flagged in `ties` (geometricTies of hit_records.h; empty: none).
 VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
                                 const std::vector<std::uint8_t>& ties = {});
 
 // Renders every variant of `registry` in one Renderer::render call (one trace shared by all
 // variants over the instanced scene, one over the same samples for those that trace the baked
-// scene, each with a sample witness) and compares each to the reference. Variants with
+// scene, both recording every sample's hit) and compares each to the reference. Variants with
 // Agreement::kSimilarityOnly are expected equal only when every instance is a similarity.
 ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
                                  const ValidationSettings& settings);
