@@ -7,6 +7,8 @@ add_library(covariant_app STATIC
   run_stats.cpp
   validate_command.cpp
   file_sha256.cpp
+  report_images.cpp
+  validation_page.cpp
   command_render.cpp
   command_info.cpp
   resolution_option.cpp

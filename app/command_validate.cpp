@@ -48,6 +48,9 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
   addGltfSceneOption(*command, v.gltfScene);
   command->add_option("--json", v.json,
                       "Write the comparison report as JSON to this file (- for stdout)");
+  command->add_option("--report", v.report,
+                      "Write a self-contained HTML page (images included) of the comparison to "
+                      "this file");
   command->add_option("--out-dir", v.outDir,
                       "Write each variant's image (NAME.png) and a heat map of its difference to "
                       "world (NAME-diff.png) into this folder");

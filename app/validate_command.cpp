@@ -1,5 +1,6 @@
 #include "validate_command.h"
 
+#include <covariant/renderer/culling.h>
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
@@ -14,8 +15,10 @@
 #include "report_output.h"
 #include "run_stats.h"
 #include "tile_exchange.h"
+#include "validation_page.h"
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -32,21 +35,23 @@ std::string heatMapPath(const std::string& folder, const std::string& name) {
   return (fs::path(folder) / (name + "-diff.png")).string();
 }
 
-// True when --json names a file directly inside an --out-dir that does not exist yet: the
-// folder is created before the report is written, so the report cannot be checked on its own.
-bool jsonInNewOutDir(const ValidateOptions& options) {
-  if (options.json.empty() || options.outDir.empty()) return false;
+// True when `file` (--json, --report) lies directly inside an --out-dir that does not exist yet:
+// the folder is created before the reports are written, so the file cannot be checked on its own.
+bool inNewOutDir(const ValidateOptions& options, const std::string& file) {
+  if (file.empty() || options.outDir.empty()) return false;
   std::error_code ec;
   if (fs::exists(options.outDir, ec)) return false;
   const fs::path folder = fs::weakly_canonical(fs::absolute(options.outDir), ec);
-  const fs::path parent = fs::weakly_canonical(fs::absolute(options.json).parent_path(), ec);
+  const fs::path parent = fs::weakly_canonical(fs::absolute(file).parent_path(), ec);
   return !ec && folder == parent;
 }
 
 // Every file the command will write, checked before any rendering. The output folder may be
 // new (it is created after rendering), but then its parent must be a writable folder.
 void checkTargets(const ValidateOptions& options, const ShadingRegistry& registry) {
-  if (!jsonInNewOutDir(options)) checkReportTarget(options.json);
+  if (!inNewOutDir(options, options.json)) checkReportTarget(options.json);
+  if (!options.report.empty() && !inNewOutDir(options, options.report))
+    checkWritableTarget(options.report, true);
   if (options.outDir.empty()) return;
   std::error_code ec;
   if (!fs::exists(options.outDir, ec)) {
@@ -59,6 +64,47 @@ void checkTargets(const ValidateOptions& options, const ShadingRegistry& registr
     checkOutputPath(imagePath(options.outDir, info.name));
     checkWritableTarget(heatMapPath(options.outDir, info.name));
   }
+}
+
+ValidationSettings settingsOf(const ValidateOptions& options) {
+  ValidationSettings settings;
+  settings.tolerance = options.tolerance;
+  settings.render.spp = options.spp;
+  settings.render.threads = options.threads;
+  settings.render.width = options.width;
+  settings.render.height = options.height;
+  settings.render.progress = options.progress;
+  settings.render.cancel = options.cancel;
+  return settings;
+}
+
+// "2026-12-18 11:30:00 UTC": when the report was made.
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  return text;
+}
+
+void writeHtmlReport(const ValidateOptions& options, const ValidationReport& report,
+                     const Scene& scene, const ShadingRegistry& registry) {
+  const CullReport culling = classifyBackFaces(scene, cullCameraOf(scene.camera));
+  const ValidationPage page{&report, &scene, &registry, &culling, utcNow()};
+  writeFileAtomically(options.report, validationPageHtml(page));
+}
+
+void writeImages(const ValidateOptions& options, const ValidationReport& report) {
+  std::size_t reference = 0;
+  for (std::size_t v = 0; v < report.images.size(); ++v) {
+    writeImage(report.images[v], imagePath(options.outDir, report.imageNames[v]));
+    if (report.imageNames[v] == report.reference) reference = v;
+  }
+  for (std::size_t v = 0; v < report.images.size(); ++v)
+    if (v != reference)
+      writeDifferenceHeatMap(report.images[reference], report.images[v], report.tolerance,
+                             heatMapPath(options.outDir, report.imageNames[v]));
 }
 
 }  // namespace
@@ -79,14 +125,7 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   // Rank 0 read the file; the others have its bytes only.
   const std::string sceneSha256 = cluster.root() ? fileSha256(options.scene) : std::string();
 
-  ValidationSettings settings;
-  settings.tolerance = options.tolerance;
-  settings.render.spp = options.spp;
-  settings.render.threads = options.threads;
-  settings.render.width = options.width;
-  settings.render.height = options.height;
-  settings.render.progress = options.progress;
-  settings.render.cancel = options.cancel;
+  ValidationSettings settings = settingsOf(options);
   TileExchange exchange(cluster);
   exchange.prepare(settings.render);
   ValidationReport report;
@@ -105,17 +144,8 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
 
   if (!options.outDir.empty()) fs::create_directories(options.outDir);
   writeReport(options.json, validationJson(report));
-  if (!options.outDir.empty()) {
-    std::size_t reference = 0;
-    for (std::size_t v = 0; v < report.images.size(); ++v) {
-      writeImage(report.images[v], imagePath(options.outDir, report.imageNames[v]));
-      if (report.imageNames[v] == report.reference) reference = v;
-    }
-    for (std::size_t v = 0; v < report.images.size(); ++v)
-      if (v != reference)
-        writeDifferenceHeatMap(report.images[reference], report.images[v], report.tolerance,
-                               heatMapPath(options.outDir, report.imageNames[v]));
-  }
+  if (!options.report.empty()) writeHtmlReport(options, report, scene, registry);
+  if (!options.outDir.empty()) writeImages(options, report);
   return report.pass ? 0 : 1;
 }
 

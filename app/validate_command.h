@@ -14,6 +14,7 @@ struct ValidateOptions {
   int gltfScene = -1;      // a glTF file's scene; -1: its default
   std::string json;        // empty: no JSON report
   std::string outDir;      // empty: no images
+  std::string report;      // empty: no HTML report
   double tolerance = 0.0;  // 0: kDefaultRelativeTolerance times the image range
   int spp = 1;
   int threads = 0;
@@ -26,9 +27,10 @@ struct ValidateOptions {
 
 // `covariant validate`: checks every output target first, renders the scene with every variant
 // of `registry` and compares each to `world` (validation.h), prints the table to `out`, writes the
-// JSON report and, with an output folder, each variant's image as <name>.png and a heat map of its
-// difference to world as <name>-diff.png. Returns 0 when every variant expected equal agrees and 1
-// when one differs (the outputs are written either way); user errors are InputError.
+// JSON report and the HTML page (validation_page.h) and, with an output folder, each variant's
+// image as <name>.png and a heat map of its difference to world as <name>-diff.png. Returns 0 when
+// every variant expected equal agrees and 1 when one differs (the outputs are written either way);
+// user errors are InputError.
 int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& registry,
                        std::FILE* out);
 

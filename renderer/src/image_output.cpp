@@ -4,12 +4,14 @@
 #include <covariant/renderer/tone_mapping.h>
 #include <covariant/scenes/input_error.h>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 namespace covariant {
 
@@ -40,6 +42,14 @@ void mapColours(std::vector<float>& data, int channels, const DisplayMapping& ma
     if (toneMap) colour = applyToneMap(*toneMap, colour);
     std::copy_n(&colour.x, 3, &data[p]);
   }
+}
+
+// The first `channels` channels of every pixel.
+std::vector<float> firstChannels(const Image& image, int channels) {
+  std::vector<float> data(static_cast<std::size_t>(image.width) * image.height * channels);
+  for (std::size_t p = 0, n = static_cast<std::size_t>(image.width) * image.height; p < n; ++p)
+    std::copy_n(&image.pixels[p * image.channelCount()], channels, &data[p * channels]);
+  return data;
 }
 
 }  // namespace
@@ -96,9 +106,7 @@ void writeImage(const Image& image, const std::string& path, const DisplayMappin
   if (!display) spec.attribute("compression", "zip");
   if (display && alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
 
-  std::vector<float> data(static_cast<std::size_t>(image.width) * image.height * channels);
-  for (std::size_t p = 0, n = static_cast<std::size_t>(image.width) * image.height; p < n; ++p)
-    std::copy_n(&image.pixels[p * image.channelCount()], channels, &data[p * channels]);
+  std::vector<float> data = firstChannels(image, channels);
   if (display && alpha) unassociateAlpha(data, channels);
   if (!mapping.displayReferred)
     mapColours(data, channels, mapping,
@@ -119,6 +127,30 @@ void writeImage(const Image& image, const std::string& path, const DisplayMappin
     throw std::runtime_error(path + ": writing failed: " + message);
   }
   commitTemporary(temporary, path);
+}
+
+Image displayImage(const Image& linear) {
+  Image display(linear.width, linear.height, {"R", "G", "B"});
+  display.pixels = firstChannels(linear, 3);
+  const DisplayMapping mapping;
+  mapColours(display.pixels, 3, mapping, mapping.toneMap.value_or(ToneMap::kPbrNeutral));
+  std::transform(display.pixels.begin(), display.pixels.end(), display.pixels.begin(), srgbEncode);
+  return display;
+}
+
+std::vector<unsigned char> encodePng(const Image& image, bool linear) {
+  if (image.channelCount() < 3) throw std::invalid_argument("encodePng: fewer than 3 channels");
+  const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  const std::vector<float> data = linear ? displayImage(image).pixels : firstChannels(image, 3);
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto output = OIIO::ImageOutput::create("png");
+  bool ok = output && output->set_ioproxy(&memory) && output->open("memory.png", spec) &&
+            output->write_image(OIIO::TypeDesc::FLOAT, data.data()) && output->close();
+  if (!ok)
+    throw std::runtime_error("encoding a PNG in memory failed: " +
+                             (output ? output->geterror() : OIIO::geterror()));
+  return bytes;
 }
 
 Image readImage(const std::string& path) {

@@ -29,3 +29,7 @@ covariant_add_test(distributed_test distributed_test.cpp LIBS covariant_renderer
 target_compile_definitions(distributed_test PRIVATE COVARIANT_CLI="$<TARGET_FILE:covariant_cli>"
   COVARIANT_MPIEXEC="${MPIEXEC_EXECUTABLE}" COVARIANT_VERSION="${PROJECT_VERSION}")
 add_dependencies(distributed_test covariant_cli covariant_mpi)
+# validate --report opened in headless Chromium (skipped when chromium is missing).
+covariant_add_test(report_browser_test report_browser_test.cpp LIBS covariant_renderer)
+target_compile_definitions(report_browser_test PRIVATE COVARIANT_CLI="$<TARGET_FILE:covariant_cli>")
+add_dependencies(report_browser_test covariant_cli)

@@ -35,7 +35,8 @@ struct Case {
   std::vector<std::string> args;
   int exit = -1;
   std::string stderrPattern, stdoutPattern;
-  std::string output;  // default: out.png for render, out.json for validate, cull and bench
+  std::string output;      // default: out.png for render, out.json for validate, cull and bench
+  std::string outputFlag;  // the option the output goes to; default -o for render, else --json
   std::vector<std::vector<std::string>> prepare;
   std::vector<std::string> generate;
 };
@@ -76,6 +77,8 @@ Case readCase(const std::string& name) {
       c.args = splitBlanks(value);
     else if (key == "output")
       c.output = value;
+    else if (key == "output-flag")
+      c.outputFlag = value;
     else if (key == "prepare")
       c.prepare.push_back(splitBlanks(value));
     else if (key == "generate")
@@ -87,6 +90,7 @@ Case readCase(const std::string& name) {
   if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
     ADD_FAILURE() << name << ".case: unknown command '" << c.command << "'";
   if (c.output.empty()) c.output = c.command == "render" ? "out.png" : "out.json";
+  if (c.outputFlag.empty()) c.outputFlag = c.command == "render" ? "-o" : "--json";
   if (c.exit < 0) ADD_FAILURE() << name << ".case: no exit code";
   if (c.exit != 0 && c.stderrPattern.empty()) ADD_FAILURE() << name << ".case: no stderr pattern";
   return c;
@@ -305,8 +309,8 @@ TEST_P(HostileInput, Case) {
       fs::permissions(output.parent_path(), mode);
     }
     std::string command = c.command + " " + shellQuoted((folder / c.scene).string());
-    if (c.command == "render") command += " -o " + shellQuoted(output.string());
-    if (writesJson) command += " --json " + shellQuoted(output.string());
+    if (c.command == "render" || writesJson)
+      command += " " + c.outputFlag + " " + shellQuoted(output.string());
     for (const std::string& a : c.args) command += " " + shellQuoted(a);
     const Snapshot before = snapshot(out);
     const CliResult r = runCli(command, capture, runner);

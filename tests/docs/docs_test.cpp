@@ -57,10 +57,10 @@ INSTANTIATE_TEST_SUITE_P(Docs, JsonBlock,
                          blockName);
 
 // The files a command line says it writes: the word after -o, --output, --json, --stats,
-// --out-dir or --plot, unless it is "-" (stdout).
+// --out-dir, --plot or --report, unless it is "-" (stdout).
 std::vector<std::string> namedOutputs(const std::string& script) {
-  static const std::set<std::string> kOutputOptions = {"-o",      "--output",  "--json",
-                                                       "--stats", "--out-dir", "--plot"};
+  static const std::set<std::string> kOutputOptions = {
+      "-o", "--output", "--json", "--stats", "--out-dir", "--plot", "--report"};
   std::vector<std::string> outputs;
   std::istringstream words(script);
   std::string previous, word;

@@ -17,4 +17,12 @@ inline constexpr double kHeatMapDecadesAbove = 3.0;
 void writeDifferenceHeatMap(const Image& reference, const Image& variant, double tolerance,
                             const std::string& path);
 
+// The same heat map as display values R, G, B plus A: 1 where the difference reaches the scale
+// (above tolerance * 10^-3, or NaN), 0 where it is below and the map is black, so that a caller
+// can draw it over something else.
+Image differenceHeatMap(const Image& reference, const Image& variant, double tolerance);
+
+// The scale itself, left (tolerance * 10^-3) to right (tolerance * 10^3): display R, G, B.
+Image heatMapColourBar(int width, int height);
+
 }  // namespace covariant

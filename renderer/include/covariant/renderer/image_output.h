@@ -3,6 +3,7 @@
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/tone_mapping.h>
 #include <string>
+#include <vector>
 
 namespace covariant {
 
@@ -33,6 +34,14 @@ bool isDisplayFormat(const std::string& path);
 // never leaves a partial file nor touches an existing one. Throws InputError / std::runtime_error.
 // `mapping` applies to R, G, B only; AOV channels are written as they are.
 void writeImage(const Image& image, const std::string& path, const DisplayMapping& mapping = {});
+
+// R, G, B of a linear image as display values, what writeImage stores in an 8-bit output such as
+// PNG by default: tone mapped with PBR Neutral and sRGB-encoded.
+Image displayImage(const Image& linear);
+
+// The bytes of an 8-bit RGB PNG of the image's first three channels, made in memory (for data
+// URIs): `linear` values are mapped as displayImage does, others are display values already.
+std::vector<unsigned char> encodePng(const Image& image, bool linear);
 
 // Reads an image (tests and tools); channels named as in the file.
 Image readImage(const std::string& path);
