@@ -86,12 +86,15 @@ std::string sceneName(const ValidationReport& report) {
                               : std::filesystem::path(report.scene).filename().string();
 }
 
+// The instance's pointer in its file; "#index" for scenes built in code.
+std::string instanceWhere(const Scene& scene, std::size_t index) {
+  const std::string pointer = scene.pointerOf(index);
+  return pointer.empty() ? "#" + std::to_string(index) : pointer;
+}
+
 std::string instanceName(const Scene& scene, std::size_t index) {
   const Instance& instance = scene.instances[index];
-  const std::string& mesh = scene.prototypes[instance.prototype].name;
-  const std::string where =
-      instance.pointer.empty() ? "#" + std::to_string(index) : instance.pointer;
-  return where + " (" + mesh + ")";
+  return instanceWhere(scene, index) + " (" + scene.prototypes[instance.prototype].name + ")";
 }
 
 std::vector<std::size_t> anisotropicInstances(const Scene& scene) {
@@ -307,7 +310,7 @@ std::string instanceRow(const Scene& scene, std::size_t i, bool highlight) {
   const Instance& instance = scene.instances[i];
   const TransformClass c = classify(instance.worldFromObject.A);
   return std::string(highlight ? "<tr class=\"differs\">" : "<tr>") +
-         cell(escaped(instance.pointer.empty() ? "#" + std::to_string(i) : instance.pointer)) +
+         cell(escaped(instanceWhere(scene, i))) +
          cell(escaped(scene.prototypes[instance.prototype].name)) +
          cell(std::string(toString(c.metric))) + cell(c.mirror ? "yes" : "no") +
          cell(number(conditionNumber(instance.worldFromObject.A), "%.4g"), true) + "</tr>\n";
