@@ -163,8 +163,8 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
               {"hit_transform"}, {spread});
   const Spread smooth = benchSmoothShadowStart(grid, transforms, instance, options.quick);
   if (options.print)
-    printRows(options.out, "smooth_shadow_start", "ns per shaded point, the terminator fix's extra work",
-              {"smooth_start"}, {smooth});
+    printRows(options.out, "smooth_shadow_start",
+              "ns per shaded point, the terminator fix's extra work", {"smooth_start"}, {smooth});
   return {{"ns_per_hit", spread.median},
           {"spread", toJson(spread)},
           {"smooth_shadow_start_ns", smooth.median},
