@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-namespace covariant::testing {
+namespace covariant::test {
 
 // A fresh folder per test, removed afterwards.
 struct ScratchFolder {
@@ -28,4 +28,4 @@ struct ScratchFolder {
   }
 };
 
-}  // namespace covariant::testing
+}  // namespace covariant::test

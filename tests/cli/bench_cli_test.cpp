@@ -24,11 +24,11 @@ std::vector<std::string> noisySpreads(const nlohmann::json& report) {
 
 // The JSON on stdout (`--json -`), the tables on stderr, the plot only where --plot says.
 TEST(BenchCli, QuickRunWritesEverySection) {
-  testing::ScratchFolder scratch("bench_cli");
+  test::ScratchFolder scratch("bench_cli");
   const fs::path plot = scratch.path / "plots" / "scaling.png";
   fs::create_directories(plot.parent_path());
-  const auto r = testing::runCli("bench --quick --json - --plot '" + plot.string() + "'",
-                                 scratch.path, "cd '" + scratch.path.string() + "' &&");
+  const auto r = test::runCli("bench --quick --json - --plot '" + plot.string() + "'", scratch.path,
+                              "cd '" + scratch.path.string() + "' &&");
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(nlohmann::json::accept(r.out)) << "stdout holds the JSON alone:\n" << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -85,15 +85,15 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   EXPECT_FALSE(fs::exists(scratch.path / "bench-scaling.png")) << "no plot unless asked";
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     ASSERT_TRUE(fs::exists(plot));
-    EXPECT_EQ(testing::slurp(plot).substr(1, 3), "PNG");
+    EXPECT_EQ(test::slurp(plot).substr(1, 3), "PNG");
   } else {
     EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos);
   }
 }
 
 TEST(BenchCli, UnwritableReportFailsBeforeMeasuring) {
-  testing::ScratchFolder scratch("bench_cli_bad");
-  const auto r = testing::runCli(
+  test::ScratchFolder scratch("bench_cli_bad");
+  const auto r = test::runCli(
       "bench --quick --json '" + (scratch.path / "no" / "b.json").string() + "'", scratch.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out.find("normal_matrix"), std::string::npos) << "nothing was measured";

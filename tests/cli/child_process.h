@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace covariant::testing {
+namespace covariant::test {
 
 // A field of /proc/PID/status, e.g. "SigCgt" (caught signals, hex mask).
 inline std::string statusField(pid_t pid, const std::string& key) {
@@ -88,4 +88,4 @@ inline std::vector<std::string> folderListing(const std::filesystem::path& folde
   return names;
 }
 
-}  // namespace covariant::testing
+}  // namespace covariant::test

@@ -12,7 +12,7 @@
 
 #include "scratch_folder.h"
 
-namespace covariant::testing {
+namespace covariant::test {
 
 struct CliResult {
   int code = -1;
@@ -42,4 +42,4 @@ inline CliResult runCli(const std::string& args, const std::filesystem::path& sc
   return result;
 }
 
-}  // namespace covariant::testing
+}  // namespace covariant::test

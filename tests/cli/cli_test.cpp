@@ -20,8 +20,8 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::runCli;
+using test::ScratchFolder;
 
 const char* kMinimalScene = R"({
   "camera": {"eye": [0, 1, -5], "look_at": [0, 0, 0], "resolution": [32, 24]},
@@ -77,7 +77,7 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
   for (const char* c : {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "Ng.X", "Ng.Y", "Ng.Z", "Z", "P.X",
                         "P.Y", "P.Z", "instance"})
     EXPECT_GE(image.channelIndex(c), 0) << c;
-  const auto j = nlohmann::json::parse(testing::slurp(stats));
+  const auto j = nlohmann::json::parse(test::slurp(stats));
   for (const char* key : {"width", "height", "spp", "rays_primary", "rays_shadow", "build_seconds",
                           "render_seconds", "mrays_per_second", "instances", "prototypes",
                           "triangles_unique", "triangles_instanced", "peak_rss_bytes"})
@@ -331,7 +331,7 @@ TEST(Cli, BadInputExitsTwoAndLeavesNoFile) {
       EXPECT_TRUE(std::regex_search(r.err, c.message)) << r.err;
     }
     EXPECT_FALSE(fs::exists(fresh));
-    EXPECT_EQ(testing::slurp(keep), "precious bytes");
+    EXPECT_EQ(test::slurp(keep), "precious bytes");
   }
   // Nothing else appeared in the folder: no temporaries.
   std::vector<std::string> left;
@@ -378,13 +378,13 @@ TEST(Cli, OutputsThatAreNotRegularFiles) {
              scratch.path);
   EXPECT_EQ(linked.code, 0) << linked.err;
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(scratch.path / "stats.json")));
-  const auto stats = nlohmann::json::parse(testing::slurp(scratch.path / "real" / "stats.json"));
+  const auto stats = nlohmann::json::parse(test::slurp(scratch.path / "real" / "stats.json"));
   EXPECT_EQ(stats.at("width").get<int>(), 32);
 
   // `--stats` into a pipe that a reader drains: the JSON arrives whole, the pipe stays a pipe.
   const fs::path statsPipe = scratch.path / "stats.pipe";
   ASSERT_EQ(::mkfifo(statsPipe.c_str(), 0600), 0);
-  auto reader = std::async(std::launch::async, [&] { return testing::slurp(statsPipe); });
+  auto reader = std::async(std::launch::async, [&] { return test::slurp(statsPipe); });
   const auto piped =
       runCli("render '" + scene.string() + "' -o '" + (scratch.path / "y.png").string() +
                  "' --quiet --stats '" + statsPipe.string() + "'",

@@ -11,8 +11,8 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::runCli;
+using test::ScratchFolder;
 
 const char* kClosedScene = R"({
   "camera": {"eye": [1, 2, -6], "look_at": [0, 0, 0], "resolution": [48, 36]},
@@ -38,7 +38,7 @@ TEST(CullCli, ShowcaseWritesTheSpecJson) {
              scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("disagreements"), std::string::npos) << r.out;
-  const auto j = nlohmann::json::parse(testing::slurp(json));
+  const auto j = nlohmann::json::parse(test::slurp(json));
   for (const char* key : {"triangles", "spaces", "disagreements"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j.contains("ties"));

@@ -19,11 +19,11 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ChildGuard;
-using testing::CliResult;
-using testing::folderListing;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::ChildGuard;
+using test::CliResult;
+using test::folderListing;
+using test::runCli;
+using test::ScratchFolder;
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kAddressSanitizer = true;
@@ -125,7 +125,7 @@ TEST_F(Distributed, RenderIsTheSameAsOneProcess) {
         run(ranks, "render " + quoted(scene) + " --spp 16 --quiet -o " + quoted(distributed),
             scratch.path);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(testing::slurp(distributed), testing::slurp(single)) << ranks << " ranks";
+    EXPECT_EQ(test::slurp(distributed), test::slurp(single)) << ranks << " ranks";
   }
 }
 
@@ -158,10 +158,10 @@ TEST_F(Distributed, ValidateIsTheSameAsOneProcess) {
       const fs::path folder = validate(ranks, threads);
       ASSERT_EQ(folderListing(folder), files);
       for (const std::string& file : files)
-        EXPECT_EQ(testing::slurp(folder / file), testing::slurp(single / file)) << file;
+        EXPECT_EQ(test::slurp(folder / file), test::slurp(single / file)) << file;
       auto report = [&](int r) {
         auto j = nlohmann::json::parse(
-            testing::slurp(scratch.path / ("ranks" + std::to_string(r) + ".json")));
+            test::slurp(scratch.path / ("ranks" + std::to_string(r) + ".json")));
         j.erase("threads");  // the threads of one rank
         return j;
       };
@@ -194,7 +194,7 @@ TEST_F(Distributed, RankNeedsNoFiles) {
       both, scratch.path,
       mpirun(1) + " " + in(files) + " '" + COVARIANT_CLI + "' " + both + " : -n 1 " + in(empty));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(testing::slurp(scratch.path / "two.png"), testing::slurp(scratch.path / "single.png"));
+  EXPECT_EQ(test::slurp(scratch.path / "two.png"), test::slurp(scratch.path / "single.png"));
   EXPECT_TRUE(folderListing(empty).empty());
 }
 
@@ -212,8 +212,8 @@ TEST_F(Distributed, StatsCountEveryRank) {
   const CliResult r = run(
       3, "render " + quoted(scene) + common + quoted(scratch.path / "three.json"), scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto one = nlohmann::json::parse(testing::slurp(scratch.path / "one.json"));
-  const auto three = nlohmann::json::parse(testing::slurp(scratch.path / "three.json"));
+  const auto one = nlohmann::json::parse(test::slurp(scratch.path / "one.json"));
+  const auto three = nlohmann::json::parse(test::slurp(scratch.path / "three.json"));
   EXPECT_FALSE(one.contains("ranks"));
   EXPECT_EQ(three["rays_primary"], one["rays_primary"]);
   EXPECT_EQ(three["rays_shadow"], one["rays_shadow"]);
@@ -282,10 +282,10 @@ pid_t rankPid(pid_t mpirun, int rank) {
   for (const auto& entry : fs::directory_iterator("/proc")) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string ppid = testing::statusField(std::stoi(name), "PPid");
+    std::string ppid = test::statusField(std::stoi(name), "PPid");
     ppid.erase(0, ppid.find_first_not_of(" \t"));
     if (ppid != parent) continue;
-    const std::string environment = '\0' + testing::slurp(entry.path() / "environ");
+    const std::string environment = '\0' + test::slurp(entry.path() / "environ");
     if (environment.find('\0' + wanted + '\0') != std::string::npos) return std::stoi(name);
   }
   return -1;
@@ -296,7 +296,7 @@ pid_t waitForRendering(pid_t mpirun, int rank) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline) {
     const pid_t pid = rankPid(mpirun, rank);
-    if (pid > 0 && testing::catchesSigint(pid) && testing::threadCount(pid) > 2) {
+    if (pid > 0 && test::catchesSigint(pid) && test::threadCount(pid) > 2) {
       std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the tiles
       return pid;
     }
@@ -306,7 +306,7 @@ pid_t waitForRendering(pid_t mpirun, int rank) {
 }
 
 pid_t spawnMpirun(int ranks, const fs::path& scene, const fs::path& output, const fs::path& err) {
-  return testing::spawnProcess(
+  return test::spawnProcess(
       COVARIANT_MPIEXEC,
       {COVARIANT_MPIEXEC, "--oversubscribe", "-n", std::to_string(ranks), COVARIANT_CLI, "render",
        scene.string(), "-o", output.string(), "--spp", "256", "--quiet"},
@@ -324,7 +324,7 @@ TEST_F(Distributed, KilledRankEndsTheJob) {
   const pid_t rank1 = waitForRendering(job, 1);
   ASSERT_GT(rank1, 0) << "rank 1 never started rendering";
   kill(rank1, SIGKILL);
-  const int code = testing::waitFor(job, 30);
+  const int code = test::waitFor(job, 30);
   ASSERT_GE(code, 0) << "the job still runs 30 s after a rank was killed";
   guard.reaped = true;
   EXPECT_NE(code, 0);
@@ -345,11 +345,11 @@ TEST_F(Distributed, CtrlCOnMpirunWritesNothing) {
   ChildGuard guard{job};
   ASSERT_GT(waitForRendering(job, 0), 0) << "rank 0 never started rendering";
   kill(job, SIGINT);
-  const int code = testing::waitFor(job, 30);
+  const int code = test::waitFor(job, 30);
   ASSERT_GE(code, 0) << "the job still runs 30 s after Ctrl-C";
   guard.reaped = true;
   EXPECT_NE(code, 0);
-  EXPECT_EQ(testing::slurp(image), "an earlier run's output");
+  EXPECT_EQ(test::slurp(image), "an earlier run's output");
   EXPECT_EQ(folderListing(out), std::vector<std::string>{"long.png"});
 }
 

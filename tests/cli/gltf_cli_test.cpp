@@ -18,9 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::GltfWriter;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::GltfWriter;
+using test::runCli;
+using test::ScratchFolder;
 
 json quat(double degrees, const glm::dvec3& axis) {
   const glm::dquat q = glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
@@ -35,8 +35,8 @@ std::string quoted(const fs::path& p) {
 // instancing, without camera or lights (the importer frames and lights it).
 GltfWriter instancedScene() {
   GltfWriter w;
-  const auto sphere = testing::sphereData(24, 12);
-  const auto cube = testing::cubeData();
+  const auto sphere = test::sphereData(24, 12);
+  const auto cube = test::cubeData();
   const int clay = w.addMaterial({0.8f, 0.5f, 0.4f, 1.f}, "clay");
   w.addMesh({w.primitive(sphere.positions, sphere.indices, sphere.normals, clay)}, "ball");
   w.addMesh({w.primitive(cube.positions, cube.indices, cube.normals)}, "box");
@@ -115,7 +115,7 @@ TEST(GltfCli, InfoAndCullReadGlb) {
   const fs::path report = scratch.path / "cull.json";
   r = runCli("cull " + quoted(model) + " --json " + quoted(report), scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
-  const json j = json::parse(testing::slurp(report));
+  const json j = json::parse(test::slurp(report));
   EXPECT_EQ(j["triangles"].get<long>(), triangles);
   EXPECT_EQ(j["disagreements"].get<long>(), 0);
 }
@@ -131,7 +131,7 @@ TEST(GltfCli, ValidatePassesOnImportedScenes) {
         runCli("validate " + quoted(model) + " --resolution 96x72 --quiet --json " + quoted(report),
                scratch.path);
     EXPECT_EQ(r.code, 0) << r.out << r.err;
-    const json j = json::parse(testing::slurp(report));
+    const json j = json::parse(test::slurp(report));
     EXPECT_TRUE(j["pass"].get<bool>());
     EXPECT_GE(j["transforms"]["mirror"].get<long>(), 1);
     EXPECT_GE(j["transforms"]["anisotropic"].get<long>(), 1);
@@ -143,7 +143,7 @@ TEST(GltfCli, ValidatePassesOnImportedScenes) {
 TEST(GltfCli, MirroredNodeIsLitExactlyLikeItsTwin) {
   ScratchFolder scratch("gltf_mirror");
   GltfWriter w;
-  const auto sphere = testing::sphereData(48, 24);
+  const auto sphere = test::sphereData(48, 24);
   w.addMesh({w.primitive(sphere.positions, sphere.indices, sphere.normals,
                          w.addMaterial({0.7f, 0.7f, 0.7f, 1.f}))});
   const json placement = {{"mesh", 0},
@@ -302,7 +302,7 @@ namespace {
 TEST(GltfCli, GltfScenePicksASceneAndWarningsGoToStderr) {
   ScratchFolder scratch("gltf_scene_option");
   GltfWriter w;
-  const auto cube = testing::cubeData();
+  const auto cube = test::cubeData();
   nlohmann::json lines = w.primitive(cube.positions, {});
   lines["mode"] = 1;
   w.addMesh({w.primitive(cube.positions, cube.indices), lines});

@@ -21,9 +21,9 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::CliResult;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::CliResult;
+using test::runCli;
+using test::ScratchFolder;
 
 const fs::path kCorpus = fs::path(COVARIANT_SOURCE_DIR) / "tests" / "corpus";
 constexpr const char* kPrecious = "precious bytes: an earlier render that must survive";
@@ -168,7 +168,7 @@ Snapshot snapshot(const fs::path& folder) {
            fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied);
        it != fs::recursive_directory_iterator(); ++it) {
     const std::string relative = fs::relative(it->path(), folder).string();
-    s[relative] = it->is_directory() ? std::string("<folder>") : testing::slurp(it->path());
+    s[relative] = it->is_directory() ? std::string("<folder>") : test::slurp(it->path());
   }
   return s;
 }
@@ -332,7 +332,7 @@ TEST_P(HostileInput, Case) {
       EXPECT_EQ(before, after) << "the output folder changed:\n" << describe(before, after);
     } else if (c.command == "render" || writesJson) {
       EXPECT_TRUE(fs::is_regular_file(output)) << "the command wrote no output";
-      EXPECT_NE(testing::slurp(output), kPrecious) << "the command did not replace the old file";
+      EXPECT_NE(test::slurp(output), kPrecious) << "the command did not replace the old file";
       std::error_code ec;
       fs::remove(output, ec);
     }

@@ -14,12 +14,12 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::catchesSigint;
-using testing::ChildGuard;
-using testing::folderListing;
-using testing::ScratchFolder;
-using testing::threadCount;
-using testing::waitFor;
+using test::catchesSigint;
+using test::ChildGuard;
+using test::folderListing;
+using test::ScratchFolder;
+using test::threadCount;
+using test::waitFor;
 
 // A render that takes many minutes: 4096x4096 pixels at 256 samples each.
 const char* kLongScene = R"({
@@ -32,7 +32,7 @@ const char* kLongScene = R"({
 // Starts the command with stdin and stdout on /dev/null and stderr into `err`.
 pid_t spawnCli(std::vector<std::string> args, const fs::path& err) {
   args.insert(args.begin(), COVARIANT_CLI);
-  return testing::spawnProcess(COVARIANT_CLI, std::move(args), err);
+  return test::spawnProcess(COVARIANT_CLI, std::move(args), err);
 }
 
 // Waits until worker threads run (building or rendering), at most two minutes.
@@ -64,10 +64,10 @@ void expectInterruptWritesNothing(const ScratchFolder& scratch, std::vector<std:
   const int code = waitFor(child, 120);
   ASSERT_GE(code, 0) << "still running two minutes after SIGINT";
   guard.reaped = true;
-  const std::string message = testing::slurp(err);
+  const std::string message = test::slurp(err);
   EXPECT_EQ(code, 130) << message;
   EXPECT_NE(message.find("interrupted: nothing was written"), std::string::npos) << message;
-  EXPECT_EQ(testing::slurp(output), earlier);
+  EXPECT_EQ(test::slurp(output), earlier);
   EXPECT_EQ(folderListing(out), std::vector<std::string>{output.filename().string()})
       << "another output or a temporary file was left behind";
 }
@@ -112,7 +112,7 @@ TEST(Interrupt, SigintEndsBenchAtOnce) {
   const int code = waitFor(child, 30);
   ASSERT_GE(code, 0) << "bench still running 30 s after SIGINT";
   guard.reaped = true;
-  EXPECT_EQ(code, 128 + SIGINT) << testing::slurp(err);
+  EXPECT_EQ(code, 128 + SIGINT) << test::slurp(err);
   EXPECT_TRUE(folderListing(out).empty()) << "bench left a file behind";
 }
 

@@ -14,8 +14,8 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::runCli;
+using test::ScratchFolder;
 
 TEST(RenderDeterminism, ThreadCountDoesNotChangeTheOutput) {
   ScratchFolder scratch("determinism");
@@ -35,7 +35,7 @@ TEST(RenderDeterminism, ThreadCountDoesNotChangeTheOutput) {
                    " --aov normal,geometric-normal,depth,position,instance --threads " + threads,
                scratch.path);
     ASSERT_EQ(r.code, 0) << r.err;
-    const std::string bytes = testing::slurp(pngPath);
+    const std::string bytes = test::slurp(pngPath);
     const Image image = readImage(exrPath.string());
     ASSERT_GT(bytes.size(), 1000u);
     ASSERT_EQ(image.channelCount(), 15u);

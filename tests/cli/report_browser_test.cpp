@@ -17,8 +17,8 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::runCli;
+using test::ScratchFolder;
 
 bool chromiumInstalled() {
   return std::system("command -v chromium >/dev/null 2>&1") == 0;
@@ -85,7 +85,7 @@ TEST(ReportInBrowser, ImagesDecodeTableIsCompleteAndPageIsSelfContained) {
       "validate '" + scene + "' --resolution 96x72 --quiet --report '" + report.string() + "'",
       scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string html = testing::slurp(report);
+  const std::string html = test::slurp(report);
 
   // Self-contained: no script, no link, and every src, href and url() is a data URI.
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -106,7 +106,7 @@ TEST(ReportInBrowser, ImagesDecodeTableIsCompleteAndPageIsSelfContained) {
   ASSERT_EQ(chromium(scratch, "--virtual-time-budget=10000 --dump-dom",
                      withDecodeProbe(scratch, html), dom),
             0);
-  const std::string loaded = testing::slurp(dom);
+  const std::string loaded = test::slurp(dom);
   const std::vector<std::string> images = decodedImages(loaded);
   EXPECT_EQ(images.size(), 1 + 2 * (variants - 1) + 1) << loaded.substr(0, 200);
   std::set<std::string> sizes;

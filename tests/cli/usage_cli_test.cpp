@@ -17,13 +17,13 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::runCli;
+using test::ScratchFolder;
 
 const std::string kShowcase = std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/showcase.json";
 
 // Runs in `folder`, so that a file named "-" would land there.
-testing::CliResult runIn(const fs::path& folder, const std::string& args) {
+test::CliResult runIn(const fs::path& folder, const std::string& args) {
   return runCli(args, folder, "cd '" + folder.string() + "' &&");
 }
 

@@ -16,8 +16,8 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runCli;
-using testing::ScratchFolder;
+using test::runCli;
+using test::ScratchFolder;
 
 const char* kVariants[] = {"world",   "adjoint", "model",    "model-euclidean",
                            "tangent", "clip",    "flattened"};
@@ -114,7 +114,7 @@ TEST(ValidateCli, JsonInsideANewOutDirIsWritten) {
                         scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(dir / "world.png"));
-  const nlohmann::json report = nlohmann::json::parse(testing::slurp(dir / "report.json"));
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(dir / "report.json"));
   EXPECT_EQ(report.at("scene").get<std::string>(), scenePath("rigid.json").string());
   // The digest coreutils computes of the same bytes.
   EXPECT_EQ(report.at("scene_sha256").get<std::string>(), sha256sum(scenePath("rigid.json")));

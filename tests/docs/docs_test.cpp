@@ -18,7 +18,7 @@ namespace covariant {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::FencedBlock;
+using test::FencedBlock;
 
 const fs::path kSource = COVARIANT_SOURCE_DIR;
 // Scene examples are loaded as if they were files here, so that relative mesh paths resolve.
@@ -53,7 +53,7 @@ std::string blockName(const ::testing::TestParamInfo<FencedBlock>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Docs, JsonBlock,
-                         ::testing::ValuesIn(testing::documentationBlocks(kSource, "json")),
+                         ::testing::ValuesIn(test::documentationBlocks(kSource, "json")),
                          blockName);
 
 // The files a command line says it writes: the word after -o, --output, --json, --stats,
@@ -79,11 +79,11 @@ TEST_P(ShellBlocks, Run) {
   // The mpirun examples: CI runs as root, which Open MPI refuses unless told.
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
-  testing::ScratchFolder scratch("docs_" + fs::path(document).stem().string());
+  test::ScratchFolder scratch("docs_" + fs::path(document).stem().string());
   fs::create_directory_symlink(kSource / "scenes", scratch.path / "scenes");
   fs::create_directories(scratch.path / ".bin");
   fs::create_symlink(COVARIANT_CLI, scratch.path / ".bin" / "covariant");
-  std::vector<FencedBlock> blocks = testing::readFencedBlocks(kSource, document);
+  std::vector<FencedBlock> blocks = test::readFencedBlocks(kSource, document);
   for (const FencedBlock& block : blocks)
     if (block.language == "json" && !block.fileName.empty())
       scratch.write(block.fileName, block.text);
@@ -95,8 +95,8 @@ TEST_P(ShellBlocks, Run) {
     const int status = std::system(command.c_str());
     ASSERT_EQ(status, 0) << where(block) << ": the example failed:\n"
                          << block.text << "stdout:\n"
-                         << testing::slurp(scratch.path / ".out.txt") << "stderr:\n"
-                         << testing::slurp(scratch.path / ".err.txt");
+                         << test::slurp(scratch.path / ".out.txt") << "stderr:\n"
+                         << test::slurp(scratch.path / ".err.txt");
     for (const std::string& output : namedOutputs(block.text))
       EXPECT_TRUE(fs::exists(scratch.path / output))
           << where(block) << ": the example did not write " << output;
@@ -105,8 +105,8 @@ TEST_P(ShellBlocks, Run) {
 
 std::vector<fs::path> documentsWithShellBlocks() {
   std::vector<fs::path> out;
-  for (const fs::path& document : testing::documentationFiles(kSource))
-    for (const FencedBlock& block : testing::readFencedBlocks(kSource, document))
+  for (const fs::path& document : test::documentationFiles(kSource))
+    for (const FencedBlock& block : test::readFencedBlocks(kSource, document))
       if (block.language == "sh") {
         out.push_back(document);
         break;

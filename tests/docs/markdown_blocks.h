@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace covariant::testing {
+namespace covariant::test {
 
 struct FencedBlock {
   std::filesystem::path document;  // relative to the source folder, e.g. docs/scene-format.md
@@ -86,4 +86,4 @@ inline std::vector<FencedBlock> documentationBlocks(const std::filesystem::path&
   return out;
 }
 
-}  // namespace covariant::testing
+}  // namespace covariant::test

@@ -66,9 +66,9 @@ const char* const kPng =
     "M9QDwADhgGAWjR9awAAAABJRU5ErkJggg==";
 
 // A cube with texture coordinates and a material that uses every texture slot.
-testing::GltfWriter texturedCube() {
-  testing::GltfWriter w;
-  const testing::CubeData cube = testing::cubeData();
+test::GltfWriter texturedCube() {
+  test::GltfWriter w;
+  const test::CubeData cube = test::cubeData();
   std::vector<glm::vec2> uv;
   for (std::size_t i = 0; i < cube.positions.size(); ++i)
     uv.emplace_back(float(i % 2), float(i / 2 % 2));
@@ -168,9 +168,9 @@ struct GeneratedFiles {
   std::vector<fs::path> valid, broken;
 };
 
-GeneratedFiles writeGeneratedFiles(const testing::ScratchFolder& folder) {
+GeneratedFiles writeGeneratedFiles(const test::ScratchFolder& folder) {
   GeneratedFiles files;
-  const testing::GltfWriter cube = texturedCube();
+  const test::GltfWriter cube = texturedCube();
   files.valid.push_back(folder.write("cube.gltf", cube.gltf()));
   files.valid.push_back(folder.write("cube.glb", cube.glb()));
   folder.write("cube.bin", cube.bin);
@@ -189,12 +189,12 @@ GeneratedFiles writeGeneratedFiles(const testing::ScratchFolder& folder) {
 }
 
 // Every primitive mode, indexed and not; points and lines share a file with a triangle.
-std::vector<fs::path> writeModeFiles(const testing::ScratchFolder& folder) {
+std::vector<fs::path> writeModeFiles(const test::ScratchFolder& folder) {
   const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 0, 0}};
   std::vector<fs::path> files;
   for (int mode = 0; mode <= 6; ++mode)
     for (const bool indexed : {false, true}) {
-      testing::GltfWriter w;
+      test::GltfWriter w;
       std::vector<Json> primitives = {
           w.primitive(positions, indexed ? std::vector<std::uint16_t>{0, 1, 2, 3, 4}
                                          : std::vector<std::uint16_t>{})};
@@ -238,7 +238,7 @@ std::map<std::string, Json> validate(const std::vector<fs::path>& files, const f
 class ValidatorOracle : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    folder_ = new testing::ScratchFolder("gltf_validator");
+    folder_ = new test::ScratchFolder("gltf_validator");
     generated_ = writeGeneratedFiles(*folder_);
     files_ = corpusFiles();
     for (const auto* list : {&generated_.valid, &generated_.broken})
@@ -270,7 +270,7 @@ class ValidatorOracle : public ::testing::Test {
     return pointers;
   }
 
-  static inline testing::ScratchFolder* folder_ = nullptr;
+  static inline test::ScratchFolder* folder_ = nullptr;
   static inline GeneratedFiles generated_;
   static inline std::vector<fs::path> files_;
   static inline std::map<std::string, Json> issues_;

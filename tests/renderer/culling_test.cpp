@@ -47,20 +47,20 @@ glm::dmat3 boundedMatrix(std::mt19937_64& rng, testutil::MatrixKind kind, bool m
 // Instances of every class (with and without mirror) of closed meshes, or of every shape when
 // `open` is set, in [-3, 3]^3; the eye on a sphere of radius 14 around them, outside everything.
 Scene randomScene(std::mt19937_64& rng, bool open, int width = 96, int height = 72) {
-  Scene scene = testing::emptyScene(width, height);
-  std::vector<std::uint32_t> shapes = {testing::addPrototype(scene, "cube", makeCube()),
-                                       testing::addPrototype(scene, "sphere", makeSphere(24, 12))};
+  Scene scene = test::emptyScene(width, height);
+  std::vector<std::uint32_t> shapes = {test::addPrototype(scene, "cube", makeCube()),
+                                       test::addPrototype(scene, "sphere", makeSphere(24, 12))};
   if (open) {
-    shapes.push_back(testing::addPrototype(scene, "plane", makePlane()));
+    shapes.push_back(test::addPrototype(scene, "plane", makePlane()));
     shapes.push_back(
-        testing::addPrototype(scene, "patch", makeBezierPatch(defaultBezierControlPoints(), 6)));
+        test::addPrototype(scene, "patch", makeBezierPatch(defaultBezierControlPoints(), 6)));
   }
   for (const auto kind : kAllMatrixKinds)
     for (const bool mirror : {false, true}) {
       const std::uint32_t shape = shapes[rng() % shapes.size()];
-      testing::addInstance(scene, shape,
-                           Affine{boundedMatrix(rng, kind, mirror, 1.4), randomPoint(rng, 3.0)},
-                           std::uint32_t(rng() % 2));
+      test::addInstance(scene, shape,
+                        Affine{boundedMatrix(rng, kind, mirror, 1.4), randomPoint(rng, 3.0)},
+                        std::uint32_t(rng() % 2));
     }
   scene.camera.eye = 14.0 * randomUnitVector(rng);
   scene.camera.lookAt = randomPoint(rng, 1.0);
@@ -137,9 +137,9 @@ TEST(Culling, EverySpaceMatchesTheBakedWorldGeometry) {
 }
 
 TEST(Culling, EyeOnAFacePlaneIsATieNotADisagreement) {
-  Scene scene = testing::emptyScene();
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()),
-                       translation({2.0, 0.0, 0.0}));
+  Scene scene = test::emptyScene();
+  test::addInstance(scene, test::addPrototype(scene, "cube", makeCube()),
+                    translation({2.0, 0.0, 0.0}));
   scene.camera.eye = {3.0, 0.4, -7.0};  // in the plane x = 3 of the cube's +x face
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera), kNoTiming);
   EXPECT_EQ(report.ties, 2u);
@@ -153,14 +153,14 @@ TEST(Culling, EyeOnAFacePlaneIsATieNotADisagreement) {
 }
 
 TEST(Culling, AnalyticSpheresAreSkippedAndCounted) {
-  Scene scene = testing::emptyScene();
+  Scene scene = test::emptyScene();
   Prototype ball;
   ball.name = "ball";
   ball.kind = PrototypeKind::kAnalyticSphere;
   scene.prototypes.push_back(ball);
-  testing::addInstance(scene, 0, scaling({1.0, 2.0, 1.0}));
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()),
-                       translation({3.0, 0.0, 0.0}));
+  test::addInstance(scene, 0, scaling({1.0, 2.0, 1.0}));
+  test::addInstance(scene, test::addPrototype(scene, "cube", makeCube()),
+                    translation({3.0, 0.0, 0.0}));
   const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera), kNoTiming);
   EXPECT_EQ(report.skippedInstances, 1u);
   EXPECT_EQ(report.instances, 1u);
@@ -219,10 +219,10 @@ TEST(Culling, ClosedMeshesSeenFromOutsideRenderIdentically) {
 
 // One plane seen from below: its outward side (+y) faces away from the eye.
 Scene planeFromBelow(const Affine& m) {
-  Scene scene = testing::emptyScene(64, 64);
+  Scene scene = test::emptyScene(64, 64);
   scene.camera.eye = {0.3, -4.0, -1.0};
   scene.camera.lookAt = {0.0, 0.0, 0.0};
-  testing::addInstance(scene, testing::addPrototype(scene, "plane", makePlane()), m);
+  test::addInstance(scene, test::addPrototype(scene, "plane", makePlane()), m);
   return scene;
 }
 
@@ -273,7 +273,7 @@ TEST(Culling, MirroredOpenMeshTurnsItsFrontToTheEye) {
 
 // A roof seen from below is culled for primary rays but still casts its shadow on the floor.
 TEST(Culling, ShadowRaysAreNotCulled) {
-  Scene scene = testing::emptyScene(96, 96);
+  Scene scene = test::emptyScene(96, 96);
   scene.lights.clear();
   Light sun;
   sun.direction = {0.0, -1.0, 0.0};
@@ -283,10 +283,10 @@ TEST(Culling, ShadowRaysAreNotCulled) {
   scene.lights = {sun, ambient};
   scene.camera.eye = {0.0, -0.2, -6.0};
   scene.camera.lookAt = {0.0, -0.8, 0.0};
-  const auto plane = testing::addPrototype(scene, "plane", makePlane());
-  testing::addInstance(scene, plane, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});  // floor
+  const auto plane = test::addPrototype(scene, "plane", makePlane());
+  test::addInstance(scene, plane, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});  // floor
   glm::dmat3 roofScale(1.5);
-  testing::addInstance(scene, plane, Affine{roofScale, {0.0, 1.0, 0.0}});  // roof, above the eye
+  test::addInstance(scene, plane, Affine{roofScale, {0.0, 1.0, 0.0}});  // roof, above the eye
   const Image plain = renderWith(scene, "world", std::nullopt);
   ASSERT_GT(pixelsOf(plain, 1), 50) << "the roof is in view from below";
   for (const CullSpace space : kAllCullSpaces) {

@@ -10,10 +10,10 @@ namespace covariant {
 namespace {
 
 Image renderWith(int threads, int spp, std::uint64_t seed, int tileSize = 16, bool packets = true) {
-  Scene scene = testing::emptyScene(70, 50);
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
-  testing::addInstance(scene, sphere, Affine{testing::shearMatrix(), {0.0, 0.0, 0.0}}, 1);
-  testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {2.0, 0.0, 1.0}}, 0);
+  Scene scene = test::emptyScene(70, 50);
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(24, 12));
+  test::addInstance(scene, sphere, Affine{test::shearMatrix(), {0.0, 0.0, 0.0}}, 1);
+  test::addInstance(scene, sphere, Affine{test::mirrorMatrix(), {2.0, 0.0, 1.0}}, 0);
   RenderSettings settings;
   settings.threads = threads;
   settings.spp = spp;

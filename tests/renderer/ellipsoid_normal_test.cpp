@@ -51,10 +51,10 @@ Check checkEllipsoid(const Image& image, const Affine& m, int instance) {
 }
 
 void expectGradientNormals(const glm::dmat3& A) {
-  Scene scene = testing::emptyScene(160, 160);
+  Scene scene = test::emptyScene(160, 160);
   const auto egg = addAnalyticSphere(scene);
   const Affine m{A, {0.2, -0.1, 0.3}};
-  testing::addInstance(scene, egg, m, 1);
+  test::addInstance(scene, egg, m, 1);
   RenderSettings settings;
   settings.aovs = kAovNormal | kAovGeometricNormal | kAovPosition | kAovInstance;
   Renderer renderer(scene, settings);
@@ -70,17 +70,17 @@ TEST(EllipsoidNormal, AnisotropicEllipsoidHasTheGradientNormal) {
 }
 
 TEST(EllipsoidNormal, ShearedAndRotatedEllipsoidHasTheGradientNormal) {
-  expectGradientNormals(testing::shearMatrix() * 1.5);
+  expectGradientNormals(test::shearMatrix() * 1.5);
 }
 
 TEST(EllipsoidNormal, MirroredEllipsoidKeepsTheOutwardGradient) {
-  ASSERT_LT(glm::determinant(testing::mirrorMatrix()), 0.0);
-  expectGradientNormals(testing::mirrorMatrix() * 1.4);
+  ASSERT_LT(glm::determinant(test::mirrorMatrix()), 0.0);
+  expectGradientNormals(test::mirrorMatrix() * 1.4);
 }
 
 TEST(EllipsoidNormal, TheTangentMappedNormalIsNotTheGradient) {
   // The check can fail: A n_m (the classic bug) is not the gradient on a sheared ellipsoid.
-  const glm::dmat3 A = testing::shearMatrix();
+  const glm::dmat3 A = test::shearMatrix();
   const glm::dvec3 q = glm::normalize(glm::dvec3(0.3, 0.8, -0.5));  // a point of the unit sphere
   const glm::dvec3 gradient = glm::transpose(glm::inverse(A)) * q;  // A^{-T} A^{-1} (A q)
   EXPECT_GT(glm::length(glm::normalize(A * q) - glm::normalize(gradient)), 0.1);

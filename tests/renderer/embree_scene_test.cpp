@@ -10,13 +10,13 @@ namespace covariant {
 namespace {
 
 TEST(EmbreeScene, GeometricNormalIsOutwardAndInObjectSpace) {
-  Scene scene = testing::emptyScene();
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  Scene scene = test::emptyScene();
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
   // Anisotropic: Embree must report Ng in object space, untransformed.
-  testing::addInstance(scene, cube,
-                       Affine{glm::dmat3(glm::dvec3(3.0, 0.0, 0.0), glm::dvec3(0.0, 0.5, 0.0),
-                                         glm::dvec3(0.0, 0.0, 2.0)),
-                              {0.0, 0.0, 5.0}});
+  test::addInstance(scene, cube,
+                    Affine{glm::dmat3(glm::dvec3(3.0, 0.0, 0.0), glm::dvec3(0.0, 0.5, 0.0),
+                                      glm::dvec3(0.0, 0.0, 2.0)),
+                           {0.0, 0.0, 5.0}});
   EmbreeDevice device;
   EmbreeScene embree(device, scene);
   Ray ray;
@@ -36,9 +36,9 @@ TEST(EmbreeScene, GeometricNormalIsOutwardAndInObjectSpace) {
 }
 
 TEST(EmbreeScene, InstanceIndicesFollowTheScene) {
-  Scene scene = testing::emptyScene();
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  for (int k = 0; k < 5; ++k) testing::addInstance(scene, cube, translation({3.0 * k, 0.0, 10.0}));
+  Scene scene = test::emptyScene();
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  for (int k = 0; k < 5; ++k) test::addInstance(scene, cube, translation({3.0 * k, 0.0, 10.0}));
   EmbreeDevice device;
   EmbreeScene embree(device, scene);
   for (int k = 0; k < 5; ++k) {
@@ -55,9 +55,9 @@ TEST(EmbreeScene, InstanceIndicesFollowTheScene) {
 }
 
 TEST(EmbreeScene, OccludedRespectsTfar) {
-  Scene scene = testing::emptyScene();
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()),
-                       translation({0.0, 0.0, 10.0}));
+  Scene scene = test::emptyScene();
+  test::addInstance(scene, test::addPrototype(scene, "cube", makeCube()),
+                    translation({0.0, 0.0, 10.0}));
   EmbreeDevice device;
   EmbreeScene embree(device, scene);
   Ray ray;
@@ -67,9 +67,9 @@ TEST(EmbreeScene, OccludedRespectsTfar) {
 }
 
 TEST(EmbreeScene, FilterCanRejectTheFirstHit) {
-  Scene scene = testing::emptyScene();
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  testing::addInstance(scene, cube, translation({0.0, 0.0, 5.0}));
+  Scene scene = test::emptyScene();
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  test::addInstance(scene, cube, translation({0.0, 0.0, 5.0}));
   EmbreeDevice device;
   EmbreeScene embree(device, scene);
   Ray ray;
@@ -81,10 +81,10 @@ TEST(EmbreeScene, FilterCanRejectTheFirstHit) {
 }
 
 TEST(EmbreeScene, FlattenedModeReportsInstanceIndices) {
-  Scene scene = testing::emptyScene();
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  testing::addInstance(scene, cube, translation({0.0, 0.0, 5.0}));
-  testing::addInstance(scene, cube, Affine{testing::mirrorMatrix(), {4.0, 0.0, 5.0}});
+  Scene scene = test::emptyScene();
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  test::addInstance(scene, cube, translation({0.0, 0.0, 5.0}));
+  test::addInstance(scene, cube, Affine{test::mirrorMatrix(), {4.0, 0.0, 5.0}});
   const Scene flat = flattenScene(scene);
   EmbreeDevice device;
   EmbreeScene embree(device, flat, EmbreeScene::Mode::kFlattened);
@@ -110,10 +110,9 @@ TEST(EmbreeDevice, ARefusedConfigIsAnEmbreeErrorNamingIt) {
 // A build that Embree cancels reports through the device error callback; the exception carries
 // Embree's own message, and the device works again afterwards.
 TEST(EmbreeDevice, CallbackErrorsBecomeExceptionsWithEmbreesMessage) {
-  Scene scene = testing::emptyScene();
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(64, 32));
-  for (int k = 0; k < 50; ++k)
-    testing::addInstance(scene, sphere, translation({3.0 * k, 0.0, 10.0}));
+  Scene scene = test::emptyScene();
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(64, 32));
+  for (int k = 0; k < 50; ++k) test::addInstance(scene, sphere, translation({3.0 * k, 0.0, 10.0}));
   EmbreeDevice device;
   device.setMemoryLimit(4096);
   try {

@@ -11,18 +11,17 @@ namespace covariant {
 namespace {
 
 Scene everyTransformClass() {
-  Scene scene = testing::emptyScene(160, 120);
+  Scene scene = test::emptyScene(160, 120);
   scene.camera.eye = {0.0, 4.0, -10.0};
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(32, 16));
-  const auto ground = testing::addPrototype(scene, "ground", makePlane());
-  testing::addInstance(scene, ground, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});
-  testing::addInstance(scene, cube,
-                       rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
-  testing::addInstance(scene, sphere, translation({-1.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}), 1);
-  testing::addInstance(scene, cube, Affine{testing::shearMatrix(), {1.5, 0.0, 0.0}});
-  testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {3.5, 0.0, 1.0}}, 1);
-  testing::addInstance(scene, cube, Affine{testing::mirrorMatrix(), {0.5, 0.0, 3.5}});
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(32, 16));
+  const auto ground = test::addPrototype(scene, "ground", makePlane());
+  test::addInstance(scene, ground, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});
+  test::addInstance(scene, cube, rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
+  test::addInstance(scene, sphere, translation({-1.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}), 1);
+  test::addInstance(scene, cube, Affine{test::shearMatrix(), {1.5, 0.0, 0.0}});
+  test::addInstance(scene, sphere, Affine{test::mirrorMatrix(), {3.5, 0.0, 1.0}}, 1);
+  test::addInstance(scene, cube, Affine{test::mirrorMatrix(), {0.5, 0.0, 3.5}});
   return scene;
 }
 

@@ -67,12 +67,12 @@ TEST(HitRecords, AnotherInstanceTriangleOrLightSetOrAGrazingHitIsATie) {
 // 1025 cubes: instance 0 on the left (clay), instance 1024 on the right (glaze), the rest
 // behind the camera. `swapped` exchanges the places of 0 and 1024 and nothing else.
 Scene cubesKAndKPlus1024(bool swapped) {
-  Scene scene = testing::emptyScene(64, 48);
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  Scene scene = test::emptyScene(64, 48);
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
   const Affine left = translation({-1.3, 0.0, 0.0}), right = translation({1.3, 0.0, 0.0});
-  testing::addInstance(scene, cube, swapped ? right : left, 0);
-  for (int k = 1; k < 1024; ++k) testing::addInstance(scene, cube, translation({0.0, 0.0, -40.0}));
-  testing::addInstance(scene, cube, swapped ? left : right, 1);
+  test::addInstance(scene, cube, swapped ? right : left, 0);
+  for (int k = 1; k < 1024; ++k) test::addInstance(scene, cube, translation({0.0, 0.0, -40.0}));
+  test::addInstance(scene, cube, swapped ? left : right, 1);
   return scene;
 }
 

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 class ImageOutputTest : public ::testing::Test {
  protected:
-  testing::ScratchFolder scratch{"image_output"};
+  test::ScratchFolder scratch{"image_output"};
   const fs::path folder = scratch.path;
   std::string bytesOf(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

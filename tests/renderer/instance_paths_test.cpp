@@ -21,22 +21,22 @@ namespace {
 // Interleaved prototypes (cube, sphere, cube, ...), so the arrays need member lists; an
 // analytic sphere; every class of transform.
 Scene interleavedScene() {
-  Scene scene = testing::emptyScene(64, 48);
+  Scene scene = test::emptyScene(64, 48);
   scene.camera.eye = {0.0, 4.0, -12.0};
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(24, 12));
   Prototype exact;
   exact.name = "exact";
   exact.kind = PrototypeKind::kAnalyticSphere;
   scene.prototypes.push_back(exact);
   const auto ellipsoid = static_cast<std::uint32_t>(scene.prototypes.size() - 1);
-  testing::addInstance(scene, cube, rotation({0.0, 1.0, 0.0}, 25.0) * translation({-4.0, 0, 0}));
-  testing::addInstance(scene, sphere, translation({-2.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}));
-  testing::addInstance(scene, cube, Affine{testing::shearMatrix(), {0.0, 0.0, 0.0}});
-  testing::addInstance(scene, ellipsoid, translation({2.0, 1.5, 0.0}) * scaling({1.2, 0.5, 0.8}));
-  testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {2.0, -1.0, 1.0}});
-  testing::addInstance(scene, cube, Affine{testing::mirrorMatrix(), {4.0, 0.0, 2.5}});
-  testing::addInstance(scene, ellipsoid, Affine{testing::mirrorMatrix(), {-2.0, 2.0, 3.0}});
+  test::addInstance(scene, cube, rotation({0.0, 1.0, 0.0}, 25.0) * translation({-4.0, 0, 0}));
+  test::addInstance(scene, sphere, translation({-2.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}));
+  test::addInstance(scene, cube, Affine{test::shearMatrix(), {0.0, 0.0, 0.0}});
+  test::addInstance(scene, ellipsoid, translation({2.0, 1.5, 0.0}) * scaling({1.2, 0.5, 0.8}));
+  test::addInstance(scene, sphere, Affine{test::mirrorMatrix(), {2.0, -1.0, 1.0}});
+  test::addInstance(scene, cube, Affine{test::mirrorMatrix(), {4.0, 0.0, 2.5}});
+  test::addInstance(scene, ellipsoid, Affine{test::mirrorMatrix(), {-2.0, 2.0, 3.0}});
   return scene;
 }
 
@@ -131,8 +131,8 @@ TEST(InstancePaths, AgreeOnTheBenchmarkGrids) {
 }
 
 TEST(InstancePaths, AutoTakesTheArraysFromTheThreshold) {
-  Scene scene = testing::emptyScene();
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()), Affine{});
+  Scene scene = test::emptyScene();
+  test::addInstance(scene, test::addPrototype(scene, "cube", makeCube()), Affine{});
   EmbreeDevice device(1);
   EXPECT_EQ(EmbreeScene(device, scene).path(), InstancePath::kNative);
   EXPECT_EQ(EmbreeScene(device, scene, EmbreeScene::Mode::kFlattened, InstancePath::kArrays).path(),

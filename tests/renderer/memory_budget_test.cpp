@@ -38,14 +38,14 @@ TEST(MemoryBudget, ImagesCountChannelsAndTheWriterBuffer) {
 }
 
 TEST(MemoryBudget, FlatteningMultipliesInstancesByTriangles) {
-  Scene scene = testing::emptyScene();
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(64, 32));
+  Scene scene = test::emptyScene();
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(64, 32));
   for (int k = 0; k < 100; ++k)
-    testing::addInstance(scene, sphere, translation({double(k), 0.0, 0.0}));
+    test::addInstance(scene, sphere, translation({double(k), 0.0, 0.0}));
   const std::uint64_t instanced = estimateTracedSceneBytes(scene, false);
   const std::uint64_t flattened = estimateTracedSceneBytes(scene, true);
   for (int k = 0; k < 100; ++k)
-    testing::addInstance(scene, sphere, translation({double(k), 1.0, 0.0}));
+    test::addInstance(scene, sphere, translation({double(k), 1.0, 0.0}));
   // Instanced: the mesh once, a constant per instance. Flattened: the mesh once per instance.
   const std::uint64_t perInstance = (estimateTracedSceneBytes(scene, false) - instanced) / 100;
   EXPECT_LT(perInstance, 1024u);
@@ -92,11 +92,11 @@ TEST(MemoryBudget, AddressSpaceLimitCapsTheAvailableMemory) {
 // The renderer checks before it allocates: baking 40,000 instances of a million-triangle sphere
 // would take terabytes, so render() throws before flattenScene runs.
 TEST(MemoryBudget, RendererRefusesAFlattenedSceneThatCannotFit) {
-  Scene scene = testing::emptyScene(8, 8);
+  Scene scene = test::emptyScene(8, 8);
   scene.path = "huge.json";
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(1024, 512));
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(1024, 512));
   for (int k = 0; k < 40000; ++k)
-    testing::addInstance(scene, sphere, translation({double(k), 0.0, 0.0}));
+    test::addInstance(scene, sphere, translation({double(k), 0.0, 0.0}));
   Renderer renderer(scene, RenderSettings{});
   try {
     renderer.render(*ShadingRegistry::builtIn().find("flattened"));

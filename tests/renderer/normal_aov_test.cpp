@@ -50,10 +50,10 @@ Coverage checkCube(const Image& image, const Affine& m, int instance) {
 }
 
 void expectAnalyticNormals(const glm::dmat3& A) {
-  Scene scene = testing::emptyScene(128, 128);
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
+  Scene scene = test::emptyScene(128, 128);
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
   const Affine m{A, {0.0, 0.0, 0.0}};
-  testing::addInstance(scene, cube, m);
+  test::addInstance(scene, cube, m);
   RenderSettings settings;
   settings.aovs = kAovNormal | kAovGeometricNormal | kAovPosition | kAovInstance;
   Renderer renderer(scene, settings);
@@ -66,12 +66,12 @@ void expectAnalyticNormals(const glm::dmat3& A) {
 }
 
 TEST(NormalAov, ShearedCubeHasInverseTransposeFaceNormals) {
-  expectAnalyticNormals(testing::shearMatrix());
+  expectAnalyticNormals(test::shearMatrix());
 }
 
 TEST(NormalAov, MirroredCubeHasOutwardInverseTransposeFaceNormals) {
-  ASSERT_LT(glm::determinant(testing::mirrorMatrix()), 0.0);
-  expectAnalyticNormals(testing::mirrorMatrix());
+  ASSERT_LT(glm::determinant(test::mirrorMatrix()), 0.0);
+  expectAnalyticNormals(test::mirrorMatrix());
 }
 
 TEST(NormalAov, RigidAndNonUniformScaleToo) {
@@ -81,15 +81,15 @@ TEST(NormalAov, RigidAndNonUniformScaleToo) {
 
 TEST(NormalAov, TheClassicBugWouldBeCaught) {
   // Sanity of the check itself: A n differs from A^{-T} n on a sheared cube.
-  const glm::dmat3 A = testing::shearMatrix();
+  const glm::dmat3 A = test::shearMatrix();
   const glm::dvec3 e(0.0, 1.0, 0.0);
   EXPECT_GT(glm::length(glm::normalize(A * e) - glm::normalize(inverseTranspose(A) * e)), 0.1);
 }
 
 TEST(NormalAov, MissesAreMarked) {
-  Scene scene = testing::emptyScene(16, 16);
-  testing::addInstance(scene, testing::addPrototype(scene, "cube", makeCube()),
-                       translation({50.0, 0.0, 0.0}));
+  Scene scene = test::emptyScene(16, 16);
+  test::addInstance(scene, test::addPrototype(scene, "cube", makeCube()),
+                    translation({50.0, 0.0, 0.0}));
   RenderSettings settings;
   settings.aovs = kAovInstance | kAovDepth;
   Renderer renderer(scene, settings);

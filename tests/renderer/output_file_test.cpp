@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 class OutputFileTest : public ::testing::Test {
  protected:
-  testing::ScratchFolder scratch{"output_file"};
+  test::ScratchFolder scratch{"output_file"};
   const fs::path folder = scratch.path;
   static std::string bytesOf(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

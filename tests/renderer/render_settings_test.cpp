@@ -22,9 +22,9 @@ static_assert(!std::is_constructible_v<CullWorkload, Scene&&>);
 static_assert(!std::is_constructible_v<CullWorkload, const Scene&&>);
 
 Scene smallScene() {
-  Scene scene = testing::emptyScene(40, 30);
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(16, 8));
-  testing::addInstance(scene, sphere, Affine{testing::shearMatrix(), {0.0, 0.0, 0.0}}, 1);
+  Scene scene = test::emptyScene(40, 30);
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(16, 8));
+  test::addInstance(scene, sphere, Affine{test::shearMatrix(), {0.0, 0.0, 0.0}}, 1);
   return scene;
 }
 

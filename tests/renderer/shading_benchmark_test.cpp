@@ -12,11 +12,11 @@ namespace covariant {
 namespace {
 
 Scene twoInstances() {
-  Scene scene = testing::emptyScene();
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(32, 16));
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  testing::addInstance(scene, sphere, Affine{testing::shearMatrix(), {1.0, 0.0, 0.0}}, 1);
-  testing::addInstance(scene, cube, Affine{testing::mirrorMatrix(), {-1.0, 0.5, 0.0}});
+  Scene scene = test::emptyScene();
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(32, 16));
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  test::addInstance(scene, sphere, Affine{test::shearMatrix(), {1.0, 0.0, 0.0}}, 1);
+  test::addInstance(scene, cube, Affine{test::mirrorMatrix(), {-1.0, 0.5, 0.0}});
   return scene;
 }
 

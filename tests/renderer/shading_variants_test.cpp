@@ -52,18 +52,18 @@ struct Fixture {
 Fixture makeFixture(const std::vector<glm::dmat3>& matrices, std::mt19937_64& rng,
                     int perInstance = 200) {
   Fixture f;
-  f.scene = testing::emptyScene();
+  f.scene = test::emptyScene();
   Light second;  // a second point light, no shadows, close by: the falloff matters
   second.type = LightType::kPoint;
   second.position = {-2.0, 1.0, -3.0};
   second.intensity = 6.0;
   second.shadows = false;
   f.scene.lights.push_back(second);
-  const auto sphere = testing::addPrototype(f.scene, "sphere", makeSphere(8, 4));
+  const auto sphere = test::addPrototype(f.scene, "sphere", makeSphere(8, 4));
   for (std::size_t i = 0; i < matrices.size(); ++i) {
     const glm::dvec3 t(randomUniform(rng, -2.0, 2.0), randomUniform(rng, -1.0, 1.0),
                        randomUniform(rng, -2.0, 2.0));
-    testing::addInstance(f.scene, sphere, Affine{matrices[i], t}, std::uint32_t(i % 2));
+    test::addInstance(f.scene, sphere, Affine{matrices[i], t}, std::uint32_t(i % 2));
   }
   f.transforms = makeInstanceTransforms(f.scene);
   const glm::dvec3 eye = f.scene.camera.eye;
@@ -180,7 +180,7 @@ TEST(ShadingVariants, NaiveVariantsEqualWorldForSimilaritiesOnly) {
 TEST(ShadingVariants, FlattenedShadesLikeWorldOnTheBakedScene) {
   // Its arithmetic is world's; what differs is the scene the Renderer traces for it.
   std::mt19937_64 rng(testSeed());
-  const Fixture f = makeFixture({testing::shearMatrix(), testing::mirrorMatrix()}, rng);
+  const Fixture f = makeFixture({test::shearMatrix(), test::mirrorMatrix()}, rng);
   for (double w : worstDifference(f, ShadingRegistry::builtIn().get("flattened")))
     EXPECT_EQ(w, 0.0);
 }

@@ -7,7 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace covariant::testing {
+namespace covariant::test {
 
 inline Scene emptyScene(int width = 96, int height = 96) {
   Scene scene;
@@ -77,4 +77,4 @@ inline glm::dmat3 mirrorMatrix() {
          glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.1, 0.7, 1.3)));
 }
 
-}  // namespace covariant::testing
+}  // namespace covariant::test

@@ -23,28 +23,27 @@ namespace {
 namespace fs = std::filesystem;
 
 Scene everyTransformClass() {
-  Scene scene = testing::emptyScene(96, 72);
+  Scene scene = test::emptyScene(96, 72);
   scene.camera.eye = {0.0, 4.0, -10.0};
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
-  const auto ground = testing::addPrototype(scene, "ground", makePlane());
-  testing::addInstance(scene, ground, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});
-  testing::addInstance(scene, cube,
-                       rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
-  testing::addInstance(scene, sphere, translation({-1.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}), 1);
-  testing::addInstance(scene, cube, Affine{testing::shearMatrix(), {1.5, 0.0, 0.0}});
-  testing::addInstance(scene, sphere, Affine{testing::mirrorMatrix(), {3.5, 0.0, 1.0}}, 1);
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(24, 12));
+  const auto ground = test::addPrototype(scene, "ground", makePlane());
+  test::addInstance(scene, ground, Affine{glm::dmat3(8.0), {0.0, -1.5, 0.0}});
+  test::addInstance(scene, cube, rotation({0.0, 1.0, 0.0}, 25.0) * translation({-3.0, 0.0, 0.0}));
+  test::addInstance(scene, sphere, translation({-1.0, 0.0, 1.0}) * scaling({1.5, 0.6, 1.0}), 1);
+  test::addInstance(scene, cube, Affine{test::shearMatrix(), {1.5, 0.0, 0.0}});
+  test::addInstance(scene, sphere, Affine{test::mirrorMatrix(), {3.5, 0.0, 1.0}}, 1);
   return scene;
 }
 
 Scene similaritiesOnly() {
-  Scene scene = testing::emptyScene(64, 48);
-  const auto sphere = testing::addPrototype(scene, "sphere", makeSphere(24, 12));
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  testing::addInstance(scene, sphere, translation({-1.2, 0.0, 0.0}) * scaling(glm::dvec3(0.8)), 1);
-  testing::addInstance(scene, cube,
-                       translation({1.2, 0.0, 0.0}) * rotation({1.0, 1.0, 0.0}, 30.0) *
-                           Affine{glm::dmat3(-0.6), glm::dvec3(0.0)});  // a mirrored similarity
+  Scene scene = test::emptyScene(64, 48);
+  const auto sphere = test::addPrototype(scene, "sphere", makeSphere(24, 12));
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  test::addInstance(scene, sphere, translation({-1.2, 0.0, 0.0}) * scaling(glm::dvec3(0.8)), 1);
+  test::addInstance(scene, cube,
+                    translation({1.2, 0.0, 0.0}) * rotation({1.0, 1.0, 0.0}, 30.0) *
+                        Affine{glm::dmat3(-0.6), glm::dvec3(0.0)});  // a mirrored similarity
   return scene;
 }
 
@@ -111,7 +110,7 @@ TEST(Validation, EveryBuiltInVariantAgreesOnEveryTransformClass) {
 // reflectance that jumps there (a specular term switched on at n.l > 0) made clip fail on such
 // a face with a broad highlight; the continuous one agrees.
 TEST(Validation, ALightInThePlaneOfAFaceIsNoDisagreement) {
-  Scene scene = testing::emptyScene(64, 48);
+  Scene scene = test::emptyScene(64, 48);
   scene.camera.eye = {0.0, 1.0, -5.0};
   scene.materials[1].shininess = 1.0;
   Light inPlane;
@@ -119,8 +118,8 @@ TEST(Validation, ALightInThePlaneOfAFaceIsNoDisagreement) {
   inPlane.position = {1.0, 2.0, -2.0};  // on the plane z = -2 of the box's front face
   inPlane.intensity = 5.0;
   scene.lights = {inPlane};
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  testing::addInstance(scene, cube, scaling({1.0, 0.5, 2.0}), 1);
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  test::addInstance(scene, cube, scaling({1.0, 0.5, 2.0}), 1);
   const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
   EXPECT_TRUE(report.pass);
   for (const char* name : {"adjoint", "model", "clip", "flattened"})

@@ -30,7 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::GltfWriter;
+using test::GltfWriter;
 
 class TempFolder {
  public:
@@ -83,7 +83,7 @@ void expectAffineNear(const Affine& got, const glm::dmat4& expected, double tol 
 // A cube mesh (mesh 0) with face normals and one red material (material 0).
 GltfWriter cubeWriter() {
   GltfWriter w;
-  const auto cube = testing::cubeData();
+  const auto cube = test::cubeData();
   const int red = w.addMaterial({0.9f, 0.1f, 0.1f, 1.f}, "red");
   w.addMesh({w.primitive(cube.positions, cube.indices, cube.normals, red)}, "cube");
   return w;
@@ -162,7 +162,7 @@ TEST(GltfLoader, MirroredNodeSharesThePrototypeWithItsTwinAndKeepsItsWinding) {
       glm::scale(glm::dmat4(1.0), {-1, 1, 1}) * imported.instances[0].worldFromObject.toMat4());
   // Winding stays as written, counter-clockwise in object space: the inverse transpose keeps
   // normals outward for the mirror, so nothing is flipped at import.
-  const auto cube = testing::cubeData();
+  const auto cube = test::cubeData();
   const TriangleMesh& mesh = imported.prototypes[0].mesh;
   ASSERT_EQ(mesh.triangles.size(), 12u);
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
@@ -216,7 +216,7 @@ TEST(GltfLoader, GpuInstancingAcceptsNormalizedShortRotations) {
   // 90 degrees about y: (0, sin 45, 0, cos 45) as normalized shorts.
   const auto c = std::int16_t(std::lround(std::sqrt(0.5) * 32767));
   const std::vector<std::int16_t> rotation = {0, c, 0, c, 0, 0, 0, 32767};
-  const int r = w.addAccessor(w.addView(testing::bytesOf(rotation)), testing::kShort, 2, "VEC4");
+  const int r = w.addAccessor(w.addView(test::bytesOf(rotation)), test::kShort, 2, "VEC4");
   w.doc["accessors"][r]["normalized"] = true;
   w.addNode({{"mesh", 0},
              {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", {{"ROTATION", r}}}}}}}});
@@ -304,7 +304,7 @@ TEST(GltfLoader, GlbEmbeddedAndExternalBuffersLoadTheSameScene) {
 TEST(GltfLoader, SharedMeshIsOnePrototypeAndPrimitivesAreSeparatePrototypes) {
   TempFolder dir;
   GltfWriter w;
-  const auto cube = testing::cubeData();
+  const auto cube = test::cubeData();
   const int blue = w.addMaterial({0.1f, 0.2f, 0.9f, 1.f}, "blue");
   const std::vector<glm::vec3> triangle = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   // Mesh 0: an indexed cube with normals (blue) and a non-indexed triangle without (no material).
@@ -578,7 +578,7 @@ std::vector<Corrupt> corpus() {
       {"glb without BIN chunk",
        [](const TempFolder& dir) {
          const GltfWriter w = validWriter();
-         return dir.write("bad.glb", testing::glbContainer(w.withBuffer(nullptr).dump(), ""));
+         return dir.write("bad.glb", test::glbContainer(w.withBuffer(nullptr).dump(), ""));
        },
        ": /buffers/0", "no BIN chunk"},
       {"glb buffer longer than BIN",
@@ -586,7 +586,7 @@ std::vector<Corrupt> corpus() {
          GltfWriter w = validWriter();
          json doc = w.withBuffer(nullptr);
          doc["buffers"][0]["byteLength"] = w.bin.size() + 100;
-         return dir.write("bad.glb", testing::glbContainer(doc.dump(), w.bin));
+         return dir.write("bad.glb", test::glbContainer(doc.dump(), w.bin));
        },
        ": /buffers/0/byteLength", "larger than the BIN chunk"},
       {"json syntax",
@@ -643,14 +643,14 @@ std::vector<Corrupt> corpus() {
        ": /meshes/0/primitives/0/indices",
        "index 24 (element 2 of /accessors/3) is out of range: POSITION has 24"},
       {"position as integers",
-       gltfJson([](json& d) { d["accessors"][0]["componentType"] = testing::kUnsignedShort; }),
+       gltfJson([](json& d) { d["accessors"][0]["componentType"] = test::kUnsignedShort; }),
        ": /accessors/0/componentType", "UNSIGNED_SHORT"},
       {"position as scalars", gltfJson([](json& d) { d["accessors"][0]["type"] = "SCALAR"; }),
        ": /accessors/0/type", "needs VEC3"},
       {"sparse accessor", gltfJson([](json& d) {
          d["accessors"][0]["sparse"] = {
              {"count", 4},
-             {"indices", {{"bufferView", 2}, {"componentType", testing::kUnsignedShort}}},
+             {"indices", {{"bufferView", 2}, {"componentType", test::kUnsignedShort}}},
              {"values", {{"bufferView", 0}}}};
        }),
        ": /accessors/0/sparse/indices", "must strictly increase (element 3 is 0 after 2)"},
@@ -953,7 +953,7 @@ TEST(GltfLimits, SizeCapsApplyBeforeAnythingIsDecoded) {
   // An accessor without a buffer view allocates zeros from its count alone: capped too.
   GltfWriter zeros = validWriter();
   zeros.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] =
-      zeros.addAccessor(-1, testing::kFloat, std::size_t{1} << 40, "VEC3");
+      zeros.addAccessor(-1, test::kFloat, std::size_t{1} << 40, "VEC3");
   const std::string zerosPath = dir.write("zeros.gltf", zeros.gltf());
   EXPECT_EQ(errorOf([&] { importGltf(zerosPath); }).location(), zerosPath + ": /accessors/3/count");
 }

@@ -18,7 +18,7 @@ namespace covariant {
 namespace {
 
 using nlohmann::json;
-using testing::GltfWriter;
+using test::GltfWriter;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -41,7 +41,7 @@ std::vector<glm::vec3> fanVertices(int n) {
 
 // One node drawing one primitive of `mode`; with `indexed`, the vertices are stored in reverse
 // and the indices put them back in order, so both forms draw the same sequence.
-std::string writePrimitive(const testing::ScratchFolder& dir, const std::string& name, int mode,
+std::string writePrimitive(const test::ScratchFolder& dir, const std::string& name, int mode,
                            std::vector<glm::vec3> sequence, bool indexed) {
   GltfWriter w;
   std::vector<std::uint16_t> indices;
@@ -65,7 +65,7 @@ double area(const TriangleMesh& mesh, std::size_t i) {
 // Strips alternate their winding and fans share the first vertex: every triangle of these two
 // planar shapes faces +z (counter-clockwise), and together they cover the shape's area.
 TEST(GltfPrimitiveModes, StripsAndFansWindCounterClockwiseIndexedOrNot) {
-  testing::ScratchFolder dir("gltf_modes");
+  test::ScratchFolder dir("gltf_modes");
   struct Case {
     int mode;
     std::vector<glm::vec3> vertices;
@@ -94,7 +94,7 @@ TEST(GltfPrimitiveModes, StripsAndFansWindCounterClockwiseIndexedOrNot) {
 }
 
 TEST(GltfPrimitiveModes, TriangleListsTakeThreeVerticesAtATimeIndexedOrNot) {
-  testing::ScratchFolder dir("gltf_lists");
+  test::ScratchFolder dir("gltf_lists");
   const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},
                                     {2, 0, 0}, {3, 0, 0}, {2, 1, 0}};
   for (const bool indexed : {false, true}) {
@@ -113,7 +113,7 @@ TEST(GltfPrimitiveModes, TriangleListsTakeThreeVerticesAtATimeIndexedOrNot) {
 // Vertices left over after the last whole triangle (glTF-Validator only warns about them) are
 // skipped with a warning naming the sequence; a strip or fan of two vertices draws nothing.
 TEST(GltfPrimitiveModes, LeftoverVerticesAreSkippedWithAWarning) {
-  testing::ScratchFolder dir("gltf_leftover");
+  test::ScratchFolder dir("gltf_leftover");
   const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {3, 0, 0}};
   for (const bool indexed : {false, true}) {
     const std::string path = writePrimitive(dir, indexed ? "i.gltf" : "n.gltf", 4, v, indexed);
@@ -137,7 +137,7 @@ TEST(GltfPrimitiveModes, LeftoverVerticesAreSkippedWithAWarning) {
 // Modes 0-3 draw nothing here: each such primitive is skipped with one warning naming it, even
 // when several nodes draw its mesh; a file left with nothing to draw is refused.
 TEST(GltfPrimitiveModes, PointsAndLinesAreSkippedWithOneWarningEach) {
-  testing::ScratchFolder dir("gltf_lines");
+  test::ScratchFolder dir("gltf_lines");
   for (int mode = 0; mode <= 3; ++mode) {
     SCOPED_TRACE("mode " + std::to_string(mode));
     const std::string alone = writePrimitive(dir, "alone.gltf", mode, stripVertices(4), false);
@@ -150,7 +150,7 @@ TEST(GltfPrimitiveModes, PointsAndLinesAreSkippedWithOneWarningEach) {
     }
 
     GltfWriter w;
-    const auto cube = testing::cubeData();
+    const auto cube = test::cubeData();
     json lines = w.primitive(stripVertices(4), {});
     lines["mode"] = mode;
     w.addMesh({lines, w.primitive(cube.positions, cube.indices)});
@@ -171,21 +171,21 @@ TEST(GltfPrimitiveModes, PointsAndLinesAreSkippedWithOneWarningEach) {
 
 // A sparse accessor over a cube's positions (or over zeros) moves three vertices; the rest stay.
 TEST(GltfSparse, SparseAccessorMovesTheVerticesItNames) {
-  testing::ScratchFolder dir("gltf_sparse");
+  test::ScratchFolder dir("gltf_sparse");
   for (const bool overZeros : {false, true}) {
     SCOPED_TRACE(overZeros ? "sparse over zeros" : "sparse over a buffer view");
     GltfWriter w;
-    const auto cube = testing::cubeData();
+    const auto cube = test::cubeData();
     w.addMesh({w.primitive(cube.positions, cube.indices, cube.normals)});
     const std::vector<std::uint8_t> where = {1, 2, 5};
     const std::vector<glm::vec3> moved = {{0.f, 2.f, 0.f}, {2.f, 0.5f, 0.f}, {3.f, 1.f, 1.f}};
     json& accessor = w.doc["accessors"][0];
     if (overZeros) accessor.erase("bufferView");
-    accessor["sparse"] = {{"count", 3},
-                          {"indices",
-                           {{"bufferView", w.addView(testing::bytesOf(where))},
-                            {"componentType", testing::kUnsignedByte}}},
-                          {"values", {{"bufferView", w.addView(testing::bytesOf(moved))}}}};
+    accessor["sparse"] = {
+        {"count", 3},
+        {"indices",
+         {{"bufferView", w.addView(test::bytesOf(where))}, {"componentType", test::kUnsignedByte}}},
+        {"values", {{"bufferView", w.addView(test::bytesOf(moved))}}}};
     w.addNode({{"mesh", 0}});
     w.setScene({0});
     const GltfImport imported = importGltf(dir.write("sparse.gltf", w.gltf()).string());
@@ -202,19 +202,19 @@ TEST(GltfSparse, SparseAccessorMovesTheVerticesItNames) {
 }
 
 TEST(GltfSparse, SparseIndicesOutOfRangeOrUnorderedAreRefusedAtThePointer) {
-  testing::ScratchFolder dir("gltf_sparse_bad");
+  test::ScratchFolder dir("gltf_sparse_bad");
   for (const auto& bad : std::vector<std::pair<std::vector<std::uint8_t>, std::string>>{
            {{3, 24}, "sparse index 24 (element 1) is out of range"},
            {{5, 5}, "strictly increase"}}) {
     GltfWriter w;
-    const auto cube = testing::cubeData();
+    const auto cube = test::cubeData();
     w.addMesh({w.primitive(cube.positions, cube.indices)});
     w.doc["accessors"][0]["sparse"] = {
         {"count", 2},
         {"indices",
-         {{"bufferView", w.addView(testing::bytesOf(bad.first))},
-          {"componentType", testing::kUnsignedByte}}},
-        {"values", {{"bufferView", w.addView(testing::bytesOf(cube.positions))}}}};
+         {{"bufferView", w.addView(test::bytesOf(bad.first))},
+          {"componentType", test::kUnsignedByte}}},
+        {"values", {{"bufferView", w.addView(test::bytesOf(cube.positions))}}}};
     w.addNode({{"mesh", 0}});
     w.setScene({0});
     const std::string path = dir.write("bad.gltf", w.gltf()).string();
@@ -231,8 +231,8 @@ TEST(GltfSparse, SparseIndicesOutOfRangeOrUnorderedAreRefusedAtThePointer) {
 // gltfpack's form: positions as unsigned shorts, normals as normalized bytes, and the node's
 // scale and translation mapping the integer grid back to the model's units.
 TEST(GltfQuantization, IntegerPositionsWithTheDequantizingNodeTransform) {
-  testing::ScratchFolder dir("gltf_quantized");
-  const auto cube = testing::cubeData();
+  test::ScratchFolder dir("gltf_quantized");
+  const auto cube = test::cubeData();
   std::vector<std::uint16_t> positions;  // (p + 1) * 1000: 0 .. 2000, 8 bytes per vertex
   std::vector<std::int8_t> normals;      // n * 127, 4 bytes per vertex
   for (std::size_t k = 0; k < cube.positions.size(); ++k) {
@@ -244,10 +244,10 @@ TEST(GltfQuantization, IntegerPositionsWithTheDequantizingNodeTransform) {
     normals.push_back(0);
   }
   GltfWriter w;
-  const int p = w.addAccessor(w.addView(testing::bytesOf(positions), 8), testing::kUnsignedShort,
+  const int p = w.addAccessor(w.addView(test::bytesOf(positions), 8), test::kUnsignedShort,
                               cube.positions.size(), "VEC3");
-  const int n = w.addAccessor(w.addView(testing::bytesOf(normals), 4), testing::kByte,
-                              cube.normals.size(), "VEC3");
+  const int n =
+      w.addAccessor(w.addView(test::bytesOf(normals), 4), test::kByte, cube.normals.size(), "VEC3");
   w.doc["accessors"][n]["normalized"] = true;
   w.addMesh({{{"attributes", {{"POSITION", p}, {"NORMAL", n}}},
               {"indices", w.addIndices(cube.indices)}}});
@@ -278,9 +278,9 @@ TEST(GltfQuantization, IntegerPositionsWithTheDequantizingNodeTransform) {
 
 // The spec forbids shear in a node matrix; it is rendered as written, with one warning.
 TEST(GltfWarnings, ShearedNodeMatrixIsUsedAsWrittenWithAWarningNamingTheNode) {
-  testing::ScratchFolder dir("gltf_shear_warning");
+  test::ScratchFolder dir("gltf_shear_warning");
   GltfWriter w;
-  const auto cube = testing::cubeData();
+  const auto cube = test::cubeData();
   w.addMesh({w.primitive(cube.positions, cube.indices)});
   w.addNode({{"mesh", 0}});
   w.addNode({{"mesh", 0}, {"matrix", {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 4, 0, 0, 1}}});

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace covariant::testing {
+namespace covariant::test {
 
 constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123,
               kUnsignedInt = 5125, kFloat = 5126;
@@ -225,4 +225,4 @@ inline CubeData sphereData(int around, int down) {
   return sphere;
 }
 
-}  // namespace covariant::testing
+}  // namespace covariant::test

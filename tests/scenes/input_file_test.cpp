@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 class InputFileTest : public ::testing::Test {
  protected:
-  testing::ScratchFolder scratch{"input_file"};
+  test::ScratchFolder scratch{"input_file"};
   const fs::path folder = scratch.path;
 };
 

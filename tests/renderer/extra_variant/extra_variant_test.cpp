@@ -21,9 +21,9 @@ TEST(ExtraVariant, OneFileAndOneLineRegisterIt) {
 }
 
 TEST(ExtraVariant, ValidateComparesIt) {
-  Scene scene = testing::emptyScene(24, 24);
-  const auto cube = testing::addPrototype(scene, "cube", makeCube());
-  testing::addInstance(scene, cube, testing::affineFrom(testing::shearMatrix(), {0, 0, 0}));
+  Scene scene = test::emptyScene(24, 24);
+  const auto cube = test::addPrototype(scene, "cube", makeCube());
+  test::addInstance(scene, cube, test::affineFrom(test::shearMatrix(), {0, 0, 0}));
   ValidationSettings settings;
   const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), settings);
   ASSERT_EQ(report.variants.size(), 7u);
