@@ -46,6 +46,10 @@ void JsonNode::fail(const std::string& message) const {
   throw InputError(location(), message);
 }
 
+void JsonNode::failAtMember(std::string_view key, const std::string& message) const {
+  throw InputError(locationOf(*file_, pointer() + "/" + escapePointerToken(key)), message);
+}
+
 JsonNode JsonNode::child(std::string_view key, const Json& value) const {
   return JsonNode(value, *file_, prefix_, suffix_ + "/" + escapePointerToken(key));
 }

@@ -33,6 +33,9 @@ class JsonNode {
   std::string pointer() const { return (prefix_ ? *prefix_ : std::string()) + suffix_; }
   std::string location() const;
   [[noreturn]] void fail(const std::string& message) const;
+  // Fails at member `key`, present or not. The pointer is built only here: a node nested
+  // 100,000 deep has a pointer of about a megabyte.
+  [[noreturn]] void failAtMember(std::string_view key, const std::string& message) const;
 
   JsonNode child(std::string_view key, const Json& value) const;
   JsonNode at(std::size_t index) const;

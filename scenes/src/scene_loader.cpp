@@ -222,7 +222,7 @@ class Loader {
                          Affine& inner) const {
     node.expectObject({"group", "transform"});
     inner = worldFromGroup * parseOwnTransform(node, limits_);
-    if (depth > 0) checkComposedTransform(inner, limits_, file_, node.pointer());
+    if (depth > 0) checkComposedTransform(inner, limits_, node);
     const JsonNode group = node.at("group");
     group.arraySize();
     return &group.json();
@@ -245,8 +245,8 @@ class Loader {
       instance.material = gltf ? kFileMaterials : defaultMaterial();
     }
     instance.worldFromObject = worldFromGroup * parseOwnTransform(node, limits_);
-    const std::string& pointer = node.pointer();
-    if (nested) checkComposedTransform(instance.worldFromObject, limits_, file_, pointer);
+    if (nested) checkComposedTransform(instance.worldFromObject, limits_, node);
+    const std::string pointer = node.pointer();
     if (gltf) {
       addGltfInstances(instance, pointer);
     } else {

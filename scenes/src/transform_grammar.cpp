@@ -104,11 +104,10 @@ Affine parseOwnTransform(const JsonNode& object, const LoadLimits& limits) {
   return m;
 }
 
-void checkComposedTransform(const Affine& m, const LoadLimits& limits, const std::string& file,
-                            const std::string& pointer) {
+void checkComposedTransform(const Affine& m, const LoadLimits& limits, const JsonNode& object) {
   const std::string problem =
       transformProblem(m, limits, "transform composed with the enclosing groups' transforms");
-  if (!problem.empty()) throw InputError(locationOf(file, pointer + "/transform"), problem);
+  if (!problem.empty()) object.failAtMember("transform", problem);
 }
 
 }  // namespace covariant

@@ -16,9 +16,8 @@ namespace covariant {
 // list. Fails at the member when the result cannot be rendered (transform_check.h).
 Affine parseOwnTransform(const JsonNode& object, const LoadLimits& limits);
 
-// InputError at POINTER/transform when `m`, an instance's own transform composed with its
-// enclosing groups', cannot be rendered.
-void checkComposedTransform(const Affine& m, const LoadLimits& limits, const std::string& file,
-                            const std::string& pointer);
+// InputError at the "transform" member of `object` when `m`, its own transform composed with
+// its enclosing groups', cannot be rendered.
+void checkComposedTransform(const Affine& m, const LoadLimits& limits, const JsonNode& object);
 
 }  // namespace covariant
