@@ -2,9 +2,11 @@
 
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
+#include <covariant/renderer/image_reduce.h>
 
 #include <OpenImageIO/strutil.h>
 #include <tbb/parallel_for.h>
+#include <algorithm>
 #include <functional>
 
 namespace covariant {
@@ -35,51 +37,86 @@ float luma(const float* srgb) {
   return 0.2126f * srgb[0] + 0.7152f * srgb[1] + 0.0722f * srgb[2];
 }
 
+// Pictures show 360 CSS pixels wide: more than twice that only makes the page slow and heavy.
+constexpr int kMaxPageSide = 720;
+
+int pageFactor(const Image& image) {
+  return (std::max(image.width, image.height) + kMaxPageSide - 1) / kMaxPageSide;
+}
+
+// 1 where a factor x factor block holds a tie pixel.
+Image tieBlocks(const std::vector<std::uint8_t>& ties, int width, int height, int factor) {
+  Image blocks((width + factor - 1) / factor, (height + factor - 1) / factor, {"Y"});
+  if (ties.empty()) return blocks;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (ties[static_cast<std::size_t>(y) * width + x]) *blocks.at(x / factor, y / factor) = 1.f;
+  return blocks;
+}
+
+// Differences on tie pixels are excused: their scale positions count as 0.
+Image positionsOutsideTies(const Image& reference, const Image& variant, double tolerance,
+                           const std::vector<std::uint8_t>& ties) {
+  Image t = differenceScalePositions(reference, variant, tolerance);
+  for (std::size_t p = 0; p < ties.size(); ++p)
+    if (ties[p]) t.pixels[p] = 0.f;
+  return t;
+}
+
 }  // namespace
 
-Image heatMapOverReference(const Image& reference, const Image& variant, double tolerance,
-                           const std::vector<std::uint8_t>& ties) {
-  const Image heat = differenceHeatMap(reference, variant, tolerance);  // R G B A
-  const Image backdrop = displayImage(reference);
-  Image out(reference.width, reference.height, {"R", "G", "B"});
-  const std::size_t pixels = static_cast<std::size_t>(reference.width) * reference.height;
-  for (std::size_t p = 0; p < pixels; ++p) {
+Image dimmedBackdrop(const Image& reference, int factor) {
+  const Image display = displayImage(boxReduced(reference, factor));
+  Image grey(display.width, display.height, {"Y"});
+  for (std::size_t p = 0; p < grey.pixels.size(); ++p)
+    grey.pixels[p] = kDimmedReference * luma(&display.pixels[p * 3]);
+  return grey;
+}
+
+Image heatMapOverReference(const Image& backdrop, const Image& reference, const Image& variant,
+                           double tolerance, const std::vector<std::uint8_t>& ties, int factor) {
+  const Image t = maxReduced(positionsOutsideTies(reference, variant, tolerance, ties), factor);
+  const Image tie = tieBlocks(ties, reference.width, reference.height, factor);
+  const Image heat = heatMapColours(t);
+  Image out(t.width, t.height, {"R", "G", "B"});
+  for (std::size_t p = 0; p < t.pixels.size(); ++p) {
     float* o = &out.pixels[p * 3];
-    if (!ties.empty() && ties[p]) {
-      for (int c = 0; c < 3; ++c) o[c] = kTieColour[c] / 255.f;
-      continue;
-    }
-    const float* h = &heat.pixels[p * 4];
-    const float grey = kDimmedReference * luma(&backdrop.pixels[p * 3]);
-    for (int c = 0; c < 3; ++c) o[c] = h[3] * h[c] + (1.f - h[3]) * grey;
+    for (int c = 0; c < 3; ++c)
+      o[c] = t.pixels[p] > 0.f     ? heat.pixels[p * 3 + c]
+             : tie.pixels[p] > 0.f ? kTieColour[c] / 255.f
+                                   : backdrop.pixels[p];
   }
   return out;
 }
 
 ReportImages encodeReportImages(const ValidationReport& report) {
   const Image& reference = report.images[referenceIndex(report)];
+  const int factor = pageFactor(reference);
+  const Image backdrop = dimmedBackdrop(reference, factor);
   ReportImages images;
-  images.width = reference.width;
-  images.height = reference.height;
+  images.width = backdrop.width;
+  images.height = backdrop.height;
   images.colourBarWidth = kColourBarWidth;
   images.colourBarHeight = kColourBarHeight;
   const std::size_t n = report.variants.size();
   images.variants.resize(n);
   images.heatMaps.resize(n);
-  // One job per picture: PNG compression is the cost, and the pictures are independent.
+  // One job per picture: the pictures are independent.
   std::vector<std::function<void()>> jobs;
-  jobs.emplace_back([&] { images.reference = dataUri(encodePng(reference, true)); });
+  jobs.emplace_back(
+      [&] { images.reference = dataUri(encodePng(boxReduced(reference, factor), true)); });
   jobs.emplace_back([&] {
     images.colourBar =
         dataUri(encodePng(heatMapColourBar(kColourBarWidth, kColourBarHeight), false));
   });
   for (std::size_t v = 0; v < n; ++v) {
     const VariantComparison& c = report.variants[v];
+    const Image& image = imageOf(report, c.name);
     jobs.emplace_back(
-        [&, v] { images.variants[v] = dataUri(encodePng(imageOf(report, c.name), true)); });
+        [&, v] { images.variants[v] = dataUri(encodePng(boxReduced(image, factor), true)); });
     jobs.emplace_back([&, v] {
       const Image heat =
-          heatMapOverReference(reference, imageOf(report, c.name), report.tolerance, c.ties);
+          heatMapOverReference(backdrop, reference, image, report.tolerance, c.ties, factor);
       images.heatMaps[v] = dataUri(encodePng(heat, false));
     });
   }

@@ -16,7 +16,7 @@ inline constexpr unsigned char kTieColour[3] = {0, 230, 255};
 inline constexpr float kDimmedReference = 0.3f;
 
 struct ReportImages {
-  int width = 0, height = 0;          // of every image but the colour bar
+  int width = 0, height = 0;          // of every image but the colour bar (page size)
   std::string reference;              // the reference's image
   std::vector<std::string> variants;  // report.variants order: each variant's image
   std::vector<std::string> heatMaps;  // report.variants order: its heat map over the reference
@@ -24,13 +24,21 @@ struct ReportImages {
   int colourBarWidth = 0, colourBarHeight = 0;
 };
 
-// Encodes every picture of the report, in parallel.
+// Encodes every picture of the report, in parallel. The page shows pictures at most 720 pixels on
+// a side: larger renders are reduced by a whole factor, colour images by averaging (OIIO's box
+// filter) and heat maps by the largest difference in each block, so that a single differing pixel
+// still shows. Full-size images are what --out-dir writes.
 ReportImages encodeReportImages(const ValidationReport& report);
 
-// The heat map of `variant` against `reference` (difference_heat_map.h) drawn over the reference
-// at kDimmedReference brightness: exact agreement and differences below the scale show the
-// reference, ties (1 in `ties`; empty: none) show kTieColour. Display values, R G B.
-Image heatMapOverReference(const Image& reference, const Image& variant, double tolerance,
-                           const std::vector<std::uint8_t>& ties);
+// The reference at kDimmedReference brightness, reduced by `factor`: one grey channel.
+Image dimmedBackdrop(const Image& reference, int factor);
+
+// The heat map of `variant` against `reference` (difference_heat_map.h), reduced by `factor`
+// (the largest difference of each block), over `backdrop` (dimmedBackdrop): blocks without a
+// difference on the scale show the backdrop, or kTieColour where they hold a tie (1 in `ties`;
+// empty: none). A difference outside ties shows rather than a tie in the same block. Display
+// values, R G B.
+Image heatMapOverReference(const Image& backdrop, const Image& reference, const Image& variant,
+                           double tolerance, const std::vector<std::uint8_t>& ties, int factor);
 
 }  // namespace covariant

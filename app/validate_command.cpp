@@ -90,7 +90,9 @@ std::string utcNow() {
 
 void writeHtmlReport(const ValidateOptions& options, const ValidationReport& report,
                      const Scene& scene, const ShadingRegistry& registry) {
-  const CullReport culling = classifyBackFaces(scene, cullCameraOf(scene.camera));
+  // The page quotes ns/triangle as an aside: 3 short samples, not cull's 7 (a tenth of the time).
+  const CullReport culling =
+      classifyBackFaces(scene, cullCameraOf(scene.camera), CullTiming{3, 0.002});
   const ValidationPage page{&report, &scene, &registry, &culling, utcNow()};
   writeFileAtomically(options.report, validationPageHtml(page));
 }

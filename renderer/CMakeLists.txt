@@ -10,6 +10,7 @@ covariant_add_library(covariant_renderer renderer
   src/validation.cpp
   src/hit_records.cpp
   src/difference_heat_map.cpp
+  src/image_reduce.cpp
   src/shading_benchmark.cpp
   src/renderer.cpp
   src/image_output.cpp

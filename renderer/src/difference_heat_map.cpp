@@ -2,6 +2,8 @@
 
 #include <covariant/renderer/output_file.h>
 
+#include "image_buf.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <algorithm>
@@ -13,31 +15,16 @@ namespace covariant {
 
 namespace {
 
-OIIO::ImageBuf wrapRgb(const Image& image) {
-  const OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channelCount()),
-                             OIIO::TypeDesc::FLOAT);
-  // Read-only: OIIO wants a non-const pointer for wrapped buffers.
-  const OIIO::ImageBuf wrapped(spec, const_cast<float*>(image.pixels.data()));
-  const int rgb[] = {0, 1, 2};
-  return OIIO::ImageBufAlgo::channels(wrapped, 3, rgb);
-}
-
-// Per pixel t in [0, 1]: where the largest channel difference sits on the log scale (NaN: 1).
-OIIO::ImageBuf scalePositions(const Image& reference, const Image& variant, double tolerance) {
-  if (reference.width != variant.width || reference.height != variant.height)
-    throw std::invalid_argument("differenceHeatMap: images of different sizes");
-  namespace IBA = OIIO::ImageBufAlgo;
-  OIIO::ImageBuf largest = IBA::maxchan(IBA::absdiff(wrapRgb(reference), wrapRgb(variant)));
-  if (largest.has_error()) throw std::runtime_error("heat map: " + largest.geterror());
-  // OIIO has no logarithm operator: the log scale is applied here, pixel by pixel.
-  const double low = std::max(tolerance, 1e-30) * std::pow(10.0, -kHeatMapDecadesBelow);
-  const double decades = kHeatMapDecadesBelow + kHeatMapDecadesAbove;
-  for (OIIO::ImageBuf::Iterator<float> it(largest); !it.done(); ++it) {
-    const double d = it[0];
-    const double t = std::isnan(d) ? 1.0 : (d > low ? std::log10(d / low) / decades : 0.0);
-    it[0] = static_cast<float>(std::clamp(t, 0.0, 1.0));
+// The largest channel difference of R, G, B at pixel `p`; NaN if any channel's is.
+double largestDifference(const Image& a, const Image& b, std::size_t p) {
+  double d = 0.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double e = std::abs(double(a.pixels[p * a.channelCount() + c]) -
+                              double(b.pixels[p * b.channelCount() + c]));
+    if (std::isnan(e)) return e;
+    d = std::max(d, e);
   }
-  return largest;
+  return d;
 }
 
 OIIO::ImageBuf inferno(const OIIO::ImageBuf& positions) {
@@ -57,15 +44,35 @@ Image imageOf(const OIIO::ImageBuf& buffer, std::vector<std::string> channels) {
 
 }  // namespace
 
+// One pass by hand: OIIO has no logarithm operator, and its absdiff and maxchan would first make
+// two image-sized copies (a tenth of a second a variant at 1024 x 1024).
+Image differenceScalePositions(const Image& reference, const Image& variant, double tolerance) {
+  if (reference.width != variant.width || reference.height != variant.height)
+    throw std::invalid_argument("differenceHeatMap: images of different sizes");
+  if (reference.channelCount() < 3 || variant.channelCount() < 3)
+    throw std::invalid_argument("differenceHeatMap: fewer than 3 channels");
+  const double low = std::max(tolerance, 1e-30) * std::pow(10.0, -kHeatMapDecadesBelow);
+  const double decades = kHeatMapDecadesBelow + kHeatMapDecadesAbove;
+  Image positions(reference.width, reference.height, {"Y"});
+  for (std::size_t p = 0; p < positions.pixels.size(); ++p) {
+    const double d = largestDifference(reference, variant, p);
+    const double t = std::isnan(d) ? 1.0 : (d > low ? std::log10(d / low) / decades : 0.0);
+    positions.pixels[p] = static_cast<float>(std::clamp(t, 0.0, 1.0));
+  }
+  return positions;
+}
+
+Image heatMapColours(const Image& positions) {
+  return imageOf(inferno(wrapImage(positions)), {"R", "G", "B"});
+}
+
 Image differenceHeatMap(const Image& reference, const Image& variant, double tolerance) {
-  const OIIO::ImageBuf positions = scalePositions(reference, variant, tolerance);
-  const Image heat = imageOf(inferno(positions), {"R", "G", "B"});
-  std::vector<float> t(static_cast<std::size_t>(heat.width) * heat.height);
-  positions.get_pixels(positions.roi(), OIIO::TypeDesc::FLOAT, t.data());
+  const Image t = differenceScalePositions(reference, variant, tolerance);
+  const Image heat = heatMapColours(t);
   Image out(heat.width, heat.height, {"R", "G", "B", "A"});
-  for (std::size_t p = 0; p < t.size(); ++p) {
+  for (std::size_t p = 0; p < t.pixels.size(); ++p) {
     std::copy_n(&heat.pixels[p * 3], 3, &out.pixels[p * 4]);
-    out.pixels[p * 4 + 3] = t[p] > 0.f ? 1.f : 0.f;
+    out.pixels[p * 4 + 3] = t.pixels[p] > 0.f ? 1.f : 0.f;
   }
   return out;
 }
@@ -79,7 +86,8 @@ Image heatMapColourBar(int width, int height) {
 
 void writeDifferenceHeatMap(const Image& reference, const Image& variant, double tolerance,
                             const std::string& path) {
-  const OIIO::ImageBuf heat = inferno(scalePositions(reference, variant, tolerance));
+  const Image positions = differenceScalePositions(reference, variant, tolerance);
+  const OIIO::ImageBuf heat = inferno(wrapImage(positions));
   checkWritableTarget(path);
   const std::string temporary = temporarySibling(path);
   if (!heat.write(temporary, OIIO::TypeDesc::UINT8)) {

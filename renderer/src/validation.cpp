@@ -14,17 +14,11 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "image_buf.h"
+
 namespace covariant {
 
 namespace {
-
-// An ImageBuf over the Image's own pixels (no copy), read-only by convention: OIIO takes a
-// non-const pointer for wrapped buffers even when it only reads them.
-OIIO::ImageBuf wrap(const Image& image) {
-  const OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channelCount()),
-                             OIIO::TypeDesc::FLOAT);
-  return OIIO::ImageBuf(spec, const_cast<float*>(image.pixels.data()));
-}
 
 OIIO::ROI rgbOf(const OIIO::ImageBuf& buffer) {
   OIIO::ROI roi = buffer.roi();
@@ -35,7 +29,7 @@ OIIO::ROI rgbOf(const OIIO::ImageBuf& buffer) {
 
 // The brightest RGB value of an image (the "image range" of the default tolerance).
 double peakOf(const Image& image) {
-  const OIIO::ImageBuf buffer = wrap(image);
+  const OIIO::ImageBuf buffer = wrapImage(image);
   const OIIO::ImageBufAlgo::PixelStats stats =
       OIIO::ImageBufAlgo::computePixelStats(buffer, rgbOf(buffer));
   double peak = 0.0;
@@ -120,7 +114,7 @@ VariantComparison compareImages(const Image& reference, const Image& variant, do
     }
     compared = &masked;
   }
-  const OIIO::ImageBuf a = wrap(reference), b = wrap(*compared);
+  const OIIO::ImageBuf a = wrapImage(reference), b = wrapImage(*compared);
   const float threshold = static_cast<float>(tolerance);
   (void)OIIO::geterror();  // clears a stale message of an earlier, unrelated OIIO call
   const OIIO::ImageBufAlgo::CompareResults stats =

@@ -22,6 +22,13 @@ void writeDifferenceHeatMap(const Image& reference, const Image& variant, double
 // can draw it over something else.
 Image differenceHeatMap(const Image& reference, const Image& variant, double tolerance);
 
+// Per pixel t in [0, 1], one channel: where the largest channel difference sits on that log scale
+// (0: below it or exact, 1: at or above its top, or NaN).
+Image differenceScalePositions(const Image& reference, const Image& variant, double tolerance);
+
+// The colour map of scale positions t (one channel): display R, G, B.
+Image heatMapColours(const Image& positions);
+
 // The scale itself, left (tolerance * 10^-3) to right (tolerance * 10^3): display R, G, B.
 Image heatMapColourBar(int width, int height);
 
