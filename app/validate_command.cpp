@@ -130,10 +130,11 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   ValidationSettings settings = settingsOf(options);
   TileExchange exchange(cluster);
   exchange.prepare(settings.render);
-  ValidationReport report;
-  exchange.run([&] { report = validateShading(scene, registry, settings); });
-  report.stats = exchange.combine(std::move(report.stats));
-  if (!cluster.root()) return 0;
+  VariantRenders renders;
+  exchange.run([&] { renders = renderVariants(scene, registry, settings); });
+  renders.stats = exchange.combine(std::move(renders.stats));
+  if (!cluster.root()) return 0;  // its images hold only the tiles it rendered
+  ValidationReport report = compareVariants(scene, settings, std::move(renders));
   report.sceneSha256 = sceneSha256;
 
   if (!options.quiet)

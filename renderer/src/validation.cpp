@@ -153,68 +153,88 @@ VariantComparison compareImages(const Image& reference, const Image& variant, do
   return result;
 }
 
-ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
-                                 const ValidationSettings& settings) {
-  const ShadingVariantInfo* reference = registry.find(settings.reference);
-  if (!reference)
-    throw InputError("--reference", "no shading variant named '" + settings.reference + "'");
+VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registry,
+                              const ValidationSettings& settings) {
+  VariantRenders renders;
+  renders.reference = registry.find(settings.reference);
+  if (!renders.reference)
+    throw InputError("ValidationSettings::reference",
+                     "no shading variant named '" + settings.reference + "'");
   if (!(settings.tolerance >= 0.0) || !std::isfinite(settings.tolerance))
-    throw InputError("--tolerance", "tolerance must be a finite number >= 0");
-
-  std::vector<const ShadingVariantInfo*> variants;
-  for (const ShadingVariantInfo& info : registry.all()) variants.push_back(&info);
-  const std::size_t variantCount = variants.size();
+    throw InputError("ValidationSettings::tolerance", "tolerance must be a finite number >= 0");
+  for (const ShadingVariantInfo& info : registry.all()) renders.variants.push_back(&info);
   // Hit records only when some variant traces other geometry than the reference: the tie rule
   // compares the two traces sample by sample.
-  const bool twoTraces =
-      std::any_of(variants.begin(), variants.end(), [&](const ShadingVariantInfo* v) {
-        return v->tracesFlattenedScene != reference->tracesFlattenedScene;
+  const bool twoTraces = std::any_of(
+      renders.variants.begin(), renders.variants.end(), [&](const ShadingVariantInfo* v) {
+        return v->tracesFlattenedScene != renders.reference->tracesFlattenedScene;
       });
   RenderSettings render = settings.render;
   render.aovs = 0;
   Renderer renderer(scene, render);
+  renders.images = renderer.render(renders.variants, twoTraces ? &renders.records : nullptr);
+  renders.stats = renderer.stats();
+  renders.threads = render.threads > 0 ? render.threads : tbb::this_task_arena::max_concurrency();
+  return renders;
+}
 
+namespace {
+
+ValidationReport reportHeader(const Scene& scene, const ValidationSettings& settings,
+                              VariantRenders& renders) {
   ValidationReport report;
   report.scene = scene.path;
-  report.reference = reference->name;
+  report.reference = renders.reference->name;
   report.transforms = describeScene(scene);
-  TraceHitRecords records;
-  std::vector<Image> images = renderer.render(variants, twoTraces ? &records : nullptr);
-  report.stats = renderer.stats();
+  report.stats = renders.stats;
   report.width = report.stats.width;
   report.height = report.stats.height;
   report.spp = report.stats.spp;
-  report.seed = render.seed;
-  report.threads = render.threads > 0 ? render.threads : tbb::this_task_arena::max_concurrency();
-  for (std::size_t v = 0; v < variantCount; ++v) {
-    report.imageNames.push_back(variants[v]->name);
-    report.images.push_back(std::move(images[v]));
+  report.seed = settings.render.seed;
+  report.threads = renders.threads;
+  for (std::size_t v = 0; v < renders.variants.size(); ++v) {
+    report.imageNames.push_back(renders.variants[v]->name);
+    report.images.push_back(std::move(renders.images[v]));
   }
+  return report;
+}
 
-  const std::size_t ref = static_cast<std::size_t>(
-      std::find(variants.begin(), variants.end(), reference) - variants.begin());
+}  // namespace
+
+ValidationReport compareVariants(const Scene& scene, const ValidationSettings& settings,
+                                 VariantRenders renders) {
+  ValidationReport report = reportHeader(scene, settings, renders);
+  const ShadingVariantInfo& reference = *renders.reference;
+  const auto ref = static_cast<std::size_t>(
+      std::find(renders.variants.begin(), renders.variants.end(), &reference) -
+      renders.variants.begin());
   const Image& world = report.images[ref];
   report.tolerance = settings.tolerance > 0.0
                          ? settings.tolerance
                          : kDefaultRelativeTolerance * std::max(1.0, peakOf(world));
   const bool allSimilarity = report.transforms.allSimilarity();
-  for (std::size_t v = 0; v < variantCount; ++v) {
+  for (std::size_t v = 0; v < renders.variants.size(); ++v) {
     if (v == ref) continue;
-    const ShadingVariantInfo& info = *variants[v];
+    const ShadingVariantInfo& info = *renders.variants[v];
     // Only a variant that traced other geometry can see another surface through a pixel.
     std::vector<std::uint8_t> ties;
-    if (info.tracesFlattenedScene != reference->tracesFlattenedScene)
-      ties = geometricTies(records.of(reference->tracesFlattenedScene),
-                           records.of(info.tracesFlattenedScene));
+    if (info.tracesFlattenedScene != reference.tracesFlattenedScene)
+      ties = geometricTies(renders.records.of(reference.tracesFlattenedScene),
+                           renders.records.of(info.tracesFlattenedScene));
     VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties);
     c.ties = std::move(ties);
     c.name = info.name;
     c.expectedEqual = info.agreement == Agreement::kAlways || allSimilarity;
-    judge(c, info, report.transforms, reference->name);
+    judge(c, info, report.transforms, reference.name);
     report.pass = report.pass && c.status != VariantStatus::kFail;
     report.variants.push_back(std::move(c));
   }
   return report;
+}
+
+ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
+                                 const ValidationSettings& settings) {
+  return compareVariants(scene, settings, renderVariants(scene, registry, settings));
 }
 
 std::string validationJson(const ValidationReport& report) {

@@ -3,6 +3,7 @@
 // `covariant validate` as a library: render a scene with every shading variant of a registry over
 // the same rays and samples, and compare each image to the `world` reference with OpenImageIO.
 
+#include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/scene_info.h>
@@ -81,10 +82,31 @@ struct ValidationReport {
 VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
                                 const std::vector<std::uint8_t>& ties = {});
 
+// Every variant's image and the sample records, before any comparison: the first half of
+// validateShading. Under mpirun every rank renders its tiles, and only the rank that gathers the
+// complete images compares them.
+struct VariantRenders {
+  const ShadingVariantInfo* reference = nullptr;
+  std::vector<const ShadingVariantInfo*> variants;  // registry order, the reference included
+  std::vector<Image> images;                        // same order
+  TraceHitRecords records;                          // empty unless two traces were made
+  RenderStats stats;
+  int threads = 0;  // worker threads used (the setting resolved: never 0)
+};
+
 // Renders every variant of `registry` in one Renderer::render call (one trace shared by all
 // variants over the instanced scene, one over the same samples for those that trace the baked
-// scene, both recording every sample's hit) and compares each to the reference. Variants with
-// Agreement::kSimilarityOnly are expected equal only when every instance is a similarity.
+// scene, both recording every sample's hit). Throws InputError naming the ValidationSettings
+// member for an unknown reference or a bad tolerance.
+VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registry,
+                              const ValidationSettings& settings);
+
+// Compares each variant's image to the reference's. Variants with Agreement::kSimilarityOnly are
+// expected equal only when every instance is a similarity.
+ValidationReport compareVariants(const Scene& scene, const ValidationSettings& settings,
+                                 VariantRenders renders);
+
+// renderVariants, then compareVariants.
 ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
                                  const ValidationSettings& settings);
 
