@@ -1,6 +1,6 @@
 #pragma once
 
-// The sections of `covariant bench` (SPEC: normal_matrix, hit_transform, shading, culling,
+// The sections of `covariant bench` (README: normal_matrix, hit_transform, shading, culling,
 // traversal, scaling), each returning its JSON and printing its table.
 
 #include <covariant/scenes/scene.h>

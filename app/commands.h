@@ -6,7 +6,7 @@
 namespace covariant {
 
 // Each command adds its subcommand and sets `run` to what it does when chosen; run returns the
-// exit code (SPEC: 0 success, 1 validation disagreement; errors are exceptions caught in main).
+// exit code (README: 0 success, 1 validation disagreement; errors are exceptions caught in main).
 using CommandAction = std::function<int()>;
 
 void addRenderCommand(CLI::App& app, CommandAction& run);

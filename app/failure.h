@@ -1,6 +1,6 @@
 #pragma once
 
-// What an exception means for the user: the SPEC exit code and the line printed on stderr.
+// What an exception means for the user: the documented exit code and the line printed on stderr.
 // main() reports every error through it, and a distributed run sends it from the rank that
 // failed to rank 0, which prints it once.
 

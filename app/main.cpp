@@ -1,5 +1,5 @@
 // The `covariant` command: every user error is an exception carrying its location, caught here
-// once and turned into the SPEC exit codes.
+// once and turned into the documented exit codes (README).
 
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>

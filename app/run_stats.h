@@ -13,7 +13,7 @@ std::int64_t peakRssBytes();
 // process.
 std::string distributedSummary(const RenderStats& stats);
 
-// The `render --stats` JSON of SPEC, pretty-printed.
+// The `render --stats` JSON (README), pretty-printed.
 std::string renderStatsJson(const RenderStats& stats);
 
 }  // namespace covariant

@@ -45,13 +45,13 @@ CullCamera makeCullCamera(const glm::dvec3& eyeWorld, const glm::dmat4& viewFrom
 }
 
 // (eq. 25) M^{-1} (e_w, 1) = (A^{-1} (e_w - t), 1).
-glm::dvec4 eyeInModelingSpace(const Affine& worldFromModeling, const glm::dvec3& eyeWorld) {
+glm::dvec4 eyeInObjectSpace(const Affine& worldFromObject, const glm::dvec3& eyeWorld) {
   return glm::dvec4(
-      objectFromWorldPoint(glm::inverse(worldFromModeling.A), worldFromModeling.t, eyeWorld), 1.0);
+      objectFromWorldPoint(glm::inverse(worldFromObject.A), worldFromObject.t, eyeWorld), 1.0);
 }
 
 // (eq. 26) (M^{-1})^T with M^{-1} = [A^{-1}, -A^{-1} t; 0 1].
-glm::dmat4 planeMapOf(const Affine& pointMap) {
+glm::dmat4 inverseTransposeOf(const Affine& pointMap) {
   const glm::dmat3 inv = glm::inverse(pointMap.A);
   const glm::dvec3 back = -(inv * pointMap.t);
   const glm::dmat3 invT = glm::transpose(inv);
@@ -66,8 +66,8 @@ Affine partitionView(const glm::dmat4& viewFromWorld) {
 }
 
 // (eq. 32) [B s] [A t] = [B A, B t + s].
-Affine viewFromModeling(const Affine& viewFromWorld, const Affine& worldFromModeling) {
-  return viewFromWorld * worldFromModeling;
+Affine viewFromObject(const Affine& viewFromWorld, const Affine& worldFromObject) {
+  return viewFromWorld * worldFromObject;
 }
 
 // C (0,0,0,1)^T is C's last column.
@@ -75,24 +75,22 @@ glm::dvec4 eyeInClippingSpace(const glm::dmat4& clipFromView) {
   return clipFromView[3];
 }
 
-ModelingSpaceCull setupModelingSpaceCull(const Affine& worldFromModeling,
-                                         const CullCamera& camera) {
-  return {eyeInModelingSpace(worldFromModeling, camera.eyeWorld)};
+ObjectSpaceCull setupObjectSpaceCull(const Affine& worldFromObject, const CullCamera& camera) {
+  return {eyeInObjectSpace(worldFromObject, camera.eyeWorld)};
 }
 
-WorldSpaceCull setupWorldSpaceCull(const Affine& worldFromModeling, const CullCamera& camera) {
-  return {planeMapOf(worldFromModeling), glm::dvec4(camera.eyeWorld, 1.0)};
+WorldSpaceCull setupWorldSpaceCull(const Affine& worldFromObject, const CullCamera& camera) {
+  return {inverseTransposeOf(worldFromObject), glm::dvec4(camera.eyeWorld, 1.0)};
 }
 
-ViewingSpaceCull setupViewingSpaceCull(const Affine& worldFromModeling, const CullCamera& camera) {
-  return {planeMapOf(viewFromModeling(camera.viewFromWorld, worldFromModeling))};
+ViewingSpaceCull setupViewingSpaceCull(const Affine& worldFromObject, const CullCamera& camera) {
+  return {inverseTransposeOf(viewFromObject(camera.viewFromWorld, worldFromObject))};
 }
 
 // (C V M)^{-T} = C^{-T} (V M)^{-T}: C^{-T} comes from the camera, so no 4x4 inverse here.
-ClippingSpaceCull setupClippingSpaceCull(const Affine& worldFromModeling,
-                                         const CullCamera& camera) {
+ClippingSpaceCull setupClippingSpaceCull(const Affine& worldFromObject, const CullCamera& camera) {
   return {camera.planeClipFromView *
-              planeMapOf(viewFromModeling(camera.viewFromWorld, worldFromModeling)),
+              inverseTransposeOf(viewFromObject(camera.viewFromWorld, worldFromObject)),
           camera.eyeClip};
 }
 

@@ -61,16 +61,20 @@ std::pair<float, float> rangeOf(const Image& rendered, int channel, int width) {
 
 std::string formatRange(const char* what, float lo, float hi) {
   char text[128];
-  std::snprintf(text, sizeof text, "%s %.4g (dark purple) to %.4g (yellow)", what, lo, hi);
+  std::snprintf(text, sizeof text, "%s %.4g (dark purple) to %.4g (yellow)", what, double(lo),
+                double(hi));
   return text;
 }
 
 AovPicture picture(const AovLayout& layout, const Image& rendered, int channel) {
   const std::string aov = layout.aov;
   if (aov == "normal" || aov == "geometric-normal")
-    return {aov, paint(rendered, channel, [](const float* n) {
-              return glm::clamp(0.5f + 0.5f * glm::vec3(n[0], n[1], n[2]), 0.f, 1.f);
-            })};
+    return {aov,
+            paint(rendered, channel,
+                  [](const float* n) {
+                    return glm::clamp(0.5f + 0.5f * glm::vec3(n[0], n[1], n[2]), 0.f, 1.f);
+                  }),
+            ""};
   if (aov == "depth") {
     const auto [lo, hi] = rangeOf(rendered, channel, 1);
     const float span = hi > lo ? hi - lo : 1.f;
@@ -82,16 +86,17 @@ AovPicture picture(const AovLayout& layout, const Image& rendered, int channel) 
     const auto [lo, hi] = rangeOf(rendered, channel, 3);
     const float extent = std::max({std::abs(lo), std::abs(hi), 1e-30f});
     char legend[96];
-    std::snprintf(legend, sizeof legend, "position 0.5 + 0.5 p / %.4g", extent);
+    std::snprintf(legend, sizeof legend, "position 0.5 + 0.5 p / %.4g", double(extent));
     return {
         aov,
         paint(rendered, channel,
               [&](const float* p) { return 0.5f + 0.5f * glm::vec3(p[0], p[1], p[2]) / extent; }),
         legend};
   }
-  return {aov, paint(rendered, channel, [](const float* id) {
-            return distinctColour(static_cast<std::uint32_t>(*id));
-          })};
+  return {aov,
+          paint(rendered, channel,
+                [](const float* id) { return distinctColour(static_cast<std::uint32_t>(*id)); }),
+          ""};
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ PrimaryFilterFactory backFaceCullingFilter(CullSpace space) {
   return [space](const Scene& traced, const std::vector<InstanceTransforms>&) -> HitFilter {
     switch (space) {
       case CullSpace::kModeling:
-        return makeFilter(traced, setupModelingSpaceCull);
+        return makeFilter(traced, setupObjectSpaceCull);
       case CullSpace::kWorld:
         return makeFilter(traced, setupWorldSpaceCull);
       case CullSpace::kViewing:

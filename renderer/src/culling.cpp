@@ -22,7 +22,7 @@ template <typename F>
 void withSetup(CullSpace space, F&& f) {
   switch (space) {
     case CullSpace::kModeling:
-      f(setupModelingSpaceCull);
+      f(setupObjectSpaceCull);
       return;
     case CullSpace::kWorld:
       f(setupWorldSpaceCull);
@@ -111,7 +111,7 @@ std::vector<std::uint8_t> CullWorkload::ties(const CullCamera& camera) const {
   flags.reserve(triangles_);
   for (std::uint32_t i : instances_) {
     const Instance& instance = scene_.instances[i];
-    const ModelingSpaceCull modeling = setupModelingSpaceCull(instance.worldFromObject, camera);
+    const ObjectSpaceCull modeling = setupObjectSpaceCull(instance.worldFromObject, camera);
     const WorldSpaceCull world = setupWorldSpaceCull(instance.worldFromObject, camera);
     const ViewingSpaceCull viewing = setupViewingSpaceCull(instance.worldFromObject, camera);
     const ClippingSpaceCull clipping = setupClippingSpaceCull(instance.worldFromObject, camera);

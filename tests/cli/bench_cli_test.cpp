@@ -1,4 +1,4 @@
-// `covariant bench --quick` end to end: every SPEC section with its rows, plus the plot. No
+// `covariant bench --quick` end to end: every documented section with its rows, plus the plot. No
 // figure is asserted (benchmarks measure; tests never time things), only that each was measured.
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// End to end: `covariant validate` passes (exit 0) on every example scene, writes the SPEC JSON
-// and the images, and refuses bad input with exit 2 before rendering; `render --shading` runs
+// End to end: `covariant validate` passes (exit 0) on every example scene, writes the documented
+// JSON and the images, and refuses bad input with exit 2 before rendering; `render --shading` runs
 // every variant.
 
 #include <covariant/renderer/image_output.h>

@@ -45,14 +45,14 @@ CullCamera randomCamera(std::mt19937_64& rng, const glm::dvec3& eye) {
 }
 
 struct AllSpaces {
-  ModelingSpaceCull modeling;
+  ObjectSpaceCull modeling;
   WorldSpaceCull world;
   ViewingSpaceCull viewing;
   ClippingSpaceCull clipping;
 };
 
 AllSpaces setupAll(const Affine& m, const CullCamera& camera) {
-  return {setupModelingSpaceCull(m, camera), setupWorldSpaceCull(m, camera),
+  return {setupObjectSpaceCull(m, camera), setupWorldSpaceCull(m, camera),
           setupViewingSpaceCull(m, camera), setupClippingSpaceCull(m, camera)};
 }
 
@@ -89,10 +89,10 @@ TEST(BackFace, SpaceNamesRoundTrip) {
   EXPECT_FALSE(parseCullSpace(""));
 }
 
-TEST(BackFace, EyeInModelingSpaceEqualsTheFourByFourInverse) {
+TEST(BackFace, EyeInObjectSpaceEqualsTheFourByFourInverse) {
   forRandomInstances([](const Affine& m, const CullCamera& camera, std::mt19937_64&) {
     const glm::dvec4 expected = glm::inverse(m.toMat4()) * glm::dvec4(camera.eyeWorld, 1.0);
-    const glm::dvec4 got = eyeInModelingSpace(m, camera.eyeWorld);
+    const glm::dvec4 got = eyeInObjectSpace(m, camera.eyeWorld);
     EXPECT_EQ(got.w, 1.0);
     EXPECT_LE(glm::length(got - expected), 1e-9 * glm::length(expected));
   });
@@ -101,7 +101,7 @@ TEST(BackFace, EyeInModelingSpaceEqualsTheFourByFourInverse) {
 TEST(BackFace, PlaneMapIsTheInverseTranspose) {
   forRandomInstances([](const Affine& m, const CullCamera&, std::mt19937_64&) {
     const glm::dmat4 expected = glm::transpose(glm::inverse(m.toMat4()));
-    const glm::dmat4 got = planeMapOf(m);
+    const glm::dmat4 got = inverseTransposeOf(m);
     double worst = 0.0, size = 0.0;
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) {
@@ -125,7 +125,7 @@ TEST(BackFace, CameraEyeIsTheViewOriginAndAtInfinityInClippingSpace) {
 TEST(BackFace, ViewModelConcatenationIsTheMatrixProduct) {
   forRandomInstances([](const Affine& m, const CullCamera& camera, std::mt19937_64&) {
     const glm::dmat4 expected = camera.viewFromWorld.toMat4() * m.toMat4();
-    const glm::dmat4 got = viewFromModeling(camera.viewFromWorld, m).toMat4();
+    const glm::dmat4 got = viewFromObject(camera.viewFromWorld, m).toMat4();
     for (int c = 0; c < 4; ++c)
       EXPECT_LE(glm::length(got[c] - expected[c]), 1e-12 * (1.0 + glm::length(expected[c])));
   });
@@ -166,12 +166,12 @@ TEST(BackFace, FourSpacesAgreeTriangleByTriangle) {
 
 // Viewing space reads one component, and that component is the modeling-space test: the last
 // row of (V M)^{-T} is the last column of (V M)^{-1}, the eye in modeling space.
-TEST(BackFace, ViewingSpaceFourthComponentIsTheModelingSpaceTest) {
+TEST(BackFace, ViewingSpaceFourthComponentIsTheObjectSpaceTest) {
   forRandomInstances([](const Affine& m, const CullCamera& camera, std::mt19937_64&) {
     const ViewingSpaceCull viewing = setupViewingSpaceCull(m, camera);
-    const glm::dvec4 lastRow(viewing.planeFromModeling[0].w, viewing.planeFromModeling[1].w,
-                             viewing.planeFromModeling[2].w, viewing.planeFromModeling[3].w);
-    const glm::dvec4 eye = eyeInModelingSpace(m, camera.eyeWorld);
+    const glm::dvec4 lastRow(viewing.planeFromObject[0].w, viewing.planeFromObject[1].w,
+                             viewing.planeFromObject[2].w, viewing.planeFromObject[3].w);
+    const glm::dvec4 eye = eyeInObjectSpace(m, camera.eyeWorld);
     EXPECT_LE(glm::length(lastRow - eye), 1e-9 * glm::length(eye));
   });
 }

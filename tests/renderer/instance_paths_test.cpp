@@ -159,8 +159,9 @@ TEST(InstancePaths, RendersAgree) {
     for (int i = 0; i < a.width; ++i) {
       EXPECT_EQ(a.at(i, j)[instance], b.at(i, j)[instance]);
       for (int c = 0; c < int(a.channelCount()); ++c)
-        if (c != instance && a.at(i, j)[c] != b.at(i, j)[c])  // equal covers the misses' inf
+        if (c != instance && a.at(i, j)[c] != b.at(i, j)[c]) {  // equal covers the misses' inf
           EXPECT_NEAR(a.at(i, j)[c], b.at(i, j)[c], 1e-4f) << i << "," << j;
+        }
     }
 }
 

@@ -51,7 +51,7 @@ double bandError(const Image& coarse, const Image& fine) {
       if (f[3] < 1.f || c[3] < 1.f) continue;
       const float cosine = glm::dot(glm::vec3(f[nx], f[nx + 1], f[nx + 2]), kToLight);
       if (std::abs(cosine) > 0.35f) continue;
-      sum += std::abs(c[0] - f[0]);
+      sum += double(std::abs(c[0] - f[0]));
       ++count;
     }
   EXPECT_GT(count, 500) << "the band is in view";

@@ -268,7 +268,7 @@ TEST(GltfLoader, AMillionGpuInstancesLoadCompactly) {
             "/nodes/0 instance 999999");
   expectAffineNear(imported.instances[123456].worldFromObject,
                    trs(glm::dvec3(56, 34, 12) * 3.0, glm::dquat(1, 0, 0, 0),
-                       glm::dvec3(1.0, 0.5 + 4 * 0.1f, 0.7f)),
+                       glm::dvec3(1.0, 0.5 + 4 * double(0.1f), double(0.7f))),
                    1e-5);
   EXPECT_LT(grown * 1024, long(kCount) * 400) << grown << " KiB";
 }
@@ -372,7 +372,7 @@ TEST(GltfLoader, CameraAndPunctualLightsComeFromTheirNodes) {
   EXPECT_EQ(scene.lights[2].position, glm::dvec3(-1, 5, 0));
 }
 
-// Projects a world point with the SPEC camera; false behind the eye.
+// Projects a world point with the documented camera; false behind the eye.
 bool projects(const Camera& camera, const glm::dvec3& p, glm::dvec2& pixel) {
   const glm::dvec3 f = glm::normalize(camera.lookAt - camera.eye);
   const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));

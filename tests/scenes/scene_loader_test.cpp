@@ -616,7 +616,7 @@ TEST(SceneLoaderErrors, MissingFileOrFolder) {
 
 // --- the example scenes ------------------------------------------------------------------------
 
-// Projects a world point with the SPEC camera; returns pixel coordinates (x right, y down).
+// Projects a world point with the documented camera; returns pixel coordinates (x right, y down).
 bool projects(const Camera& camera, const glm::dvec3& p, glm::dvec2& pixel) {
   const glm::dvec3 f = glm::normalize(camera.lookAt - camera.eye);
   const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));

@@ -33,7 +33,7 @@ class ClipShading final : public ShadingVariant {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
     const glm::dvec3 nObject(point.nObject);
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
-                                  glm::dmat3(m.normalWorldFromObject()) * nObject,
+                                  glm::dmat3(m.normalMatrix()) * nObject,
                                   glm::dvec3(context_.eye - point.pWorld));
     return shadeWorldLights(context_, point, frame, visibility);
   }

@@ -1,5 +1,5 @@
 // Built against a registry whose list has one more line (see tests/renderer/CMakeLists.txt): the
-// new variant is in the built-in registry, after the SPEC variants, and validate compares it.
+// new variant is in the built-in registry, after the documented variants, and validate compares it.
 
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>

@@ -30,7 +30,7 @@ enum class CullSpace { kModeling, kWorld, kViewing, kClipping };
 inline constexpr CullSpace kAllCullSpaces[] = {CullSpace::kModeling, CullSpace::kWorld,
                                                CullSpace::kViewing, CullSpace::kClipping};
 
-// "modeling", "world", "viewing", "clipping" (SPEC names).
+// "modeling", "world", "viewing", "clipping" (the names users type).
 std::string_view toString(CullSpace space);
 std::optional<CullSpace> parseCullSpace(std::string_view name);
 // "modeling|world|viewing|clipping", for messages.
@@ -50,10 +50,10 @@ CullCamera makeCullCamera(const glm::dvec3& eyeWorld, const glm::dmat4& viewFrom
                           const glm::dmat4& clipFromView);
 
 // (eq. 25) e_m = M^{-1} e_w through the 3x3 inverse: (A^{-1}(e_w - t), 1), no 4x4 inverse.
-glm::dvec4 eyeInModelingSpace(const Affine& worldFromModeling, const glm::dvec3& eyeWorld);
+glm::dvec4 eyeInObjectSpace(const Affine& worldFromObject, const glm::dvec3& eyeWorld);
 
 // (eq. 26) M^{-T} of the partition M = [A t; 0 1]: [A^{-T} 0; -(A^{-1} t)^T 1], from A^{-1} alone.
-glm::dmat4 planeMapOf(const Affine& pointMap);
+glm::dmat4 inverseTransposeOf(const Affine& pointMap);
 
 // (eq. 28) The eye in viewing space is the origin.
 inline constexpr glm::dvec4 kEyeInViewingSpace{0.0, 0.0, 0.0, 1.0};
@@ -62,54 +62,54 @@ inline constexpr glm::dvec4 kEyeInViewingSpace{0.0, 0.0, 0.0, 1.0};
 Affine partitionView(const glm::dmat4& viewFromWorld);
 
 // (eq. 32) V M = [B A, B t + s; 0 1].
-Affine viewFromModeling(const Affine& viewFromWorld, const Affine& worldFromModeling);
+Affine viewFromObject(const Affine& viewFromWorld, const Affine& worldFromObject);
 
 // The eye in clipping space, C (0,0,0,1)^T: C's last column, a point at infinity (w = 0) for a
 // perspective projection.
 glm::dvec4 eyeInClippingSpace(const glm::dmat4& clipFromView);
 
 // Per-instance setup, one struct per space.
-struct ModelingSpaceCull {
+struct ObjectSpaceCull {
   glm::dvec4 eye;  // e_m
 };
 struct WorldSpaceCull {
-  glm::dmat4 planeFromModeling;  // M^{-T}
-  glm::dvec4 eye;                // (e_w, 1)
+  glm::dmat4 planeFromObject;  // M^{-T}
+  glm::dvec4 eye;              // (e_w, 1)
 };
 // The test reads only the last row of (V M)^{-T}, which is e_m^T (the last column of (V M)^{-1}):
 // per triangle it costs what modeling space costs, per instance more.
 struct ViewingSpaceCull {
-  glm::dmat4 planeFromModeling;  // (V M)^{-T}; the eye is the origin
+  glm::dmat4 planeFromObject;  // (V M)^{-T}; the eye is the origin
 };
 struct ClippingSpaceCull {
-  glm::dmat4 planeFromModeling;  // (C V M)^{-T} = C^{-T} (V M)^{-T}
-  glm::dvec4 eye;                // C (0,0,0,1)^T
+  glm::dmat4 planeFromObject;  // (C V M)^{-T} = C^{-T} (V M)^{-T}
+  glm::dvec4 eye;              // C (0,0,0,1)^T
 };
 
-ModelingSpaceCull setupModelingSpaceCull(const Affine& worldFromModeling, const CullCamera& camera);
-WorldSpaceCull setupWorldSpaceCull(const Affine& worldFromModeling, const CullCamera& camera);
-ViewingSpaceCull setupViewingSpaceCull(const Affine& worldFromModeling, const CullCamera& camera);
-ClippingSpaceCull setupClippingSpaceCull(const Affine& worldFromModeling, const CullCamera& camera);
+ObjectSpaceCull setupObjectSpaceCull(const Affine& worldFromObject, const CullCamera& camera);
+WorldSpaceCull setupWorldSpaceCull(const Affine& worldFromObject, const CullCamera& camera);
+ViewingSpaceCull setupViewingSpaceCull(const Affine& worldFromObject, const CullCamera& camera);
+ClippingSpaceCull setupClippingSpaceCull(const Affine& worldFromObject, const CullCamera& camera);
 
 // The plane in each space (modeling: as it is).
-inline Plane planeIn(const ModelingSpaceCull&, const Plane& pm) {
+inline Plane planeIn(const ObjectSpaceCull&, const Plane& pm) {
   return pm;
 }
 // (eq. 27) pi_w = M^{-T} pi_m.
 inline Plane planeIn(const WorldSpaceCull& s, const Plane& pm) {
-  return s.planeFromModeling * pm;
+  return s.planeFromObject * pm;
 }
 // (eq. 29) pi_v = (V M)^{-T} pi_m.
 inline Plane planeIn(const ViewingSpaceCull& s, const Plane& pm) {
-  return s.planeFromModeling * pm;
+  return s.planeFromObject * pm;
 }
 // (eq. 33) pi_c = (C V M)^{-T} pi_m.
 inline Plane planeIn(const ClippingSpaceCull& s, const Plane& pm) {
-  return s.planeFromModeling * pm;
+  return s.planeFromObject * pm;
 }
 
 // The eye in each space.
-inline glm::dvec4 eyeIn(const ModelingSpaceCull& s) {
+inline glm::dvec4 eyeIn(const ObjectSpaceCull& s) {
   return s.eye;
 }
 inline glm::dvec4 eyeIn(const WorldSpaceCull& s) {
@@ -129,7 +129,7 @@ inline bool facesEyeAtOrigin(const Plane& viewPlane) {
 
 // The per-triangle tests: back-facing unless pi . e > 0 in that space.
 // (eq. 24) Modeling space: visible iff pi_m . M^{-1} e_w > 0.
-inline bool backFacing(const ModelingSpaceCull& s, const Plane& pm) {
+inline bool backFacing(const ObjectSpaceCull& s, const Plane& pm) {
   return !facesEye(pm, s.eye);
 }
 // World space: the eq. 27 plane against (e_w, 1).

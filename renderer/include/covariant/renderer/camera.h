@@ -6,9 +6,9 @@
 
 namespace covariant {
 
-// The SPEC pinhole: f = normalize(look_at - eye), r = normalize(f x up), u = r x f; pixel (i, j)
-// with offset (sx, sy) looks along f + (2(i+sx)/W - 1) tan(fov/2) (W/H) r + (1 - 2(j+sy)/H)
-// tan(fov/2) u.
+// The pinhole of docs/scene-format.md: f = normalize(look_at - eye), r = normalize(f x up), u = r x
+// f; pixel (i, j) with offset (sx, sy) looks along f + (2(i+sx)/W - 1) tan(fov/2) (W/H) r + (1 -
+// 2(j+sy)/H) tan(fov/2) u.
 class PinholeCamera {
  public:
   PinholeCamera(const Camera& camera, int width, int height);

@@ -13,8 +13,8 @@
 
 namespace covariant {
 
-// V, C and the eye of the SPEC pinhole of `camera`, at the camera's own resolution (the aspect
-// changes C but not the sign of any test: every space computes pi_m . e_m).
+// V, C and the eye of the pinhole of `camera` (docs/scene-format.md, camera), at the camera's own
+// resolution (the aspect changes C but not the sign of any test: every space computes pi_m . e_m).
 CullCamera cullCameraOf(const Camera& camera);
 
 // The triangles to classify: every triangle of every triangle-mesh instance, instances in scene
@@ -76,8 +76,8 @@ struct CullReport {
 CullReport classifyBackFaces(const Scene& scene, const CullCamera& camera,
                              const CullTiming& timing = {});
 
-// The `cull --json` object of SPEC, with the extra keys "ties", "tie_epsilon", "instances",
-// "skipped_instances" and, per space, "setup_ns_per_instance".
+// The `cull --json` object the README documents, with the extra keys "ties", "tie_epsilon",
+// "instances", "skipped_instances" and, per space, "setup_ns_per_instance".
 std::string cullReportJson(const CullReport& report);
 
 }  // namespace covariant

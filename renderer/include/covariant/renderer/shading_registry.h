@@ -6,7 +6,7 @@
 
 namespace covariant {
 
-// The shading variants by name. builtIn() holds the SPEC variants, one line each in
+// The shading variants by name. builtIn() holds the documented variants, one line each in
 // src/variants/variants.h; a host (or a test) may add its own. Help strings, option checks,
 // `validate` and the tests take the names from here.
 class ShadingRegistry {

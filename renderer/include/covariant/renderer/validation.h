@@ -110,7 +110,8 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
 ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
                                  const ValidationSettings& settings);
 
-// The SPEC JSON. psnr_db is null where the images are identical (infinite PSNR).
+// The `validate --json` report (README). psnr_db is null where the images are identical (infinite
+// PSNR).
 std::string validationJson(const ValidationReport& report);
 
 // The table `covariant validate` prints.

@@ -1,27 +1,23 @@
 #pragma once
 
 #include <covariant/geometry/affine.h>
-#include <covariant/geometry/transform_class.h>
 #include <cstdint>
 #include <glm/glm.hpp>
 
 namespace covariant {
 
 // One leaf instance as the renderer keeps it: 96 bytes, everything a hit needs and nothing it
-// would have to compute per hit. A^{-1} comes from A in double once; the normal matrix A^{-T} is
-// its transpose, so it is not stored. The class bits sit in the space left before the alignment.
+// would have to compute per hit. A^{-1} comes from A in double once (A^T for a rigid A, eq. 13);
+// the normal matrix A^{-T} is its transpose, so it is not stored.
 struct alignas(16) InstanceRecord {
   glm::mat3 worldFromObject{1.f};  // A
   glm::mat3 objectFromWorld{1.f};  // A^{-1}
   glm::vec3 translation{0.f};      // t
   std::uint32_t prototype = 0;
   std::uint32_t material = 0;
-  TransformClass transformClass;  // metric class and mirror (det A < 0), 2 bytes
 
-  bool mirror() const { return transformClass.mirror; }
-  float detSign() const { return transformClass.mirror ? -1.f : 1.f; }
-  // A^{-T}, the covector map of eq. (normal matrix).
-  glm::mat3 normalWorldFromObject() const { return glm::transpose(objectFromWorld); }
+  // A^{-T}, the normal matrix: the covector map (normalWorldFromObject applies it).
+  glm::mat3 normalMatrix() const { return glm::transpose(objectFromWorld); }
   // The stored matrix in double: what every double-precision consumer starts from.
   Affine affine() const { return Affine{glm::dmat3(worldFromObject), glm::dvec3(translation)}; }
 };

@@ -10,7 +10,7 @@
 
 namespace covariant {
 
-// The SPEC camera: a pinhole looking from `eye` at `lookAt`.
+// The camera of docs/scene-format.md: a pinhole looking from `eye` at `lookAt`.
 struct Camera {
   glm::dvec3 eye{0.0, 2.0, -6.0};
   glm::dvec3 lookAt{0.0};

@@ -18,9 +18,9 @@ struct LoadLimits {
   std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max();
 };
 
-// Loads a scene file v1 (SPEC). Throws InputError with FILE:LINE:COL for malformed JSON and with
-// FILE: /json/pointer for everything else (unknown keys, wrong types, singular matrices, missing
-// mesh files ...). Relative mesh paths resolve against the scene file's folder.
+// Loads a scene file v1 (docs/scene-format.md). Throws InputError with FILE:LINE:COL for malformed
+// JSON and with FILE: /json/pointer for everything else (unknown keys, wrong types, singular
+// matrices, missing mesh files ...). Relative mesh paths resolve against the scene file's folder.
 Scene loadScene(const std::string& path, const LoadLimits& limits = {});
 
 // Same, from text already in memory; `path` names it in messages and anchors relative paths.
