@@ -12,6 +12,14 @@ function(covariant_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# covariant_add_cli_test(name source... [LIBS lib...]): a test binary that runs the covariant
+# command (COVARIANT_CLI is its path), built after the command.
+function(covariant_add_cli_test name)
+  covariant_add_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE COVARIANT_CLI="$<TARGET_FILE:covariant_cli>")
+  add_dependencies(${name} covariant_cli)
+endfunction()
+
 add_subdirectory(geometry)
 add_subdirectory(scenes)
 add_subdirectory(renderer)

@@ -1,6 +1,7 @@
 #pragma once
 
-// A fresh folder per test under the system's temporary folder, removed afterwards.
+// A fresh folder per test under the system's temporary folder, removed afterwards, and the one
+// way tests read a file's bytes.
 
 #include <unistd.h>
 
@@ -9,6 +10,12 @@
 #include <string>
 
 namespace covariant::test {
+
+// The bytes of a file; empty when it cannot be read.
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 // A fresh folder per test, removed afterwards.
 struct ScratchFolder {

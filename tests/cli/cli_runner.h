@@ -20,11 +20,6 @@ struct CliResult {
   std::string err;
 };
 
-inline std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // `args` is passed to the shell as written: quote paths with spaces yourself. `runner`, when
 // given, goes before the command (`setpriv ... --`); the redirections stay the caller's.
 inline CliResult runCli(const std::string& args, const std::filesystem::path& scratch,

@@ -186,7 +186,9 @@ TEST(Cli, AlphaIsCoverageAndTheBackgroundColourFillsTheRest) {
       const float* p = exr.at(x, y);
       EXPECT_GE(p[3], 0.f);
       EXPECT_LE(p[3], 1.f);
-      if (p[3] == 0.f) EXPECT_EQ(p[0] + p[1] + p[2], 0.f) << "premultiplied: nothing, black";
+      if (p[3] == 0.f) {
+        EXPECT_EQ(p[0] + p[1] + p[2], 0.f) << "premultiplied: nothing, black";
+      }
       edges += p[3] > 0.f && p[3] < 1.f;
     }
   EXPECT_EQ(exr.at(0, 0)[3], 0.f) << "background";

@@ -10,14 +10,14 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::kAllMatrixKinds;
-using testutil::MatrixKind;
-using testutil::maxAbsDifference;
-using testutil::randomMatrix;
-using testutil::randomUnitVector;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::kAllMatrixKinds;
+using test::MatrixKind;
+using test::maxAbsDifference;
+using test::randomMatrix;
+using test::randomUnitVector;
+using test::seedTrace;
+using test::testSeed;
 
 constexpr double kTol = 1e-12;
 

@@ -18,13 +18,13 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::kAllMatrixKinds;
-using testutil::MatrixKind;
-using testutil::randomMatrix;
-using testutil::randomUniform;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::kAllMatrixKinds;
+using test::MatrixKind;
+using test::randomMatrix;
+using test::randomUniform;
+using test::seedTrace;
+using test::testSeed;
 
 constexpr int kIterations = 3000;
 

@@ -13,16 +13,16 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::kAllMatrixKinds;
-using testutil::MatrixKind;
-using testutil::maxAbs;
-using testutil::maxAbsDifference;
-using testutil::randomMatrix;
-using testutil::randomTangents;
-using testutil::randomUnitVector;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::kAllMatrixKinds;
+using test::MatrixKind;
+using test::maxAbs;
+using test::maxAbsDifference;
+using test::randomMatrix;
+using test::randomTangents;
+using test::randomUnitVector;
+using test::seedTrace;
+using test::testSeed;
 
 constexpr int kIterations = 2000;
 constexpr double kRelTol = 1e-12;

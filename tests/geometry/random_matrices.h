@@ -16,7 +16,7 @@
 #include <random>
 #include <string>
 
-namespace covariant::testutil {
+namespace covariant::test {
 
 inline constexpr std::uint64_t kDefaultSeed = 0x5eedc0ffee;
 
@@ -207,4 +207,4 @@ inline double maxAbs(const glm::dmat3& A) {
   return maxAbsDifference(A, glm::dmat3(0.0));
 }
 
-}  // namespace covariant::testutil
+}  // namespace covariant::test

@@ -23,14 +23,14 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::kAllMatrixKinds;
-using testutil::MatrixKind;
-using testutil::randomMatrix;
-using testutil::randomUniform;
-using testutil::randomUnitVector;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::kAllMatrixKinds;
+using test::MatrixKind;
+using test::randomMatrix;
+using test::randomUniform;
+using test::randomUnitVector;
+using test::seedTrace;
+using test::testSeed;
 
 constexpr int kMatrices = 200;       // per class and mirror flag
 constexpr int kConfigurations = 20;  // normals, lights and views per matrix
@@ -134,7 +134,7 @@ void forEveryConfiguration(Body body) {
   std::mt19937_64 rng(seed);
   for (MatrixKind kind : kAllMatrixKinds)
     for (bool mirror : {false, true}) {
-      SCOPED_TRACE(testutil::describe(kind, mirror));
+      SCOPED_TRACE(test::describe(kind, mirror));
       for (int i = 0; i < kMatrices; ++i) {
         const glm::dmat3 A = randomMatrix(rng, kind, mirror);
         SCOPED_TRACE(describe(A));
@@ -221,7 +221,7 @@ TEST(ShadingMath, NaiveVariantsAgreeForSimilaritiesOnly) {
   std::mt19937_64 rng(seed);
   for (MatrixKind kind : kAllMatrixKinds)
     for (bool mirror : {false, true}) {
-      SCOPED_TRACE(testutil::describe(kind, mirror));
+      SCOPED_TRACE(test::describe(kind, mirror));
       const bool similarity = kind == MatrixKind::kRigid || kind == MatrixKind::kSimilarity;
       for (int i = 0; i < kMatrices; ++i) {
         const glm::dmat3 A = randomMatrix(rng, kind, mirror);

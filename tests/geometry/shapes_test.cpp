@@ -15,7 +15,7 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
+using test::describe;
 
 glm::dvec3 centroid(const TriangleMesh& mesh, std::size_t i) {
   const glm::uvec3 t = mesh.triangles[i];
@@ -246,12 +246,12 @@ TEST(BezierPatch, PlanarPatchHasExactlyThePlaneNormal) {
     expectUnitNormalsAgreeingWithWinding(down);
   }
   // A tilted plane, up to float storage.
-  const std::uint64_t seed = testutil::testSeed();
-  SCOPED_TRACE(testutil::seedTrace(seed));
+  const std::uint64_t seed = test::testSeed();
+  SCOPED_TRACE(test::seedTrace(seed));
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 50; ++i) {
-    const auto [eu, ev] = testutil::randomTangents(rng);
-    const glm::dvec3 o = testutil::randomUnitVector(rng);
+    const auto [eu, ev] = test::randomTangents(rng);
+    const glm::dvec3 o = test::randomUnitVector(rng);
     const glm::dvec3 expected = glm::normalize(glm::cross(eu, ev));
     SCOPED_TRACE("e_u " + describe(eu) + ", e_v " + describe(ev));
     const TriangleMesh patch = makeBezierPatch(planarControlPoints(o, eu, ev), 4);

@@ -14,13 +14,13 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::MatrixKind;
-using testutil::randomLogUniform;
-using testutil::randomMatrix;
-using testutil::randomRotation;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::MatrixKind;
+using test::randomLogUniform;
+using test::randomMatrix;
+using test::randomRotation;
+using test::seedTrace;
+using test::testSeed;
 
 glm::dmat3 diag(double a, double b, double c) {
   glm::dmat3 D(1.0);
@@ -75,7 +75,7 @@ TEST(TransformClass, RandomMatricesOfEveryClass) {
   const std::uint64_t seed = testSeed();
   SCOPED_TRACE(seedTrace(seed));
   std::mt19937_64 rng(seed);
-  for (const MatrixKind kind : testutil::kAllMatrixKinds) {
+  for (const MatrixKind kind : test::kAllMatrixKinds) {
     for (const bool mirror : {false, true}) {
       SCOPED_TRACE(describe(kind, mirror));
       for (int i = 0; i < 1000; ++i) {

@@ -20,13 +20,13 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::kAllMatrixKinds;
-using testutil::randomMatrix;
-using testutil::randomUniform;
-using testutil::randomUnitVector;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::kAllMatrixKinds;
+using test::randomMatrix;
+using test::randomUniform;
+using test::randomUnitVector;
+using test::seedTrace;
+using test::testSeed;
 
 constexpr CullTiming kNoTiming{1, 0.0};
 
@@ -36,8 +36,7 @@ glm::dvec3 randomPoint(std::mt19937_64& rng, double half) {
 }
 
 // A matrix of the class, scaled so that its largest singular value is at most `size`.
-glm::dmat3 boundedMatrix(std::mt19937_64& rng, testutil::MatrixKind kind, bool mirror,
-                         double size) {
+glm::dmat3 boundedMatrix(std::mt19937_64& rng, test::MatrixKind kind, bool mirror, double size) {
   const glm::dmat3 A = randomMatrix(rng, kind, mirror);
   double frobenius = 0.0;
   for (int c = 0; c < 3; ++c) frobenius += glm::dot(A[c], A[c]);

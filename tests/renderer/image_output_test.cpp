@@ -18,10 +18,6 @@ class ImageOutputTest : public ::testing::Test {
  protected:
   test::ScratchFolder scratch{"image_output"};
   const fs::path folder = scratch.path;
-  std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
   std::size_t entries() {
     return std::distance(fs::directory_iterator(folder), fs::directory_iterator());
   }
@@ -120,16 +116,16 @@ TEST_F(ImageOutputTest, BadTargetsAreInputErrorsAndTouchNothing) {
   EXPECT_THROW(checkOutputPath((folder / "x.png").string(), true), InputError) << "AOVs need EXR";
   EXPECT_THROW(writeImage(gradient(2, 2, {"R", "G", "B"}), (existing / "x.png").string()),
                InputError);
-  EXPECT_EQ(bytesOf(existing), "precious");
+  EXPECT_EQ(test::slurp(existing), "precious");
   EXPECT_EQ(entries(), 1u);
 }
 
 TEST_F(ImageOutputTest, AtomicTextWrite) {
   const fs::path target = folder / "stats.json";
   writeFileAtomically(target.string(), "{}\n");
-  EXPECT_EQ(bytesOf(target), "{}\n");
+  EXPECT_EQ(test::slurp(target), "{}\n");
   writeFileAtomically(target.string(), "{\"a\":1}\n");
-  EXPECT_EQ(bytesOf(target), "{\"a\":1}\n");
+  EXPECT_EQ(test::slurp(target), "{\"a\":1}\n");
   EXPECT_EQ(entries(), 1u);
 }
 

@@ -30,10 +30,6 @@ class OutputFileTest : public ::testing::Test {
  protected:
   test::ScratchFolder scratch{"output_file"};
   const fs::path folder = scratch.path;
-  static std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
   std::size_t entries() const {
     return static_cast<std::size_t>(
         std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
@@ -65,7 +61,7 @@ TEST_F(OutputFileTest, WritesThroughASymbolicLinkAndKeepsTheLink) {
   writeFileAtomically((folder / "chain.json").string(), "new");
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(folder / "chain.json")));
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(folder / "link.json")));
-  EXPECT_EQ(bytesOf(folder / "real" / "report.json"), "new");
+  EXPECT_EQ(test::slurp(folder / "real" / "report.json"), "new");
   EXPECT_EQ(entries(), 3u) << "a temporary file was left behind";
 }
 
@@ -102,7 +98,7 @@ TEST_F(OutputFileTest, TextGoesStraightIntoACharacterDevice) {
 TEST_F(OutputFileTest, TextGoesStraightIntoAPipe) {
   const fs::path fifo = folder / "pipe.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  auto reader = std::async(std::launch::async, [&] { return bytesOf(fifo); });
+  auto reader = std::async(std::launch::async, [&] { return test::slurp(fifo); });
   writeFileAtomically(fifo.string(), "{\"ok\": true}\n");
   EXPECT_EQ(reader.get(), "{\"ok\": true}\n");
   EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));

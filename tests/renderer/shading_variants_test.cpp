@@ -20,14 +20,14 @@
 namespace covariant {
 namespace {
 
-using testutil::describe;
-using testutil::kAllMatrixKinds;
-using testutil::MatrixKind;
-using testutil::randomMatrix;
-using testutil::randomUniform;
-using testutil::randomUnitVector;
-using testutil::seedTrace;
-using testutil::testSeed;
+using test::describe;
+using test::kAllMatrixKinds;
+using test::MatrixKind;
+using test::randomMatrix;
+using test::randomUniform;
+using test::randomUnitVector;
+using test::seedTrace;
+using test::testSeed;
 
 // Light k of point `point` is visible unless (point + k) % 3 == 0: deterministic, so every
 // variant sees the same shadows, and each light is shadowed somewhere.
@@ -140,7 +140,7 @@ TEST(ShadingVariants, AlwaysVariantsEqualWorldForEveryClass) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   for (MatrixKind kind : kAllMatrixKinds)
     for (bool mirror : {false, true}) {
-      SCOPED_TRACE(testutil::describe(kind, mirror));
+      SCOPED_TRACE(test::describe(kind, mirror));
       const Fixture f = makeFixture(sceneLikeMatrices(rng, kind, mirror), rng);
       for (const ShadingVariantInfo& info : registry.all()) {
         if (info.agreement != Agreement::kAlways) continue;
@@ -160,7 +160,7 @@ TEST(ShadingVariants, NaiveVariantsEqualWorldForSimilaritiesOnly) {
   std::mt19937_64 rng(seed);
   for (MatrixKind kind : kAllMatrixKinds)
     for (bool mirror : {false, true}) {
-      SCOPED_TRACE(testutil::describe(kind, mirror));
+      SCOPED_TRACE(test::describe(kind, mirror));
       const bool similarity = kind == MatrixKind::kRigid || kind == MatrixKind::kSimilarity;
       const Fixture f = makeFixture(sceneLikeMatrices(rng, kind, mirror), rng);
       for (const ShadingVariantInfo& info : registry.all()) {

@@ -803,8 +803,8 @@ void expectCleanOutcome(const std::string& path, const std::string& what) {
 }
 
 TEST(GltfMalformed, RandomCorruptionsFailCleanly) {
-  SCOPED_TRACE(testutil::seedTrace());
-  std::mt19937_64 random(testutil::testSeed());
+  SCOPED_TRACE(test::seedTrace());
+  std::mt19937_64 random(test::testSeed());
   TempFolder dir;
   GltfWriter w = cubeWriter();
   const int t = w.addVec3({{0, 0, 0}, {3, 0, 0}});
