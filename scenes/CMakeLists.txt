@@ -4,6 +4,7 @@ covariant_add_library(covariant_scenes scenes
   src/input_file.cpp
   src/obj_reader.cpp
   src/json_document.cpp
+  src/json_pointer_offset.cpp
   src/json_node.cpp
   src/transform_grammar.cpp
   src/mesh_spec.cpp

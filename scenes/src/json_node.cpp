@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "json_document.h"
+#include "pointer_error.h"
 
 namespace covariant {
 
@@ -43,11 +44,11 @@ std::string JsonNode::location() const {
 }
 
 void JsonNode::fail(const std::string& message) const {
-  throw InputError(location(), message);
+  throw PointerError(*file_, pointer(), message);
 }
 
 void JsonNode::failAtMember(std::string_view key, const std::string& message) const {
-  throw InputError(locationOf(*file_, pointer() + "/" + escapePointerToken(key)), message);
+  throw PointerError(*file_, pointer() + "/" + escapePointerToken(key), message);
 }
 
 JsonNode JsonNode::child(std::string_view key, const Json& value) const {

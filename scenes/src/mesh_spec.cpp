@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "json_document.h"
+#include "pointer_error.h"
 
 namespace covariant {
 
@@ -60,7 +61,7 @@ Prototype objPrototype(const MeshSpec& spec, const std::string& file, std::uint6
     prototype.mesh = std::move(result.mesh);
     prototype.skippedDegenerate = result.skippedDegenerate;
   } catch (const InputError& e) {
-    throw InputError(locationOf(file, spec.pointer + "/file"), e.what());
+    throw PointerError(file, spec.pointer + "/file", e.what());
   } catch (const ResourceError& e) {
     throw ResourceError(locationOf(file, spec.pointer + "/file") + ": " + e.what());
   }

@@ -22,8 +22,10 @@
 #include "group_walker.h"
 #include "json_document.h"
 #include "json_node.h"
+#include "json_pointer_offset.h"
 #include "load_estimates.h"
 #include "mesh_spec.h"
+#include "pointer_error.h"
 #include "transform_check.h"
 #include "transform_grammar.h"
 
@@ -294,7 +296,7 @@ class Loader {
       const std::string problem = transformProblem(
           instance.worldFromObject, limits_,
           "transform composed with glTF " + instancePointer(imported.instanceSources, part));
-      if (!problem.empty()) throw InputError(locationOf(file_, pointer + "/transform"), problem);
+      if (!problem.empty()) throw PointerError(file_, pointer + "/transform", problem);
       scene_.instances.push_back(std::move(instance));
       localPrototype_.push_back(part.prototype);
     }
@@ -306,7 +308,7 @@ class Loader {
     try {
       return gltfImports_.emplace(mesh, importGltf(meshes_[mesh].file, limits_)).first->second;
     } catch (const InputError& e) {
-      throw InputError(locationOf(file_, meshes_[mesh].pointer + "/file"), e.what());
+      throw PointerError(file_, meshes_[mesh].pointer + "/file", e.what());
     }
   }
 
@@ -392,7 +394,12 @@ Scene loadSceneFromString(const std::string& text, const std::string& path,
                         mebibytes(documentBytes) + ", more than the " + mebibytes(limits.maxBytes) +
                         " available");
   const Json json = parseJsonDocument<Json>(text, path);
-  return Loader(path, limits, documentBytes).load(json);
+  try {
+    return Loader(path, limits, documentBytes).load(json);
+  } catch (const PointerError& e) {
+    if (e.file() != path) throw;  // a glTF file's own
+    throw InputError(pointerLocation(path, text, e.pointer()), e.message());
+  }
 }
 
 Scene loadScene(const std::string& path, const LoadLimits& limits) {

@@ -1,6 +1,7 @@
 covariant_add_test(scenes_test
   scene_loader_test.cpp
   scene_loader_limits_test.cpp
+  scene_error_location_test.cpp
   flatten_scene_test.cpp
   gltf_loader_test.cpp
   nearest_name_test.cpp

@@ -505,7 +505,7 @@ TEST(GltfSceneFile, BadGltfIsReportedAtTheMeshEntryWithTheFilesPointer) {
       dir.write("scene.json", R"({"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0]},
     "meshes": {"m": {"file": "bad.gltf"}}, "instances": [{"mesh": "m"}]})");
   const InputError e = errorOf([&] { loadScene(scenePath); });
-  EXPECT_EQ(e.location(), scenePath + ": /meshes/m/file");
+  EXPECT_EQ(e.location(), scenePath + ":2:22: /meshes/m/file");
   EXPECT_NE(std::string(e.what()).find("bad.gltf: /nodes/0/matrix"), std::string::npos) << e.what();
 }
 

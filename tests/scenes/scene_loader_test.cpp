@@ -9,6 +9,7 @@
 #include <fstream>
 #include <glm/gtc/constants.hpp>
 #include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -67,8 +68,14 @@ InputError inputErrorOf(F&& f) {
   return InputError("", "");
 }
 
+// The error of loading `text`, its location without the line and column ("mem.json: /pointer"):
+// these tests check the pointer, scene_error_location_test the line and column.
 InputError errorOf(const std::string& text) {
-  return inputErrorOf([&] { load(text); });
+  const InputError e = inputErrorOf([&] { load(text); });
+  const std::string message = std::string(e.what()).substr(e.location().size() + 2);
+  return InputError(
+      std::regex_replace(e.location(), std::regex("^mem\\.json:\\d+:\\d+(?=: /)"), "mem.json"),
+      message);
 }
 
 void expectNear(const Affine& a, const Affine& b, double tol = 1e-12) {
@@ -408,7 +415,7 @@ TEST(SceneLoaderMeshes, MissingObjNamesPointer) {
                                   R"(, "meshes": {"bunny": {"file": "models/bunny.obj"}},
                                          "instances": [{"mesh": "bunny"}]})");
   const InputError e = inputErrorOf([&] { loadScene(path); });
-  EXPECT_EQ(e.location(), path + ": /meshes/bunny/file");
+  EXPECT_EQ(e.location(), path + ":1:76: /meshes/bunny/file");
   EXPECT_NE(std::string(e.what()).find("bunny.obj"), std::string::npos) << e.what();
 }
 
@@ -419,7 +426,7 @@ TEST(SceneLoaderMeshes, BadObjMessageKeepsObjLocation) {
                                                        R"(, "meshes": {"m": {"file": "bad.obj"}},
                                          "instances": [{"mesh": "m"}]})");
   const InputError e = inputErrorOf([&] { loadScene(path); });
-  EXPECT_EQ(e.location(), path + ": /meshes/m/file");
+  EXPECT_EQ(e.location(), path + ":1:72: /meshes/m/file");
   EXPECT_NE(std::string(e.what()).find("bad.obj"), std::string::npos) << e.what();
 }
 
@@ -446,7 +453,7 @@ TEST(SceneLoaderCamera, Rejections) {
   auto where = [](const std::string& camera) {
     return errorOf(R"({"camera": )" + camera + "}").location();
   };
-  EXPECT_EQ(errorOf("{}").location(), "mem.json");
+  EXPECT_EQ(errorOf("{}").location(), "mem.json:1:1");
   EXPECT_EQ(where(R"({"look_at": [0, 0, 0]})"), "mem.json: /camera");
   EXPECT_EQ(where(R"({"eye": [1, 1, 1], "look_at": [1, 1, 1]})"), "mem.json: /camera/look_at");
   EXPECT_EQ(where(R"({"eye": [0, 5, 0], "look_at": [0, 0, 0]})"), "mem.json: /camera");
@@ -582,7 +589,7 @@ TEST(SceneLoaderErrors, WrongTypes) {
   EXPECT_EQ(errorOf(R"({"camera": {"eye": [0, "1", 2], "look_at": [0, 0, 0]}})").location(),
             "mem.json: /camera/eye/1");
   EXPECT_EQ(errorOf(R"({"camera": [0, 1, 2]})").location(), "mem.json: /camera");
-  EXPECT_EQ(errorOf("[]").location(), "mem.json");
+  EXPECT_EQ(errorOf("[]").location(), "mem.json:1:1");
   EXPECT_EQ(errorOf(std::string("{") + kCamera + R"(, "lights": {}})").location(),
             "mem.json: /lights");
   EXPECT_EQ(errorOf(withInstances(R"([{"mesh": 3}])")).location(), "mem.json: /instances/0/mesh");

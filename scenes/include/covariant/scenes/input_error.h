@@ -5,8 +5,9 @@
 
 namespace covariant {
 
-// A user error: bad scene, bad mesh file, bad command line. `location()` says where, either
-// `FILE:LINE:COL` for syntax or `FILE: /json/pointer` for meaning. The command exits with 2.
+// A user error: bad scene, bad mesh file, bad command line. `location()` says where:
+// `FILE:LINE:COL` for syntax, `FILE:LINE:COL: /json/pointer` for meaning in a scene file
+// (`FILE: /json/pointer` in a glTF file). The command exits with 2.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string location, const std::string& message)
