@@ -38,7 +38,7 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
         std::printf("zero-area triangles   %zu (skipped)\n", info.skippedDegenerate);
       if (info.instances)
         std::printf("worst condition       %.6g (%s)\n", info.worstConditionNumber,
-                    scene.pointerOf(info.worstConditionInstance).c_str());
+                    scene.describeInstance(info.worstConditionInstance).c_str());
       return 0;
     };
   });

@@ -86,15 +86,10 @@ std::string sceneName(const ValidationReport& report) {
                               : std::filesystem::path(report.scene).filename().string();
 }
 
-// The instance's pointer in its file; "#index" for scenes built in code.
-std::string instanceWhere(const Scene& scene, std::size_t index) {
-  const std::string pointer = scene.pointerOf(index);
-  return pointer.empty() ? "#" + std::to_string(index) : pointer;
-}
-
+// The instance's pointer in its file and its names; "#index" for scenes built in code.
 std::string instanceName(const Scene& scene, std::size_t index) {
   const Instance& instance = scene.instances[index];
-  return instanceWhere(scene, index) + " (" + scene.prototypes[instance.prototype].name + ")";
+  return scene.describeInstance(index) + " (" + scene.prototypes[instance.prototype].name + ")";
 }
 
 std::vector<std::size_t> anisotropicInstances(const Scene& scene) {
@@ -310,7 +305,7 @@ std::string instanceRow(const Scene& scene, std::size_t i, bool highlight) {
   const Instance& instance = scene.instances[i];
   const TransformClass c = classify(instance.worldFromObject.A);
   return std::string(highlight ? "<tr class=\"differs\">" : "<tr>") +
-         cell(escaped(instanceWhere(scene, i))) +
+         cell(escaped(scene.describeInstance(i))) +
          cell(escaped(scene.prototypes[instance.prototype].name)) +
          cell(std::string(toString(c.metric))) + cell(c.mirror ? "yes" : "no") +
          cell(number(conditionNumber(instance.worldFromObject.A), "%.4g"), true) + "</tr>\n";

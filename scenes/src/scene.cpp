@@ -3,6 +3,7 @@
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/scenes/input_error.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -25,6 +26,30 @@ std::size_t Scene::trianglesInstanced() const {
 
 std::string Scene::pointerOf(std::size_t instance) const {
   return instancePointer(instanceSources, instances[instance]);
+}
+
+std::string Scene::nameOf(std::size_t instance) const {
+  // The last entry starting at or before the instance; the named entries nest, so whatever holds
+  // the instance is that entry or one of its enclosing groups.
+  const auto after =
+      std::upper_bound(instanceNames.begin(), instanceNames.end(), instance,
+                       [](std::size_t i, const InstanceName& entry) { return i < entry.first; });
+  std::uint32_t k = after == instanceNames.begin()
+                        ? InstanceName::kNoParent
+                        : static_cast<std::uint32_t>(after - instanceNames.begin() - 1);
+  while (k != InstanceName::kNoParent && instance >= instanceNames[k].end)
+    k = instanceNames[k].parent;
+  std::string names;
+  for (; k != InstanceName::kNoParent; k = instanceNames[k].parent)
+    names = instanceNames[k].name + (names.empty() ? "" : " > ") + names;
+  return names;
+}
+
+std::string Scene::describeInstance(std::size_t instance) const {
+  std::string pointer = pointerOf(instance);
+  if (pointer.empty()) pointer = "#" + std::to_string(instance);
+  const std::string names = nameOf(instance);
+  return names.empty() ? pointer : pointer + " \"" + names + "\"";
 }
 
 std::string instancePointer(const std::vector<InstanceSource>& sources, const Instance& instance) {
@@ -62,6 +87,7 @@ Scene flattenScene(const Scene& scene) {
   flat.lights = scene.lights;
   flat.materials = scene.materials;
   flat.instanceSources = scene.instanceSources;
+  flat.instanceNames = scene.instanceNames;
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> sharedSphere(scene.prototypes.size(), kNone);
   try {

@@ -8,6 +8,7 @@
 #include <covariant/scenes/gltf_loader.h>
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/input_file.h>
+#include <covariant/scenes/nearest_name.h>
 
 #include <algorithm>
 #include <cmath>
@@ -128,6 +129,15 @@ Material parseMaterial(const std::string& name, const JsonNode& node) {
   return material;
 }
 
+// "unknown mesh \"bx\" (did you mean \"box\"? known: box, sphere)"
+std::string unknownName(const char* what, const std::string& typed,
+                        const std::vector<std::string>& known) {
+  std::string hint = known.empty() ? std::string("none is defined") : "known: " + listNames(known);
+  if (const auto nearest = nearestName(typed, known))
+    hint = "did you mean " + inQuotes(*nearest) + "? " + hint;
+  return std::string("unknown ") + what + " " + inQuotes(typed) + " (" + hint + ")";
+}
+
 // Calls add(key, node) for each member of the object `node`, in file order.
 template <class Add>
 void forEachMember(const JsonNode& node, Add&& add) {
@@ -213,16 +223,52 @@ class Loader {
                       std::size_t depth, Affine& inner) -> const Json* {
                  const JsonNode node(item, file_, &pointer, "");
                  node.requireTypeObject();
-                 if (node.json().contains("group"))
+                 closeNamedGroups(depth);
+                 if (node.json().contains("group")) {
+                   if (node.json().contains("mesh"))
+                     node.fail("an instance has either \"mesh\" or \"group\", not both");
                    return enterGroup(node, worldFromGroup, depth, inner);
+                 }
+                 const auto first = static_cast<std::uint32_t>(scene_.instances.size());
                  addLeaf(node, worldFromGroup, depth > 0);
+                 if (auto name = entryName(node)) addName(first, std::move(*name));
                  return nullptr;
                });
+    closeNamedGroups(0);
+  }
+
+  // The entry's "name", a non-empty string, if it has one.
+  static std::optional<std::string> entryName(const JsonNode& node) {
+    const std::optional<JsonNode> name = node.find("name");
+    if (!name) return std::nullopt;
+    if (name->string().empty()) name->fail("a name must not be empty");
+    return name->string();
+  }
+
+  // Names the instances from `first` to those added so far (a group's grow as it is read).
+  void addName(std::uint32_t first, std::string name) {
+    const std::uint32_t parent =
+        openNames_.empty() ? InstanceName::kNoParent : openNames_.back().second;
+    const auto end = static_cast<std::uint32_t>(scene_.instances.size());
+    scene_.instanceNames.push_back({first, end, parent, std::move(name)});
+  }
+
+  // Named groups at `depth` or deeper are complete once an entry at `depth` is reached.
+  void closeNamedGroups(std::size_t depth) {
+    while (!openNames_.empty() && openNames_.back().first >= depth) {
+      scene_.instanceNames[openNames_.back().second].end =
+          static_cast<std::uint32_t>(scene_.instances.size());
+      openNames_.pop_back();
+    }
   }
 
   const Json* enterGroup(const JsonNode& node, const Affine& worldFromGroup, std::size_t depth,
-                         Affine& inner) const {
-    node.expectObject({"group", "transform"});
+                         Affine& inner) {
+    node.expectObject({"group", "transform", "name"});
+    if (auto name = entryName(node)) {
+      addName(static_cast<std::uint32_t>(scene_.instances.size()), std::move(*name));
+      openNames_.emplace_back(depth, static_cast<std::uint32_t>(scene_.instanceNames.size() - 1));
+    }
     inner = worldFromGroup * parseOwnTransform(node, limits_);
     if (depth > 0) checkComposedTransform(inner, limits_, node);
     const JsonNode group = node.at("group");
@@ -231,17 +277,17 @@ class Loader {
   }
 
   void addLeaf(const JsonNode& node, const Affine& worldFromGroup, bool nested) {
-    node.expectObject({"mesh", "material", "transform"});
+    node.expectObject({"mesh", "material", "transform", "name"});
     Instance instance;
     const JsonNode mesh = node.at("mesh");
     const auto meshIt = meshIndex_.find(mesh.string());
-    if (meshIt == meshIndex_.end()) mesh.fail("unknown mesh " + inQuotes(mesh.string()));
+    if (meshIt == meshIndex_.end()) mesh.fail(unknownName("mesh", mesh.string(), meshNames()));
     instance.prototype = meshIt->second;  // a mesh index until buildPrototypes remaps it
     const bool gltf = meshes_[meshIt->second].source == MeshSource::kGltf;
     if (auto material = node.find("material")) {
       const auto it = materialIndex_.find(material->string());
       if (it == materialIndex_.end())
-        material->fail("unknown material " + inQuotes(material->string()));
+        material->fail(unknownName("material", material->string(), materialNames()));
       instance.material = it->second;
     } else {
       instance.material = gltf ? kFileMaterials : defaultMaterial();
@@ -325,6 +371,19 @@ class Loader {
     return base;
   }
 
+  // The names an instance can give, in the order defined.
+  std::vector<std::string> meshNames() const {
+    std::vector<std::string> names;
+    for (const MeshSpec& mesh : meshes_) names.push_back(mesh.name);
+    return names;
+  }
+  std::vector<std::string> materialNames() const {
+    std::vector<std::string> names;
+    for (const Material& material : scene_.materials)
+      if (materialIndex_.count(material.name)) names.push_back(material.name);
+    return names;
+  }
+
   // A grey diffuse material named "default", added only when an instance needs it.
   std::uint32_t defaultMaterial() {
     const auto it = materialIndex_.find("default");
@@ -382,6 +441,8 @@ class Loader {
   // Per instance: its prototype within a glTF import (0 for every other mesh).
   std::vector<std::uint32_t> localPrototype_;
   std::unordered_map<std::string, std::uint32_t> listSource_;  // list pointer -> its source
+  // The named groups being read: their depth and their entry in instanceNames.
+  std::vector<std::pair<std::size_t, std::uint32_t>> openNames_;
 };
 
 }  // namespace

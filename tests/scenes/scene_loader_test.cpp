@@ -301,12 +301,81 @@ TEST(SceneLoaderInstances, BadInstances) {
   EXPECT_EQ(errorOf(withInstances(R"([{"mesh": "box", "material": "gold"}])")).location(),
             "mem.json: /instances/0/material");
   EXPECT_EQ(errorOf(withInstances(R"([{"mesh": "box", "group": []}])")).location(),
-            "mem.json: /instances/0/mesh");
+            "mem.json: /instances/0");
   EXPECT_EQ(errorOf(withInstances(R"([{"group": {}}])")).location(),
             "mem.json: /instances/0/group");
   EXPECT_EQ(errorOf(withInstances(R"([{}])")).location(), "mem.json: /instances/0");
   EXPECT_EQ(errorOf(withInstances(R"([3])")).location(), "mem.json: /instances/0");
   EXPECT_EQ(errorOf(withInstances(R"({})")).location(), "mem.json: /instances");
+}
+
+std::string messageOf(const std::string& text) {
+  const InputError e = errorOf(text);
+  return std::string(e.what()).substr(e.location().size() + 2);
+}
+
+TEST(SceneLoaderInstances, UnknownNamesSuggestTheNearestAndListTheKnown) {
+  const std::string meshes =
+      std::string("{") + kCamera +
+      R"(, "materials": {"gold": {}, "clay": {}}, "meshes": {"box": {"shape": "cube"},
+      "sphere": {"shape": "sphere"}}, "instances": )";
+  EXPECT_EQ(messageOf(meshes + R"([{"mesh": "bx"}]})"),
+            "unknown mesh \"bx\" (did you mean \"box\"? known: box, sphere)");
+  EXPECT_EQ(messageOf(meshes + R"([{"mesh": "torus"}]})"),
+            "unknown mesh \"torus\" (known: box, sphere)");
+  EXPECT_EQ(messageOf(meshes + R"([{"mesh": "box", "material": "glod"}]})"),
+            "unknown material \"glod\" (did you mean \"gold\"? known: gold, clay)");
+  EXPECT_EQ(messageOf(withInstances(R"([{"mesh": "box", "material": "x"}])")),
+            "unknown material \"x\" (none is defined)");
+}
+
+TEST(SceneLoaderInstances, AHugeListOfKnownNamesIsCut) {
+  std::string meshes;
+  for (int i = 0; i < 40; ++i)
+    meshes += (i ? ", " : "") + ("\"m" + std::to_string(i) + "\": {\"shape\": \"cube\"}");
+  const std::string message = messageOf(std::string("{") + kCamera + ", \"meshes\": {" + meshes +
+                                        R"(}, "instances": [{"mesh": "zzzzzzzz"}]})");
+  EXPECT_NE(message.find("known: m0, m1,"), std::string::npos) << message;
+  EXPECT_NE(message.find("(40 in all)"), std::string::npos) << message;
+  EXPECT_EQ(message.find("m39"), std::string::npos) << message;
+}
+
+TEST(SceneLoaderInstances, MeshAndGroupTogetherIsOneMessage) {
+  EXPECT_EQ(messageOf(withInstances(R"([{"mesh": "box", "group": []}])")),
+            "an instance has either \"mesh\" or \"group\", not both");
+}
+
+TEST(SceneLoaderNames, NamesOfLeavesAndNestedGroups) {
+  const Scene scene = load(withInstances(R"([
+    {"mesh": "box", "name": "lonely"},
+    {"name": "car", "group": [
+      {"mesh": "box"},
+      {"name": "wheels", "group": [{"mesh": "box", "name": "left"}, {"mesh": "box"}]},
+      {"mesh": "box", "name": "roof"}]},
+    {"mesh": "box"},
+    {"name": "empty", "group": []},
+    {"group": [{"mesh": "box", "name": "inner"}]}])"));
+  ASSERT_EQ(scene.instances.size(), 7u);
+  const std::vector<std::string> names = {
+      "lonely", "car", "car > wheels > left", "car > wheels", "car > roof", "", "inner"};
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(scene.nameOf(i), names[i]) << i;
+  EXPECT_EQ(scene.describeInstance(2), "/instances/1/group/1/group/0 \"car > wheels > left\"");
+  EXPECT_EQ(scene.describeInstance(5), "/instances/2");
+  EXPECT_EQ(flattenScene(scene).nameOf(2), "car > wheels > left");
+}
+
+TEST(SceneLoaderNames, ScenesWithoutNamesKeepNone) {
+  const Scene scene = load(withInstances(R"([{"mesh": "box"}, {"group": [{"mesh": "box"}]}])"));
+  EXPECT_TRUE(scene.instanceNames.empty());
+  EXPECT_EQ(scene.nameOf(1), "");
+}
+
+TEST(SceneLoaderNames, ANameIsANonEmptyString) {
+  EXPECT_EQ(errorOf(withInstances(R"([{"mesh": "box", "name": 3}])")).location(),
+            "mem.json: /instances/0/name");
+  EXPECT_EQ(messageOf(withInstances(R"([{"group": [], "name": ""}])")), "a name must not be empty");
+  EXPECT_EQ(messageOf(withInstances(R"([{"group": [], "name": ["a"]}])")),
+            "expected a string, got array");
 }
 
 TEST(SceneLoaderInstances, DefaultMaterialOnlyWhenNeeded) {

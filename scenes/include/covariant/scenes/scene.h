@@ -74,6 +74,17 @@ struct Instance {
   Affine worldFromObject;
 };
 
+// The "name" of a scene-file entry: a leaf (one instance, or all those a glTF mesh expands to) or a
+// group (all the leaves inside it), as the range [first, end) of instance indices. Kept only for
+// entries that have a name, so that scenes without names spend nothing per instance on them.
+struct InstanceName {
+  static constexpr std::uint32_t kNoParent = 0xFFFFFFFFu;
+  std::uint32_t first = 0;
+  std::uint32_t end = 0;
+  std::uint32_t parent = kNoParent;  // the innermost named group around it, in instanceNames
+  std::string name;
+};
+
 // The JSON pointer (or glTF node) of `instance` in its file.
 std::string instancePointer(const std::vector<InstanceSource>& sources, const Instance& instance);
 
@@ -85,6 +96,7 @@ struct Scene {
   std::vector<Prototype> prototypes;
   std::vector<Instance> instances;              // depth-first in the order written
   std::vector<InstanceSource> instanceSources;  // where instances were written, for messages
+  std::vector<InstanceName> instanceNames;      // by first, outer groups before inner entries
   // The colour of rays that hit nothing; unset, they are black and the alpha channel alone says so.
   std::optional<glm::dvec3> background;
   // What the loader accepted but does not render as written, one "FILE: /pointer: ..." each
@@ -97,6 +109,12 @@ struct Scene {
   std::size_t trianglesUnique() const;     // sum over prototypes
   std::size_t trianglesInstanced() const;  // sum over instances of their prototype's triangles
   std::string pointerOf(std::size_t instance) const;  // instancePointer of instances[instance]
+  // The names of the entries that hold the instance, outermost first, joined by " > " ("car >
+  // left wheel"); empty when none has a name. A binary search, then one step per enclosing name.
+  std::string nameOf(std::size_t instance) const;
+  // For messages: `/instances/0/group/1 "car > left wheel"`, the pointer alone without names, or
+  // "#index" for an instance built in code.
+  std::string describeInstance(std::size_t instance) const;
 };
 
 // Every instance baked into world space: one prototype per instance, vertices A p + t, vertex
