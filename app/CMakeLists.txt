@@ -11,6 +11,7 @@ add_library(covariant_app STATIC
   validation_page.cpp
   command_render.cpp
   command_info.cpp
+  info_report.cpp
   resolution_option.cpp
   command_validate.cpp
   command_cull.cpp

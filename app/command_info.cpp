@@ -9,39 +9,47 @@
 
 #include "commands.h"
 #include "common_options.h"
+#include "info_report.h"
+#include "report_output.h"
 
 namespace covariant {
 
-void addInfoCommand(CLI::App& app, CommandAction& run) {
-  auto* command =
-      app.add_subcommand("info", "Print prototypes, instances, triangles and transform classes");
-  auto scenePath = std::make_shared<std::string>();
-  addSceneArgument(*command, *scenePath);
-  auto gltfScene = std::make_shared<int>(-1);
-  addGltfSceneOption(*command, *gltfScene);
+namespace {
 
-  command->callback([&run, scenePath, gltfScene] {
-    run = [scenePath, gltfScene] {
-      const Scene scene =
-          loadAnyScene(*scenePath, loadLimitsForAvailableMemory(), {*gltfScene, &std::cerr});
-      const SceneInfo info = describeScene(scene);
-      std::printf("scene                 %s\n", scenePath->c_str());
-      std::printf("prototypes            %zu\n", info.prototypes);
-      std::printf("instances             %zu\n", info.instances);
-      std::printf("triangles unique      %zu\n", info.trianglesUnique);
-      std::printf("triangles instanced   %zu\n", info.trianglesInstanced);
-      std::printf("rigid                 %zu\n", info.rigid);
-      std::printf("similarity            %zu\n", info.similarity);
-      std::printf("anisotropic           %zu\n", info.anisotropic);
-      std::printf("mirror (det < 0)      %zu\n", info.mirror);
-      if (info.skippedDegenerate)
-        std::printf("zero-area triangles   %zu (skipped)\n", info.skippedDegenerate);
-      if (info.instances)
-        std::printf("worst condition       %.6g (%s)\n", info.worstConditionNumber,
-                    scene.describeInstance(info.worstConditionInstance).c_str());
-      return 0;
-    };
-  });
+struct InfoOptions {
+  std::string scene;
+  int gltfScene = -1;
+  bool instances = false;
+  std::string json;
+};
+
+int runInfo(const InfoOptions& options) {
+  const Scene scene =
+      loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
+  checkReportTarget(options.json);
+  const SceneInfo info = describeScene(scene);
+  std::FILE* out = textStream(options.json);
+  printSceneSummary(out, options.scene, scene, info);
+  if (options.instances) printInstanceTable(out, scene);
+  if (!options.json.empty())
+    writeReport(options.json, infoJson(options.scene, scene, info, options.instances));
+  return 0;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, CommandAction& run) {
+  auto* command = app.add_subcommand(
+      "info", "Print prototypes, instances, triangles, transform classes, bounds and camera");
+  auto options = std::make_shared<InfoOptions>();
+  addSceneArgument(*command, options->scene);
+  addGltfSceneOption(*command, options->gltfScene);
+  command->add_flag("--instances", options->instances,
+                    "Also list every instance: mesh, transform class, mirror, determinant, "
+                    "condition number, pointer and name");
+  command->add_option("--json", options->json,
+                      "Write the same as JSON to this file (- for stdout)");
+  command->callback([&run, options] { run = [options] { return runInfo(*options); }; });
 }
 
 }  // namespace covariant

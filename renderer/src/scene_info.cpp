@@ -36,4 +36,14 @@ SceneInfo describeScene(const Scene& scene) {
   return info;
 }
 
+InstanceInfo describeInstanceTransform(const Scene& scene, std::size_t instance) {
+  const Instance& in = scene.instances[instance];
+  InstanceInfo info;
+  info.mesh = scene.prototypes[in.prototype].name;
+  info.transform = classify(in.worldFromObject.A);
+  info.determinant = glm::determinant(in.worldFromObject.A);
+  info.conditionNumber = conditionNumber(in.worldFromObject.A);
+  return info;
+}
+
 }  // namespace covariant

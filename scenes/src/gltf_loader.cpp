@@ -532,17 +532,7 @@ class Importer {
 // Frames the world-space bounds of every instance (the object boxes' corners mapped to world)
 // from a fixed diagonal, so that the bounding sphere fits the vertical field of view.
 Camera framingCamera(const Scene& scene) {
-  std::vector<Bounds3> objectBounds;
-  objectBounds.reserve(scene.prototypes.size());
-  for (const Prototype& prototype : scene.prototypes)
-    objectBounds.push_back(bounds(prototype.mesh));
-  Bounds3 world;
-  for (const Instance& instance : scene.instances) {
-    const Bounds3& box = objectBounds[instance.prototype];
-    for (int k = 0; k < 8; ++k)
-      world.extend(instance.worldFromObject.applyPoint(glm::dvec3(
-          k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z)));
-  }
+  const Bounds3 world = worldBounds(scene);
   Camera camera;  // 640x480, 40 degrees: the width is the larger side, so fov_y is the tighter
   const glm::dvec3 centre = 0.5 * (world.lo + world.hi);
   double radius = 0.5 * glm::length(world.hi - world.lo);

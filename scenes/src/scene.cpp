@@ -59,6 +59,24 @@ std::string instancePointer(const std::vector<InstanceSource>& sources, const In
   return source.prefix + source.glue + std::to_string(instance.element) + source.suffix;
 }
 
+Bounds3 worldBounds(const Scene& scene) {
+  std::vector<Bounds3> objectBounds;
+  objectBounds.reserve(scene.prototypes.size());
+  for (const Prototype& prototype : scene.prototypes)
+    objectBounds.push_back(prototype.kind == PrototypeKind::kAnalyticSphere
+                               ? Bounds3{glm::dvec3(-1.0), glm::dvec3(1.0)}
+                               : bounds(prototype.mesh));
+  Bounds3 world;
+  for (const Instance& instance : scene.instances) {
+    const Bounds3& box = objectBounds[instance.prototype];
+    if (box.empty()) continue;
+    for (int k = 0; k < 8; ++k)
+      world.extend(instance.worldFromObject.applyPoint(glm::dvec3(
+          k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z)));
+  }
+  return world;
+}
+
 namespace {
 
 TriangleMesh bake(const TriangleMesh& mesh, const Affine& m) {

@@ -295,7 +295,8 @@ TEST_P(HostileInput, Case) {
     }
   } restoreModes{restore};
 
-  const bool writesJson = c.command == "validate" || c.command == "cull" || c.command == "bench";
+  const bool writesJson =
+      c.command == "info" || c.command == "validate" || c.command == "cull" || c.command == "bench";
   const fs::path capture = scratch.path / "capture";
   fs::create_directories(capture);
   for (const bool present : {false, true}) {

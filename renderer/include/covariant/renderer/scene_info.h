@@ -1,7 +1,9 @@
 #pragma once
 
+#include <covariant/geometry/transform_class.h>
 #include <covariant/scenes/scene.h>
 #include <cstddef>
+#include <string>
 
 namespace covariant {
 
@@ -20,5 +22,15 @@ struct SceneInfo {
 };
 
 SceneInfo describeScene(const Scene& scene);
+
+// One row of `covariant info --instances`: what the instance's matrix does.
+struct InstanceInfo {
+  std::string mesh;  // its prototype's name
+  TransformClass transform;
+  double determinant = 1.0;
+  double conditionNumber = 1.0;
+};
+
+InstanceInfo describeInstanceTransform(const Scene& scene, std::size_t instance);
 
 }  // namespace covariant

@@ -117,6 +117,10 @@ struct Scene {
   std::string describeInstance(std::size_t instance) const;
 };
 
+// The world-space box around every instance: each prototype's object box (the analytic sphere's
+// is [-1, 1]^3) with its corners mapped by the instance. Empty for a scene without instances.
+Bounds3 worldBounds(const Scene& scene);
+
 // Every instance baked into world space: one prototype per instance, vertices A p + t, vertex
 // normals by the normal matrix, winding reversed where det A < 0 so that the face normal from
 // world-space winding stays outward. Analytic spheres cannot be baked and stay instanced.
