@@ -5,6 +5,8 @@
 #include <covariant/scenes/scene_loader.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -123,6 +125,51 @@ std::string documentName(const ::testing::TestParamInfo<fs::path>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Docs, ShellBlocks, ::testing::ValuesIn(documentsWithShellBlocks()),
                          documentName);
+
+// The first scene of docs/scene-format.md is what a newcomer must be able to write from the
+// documentation alone: a named, sheared, nested group, a point light and a phong material. Its
+// commands run in Docs/ShellBlocks; here, what it holds and that the output shown is the output.
+class FirstScene : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (const FencedBlock& block : test::readFencedBlocks(kSource, "docs/scene-format.md")) {
+      if (block.fileName == "my-scene.json") scene_ = block.text;
+      if (block.language == "text" && block.text.rfind("bounds min", 0) == 0 && info_.empty())
+        info_ = block.text;
+    }
+    ASSERT_FALSE(scene_.empty()) << "docs/scene-format.md has no my-scene.json block";
+  }
+  std::string scene_, info_;
+};
+
+TEST_F(FirstScene, HasANamedShearedNestedGroupAPointLightAndAPhongMaterial) {
+  const Scene scene = loadSceneFromString(scene_, (kExamples / "my-scene.json").string());
+  bool point = false, phong = false, namedShearedNested = false;
+  for (const Light& light : scene.lights) point |= light.type == LightType::kPoint;
+  for (const Material& material : scene.materials) phong |= material.type == MaterialType::kPhong;
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const glm::dmat3& A = scene.instances[i].worldFromObject.A;
+    const glm::dmat3 G = glm::transpose(A) * A;  // a shear has off-diagonal metric terms
+    const bool sheared =
+        std::abs(G[0][1]) > 1e-6 || std::abs(G[0][2]) > 1e-6 || std::abs(G[1][2]) > 1e-6;
+    const std::string names = scene.nameOf(i);
+    namedShearedNested |= sheared && std::count(names.begin(), names.end(), '>') >= 2;
+  }
+  EXPECT_TRUE(point);
+  EXPECT_TRUE(phong);
+  EXPECT_TRUE(namedShearedNested) << "no sheared leaf inside two named groups";
+}
+
+TEST_F(FirstScene, TheInfoShownIsTheInfoPrinted) {
+  ASSERT_FALSE(info_.empty()) << "docs/scene-format.md shows no info --instances output";
+  test::ScratchFolder scratch("docs_first_scene");
+  scratch.write("my-scene.json", scene_);
+  const auto r = test::runCli(
+      "info '" + (scratch.path / "my-scene.json").string() + "' --instances", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_GE(r.out.size(), info_.size());
+  EXPECT_EQ(r.out.substr(r.out.size() - info_.size()), info_) << r.out;
+}
 
 }  // namespace
 }  // namespace covariant
