@@ -133,6 +133,20 @@ std::string escapePointerToken(std::string_view token) {
   return out;
 }
 
+std::vector<std::string> pointerTokens(const std::string& pointer) {
+  std::vector<std::string> tokens;
+  for (std::size_t i = 0; i < pointer.size(); ++i) {
+    if (pointer[i] == '/' || tokens.empty()) {
+      tokens.emplace_back();
+    } else if (pointer[i] == '~' && i + 1 < pointer.size()) {
+      tokens.back() += pointer[++i] == '1' ? '/' : '~';
+    } else {
+      tokens.back() += pointer[i];
+    }
+  }
+  return tokens;
+}
+
 std::string locationOf(const std::string& file, const std::string& pointer) {
   if (file.empty()) return pointer;
   return pointer.empty() ? file : file + ": " + pointer;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace covariant {
 
@@ -19,6 +20,9 @@ Json parseJsonDocument(const std::string& text, const std::string& file,
 
 // One reference token of a JSON pointer: "~" as "~0", "/" as "~1".
 std::string escapePointerToken(std::string_view token);
+
+// The reference tokens of a JSON pointer, unescaped: "/a~1b/0" as {"a/b", "0"}.
+std::vector<std::string> pointerTokens(const std::string& pointer);
 
 // "FILE: /pointer", or either alone when the other is empty.
 std::string locationOf(const std::string& file, const std::string& pointer);

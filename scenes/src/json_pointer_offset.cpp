@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "json_document.h"
 #include "text_location.h"
 
 namespace covariant {
@@ -34,21 +35,6 @@ class CountingIterator {
   const char* at_;
   std::size_t* read_;
 };
-
-// "/a~1b/0" as {"a/b", "0"}.
-std::vector<std::string> pointerTokens(const std::string& pointer) {
-  std::vector<std::string> tokens;
-  for (std::size_t i = 0; i < pointer.size(); ++i) {
-    if (pointer[i] == '/') {
-      tokens.emplace_back();
-    } else if (pointer[i] == '~' && i + 1 < pointer.size()) {
-      tokens.back() += pointer[++i] == '1' ? '/' : '~';
-    } else {
-      tokens.back() += pointer[i];
-    }
-  }
-  return tokens;
-}
 
 // Follows the parse down the pointer's path. An event comes when the lexer has read its token
 // (and, after a number, one byte more), so a value or key starts at the first byte after the

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -136,6 +137,29 @@ std::string unknownName(const char* what, const std::string& typed,
   if (const auto nearest = nearestName(typed, known))
     hint = "did you mean " + inQuotes(*nearest) + "? " + hint;
   return std::string("unknown ") + what + " " + inQuotes(typed) + " (" + hint + ")";
+}
+
+// The names of the instance entries on the way to `pointer`, "car > wheel", for messages.
+std::string namesAlong(const Json& root, const std::string& pointer) {
+  std::string names;
+  const Json* at = &root;
+  for (const std::string& token : pointerTokens(pointer)) {
+    if (at->is_object()) {
+      const auto it = at->find(token);
+      if (it == at->end()) break;
+      at = &*it;
+      continue;
+    }
+    char* end = nullptr;
+    const unsigned long long index = std::strtoull(token.c_str(), &end, 10);
+    if (!at->is_array() || *end != '\0' || index >= at->size()) break;
+    at = &(*at)[index];
+    const bool entry = at->is_object() && (at->contains("mesh") || at->contains("group"));
+    const auto name = entry ? at->find("name") : at->end();
+    if (entry && name != at->end() && name->is_string())
+      names += (names.empty() ? "" : " > ") + name->get<std::string>();
+  }
+  return names;
 }
 
 // Calls add(key, node) for each member of the object `node`, in file order.
@@ -459,7 +483,10 @@ Scene loadSceneFromString(const std::string& text, const std::string& path,
     return Loader(path, limits, documentBytes).load(json);
   } catch (const PointerError& e) {
     if (e.file() != path) throw;  // a glTF file's own
-    throw InputError(pointerLocation(path, text, e.pointer()), e.message());
+    const std::string names = namesAlong(json, e.pointer());
+    throw InputError(
+        pointerLocation(path, text, e.pointer()) + (names.empty() ? "" : " \"" + names + "\""),
+        e.message());
   }
 }
 

@@ -61,6 +61,12 @@ TEST(SceneErrorLocation, AMissingMemberIsWhereItsObjectIs) {
             "s.json:5:3: /instances/1");
 }
 
+TEST(SceneErrorLocation, NamesTheNamedEntriesOnTheWay) {
+  EXPECT_EQ(locationOfError(kHead + R"(  {"name": "car", "group": [{"group": [
+      {"mesh": "box", "name": "wheel", "transform": {"scale": [1, 0, 1]}}]}]}]})"),
+            "s.json:5:54: /instances/0/group/0/group/0/transform/scale \"car > wheel\"");
+}
+
 TEST(SceneErrorLocation, AStringSceneReadsString) {
   EXPECT_EQ(locationOfError(R"({"camera": {"eye": 1}})", ""), "<string>:1:13: /camera/eye");
 }
