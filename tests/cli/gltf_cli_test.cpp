@@ -284,7 +284,7 @@ TEST(GltfCli, SceneFileReferencingABadGlbNamesBoth) {
   const fs::path out = scratch.path / "out.png";
   const auto r = runCli("render " + quoted(scene) + " -o " + quoted(out), scratch.path);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(scene.string() + ": /meshes/m/file: " + model.string() + ": /nodes/0"),
+  EXPECT_NE(r.err.find(scene.string() + ":2:22: /meshes/m/file: " + model.string() + ": /nodes/0"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
