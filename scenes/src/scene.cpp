@@ -3,6 +3,7 @@
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/scenes/input_error.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -27,11 +28,53 @@ std::string Scene::pointerOf(std::size_t instance) const {
   return instancePointer(instanceSources, instances[instance]);
 }
 
+std::string Scene::nameOf(std::size_t instance) const {
+  // The last entry starting at or before the instance; the named entries nest, so whatever holds
+  // the instance is that entry or one of its enclosing groups.
+  const auto after =
+      std::upper_bound(instanceNames.begin(), instanceNames.end(), instance,
+                       [](std::size_t i, const InstanceName& entry) { return i < entry.first; });
+  std::uint32_t k = after == instanceNames.begin()
+                        ? InstanceName::kNoParent
+                        : static_cast<std::uint32_t>(after - instanceNames.begin() - 1);
+  while (k != InstanceName::kNoParent && instance >= instanceNames[k].end)
+    k = instanceNames[k].parent;
+  std::string names;
+  for (; k != InstanceName::kNoParent; k = instanceNames[k].parent)
+    names = instanceNames[k].name + (names.empty() ? "" : " > ") + names;
+  return names;
+}
+
+std::string Scene::describeInstance(std::size_t instance) const {
+  std::string pointer = pointerOf(instance);
+  if (pointer.empty()) pointer = "#" + std::to_string(instance);
+  const std::string names = nameOf(instance);
+  return names.empty() ? pointer : pointer + " \"" + names + "\"";
+}
+
 std::string instancePointer(const std::vector<InstanceSource>& sources, const Instance& instance) {
   if (instance.source >= sources.size()) return std::string();
   const InstanceSource& source = sources[instance.source];
   if (instance.element == Instance::kNoElement) return source.prefix + source.suffix;
   return source.prefix + source.glue + std::to_string(instance.element) + source.suffix;
+}
+
+Bounds3 worldBounds(const Scene& scene) {
+  std::vector<Bounds3> objectBounds;
+  objectBounds.reserve(scene.prototypes.size());
+  for (const Prototype& prototype : scene.prototypes)
+    objectBounds.push_back(prototype.kind == PrototypeKind::kAnalyticSphere
+                               ? Bounds3{glm::dvec3(-1.0), glm::dvec3(1.0)}
+                               : bounds(prototype.mesh));
+  Bounds3 world;
+  for (const Instance& instance : scene.instances) {
+    const Bounds3& box = objectBounds[instance.prototype];
+    if (box.empty()) continue;
+    for (int k = 0; k < 8; ++k)
+      world.extend(instance.worldFromObject.applyPoint(glm::dvec3(
+          k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z)));
+  }
+  return world;
 }
 
 namespace {
@@ -62,6 +105,7 @@ Scene flattenScene(const Scene& scene) {
   flat.lights = scene.lights;
   flat.materials = scene.materials;
   flat.instanceSources = scene.instanceSources;
+  flat.instanceNames = scene.instanceNames;
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> sharedSphere(scene.prototypes.size(), kNone);
   try {

@@ -1,4 +1,4 @@
-covariant_add_cli_test(cli_test cli_test.cpp usage_cli_test.cpp
+covariant_add_cli_test(cli_test cli_test.cpp usage_cli_test.cpp info_cli_test.cpp
   LIBS covariant_renderer nlohmann_json::nlohmann_json)
 covariant_add_cli_test(cull_cli_test cull_cli_test.cpp
   LIBS covariant_renderer nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <glm/gtc/constants.hpp>
 #include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -67,8 +68,14 @@ InputError inputErrorOf(F&& f) {
   return InputError("", "");
 }
 
+// The error of loading `text`, its location without the line and column ("mem.json: /pointer"):
+// these tests check the pointer, scene_error_location_test the line and column.
 InputError errorOf(const std::string& text) {
-  return inputErrorOf([&] { load(text); });
+  const InputError e = inputErrorOf([&] { load(text); });
+  const std::string message = std::string(e.what()).substr(e.location().size() + 2);
+  return InputError(
+      std::regex_replace(e.location(), std::regex("^mem\\.json:\\d+:\\d+(?=: /)"), "mem.json"),
+      message);
 }
 
 void expectNear(const Affine& a, const Affine& b, double tol = 1e-12) {
@@ -294,12 +301,81 @@ TEST(SceneLoaderInstances, BadInstances) {
   EXPECT_EQ(errorOf(withInstances(R"([{"mesh": "box", "material": "gold"}])")).location(),
             "mem.json: /instances/0/material");
   EXPECT_EQ(errorOf(withInstances(R"([{"mesh": "box", "group": []}])")).location(),
-            "mem.json: /instances/0/mesh");
+            "mem.json: /instances/0");
   EXPECT_EQ(errorOf(withInstances(R"([{"group": {}}])")).location(),
             "mem.json: /instances/0/group");
   EXPECT_EQ(errorOf(withInstances(R"([{}])")).location(), "mem.json: /instances/0");
   EXPECT_EQ(errorOf(withInstances(R"([3])")).location(), "mem.json: /instances/0");
   EXPECT_EQ(errorOf(withInstances(R"({})")).location(), "mem.json: /instances");
+}
+
+std::string messageOf(const std::string& text) {
+  const InputError e = errorOf(text);
+  return std::string(e.what()).substr(e.location().size() + 2);
+}
+
+TEST(SceneLoaderInstances, UnknownNamesSuggestTheNearestAndListTheKnown) {
+  const std::string meshes =
+      std::string("{") + kCamera +
+      R"(, "materials": {"gold": {}, "clay": {}}, "meshes": {"box": {"shape": "cube"},
+      "sphere": {"shape": "sphere"}}, "instances": )";
+  EXPECT_EQ(messageOf(meshes + R"([{"mesh": "bx"}]})"),
+            "unknown mesh \"bx\" (did you mean \"box\"? known: box, sphere)");
+  EXPECT_EQ(messageOf(meshes + R"([{"mesh": "torus"}]})"),
+            "unknown mesh \"torus\" (known: box, sphere)");
+  EXPECT_EQ(messageOf(meshes + R"([{"mesh": "box", "material": "glod"}]})"),
+            "unknown material \"glod\" (did you mean \"gold\"? known: gold, clay)");
+  EXPECT_EQ(messageOf(withInstances(R"([{"mesh": "box", "material": "x"}])")),
+            "unknown material \"x\" (none is defined)");
+}
+
+TEST(SceneLoaderInstances, AHugeListOfKnownNamesIsCut) {
+  std::string meshes;
+  for (int i = 0; i < 40; ++i)
+    meshes += (i ? ", " : "") + ("\"m" + std::to_string(i) + "\": {\"shape\": \"cube\"}");
+  const std::string message = messageOf(std::string("{") + kCamera + ", \"meshes\": {" + meshes +
+                                        R"(}, "instances": [{"mesh": "zzzzzzzz"}]})");
+  EXPECT_NE(message.find("known: m0, m1,"), std::string::npos) << message;
+  EXPECT_NE(message.find("(40 in all)"), std::string::npos) << message;
+  EXPECT_EQ(message.find("m39"), std::string::npos) << message;
+}
+
+TEST(SceneLoaderInstances, MeshAndGroupTogetherIsOneMessage) {
+  EXPECT_EQ(messageOf(withInstances(R"([{"mesh": "box", "group": []}])")),
+            "an instance has either \"mesh\" or \"group\", not both");
+}
+
+TEST(SceneLoaderNames, NamesOfLeavesAndNestedGroups) {
+  const Scene scene = load(withInstances(R"([
+    {"mesh": "box", "name": "lonely"},
+    {"name": "car", "group": [
+      {"mesh": "box"},
+      {"name": "wheels", "group": [{"mesh": "box", "name": "left"}, {"mesh": "box"}]},
+      {"mesh": "box", "name": "roof"}]},
+    {"mesh": "box"},
+    {"name": "empty", "group": []},
+    {"group": [{"mesh": "box", "name": "inner"}]}])"));
+  ASSERT_EQ(scene.instances.size(), 7u);
+  const std::vector<std::string> names = {
+      "lonely", "car", "car > wheels > left", "car > wheels", "car > roof", "", "inner"};
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(scene.nameOf(i), names[i]) << i;
+  EXPECT_EQ(scene.describeInstance(2), "/instances/1/group/1/group/0 \"car > wheels > left\"");
+  EXPECT_EQ(scene.describeInstance(5), "/instances/2");
+  EXPECT_EQ(flattenScene(scene).nameOf(2), "car > wheels > left");
+}
+
+TEST(SceneLoaderNames, ScenesWithoutNamesKeepNone) {
+  const Scene scene = load(withInstances(R"([{"mesh": "box"}, {"group": [{"mesh": "box"}]}])"));
+  EXPECT_TRUE(scene.instanceNames.empty());
+  EXPECT_EQ(scene.nameOf(1), "");
+}
+
+TEST(SceneLoaderNames, ANameIsANonEmptyString) {
+  EXPECT_EQ(errorOf(withInstances(R"([{"mesh": "box", "name": 3}])")).location(),
+            "mem.json: /instances/0/name");
+  EXPECT_EQ(messageOf(withInstances(R"([{"group": [], "name": ""}])")), "a name must not be empty");
+  EXPECT_EQ(messageOf(withInstances(R"([{"group": [], "name": ["a"]}])")),
+            "expected a string, got array");
 }
 
 TEST(SceneLoaderInstances, DefaultMaterialOnlyWhenNeeded) {
@@ -408,7 +484,7 @@ TEST(SceneLoaderMeshes, MissingObjNamesPointer) {
                                   R"(, "meshes": {"bunny": {"file": "models/bunny.obj"}},
                                          "instances": [{"mesh": "bunny"}]})");
   const InputError e = inputErrorOf([&] { loadScene(path); });
-  EXPECT_EQ(e.location(), path + ": /meshes/bunny/file");
+  EXPECT_EQ(e.location(), path + ":1:76: /meshes/bunny/file");
   EXPECT_NE(std::string(e.what()).find("bunny.obj"), std::string::npos) << e.what();
 }
 
@@ -419,7 +495,7 @@ TEST(SceneLoaderMeshes, BadObjMessageKeepsObjLocation) {
                                                        R"(, "meshes": {"m": {"file": "bad.obj"}},
                                          "instances": [{"mesh": "m"}]})");
   const InputError e = inputErrorOf([&] { loadScene(path); });
-  EXPECT_EQ(e.location(), path + ": /meshes/m/file");
+  EXPECT_EQ(e.location(), path + ":1:72: /meshes/m/file");
   EXPECT_NE(std::string(e.what()).find("bad.obj"), std::string::npos) << e.what();
 }
 
@@ -446,7 +522,7 @@ TEST(SceneLoaderCamera, Rejections) {
   auto where = [](const std::string& camera) {
     return errorOf(R"({"camera": )" + camera + "}").location();
   };
-  EXPECT_EQ(errorOf("{}").location(), "mem.json");
+  EXPECT_EQ(errorOf("{}").location(), "mem.json:1:1");
   EXPECT_EQ(where(R"({"look_at": [0, 0, 0]})"), "mem.json: /camera");
   EXPECT_EQ(where(R"({"eye": [1, 1, 1], "look_at": [1, 1, 1]})"), "mem.json: /camera/look_at");
   EXPECT_EQ(where(R"({"eye": [0, 5, 0], "look_at": [0, 0, 0]})"), "mem.json: /camera");
@@ -582,7 +658,7 @@ TEST(SceneLoaderErrors, WrongTypes) {
   EXPECT_EQ(errorOf(R"({"camera": {"eye": [0, "1", 2], "look_at": [0, 0, 0]}})").location(),
             "mem.json: /camera/eye/1");
   EXPECT_EQ(errorOf(R"({"camera": [0, 1, 2]})").location(), "mem.json: /camera");
-  EXPECT_EQ(errorOf("[]").location(), "mem.json");
+  EXPECT_EQ(errorOf("[]").location(), "mem.json:1:1");
   EXPECT_EQ(errorOf(std::string("{") + kCamera + R"(, "lights": {}})").location(),
             "mem.json: /lights");
   EXPECT_EQ(errorOf(withInstances(R"([{"mesh": 3}])")).location(), "mem.json: /instances/0/mesh");
