@@ -197,6 +197,11 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
                         hit.v * prototype.mesh.normals[tri.z];
     if (glm::dot(n, n) > 0.f) point.nObject = n;
   }
+  if (prototype.kind == PrototypeKind::kTriangles && prototype.mesh.hasVertexColors()) {
+    const glm::uvec3 tri = prototype.mesh.triangles[hit.primitive];
+    point.color = (1.f - hit.u - hit.v) * prototype.mesh.colors[tri.x] +
+                  hit.u * prototype.mesh.colors[tri.y] + hit.v * prototype.mesh.colors[tri.z];
+  }
   return point;
 }
 

@@ -27,6 +27,7 @@ ShadingContext makeShadingContext(const Scene& scene,
     prepared.albedo = glm::vec3(material.albedo);
     prepared.specular = glm::vec3(material.specular);
     prepared.shininess = static_cast<float>(material.shininess);
+    prepared.emission = glm::vec3(material.emission);
     context.materials.push_back(prepared);
   }
   return context;

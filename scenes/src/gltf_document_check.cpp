@@ -39,7 +39,7 @@ bool supportedRequiredExtension(const std::string& name) {
 // Extensions the importer reads; any other extension a file uses changes nothing it renders.
 bool implementedExtension(const std::string& name) {
   return name == "EXT_mesh_gpu_instancing" || name == "KHR_lights_punctual" ||
-         name == "KHR_mesh_quantization";
+         name == "KHR_mesh_quantization" || name == "KHR_materials_emissive_strength";
 }
 
 std::vector<std::string> ignoredExtensionNotes(const Json& document, const std::string& file) {

@@ -52,6 +52,17 @@ bool hasShear(const glm::dmat3& a) {
   return false;
 }
 
+// emissiveFactor times KHR_materials_emissive_strength's emissiveStrength.
+glm::dvec3 emission(const tinygltf::Material& material) {
+  const std::vector<double>& factor = material.emissiveFactor;
+  if (factor.size() < 3) return glm::dvec3(0.0);
+  double strength = 1.0;
+  if (const auto it = material.extensions.find("KHR_materials_emissive_strength");
+      it != material.extensions.end() && it->second.Has("emissiveStrength"))
+    strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
+  return strength * glm::dvec3(factor[0], factor[1], factor[2]);
+}
+
 glm::dvec3 vec3Of(const std::vector<double>& v, double fallback) {
   return v.empty() ? glm::dvec3(fallback) : glm::dvec3(v[0], v[1], v[2]);
 }
@@ -391,6 +402,14 @@ class Importer {
                                               " entries but POSITION has " +
                                               std::to_string(vertices));
     }
+    if (const auto color = primitive.attributes.find("COLOR_0");
+        color != primitive.attributes.end()) {
+      mesh.colors = reader_.colors(color->second, "COLOR_0 of " + here);
+      if (mesh.colors.size() != vertices)
+        fail(here + "/attributes/COLOR_0", "COLOR_0 has " + std::to_string(mesh.colors.size()) +
+                                               " entries but POSITION has " +
+                                               std::to_string(vertices));
+    }
     mesh.triangles = assembleTriangles(
         primitive.mode, vertexSequence(primitive, vertices, here),
         here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"), warnings);
@@ -462,6 +481,7 @@ class Importer {
       material.name = source.name.empty() ? "material " + std::to_string(index) : source.name;
       const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
       if (factor.size() >= 3) material.albedo = glm::dvec3(factor[0], factor[1], factor[2]);
+      material.emission = emission(source);
     }
     slot = static_cast<std::uint32_t>(result_.materials.size());
     result_.materials.push_back(std::move(material));

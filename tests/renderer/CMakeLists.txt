@@ -11,6 +11,7 @@ covariant_add_test(renderer_test
   culling_test.cpp
   shading_variants_test.cpp
   ellipsoid_normal_test.cpp
+  vertex_color_test.cpp
   validation_test.cpp
   hit_records_test.cpp
   shading_benchmark_test.cpp

@@ -11,10 +11,14 @@ namespace covariant {
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
+  // Either empty or one linear RGB colour per vertex (glTF COLOR_0), interpolated
+  // barycentrically; it multiplies the material's albedo.
+  std::vector<glm::vec3> colors;
   std::vector<glm::uvec3> triangles;  // counter-clockwise seen from the outward side
 
   std::size_t triangleCount() const { return triangles.size(); }
   bool hasVertexNormals() const { return !normals.empty(); }
+  bool hasVertexColors() const { return !colors.empty(); }
 };
 
 // Drops triangles whose cross product has zero length (in double precision) and returns how

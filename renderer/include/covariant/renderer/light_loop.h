@@ -7,19 +7,20 @@
 namespace covariant {
 
 // The light loop every variant shares, so that they differ only in
-// how they get cos(n, l), cos(n, h) and the squared distance: the material is the instance's;
-// ambient adds albedo * radiance; a light is shadow-tested only where the surface faces it. `frame`
-// answers cosine(l) and halfCosine(l) (shading_math.h), in float or double; `toLight(k, l,
-// distanceSquared)` sets the unit vector towards light k in the variant's space (unit in that
-// space's norm) and the squared world distance that a point light's falloff divides by (1 for
-// directional lights). Out parameters rather than a returned struct: GCC spilled the struct through
-// the stack, which cost a third of the shading time.
+// how they get cos(n, l), cos(n, h) and the squared distance: the material is the instance's, its
+// albedo times the point's vertex colour, its emission added once; ambient adds albedo * radiance;
+// a light is shadow-tested only where the surface faces it. `frame` answers cosine(l) and
+// halfCosine(l) (shading_math.h), in float or double; `toLight(k, l, distanceSquared)` sets the
+// unit vector towards light k in the variant's space (unit in that space's norm) and the squared
+// world distance that a point light's falloff divides by (1 for directional lights). Out parameters
+// rather than a returned struct: GCC spilled the struct through the stack, which cost a third of
+// the shading time.
 template <typename Frame, typename ToLight>
 glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, const Frame& frame,
                       LightVisibility& visibility, const ToLight& toLight) {
-  const PreparedMaterial& material =
-      context.materials[context.scene->instances[point.instance].material];
-  glm::vec3 color(0.f);
+  PreparedMaterial material = context.materials[context.scene->instances[point.instance].material];
+  material.albedo *= point.color;
+  glm::vec3 color = material.emission;
   for (std::size_t k = 0; k < context.lights.size(); ++k) {
     const PreparedLight& light = context.lights[k];
     if (light.type == LightType::kAmbient) {

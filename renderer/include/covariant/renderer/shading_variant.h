@@ -27,6 +27,7 @@ struct PreparedMaterial {
   glm::vec3 albedo{0.8f};
   glm::vec3 specular{0.f};
   float shininess = 1.f;
+  glm::vec3 emission{0.f};
 };
 
 // Per render, shared by every variant: the traced scene with its per-instance transforms.
@@ -51,6 +52,9 @@ struct SurfacePoint {
   glm::vec3 pObject{0.f};   // A^{-1} (p_w - t)
   glm::vec3 nObject{0.f};   // shading normal: interpolated vertex normal, or ngObject; not unit
   glm::vec3 ngObject{0.f};  // geometric normal, outward, not unit
+  // The vertex colour at the hit (1 without vertex colours): the albedo is the material's times
+  // this, the same for every variant.
+  glm::vec3 color{1.f};
 };
 
 // Whether light `k` reaches the surface point. Answered once per point from a world-space

@@ -13,8 +13,10 @@
 // - Mirrors (det < 0) need nothing special: glTF says the winding flips with the determinant,
 //   and the renderer maps object-space normals by the inverse transpose, which keeps them
 //   outward, so a mirrored node is lit exactly like its unmirrored twin.
-// - Materials: baseColorFactor (rgb) as the diffuse albedo; a primitive without a material
-//   gets a grey diffuse "default". Textures, skins, animations and morph targets are ignored.
+// - Materials: baseColorFactor (rgb) as the diffuse albedo, times the COLOR_0 vertex colours
+//   (FLOAT or normalized UNSIGNED_BYTE/SHORT) at the hit; emissiveFactor (times
+//   KHR_materials_emissive_strength) as emission; a primitive without a material gets a grey
+//   diffuse "default". Textures, skins, animations and morph targets are ignored.
 // - Normals: NORMAL when present (smooth), else flat (geometric normals).
 // - Primitive modes 4 (triangles), 5 (strip, alternating winding) and 6 (fan), indexed or not;
 //   points and lines (modes 0-3) are skipped with one warning per primitive, and a scene left

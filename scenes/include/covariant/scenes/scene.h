@@ -39,6 +39,7 @@ struct Material {
   glm::dvec3 albedo{0.8};
   glm::dvec3 specular{0.0};  // phong only
   double shininess = 1.0;    // phong only
+  glm::dvec3 emission{0.0};  // radiance the surface emits, added to what it reflects
 };
 
 enum class PrototypeKind {
