@@ -21,5 +21,9 @@ covariant_add_library(covariant_scenes scenes
   src/gltf_file.cpp
   src/gltf_accessor.cpp
   src/gltf_loader.cpp
-  src/nearest_name.cpp)
-target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+  src/nearest_name.cpp
+  src/texture.cpp
+  src/texture_image.cpp
+  src/gltf_material.cpp)
+target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
+  PkgConfig::OpenImageIO)

@@ -179,29 +179,47 @@ class ShadowRays final : public LightVisibility {
   float epsilon_ = 1e-4f;
 };
 
+// A per-vertex attribute at the hit, by the hit's barycentrics.
+template <typename T>
+T interpolate(const std::vector<T>& values, const glm::uvec3& tri, const Hit& hit) {
+  return (1.f - hit.u - hit.v) * values[tri.x] + hit.u * values[tri.y] + hit.v * values[tri.z];
+}
+
+// What the material's textures and the vertex colour make of its albedo and emission at the
+// hit: computed once here, so that every shading variant gets the same albedo.
+void applyColors(const TriangleMesh& mesh, const Material& material, const Hit& hit,
+                 SurfacePoint& point) {
+  const glm::uvec3 tri = mesh.triangles[hit.primitive];
+  if (mesh.hasVertexColors()) point.color = interpolate(mesh.colors, tri, hit);
+  auto uv = [&](const TextureSlot& slot) {
+    return mesh.hasTexcoords(slot.texCoord) ? interpolate(mesh.texcoords[slot.texCoord], tri, hit)
+                                            : glm::vec2(0.f);
+  };
+  if (material.albedoTexture.texture)
+    point.color *= sampleTexture(material.albedoTexture, uv(material.albedoTexture));
+  if (material.emissionTexture.texture)
+    point.emissive = sampleTexture(material.emissionTexture, uv(material.emissionTexture));
+}
+
 SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
                           const Ray& ray, const Hit& hit) {
   SurfacePoint point;
   point.instance = hit.instance;
   point.primitive = hit.primitive;
   const InstanceTransforms& m = transforms[hit.instance];
-  const Prototype& prototype = scene.prototypes[scene.instances[hit.instance].prototype];
+  const Instance& instance = scene.instances[hit.instance];
+  const Prototype& prototype = scene.prototypes[instance.prototype];
   point.pWorld = ray.origin + hit.t * ray.direction;
   point.pObject = objectFromWorldPoint(m.objectFromWorld, m.translation, point.pWorld);
   point.ngObject = hit.ngObject;
   point.nObject = hit.ngObject;
-  if (prototype.kind == PrototypeKind::kTriangles && prototype.mesh.hasVertexNormals()) {
-    const glm::uvec3 tri = prototype.mesh.triangles[hit.primitive];
-    const glm::vec3 n = (1.f - hit.u - hit.v) * prototype.mesh.normals[tri.x] +
-                        hit.u * prototype.mesh.normals[tri.y] +
-                        hit.v * prototype.mesh.normals[tri.z];
+  if (prototype.kind != PrototypeKind::kTriangles) return point;
+  const TriangleMesh& mesh = prototype.mesh;
+  if (mesh.hasVertexNormals()) {
+    const glm::vec3 n = interpolate(mesh.normals, mesh.triangles[hit.primitive], hit);
     if (glm::dot(n, n) > 0.f) point.nObject = n;
   }
-  if (prototype.kind == PrototypeKind::kTriangles && prototype.mesh.hasVertexColors()) {
-    const glm::uvec3 tri = prototype.mesh.triangles[hit.primitive];
-    point.color = (1.f - hit.u - hit.v) * prototype.mesh.colors[tri.x] +
-                  hit.u * prototype.mesh.colors[tri.y] + hit.v * prototype.mesh.colors[tri.z];
-  }
+  applyColors(mesh, scene.materials[instance.material], hit, point);
   return point;
 }
 

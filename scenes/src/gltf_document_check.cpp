@@ -26,6 +26,7 @@ constexpr std::uint64_t kMaxDataUriChars = std::numeric_limits<int>::max() - 1;
 
 const char* const kBufferDataUriPrefixes[] = {"data:application/octet-stream;base64,",
                                               "data:application/gltf-buffer;base64,"};
+const char* const kImageDataUriPrefixes[] = {"data:image/png;base64,", "data:image/jpeg;base64,"};
 
 // Required extensions that either are implemented or only change what this renderer ignores
 // anyway (textures, PBR parameters). Anything else, e.g. mesh compression, changes geometry.
@@ -39,7 +40,8 @@ bool supportedRequiredExtension(const std::string& name) {
 // Extensions the importer reads; any other extension a file uses changes nothing it renders.
 bool implementedExtension(const std::string& name) {
   return name == "EXT_mesh_gpu_instancing" || name == "KHR_lights_punctual" ||
-         name == "KHR_mesh_quantization" || name == "KHR_materials_emissive_strength";
+         name == "KHR_mesh_quantization" || name == "KHR_materials_emissive_strength" ||
+         name == "KHR_texture_transform";
 }
 
 std::vector<std::string> ignoredExtensionNotes(const Json& document, const std::string& file) {
@@ -72,6 +74,7 @@ class DocumentCheck {
     checkRequiredExtensions();
     checkBuffers();
     checkBufferViews();
+    checkImages();
     checkCameras();
     checkLights();
     checkNodes();
@@ -188,6 +191,15 @@ class DocumentCheck {
       fail(pointer,
            "unsupported data URI (expected data:application/octet-stream;base64, or "
            "data:application/gltf-buffer;base64,)");
+    const std::uint64_t decoded = base64Length(uri, start, pointer);
+    if (decoded != length)
+      fail(pointer, "data URI decodes to " + std::to_string(decoded) + " bytes but byteLength is " +
+                        std::to_string(length));
+  }
+
+  // The decoded size of the base64 payload from `start`, which must be valid.
+  std::uint64_t base64Length(const std::string& uri, std::size_t start,
+                             const std::string& pointer) const {
     if (uri.size() - start > kMaxDataUriChars) fail(pointer, "data URI is too long");
     std::size_t end = uri.size();
     for (int pad = 0; pad < 2 && end > start && uri[end - 1] == '='; ++pad) --end;
@@ -197,35 +209,72 @@ class DocumentCheck {
                           " of the payload)");
     const std::size_t chars = end - start;
     if (chars % 4 == 1) fail(pointer, "data URI is not valid base64 (truncated)");
-    const std::uint64_t decoded = chars / 4 * 3 + (chars % 4 ? chars % 4 - 1 : 0);
-    if (decoded != length)
-      fail(pointer, "data URI decodes to " + std::to_string(decoded) + " bytes but byteLength is " +
-                        std::to_string(length));
+    return chars / 4 * 3 + (chars % 4 ? chars % 4 - 1 : 0);
   }
 
   void checkFileUri(const std::string& uri, std::uint64_t length,
                     const std::string& pointer) const {
+    const std::uint64_t size = checkReferencedFile(uri, "buffer file", pointer);
+    if (size != length)
+      fail(pointer, "buffer file \"" + *decodeUriPath(uri) + "\" has " + std::to_string(size) +
+                        " bytes but byteLength is " + std::to_string(length));
+  }
+
+  // The size of the file a relative URI names (`what`: "buffer file", "image file"): inside the
+  // model's folder, a regular file, within the file size limit.
+  std::uint64_t checkReferencedFile(const std::string& uri, const std::string& what,
+                                    const std::string& pointer) const {
     const std::optional<std::string> decoded = decodeUriPath(uri);
     if (!decoded) fail(pointer, "malformed percent escape in the URI");
     if (std::string problem = relativeUriProblem(*decoded); !problem.empty())
       fail(pointer, problem);
     const std::filesystem::path path = context_.folder / *decoded;
     FileSource& files = fileSource();
-    if (!files.status(path.string()).exists)
-      fail(pointer, "buffer file \"" + *decoded + "\" not found next to the model");
+    const std::string named = what + " \"" + *decoded + "\"";
+    if (!files.status(path.string()).exists) fail(pointer, named + " not found next to the model");
     const std::optional<std::filesystem::path> inside = resolveInside(context_.folder, path);
-    if (!inside)
-      fail(pointer, "buffer file \"" + *decoded + "\" resolves outside the model's folder");
+    if (!inside) fail(pointer, named + " resolves outside the model's folder");
     const FileStatus status = files.status(inside->string());
-    if (!status.regular) fail(pointer, "buffer file \"" + *decoded + "\" is not a regular file");
-    if (!status.size) fail(pointer, "cannot read the size of buffer file \"" + *decoded + "\"");
-    const std::uint64_t size = *status.size;
-    if (size > context_.limits.maxFileBytes)
-      fail(pointer, "buffer file \"" + *decoded + "\" exceeds the limit of " +
+    if (!status.regular) fail(pointer, named + " is not a regular file");
+    if (!status.size) fail(pointer, "cannot read the size of " + named);
+    if (*status.size > context_.limits.maxFileBytes)
+      fail(pointer, named + " exceeds the limit of " +
                         std::to_string(context_.limits.maxFileBytes) + " bytes");
-    if (size != length)
-      fail(pointer, "buffer file \"" + *decoded + "\" has " + std::to_string(size) +
-                        " bytes but byteLength is " + std::to_string(length));
+    return *status.size;
+  }
+
+  // An image is a data URI, a file inside the model's folder, or a buffer view (then with a
+  // mimeType, as the spec requires); its bytes are decoded only if a material uses it.
+  void checkImages() const {
+    const Json* images = member(doc_, "images");
+    if (!images) return;
+    for (std::size_t i = 0; i < images->size(); ++i) {
+      const Json& image = (*images)[i];
+      const std::string pointer = "/images/" + std::to_string(i);
+      const Json* uri = member(image, "uri");
+      const bool view = member(image, "bufferView") != nullptr;
+      if (!uri == !view) fail(pointer, "an image has either \"uri\" or \"bufferView\", not both");
+      if (view && !member(image, "mimeType"))
+        fail(pointer, "missing \"mimeType\" (required with \"bufferView\")");
+      if (uri) checkImageUri(uri->get_ref<const std::string&>(), pointer + "/uri");
+    }
+  }
+
+  void checkImageUri(const std::string& uri, const std::string& pointer) const {
+    if (uri.rfind("data:", 0) != 0) {
+      checkReferencedFile(uri, "image file", pointer);
+      return;
+    }
+    for (const char* prefix : kImageDataUriPrefixes)
+      if (uri.rfind(prefix, 0) == 0) {
+        if (base64Length(uri, std::char_traits<char>::length(prefix), pointer) >
+            context_.limits.maxFileBytes)
+          fail(pointer, "the image exceeds the limit of " +
+                            std::to_string(context_.limits.maxFileBytes) + " bytes");
+        return;
+      }
+    fail(pointer,
+         "unsupported data URI (expected data:image/png;base64, or data:image/jpeg;base64,)");
   }
 
   void checkBufferViews() const {

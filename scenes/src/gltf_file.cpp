@@ -179,9 +179,13 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
   return false;
 }
 
-// Images are stripped before parsing; should one remain, it is not decoded.
-bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                 const unsigned char*, int, void*) {
+// tinygltf hands over each image's encoded bytes (a data URI decoded, a file read through the
+// callbacks above, a buffer view); they are kept undecoded in `image`, and the importer decodes
+// only the images its materials use (texture_image.h).
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+  image->image.assign(bytes, bytes + size);
+  image->width = image->height = -1;  // not decoded
   return true;
 }
 
@@ -214,8 +218,7 @@ tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
   const std::uint64_t fileBytes = binary ? bytes.size() : chunks.json.size();
   notes = checkGltfDocument(document, GltfDocumentContext{path, folder, binary, chunks.bin.size(),
                                                           limits, fileBytes, memoryBudget});
-  for (const char* ignored : {"images", "textures", "samplers", "animations", "skins"})
-    document.erase(ignored);
+  for (const char* ignored : {"animations", "skins"}) document.erase(ignored);
 
   std::vector<std::uint64_t> byteLengths;
   if (const auto it = document.find("buffers"); it != document.end())
@@ -230,7 +233,7 @@ tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(
       tinygltf::FsCallbacks{&fileExists, &expandNothing, &readWholeFile, &refuseWrite, &fsContext});
-  loader.SetImageLoader(&ignoreImage, nullptr);
+  loader.SetImageLoader(&keepEncodedImage, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;

@@ -2,9 +2,9 @@
 
 // Reading a .gltf/.glb into a tinygltf::Model without trusting it: the GLB container is parsed
 // and checked here, the JSON is checked (gltf_document_check.h) and stripped of the parts the
-// importer ignores (images, textures, samplers, animations, skins: no image decoder ever runs),
-// and tinygltf gets file-system callbacks that never expand paths and never leave the model's
-// folder.
+// importer ignores (animations, skins); images reach the importer as their encoded bytes
+// (Image::image, width -1), and tinygltf gets file-system callbacks that never expand paths and
+// never leave the model's folder.
 
 #include <covariant/scenes/gltf_loader.h>
 

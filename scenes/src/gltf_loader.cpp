@@ -16,6 +16,7 @@
 
 #include "gltf_accessor.h"
 #include "gltf_file.h"
+#include "gltf_material.h"
 #include "transform_check.h"
 
 namespace covariant {
@@ -52,17 +53,6 @@ bool hasShear(const glm::dmat3& a) {
   return false;
 }
 
-// emissiveFactor times KHR_materials_emissive_strength's emissiveStrength.
-glm::dvec3 emission(const tinygltf::Material& material) {
-  const std::vector<double>& factor = material.emissiveFactor;
-  if (factor.size() < 3) return glm::dvec3(0.0);
-  double strength = 1.0;
-  if (const auto it = material.extensions.find("KHR_materials_emissive_strength");
-      it != material.extensions.end() && it->second.Has("emissiveStrength"))
-    strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
-  return strength * glm::dvec3(factor[0], factor[1], factor[2]);
-}
-
 glm::dvec3 vec3Of(const std::vector<double>& v, double fallback) {
   return v.empty() ? glm::dvec3(fallback) : glm::dvec3(v[0], v[1], v[2]);
 }
@@ -76,6 +66,7 @@ class Importer {
         sceneIndex_(sceneIndex),
         limits_(limits),
         reader_(model, file, gltfLimits.maxBufferBytes),
+        materials_(model, file, gltfLimits.maxImagePixels, limits.maxBytes),
         materialIndex_(model.materials.size(), kNone) {}
 
   GltfImport run() {
@@ -410,10 +401,42 @@ class Importer {
                                                " entries but POSITION has " +
                                                std::to_string(vertices));
     }
+    readTexcoords(primitive, here, quantized, mesh);
     mesh.triangles = assembleTriangles(
         primitive.mode, vertexSequence(primitive, vertices, here),
         here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"), warnings);
     return mesh;
+  }
+
+  // TEXCOORD_n for each set n the primitive's material samples; a set the primitive lacks
+  // stays empty, and the renderer looks the texture up at (0, 0).
+  void readTexcoords(const tinygltf::Primitive& primitive, const std::string& here, bool quantized,
+                     TriangleMesh& mesh) const {
+    for (const int set : sampledSets(primitive.material)) {
+      const std::string name = "TEXCOORD_" + std::to_string(set);
+      const auto found = primitive.attributes.find(name);
+      if (found == primitive.attributes.end()) continue;
+      std::vector<glm::vec2>& texcoords = mesh.texcoords[set];
+      texcoords = reader_.texcoords(found->second, quantized, name + " of " + here);
+      if (texcoords.size() != mesh.positions.size())
+        fail(here + "/attributes/" + name, name + " has " + std::to_string(texcoords.size()) +
+                                               " entries but POSITION has " +
+                                               std::to_string(mesh.positions.size()));
+    }
+  }
+
+  // The texture coordinate sets (0 or 1) that material `index`'s textures sample.
+  std::vector<int> sampledSets(int index) const {
+    if (index < 0) return {};
+    const tinygltf::Material& material = model_.materials[static_cast<std::size_t>(index)];
+    std::vector<int> sets;
+    for (const tinygltf::TextureInfo* info :
+         {&material.pbrMetallicRoughness.baseColorTexture, &material.emissiveTexture}) {
+      const int set = texCoordOf(*info);
+      if (info->index >= 0 && set <= 1 && std::find(sets.begin(), sets.end(), set) == sets.end())
+        sets.push_back(set);
+    }
+    return sets;
   }
 
   // The vertices in drawing order: the indices, checked against the vertex count, or 0 .. n-1.
@@ -477,11 +500,7 @@ class Importer {
     if (index < 0) {
       material.name = "default";
     } else {
-      const tinygltf::Material& source = model_.materials[static_cast<std::size_t>(index)];
-      material.name = source.name.empty() ? "material " + std::to_string(index) : source.name;
-      const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
-      if (factor.size() >= 3) material.albedo = glm::dvec3(factor[0], factor[1], factor[2]);
-      material.emission = emission(source);
+      material = materials_.read(index, result_.warnings);
     }
     slot = static_cast<std::uint32_t>(result_.materials.size());
     result_.materials.push_back(std::move(material));
@@ -542,6 +561,7 @@ class Importer {
   int sceneIndex_;  // -1: the default scene
   const LoadLimits& limits_;
   AccessorReader reader_;
+  GltfMaterialReader materials_;
   std::string scenePointer_;
   std::map<std::pair<int, std::size_t>, std::uint32_t> prototypeIndex_;
   std::vector<std::uint32_t> materialIndex_;

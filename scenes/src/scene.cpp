@@ -47,6 +47,7 @@ TriangleMesh bake(const TriangleMesh& mesh, const Affine& m) {
   out.normals.reserve(mesh.normals.size());
   for (const glm::vec3& n : mesh.normals) out.normals.emplace_back(normalMatrix * glm::dvec3(n));
   out.colors = mesh.colors;
+  for (int set = 0; set < 2; ++set) out.texcoords[set] = mesh.texcoords[set];
   out.triangles = mesh.triangles;
   // A mirror flips the winding; swapping two corners makes world winding outward again.
   if (glm::determinant(m.A) < 0.0)

@@ -38,13 +38,27 @@ bool finite(const Vector& v) {
   return true;
 }
 
-// Every index inside the positions, normals absent or one per position, finite vertices.
+// Every index inside the positions, each attribute absent or one per position, finite vertices.
 inline void checkMesh(const TriangleMesh& mesh) {
   require(mesh.normals.empty() || mesh.normals.size() == mesh.positions.size());
+  require(mesh.colors.empty() || mesh.colors.size() == mesh.positions.size());
+  for (const auto& set : mesh.texcoords) {
+    require(set.empty() || set.size() == mesh.positions.size());
+    for (const auto& uv : set) require(finite(uv));
+  }
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) require(t[k] < mesh.positions.size());
   for (const auto& p : mesh.positions) require(finite(p));
   for (const auto& n : mesh.normals) require(finite(n));
+}
+
+// A used slot has a whole decoded image and reads set 0 or 1.
+inline void checkTexture(const TextureSlot& slot) {
+  if (!slot.texture) return;
+  const Texture& t = *slot.texture;
+  require(t.width > 0 && t.height > 0 && t.texels.size() == std::size_t(t.width) * t.height);
+  require(slot.texCoord == 0 || slot.texCoord == 1);
+  for (const auto& texel : t.texels) require(finite(texel));
 }
 
 inline void checkCamera(const Camera& c) {
@@ -64,6 +78,10 @@ void checkModel(const Model& m) {
             finite(i.worldFromObject.A[2]) && finite(i.worldFromObject.t));
     const double det = glm::determinant(i.worldFromObject.A);
     require(std::isfinite(det) && det != 0.0);
+  }
+  for (const Material& material : m.materials) {
+    checkTexture(material.albedoTexture);
+    checkTexture(material.emissionTexture);
   }
   for (const Light& l : m.lights)
     require(finite(l.direction) && finite(l.position) && finite(l.color) &&

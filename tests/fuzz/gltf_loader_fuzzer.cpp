@@ -2,8 +2,8 @@
 // arbitrary bytes. importGltf reads a file, so each input is written to one file in a private
 // temporary folder first: `.glb` when it starts with the GLB magic, `.gltf` otherwise. Every
 // input must import or throw InputError / ResourceError; whatever is imported must be usable:
-// every instance names an existing prototype and material, every mesh is valid. The limits keep
-// one input cheap.
+// every instance names an existing prototype and material, every mesh and texture is valid. The
+// limits keep one input cheap.
 
 #include <covariant/scenes/gltf_loader.h>
 #include <covariant/scenes/input_error.h>
@@ -43,6 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     l.maxFileBytes = std::uint64_t{1} << 20;
     l.maxBufferBytes = std::uint64_t{16} << 20;
     l.maxTotalBufferBytes = std::uint64_t{32} << 20;
+    l.maxImagePixels = std::uint64_t{1} << 16;
     return l;
   }();
   const bool glb = size >= 4 && std::string(reinterpret_cast<const char*>(data), 4) == "glTF";

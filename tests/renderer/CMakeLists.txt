@@ -12,6 +12,7 @@ covariant_add_test(renderer_test
   shading_variants_test.cpp
   ellipsoid_normal_test.cpp
   vertex_color_test.cpp
+  texture_test.cpp
   validation_test.cpp
   hit_records_test.cpp
   shading_benchmark_test.cpp

@@ -31,7 +31,8 @@ TEST(VertexColors, EveryVariantShadesTheInterpolatedColourTimesAlbedoPlusEmissio
   RenderSettings settings;
   settings.aovs = kAovPosition | kAovInstance;
   Renderer renderer(scene, settings);
-  for (const ShadingVariantInfo& variant : ShadingRegistry::builtIn().all()) {
+  const ShadingRegistry registry = ShadingRegistry::builtIn();  // .all() of a temporary dangles
+  for (const ShadingVariantInfo& variant : registry.all()) {
     SCOPED_TRACE(variant.name);
     const Image image = renderer.render(variant);
     const int cP = image.channelIndex("P.X"), cI = image.channelIndex("instance");

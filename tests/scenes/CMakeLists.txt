@@ -6,6 +6,7 @@ covariant_add_test(scenes_test
   nearest_name_test.cpp
   gltf_primitive_test.cpp
   gltf_color_test.cpp
+  gltf_texture_test.cpp
   obj_reader_test.cpp
   input_file_test.cpp
-  LIBS covariant_scenes nlohmann_json::nlohmann_json)
+  LIBS covariant_scenes nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)

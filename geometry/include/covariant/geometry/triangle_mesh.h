@@ -14,11 +14,15 @@ struct TriangleMesh {
   // Either empty or one linear RGB colour per vertex (glTF COLOR_0), interpolated
   // barycentrically; it multiplies the material's albedo.
   std::vector<glm::vec3> colors;
+  // Texture coordinate sets 0 and 1 (glTF TEXCOORD_n), each either empty or one per vertex:
+  // stored only when a material samples that set, so untextured meshes pay nothing.
+  std::vector<glm::vec2> texcoords[2];
   std::vector<glm::uvec3> triangles;  // counter-clockwise seen from the outward side
 
   std::size_t triangleCount() const { return triangles.size(); }
   bool hasVertexNormals() const { return !normals.empty(); }
   bool hasVertexColors() const { return !colors.empty(); }
+  bool hasTexcoords(int set) const { return !texcoords[set].empty(); }
 };
 
 // Drops triangles whose cross product has zero length (in double precision) and returns how

@@ -8,7 +8,8 @@ namespace covariant {
 
 // The light loop every variant shares, so that they differ only in
 // how they get cos(n, l), cos(n, h) and the squared distance: the material is the instance's, its
-// albedo times the point's vertex colour, its emission added once; ambient adds albedo * radiance;
+// albedo times the point's colour (vertex colour and texture), its emission (times the emission
+// texture) added once; ambient adds albedo * radiance;
 // a light is shadow-tested only where the surface faces it. `frame` answers cosine(l) and
 // halfCosine(l) (shading_math.h), in float or double; `toLight(k, l, distanceSquared)` sets the
 // unit vector towards light k in the variant's space (unit in that space's norm) and the squared
@@ -20,6 +21,7 @@ glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, 
                       LightVisibility& visibility, const ToLight& toLight) {
   PreparedMaterial material = context.materials[context.scene->instances[point.instance].material];
   material.albedo *= point.color;
+  material.emission *= point.emissive;
   glm::vec3 color = material.emission;
   for (std::size_t k = 0; k < context.lights.size(); ++k) {
     const PreparedLight& light = context.lights[k];

@@ -52,9 +52,10 @@ struct SurfacePoint {
   glm::vec3 pObject{0.f};   // A^{-1} (p_w - t)
   glm::vec3 nObject{0.f};   // shading normal: interpolated vertex normal, or ngObject; not unit
   glm::vec3 ngObject{0.f};  // geometric normal, outward, not unit
-  // The vertex colour at the hit (1 without vertex colours): the albedo is the material's times
-  // this, the same for every variant.
+  // The vertex colour times the albedo texture at the hit (1 without either): the albedo is the
+  // material's times this, the same for every variant.
   glm::vec3 color{1.f};
+  glm::vec3 emissive{1.f};  // the emission texture at the hit: it multiplies the emission
 };
 
 // Whether light `k` reaches the surface point. Answered once per point from a world-space

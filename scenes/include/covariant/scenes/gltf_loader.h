@@ -15,8 +15,9 @@
 //   outward, so a mirrored node is lit exactly like its unmirrored twin.
 // - Materials: baseColorFactor (rgb) as the diffuse albedo, times the COLOR_0 vertex colours
 //   (FLOAT or normalized UNSIGNED_BYTE/SHORT) at the hit; emissiveFactor (times
-//   KHR_materials_emissive_strength) as emission; a primitive without a material gets a grey
-//   diffuse "default". Textures, skins, animations and morph targets are ignored.
+//   KHR_materials_emissive_strength) as emission, with baseColorTexture and emissiveTexture
+//   (gltf_material.h); a primitive without a material gets a grey diffuse "default". Other
+//   textures, skins, animations and morph targets are ignored.
 // - Normals: NORMAL when present (smooth), else flat (geometric normals).
 // - Primitive modes 4 (triangles), 5 (strip, alternating winding) and 6 (fan), indexed or not;
 //   points and lines (modes 0-3) are skipped with one warning per primitive, and a scene left
@@ -49,7 +50,8 @@ struct GltfLimits {
   std::uint64_t maxFileBytes = std::uint64_t{1} << 31;    // the .gltf/.glb and each .bin file
   std::uint64_t maxBufferBytes = std::uint64_t{1} << 31;  // each buffer, decoded
   std::uint64_t maxTotalBufferBytes = std::uint64_t{1} << 32;
-  std::size_t maxJsonDepth = 64;  // tinygltf parses "extras" recursively
+  std::size_t maxJsonDepth = 64;                     // tinygltf parses "extras" recursively
+  std::uint64_t maxImagePixels = kMaxTexturePixels;  // each texture, width * height
 };
 
 // One glTF scene, flattened. Instance matrices are relative to the glTF scene root; instance

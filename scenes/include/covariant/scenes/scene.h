@@ -2,6 +2,8 @@
 
 #include <covariant/geometry/affine.h>
 #include <covariant/geometry/triangle_mesh.h>
+#include <covariant/scenes/texture.h>
+
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <optional>
@@ -40,6 +42,10 @@ struct Material {
   glm::dvec3 specular{0.0};  // phong only
   double shininess = 1.0;    // phong only
   glm::dvec3 emission{0.0};  // radiance the surface emits, added to what it reflects
+  // Looked up at each hit: the albedo is multiplied by albedoTexture (and the vertex colour),
+  // the emission by emissionTexture.
+  TextureSlot albedoTexture;
+  TextureSlot emissionTexture;
 };
 
 enum class PrototypeKind {

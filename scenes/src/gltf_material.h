@@ -1,0 +1,49 @@
+#pragma once
+
+// glTF materials as the renderer shades them: baseColorFactor as the diffuse albedo times
+// baseColorTexture, emissiveFactor (times KHR_materials_emissive_strength) times
+// emissiveTexture. A texture slot carries its texture coordinate set, its sampler's wrap and
+// magnification filter and the KHR_texture_transform matrix; images are decoded on first use
+// (texture_image.h) and shared between the materials that use them.
+
+#include <covariant/scenes/scene.h>
+
+#include <tiny_gltf.h>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+// The texture coordinate set a texture reference samples (KHR_texture_transform's texCoord
+// overrides the reference's own).
+int texCoordOf(const tinygltf::TextureInfo& info);
+
+class GltfMaterialReader {
+ public:
+  // `memoryBudget` (LoadLimits::maxBytes) caps what all decoded images together may take.
+  GltfMaterialReader(const tinygltf::Model& model, std::string file, std::uint64_t maxImagePixels,
+                     std::uint64_t memoryBudget);
+
+  // Material `index` (>= 0) of the model. Throws InputError "FILE: /images/N" for images that
+  // cannot be decoded or exceed the pixel limit, ResourceError when the decoded images exceed
+  // the memory budget; appends a warning for a texture without a
+  // PNG or JPEG source, which is then not used.
+  Material read(int index, std::vector<std::string>& warnings);
+
+ private:
+  TextureSlot slot(const tinygltf::TextureInfo& info, const std::string& pointer,
+                   std::vector<std::string>& warnings);
+  std::shared_ptr<const Texture> image(int index);
+
+  const tinygltf::Model& model_;
+  std::string file_;
+  std::uint64_t maxImagePixels_;
+  std::uint64_t memoryBudget_;
+  std::uint64_t decodedBytes_ = 0;
+  std::map<int, std::shared_ptr<const Texture>> images_;  // decoded so far
+};
+
+}  // namespace covariant

@@ -1,0 +1,68 @@
+#include "texture_image.h"
+
+#include <covariant/scenes/input_error.h>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <cmath>
+#include <vector>
+
+namespace covariant {
+
+namespace {
+
+// The magic bytes decide the decoder, so that nothing but PNG and JPEG is ever parsed.
+const char* formatOf(const std::string& bytes) {
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return "texture.png";
+  if (bytes.size() >= 3 && bytes.compare(0, 3, "\xFF\xD8\xFF") == 0) return "texture.jpg";
+  return nullptr;
+}
+
+float srgbDecode(float encoded) {
+  return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
+
+void checkSpec(const OIIO::ImageSpec& spec, std::uint64_t maxPixels, const std::string& location) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 || spec.nchannels <= 0)
+    throw InputError(location, "the image has no pixels");
+  const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+  if (pixels > maxPixels)
+    throw InputError(location, "the image is " + std::to_string(spec.width) + "x" +
+                                   std::to_string(spec.height) + ", more than the limit of " +
+                                   std::to_string(maxPixels) + " pixels");
+}
+
+// Interleaved channels as decoded (0..1) into linear RGB texels.
+std::shared_ptr<Texture> linearTexture(const OIIO::ImageSpec& spec,
+                                       const std::vector<float>& values) {
+  auto texture = std::make_shared<Texture>();
+  texture->width = spec.width;
+  texture->height = spec.height;
+  const auto channels = static_cast<std::size_t>(spec.nchannels);
+  const std::size_t count = values.size() / channels;
+  texture->texels.resize(count);
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t c = 0; c < 3; ++c)
+      texture->texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
+  return texture;
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std::uint64_t maxPixels,
+                                                  const std::string& location) {
+  const char* format = formatOf(bytes);
+  if (!format) throw InputError(location, "the image is neither a PNG nor a JPEG file");
+  OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+  auto input = OIIO::ImageInput::open(format, nullptr, &memory);
+  if (!input) throw InputError(location, "cannot decode the image: " + OIIO::geterror());
+  const OIIO::ImageSpec spec = input->spec();
+  checkSpec(spec, maxPixels, location);
+  std::vector<float> values(std::size_t(spec.width) * std::size_t(spec.height) *
+                            std::size_t(spec.nchannels));
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()))
+    throw InputError(location, "cannot decode the image: " + input->geterror());
+  return linearTexture(spec, values);
+}
+
+}  // namespace covariant

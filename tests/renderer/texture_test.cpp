@@ -1,0 +1,105 @@
+// Textures are looked up at the hit and feed every shading variant the same albedo: a sheared
+// quad whose texture coordinates map its object-space square onto a 4x4 texture (nearest
+// texels), under an ambient light of 1 with a white albedo, shows on every pixel exactly the
+// texel at the object-space point it hit; with a bilinear, transformed, repeating texture and
+// real lights, `validate` finds every variant that must agree with the reference in agreement.
+
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/validation.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "test_scenes.h"
+
+namespace covariant {
+namespace {
+
+constexpr int kTexels = 4;
+
+// The square [-1, 1]^2 at z = 0; uv (0, 0) at its top left (x = -1, y = 1), as glTF's images.
+TriangleMesh texturedQuad() {
+  TriangleMesh quad;
+  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  quad.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  quad.triangles = {{0, 2, 1}, {0, 3, 2}};
+  return quad;
+}
+
+glm::vec3 texelColour(int x, int y) {
+  return {float(x + 1) / 8.f, float(y + 1) / 8.f, 0.5f + 0.1f * float(x == y)};
+}
+
+std::shared_ptr<const Texture> checkerTexture() {
+  auto texture = std::make_shared<Texture>();
+  texture->width = texture->height = kTexels;
+  for (int y = 0; y < kTexels; ++y)
+    for (int x = 0; x < kTexels; ++x) texture->texels.push_back(texelColour(x, y));
+  return texture;
+}
+
+Scene texturedScene(const TextureSlot& slot, const Affine& m) {
+  Scene scene = test::emptyScene(128, 128);
+  scene.materials[0].albedo = glm::dvec3(1.0);
+  scene.materials[0].albedoTexture = slot;
+  test::addInstance(scene, test::addPrototype(scene, "quad", texturedQuad()), m);
+  return scene;
+}
+
+TEST(Textures, EveryVariantShadesTheTexelAtTheHit) {
+  TextureSlot slot;
+  slot.texture = checkerTexture();
+  slot.nearest = true;
+  const Affine m{test::shearMatrix(), {0.0, 0.0, 0.0}};
+  Scene scene = texturedScene(slot, m);
+  Light ambient;
+  ambient.type = LightType::kAmbient;
+  scene.lights = {ambient};
+  const Affine objectFromWorld = inverse(m);
+  RenderSettings settings;
+  settings.aovs = kAovPosition | kAovInstance;
+  Renderer renderer(scene, settings);
+  const ShadingRegistry registry = ShadingRegistry::builtIn();  // .all() of a temporary dangles
+  for (const ShadingVariantInfo& variant : registry.all()) {
+    SCOPED_TRACE(variant.name);
+    const Image image = renderer.render(variant);
+    const int cP = image.channelIndex("P.X"), cI = image.channelIndex("instance");
+    int checked = 0;
+    double worst = 0.0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const float* px = image.at(x, y);
+        if (px[cI] != 0.f) continue;
+        const glm::dvec3 p = objectFromWorld.applyPoint(glm::dvec3(px[cP], px[cP + 1], px[cP + 2]));
+        const double s = (p.x + 1.0) / 2.0 * kTexels, t = (1.0 - p.y) / 2.0 * kTexels;
+        const double near = 0.05;  // texel borders: the hit's rounding may pick either side
+        if (std::abs(s - std::round(s)) < near || std::abs(t - std::round(t)) < near) continue;
+        const int tx = std::clamp(int(s), 0, kTexels - 1), ty = std::clamp(int(t), 0, kTexels - 1);
+        const glm::vec3 expected = texelColour(tx, ty);
+        ++checked;
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(px[c]) - expected[c]));
+      }
+    EXPECT_GT(checked, 500);
+    EXPECT_LT(worst, 1e-5);
+  }
+}
+
+TEST(Textures, ValidateStaysExactOnATexturedScene) {
+  TextureSlot slot;
+  slot.texture = checkerTexture();
+  slot.wrapS = TextureWrap::kMirroredRepeat;
+  slot.uvFromMesh = glm::mat3(1.5f, 0.4f, 0.f, -0.4f, 1.5f, 0.f, 0.1f, 0.2f, 1.f);
+  const Scene scene = texturedScene(slot, {test::shearMatrix(), {0.0, 0.0, 0.0}});
+  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
+  EXPECT_TRUE(report.pass);
+  for (const VariantComparison& c : report.variants) {
+    SCOPED_TRACE(c.name);
+    if (c.expectedEqual) EXPECT_EQ(c.pixelsOverTolerance, 0u);
+  }
+}
+
+}  // namespace
+}  // namespace covariant
