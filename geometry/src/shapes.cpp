@@ -11,24 +11,23 @@ namespace covariant {
 
 TriangleMesh makeCube() {
   TriangleMesh mesh;
-  // Corner k has coordinate (bit0, bit1, bit2) mapped to -1/+1.
-  for (unsigned k = 0; k < 8; ++k)
-    mesh.positions.emplace_back(k & 1 ? 1.f : -1.f, k & 2 ? 1.f : -1.f, k & 4 ? 1.f : -1.f);
-  auto corner = [](glm::ivec3 c) {
-    return static_cast<unsigned>((c.x > 0 ? 1 : 0) | (c.y > 0 ? 2 : 0) | (c.z > 0 ? 4 : 0));
-  };
   // Per face: outward axis n and tangents u, v with u x v = n, so the quad n-u-v, n+u-v, n+u+v,
-  // n-u+v is counter-clockwise seen from outside.
+  // n-u+v is counter-clockwise seen from outside. Each face has its own four vertices, so that
+  // its texture coordinates run 0..1: u along the face's u, v down its v (v = 0 at n+v).
   const glm::ivec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const glm::ivec2 quad[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   for (int a = 0; a < 3; ++a) {
     for (int sign : {1, -1}) {
       const glm::ivec3 n = axes[a] * sign;
       const glm::ivec3 u = axes[(a + 1) % 3] * sign;
       const glm::ivec3 v = axes[(a + 2) % 3];
-      const unsigned q0 = corner(n - u - v), q1 = corner(n + u - v), q2 = corner(n + u + v),
-                     q3 = corner(n - u + v);
-      mesh.triangles.emplace_back(q0, q1, q2);
-      mesh.triangles.emplace_back(q0, q2, q3);
+      const auto first = static_cast<unsigned>(mesh.positions.size());
+      for (const glm::ivec2& q : quad) {
+        mesh.positions.emplace_back(n + q.x * u + q.y * v);
+        mesh.texcoords[0].emplace_back(float(q.x + 1) / 2.f, float(1 - q.y) / 2.f);
+      }
+      mesh.triangles.emplace_back(first, first + 1, first + 2);
+      mesh.triangles.emplace_back(first, first + 2, first + 3);
     }
   }
   return mesh;
@@ -70,6 +69,7 @@ TriangleMesh makeSphere(int around, int down) {
 TriangleMesh makePlane() {
   TriangleMesh mesh;
   mesh.positions = {{-1.f, 0.f, -1.f}, {1.f, 0.f, -1.f}, {1.f, 0.f, 1.f}, {-1.f, 0.f, 1.f}};
+  mesh.texcoords[0] = {{0.f, 0.f}, {1.f, 0.f}, {1.f, 1.f}, {0.f, 1.f}};  // u along +x, v along +z
   mesh.triangles = {{0, 2, 1}, {0, 3, 2}};  // (p2 - p0) x (p1 - p0) = +y
   return mesh;
 }

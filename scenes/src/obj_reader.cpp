@@ -225,6 +225,68 @@ class ObjChecker {
   Counts total_, soFar_;
 };
 
+// The mesh's vertices: one per distinct (position, normal, texture coordinate) of the faces'
+// corners. Normals are used only when every corner has one, texture coordinates likewise; OBJ's
+// v runs up the image, so it is stored as 1 - v (the renderer's v runs down, as glTF's).
+class CornerVertices {
+ public:
+  CornerVertices(const tinyobj::attrib_t& attrib, bool normals, bool texcoords, TriangleMesh& mesh,
+                 const std::string& path)
+      : attrib_(attrib), normals_(normals), texcoords_(texcoords), mesh_(mesh), path_(path) {}
+
+  unsigned vertex(const tinyobj::index_t& index) {
+    // ObjChecker has proved every index in range; this guards against a parser that disagrees.
+    if (index.vertex_index < 0 || index.vertex_index >= count(attrib_.vertices, 3) ||
+        (normals_ && index.normal_index >= count(attrib_.normals, 3)) ||
+        (texcoords_ && index.texcoord_index >= count(attrib_.texcoords, 2)))
+      throw InputError(path_, "invalid OBJ: a face index is out of range");
+    const Key key{index.vertex_index, normals_ ? index.normal_index : -1,
+                  texcoords_ ? index.texcoord_index : -1};
+    auto [it, inserted] = vertices_.emplace(key, static_cast<unsigned>(mesh_.positions.size()));
+    if (inserted) add(key);
+    return it->second;
+  }
+
+ private:
+  struct Key {
+    int position, normal, texcoord;
+    bool operator==(const Key& o) const {
+      return position == o.position && normal == o.normal && texcoord == o.texcoord;
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      const std::uint64_t h =
+          (std::uint64_t(std::uint32_t(k.position)) << 32 | std::uint32_t(k.normal)) ^
+          (std::uint64_t(std::uint32_t(k.texcoord)) * 0x9E3779B97F4A7C15ull);
+      return std::hash<std::uint64_t>()(h);
+    }
+  };
+
+  static int count(const std::vector<float>& values, std::size_t components) {
+    return static_cast<int>(values.size() / components);
+  }
+
+  void add(const Key& key) {
+    const float* p = &attrib_.vertices[3 * static_cast<std::size_t>(key.position)];
+    mesh_.positions.emplace_back(p[0], p[1], p[2]);
+    if (key.normal >= 0) {
+      const float* q = &attrib_.normals[3 * static_cast<std::size_t>(key.normal)];
+      mesh_.normals.emplace_back(q[0], q[1], q[2]);
+    }
+    if (key.texcoord >= 0) {
+      const float* t = &attrib_.texcoords[2 * static_cast<std::size_t>(key.texcoord)];
+      mesh_.texcoords[0].emplace_back(t[0], 1.f - t[1]);
+    }
+  }
+
+  const tinyobj::attrib_t& attrib_;
+  const bool normals_, texcoords_;
+  TriangleMesh& mesh_;
+  const std::string& path_;
+  std::unordered_map<Key, unsigned, KeyHash> vertices_;
+};
+
 }  // namespace
 
 ObjReadResult readObj(const std::string& path, std::uint64_t maxBytes) {
@@ -248,37 +310,22 @@ ObjReadResult readObjFromString(const std::string& text, const std::string& path
   const long positionCount = static_cast<long>(attrib.vertices.size() / 3);
   const long normalCount = static_cast<long>(attrib.normals.size() / 3);
 
-  bool allCornersHaveNormals = true;
+  bool allCornersHaveNormals = true, allCornersHaveTexcoords = true;
   for (const auto& shape : reader.GetShapes())
-    for (const auto& index : shape.mesh.indices) allCornersHaveNormals &= index.normal_index >= 0;
+    for (const auto& index : shape.mesh.indices) {
+      allCornersHaveNormals &= index.normal_index >= 0;
+      allCornersHaveTexcoords &= index.texcoord_index >= 0;
+    }
 
   ObjReadResult result;
   TriangleMesh& mesh = result.mesh;
-  std::unordered_map<std::uint64_t, unsigned> corners;  // (position, normal) -> vertex
+  CornerVertices corners(attrib, allCornersHaveNormals, allCornersHaveTexcoords, mesh, path);
   for (const auto& shape : reader.GetShapes()) {
     std::size_t offset = 0;
     for (const unsigned char arity : shape.mesh.num_face_vertices) {
       std::vector<unsigned> face;
-      for (unsigned k = 0; k < arity; ++k) {
-        const tinyobj::index_t& index = shape.mesh.indices[offset + k];
-        // ObjChecker has proved every index in range; this guards against a parser that disagrees.
-        if (index.vertex_index < 0 || index.vertex_index >= positionCount ||
-            (allCornersHaveNormals && index.normal_index >= normalCount))
-          throw InputError(path, "invalid OBJ: a face index is out of range");
-        const long n = allCornersHaveNormals ? index.normal_index : -1;
-        const std::uint64_t key =
-            (static_cast<std::uint64_t>(index.vertex_index) << 32) | static_cast<std::uint32_t>(n);
-        auto [it, inserted] = corners.emplace(key, static_cast<unsigned>(mesh.positions.size()));
-        if (inserted) {
-          const float* p = &attrib.vertices[3 * static_cast<std::size_t>(index.vertex_index)];
-          mesh.positions.emplace_back(p[0], p[1], p[2]);
-          if (n >= 0) {
-            const float* q = &attrib.normals[3 * static_cast<std::size_t>(n)];
-            mesh.normals.emplace_back(q[0], q[1], q[2]);
-          }
-        }
-        face.push_back(it->second);
-      }
+      for (unsigned k = 0; k < arity; ++k)
+        face.push_back(corners.vertex(shape.mesh.indices[offset + k]));
       offset += arity;
       for (unsigned k = 1; k + 1 < face.size(); ++k)
         mesh.triangles.emplace_back(face[0], face[k], face[k + 1]);
@@ -288,6 +335,9 @@ ObjReadResult readObjFromString(const std::string& text, const std::string& path
   for (const glm::vec3& p : mesh.positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InputError(path, "vertex position is not finite");
+  for (const glm::vec2& uv : mesh.texcoords[0])
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y))
+      throw InputError(path, "texture coordinate is not finite");
   result.skippedDegenerate = removeDegenerateTriangles(mesh);
   if (mesh.triangles.empty())
     throw InputError(path,

@@ -24,6 +24,7 @@
 #include "json_node.h"
 #include "load_estimates.h"
 #include "mesh_spec.h"
+#include "texture_image.h"
 #include "transform_check.h"
 #include "transform_grammar.h"
 
@@ -100,7 +101,27 @@ Light parseLight(const JsonNode& node) {
   return light;
 }
 
-Material parseMaterial(const std::string& name, const JsonNode& node) {
+// "albedo_texture": an image file (PNG or JPEG, sRGB) relative to the scene's folder, sampled
+// with texture coordinate set 0, repeating, bilinear.
+TextureSlot parseAlbedoTexture(const JsonNode& node, const std::filesystem::path& folder,
+                               std::uint64_t maxFileBytes) {
+  const std::string& relative = node.string();
+  if (relative.empty()) node.fail("file name is empty");
+  const std::filesystem::path p(relative);
+  const std::string path = (p.is_absolute() ? p : folder / p).string();
+  TextureSlot slot;
+  try {
+    slot.texture = decodeColorTexture(readInputFile(path, maxFileBytes), kMaxTexturePixels, path);
+  } catch (const InputError& e) {
+    node.fail(e.what());
+  } catch (const ResourceError& e) {
+    throw ResourceError(node.location() + ": " + e.what());
+  }
+  return slot;
+}
+
+Material parseMaterial(const std::string& name, const JsonNode& node,
+                       const std::filesystem::path& folder, std::uint64_t maxFileBytes) {
   Material material;
   material.name = name;
   node.requireTypeObject();
@@ -111,9 +132,9 @@ Material parseMaterial(const std::string& name, const JsonNode& node) {
       t->fail("unknown material type " + inQuotes(type) + " (expected diffuse or phong)");
   }
   if (type == "diffuse") {
-    node.expectObject({"type", "albedo"});
+    node.expectObject({"type", "albedo", "albedo_texture"});
   } else {
-    node.expectObject({"type", "albedo", "specular", "shininess"});
+    node.expectObject({"type", "albedo", "albedo_texture", "specular", "shininess"});
     material.type = MaterialType::kPhong;
     if (auto s = node.find("specular")) material.specular = s->colour();
     if (auto s = node.find("shininess")) {
@@ -123,6 +144,8 @@ Material parseMaterial(const std::string& name, const JsonNode& node) {
     }
   }
   if (auto albedo = node.find("albedo")) material.albedo = albedo->colour();
+  if (auto texture = node.find("albedo_texture"))
+    material.albedoTexture = parseAlbedoTexture(*texture, folder, maxFileBytes);
   return material;
 }
 
@@ -156,7 +179,7 @@ class Loader {
     if (auto materials = root.find("materials"))
       forEachMember(*materials, [this](const std::string& name, const JsonNode& node) {
         materialIndex_.emplace(name, static_cast<std::uint32_t>(scene_.materials.size()));
-        scene_.materials.push_back(parseMaterial(name, node));
+        scene_.materials.push_back(parseMaterial(name, node, folder_, limits_.maxBytes / 10));
       });
     if (auto meshes = root.find("meshes"))
       forEachMember(*meshes, [this](const std::string& name, const JsonNode& node) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "random_matrices.h"
@@ -29,13 +30,18 @@ void expectIndicesInRange(const TriangleMesh& mesh) {
     for (int k = 0; k < 3; ++k) ASSERT_LT(t[k], mesh.positions.size());
 }
 
-// Closed and consistently oriented: every directed edge occurs once and its reverse occurs
-// once, i.e. every edge is shared by exactly two triangles that traverse it in opposite
-// directions.
+// Closed and consistently oriented: every directed edge (between positions: a cube face has
+// vertices of its own) occurs once and its reverse occurs once, i.e. every edge is shared by
+// exactly two triangles that traverse it in opposite directions.
 void expectClosedAndConsistent(const TriangleMesh& mesh) {
+  std::map<std::tuple<float, float, float>, unsigned> ids;
+  auto id = [&](unsigned v) {
+    const glm::vec3& p = mesh.positions[v];
+    return ids.emplace(std::make_tuple(p.x, p.y, p.z), unsigned(ids.size())).first->second;
+  };
   std::map<std::pair<unsigned, unsigned>, int> directed;
   for (const glm::uvec3& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+    for (int k = 0; k < 3; ++k) ++directed[{id(t[k]), id(t[(k + 1) % 3])}];
   for (const auto& [edge, count] : directed) {
     SCOPED_TRACE("edge " + std::to_string(edge.first) + " -> " + std::to_string(edge.second));
     ASSERT_EQ(count, 1);
@@ -56,7 +62,7 @@ void expectOutwardWinding(const TriangleMesh& mesh) {
 
 TEST(Cube, CountsAndCorners) {
   const TriangleMesh cube = makeCube();
-  EXPECT_EQ(cube.positions.size(), 8u);
+  EXPECT_EQ(cube.positions.size(), 24u);  // four per face, for the faces' texture coordinates
   EXPECT_EQ(cube.triangleCount(), 12u);
   EXPECT_FALSE(cube.hasVertexNormals());
   expectIndicesInRange(cube);
@@ -90,6 +96,25 @@ TEST(Cube, FaceNormalsAreOutwardAndAxisAligned) {
 
 TEST(Cube, IsClosedAndConsistentlyWound) {
   expectClosedAndConsistent(makeCube());
+}
+
+TEST(Cube, EachFaceHasTextureCoordinatesZeroToOne) {
+  const TriangleMesh cube = makeCube();
+  ASSERT_EQ(cube.texcoords[0].size(), cube.positions.size());
+  EXPECT_FALSE(cube.hasTexcoords(1));
+  for (std::size_t face = 0; face < 6; ++face) {
+    SCOPED_TRACE("face " + std::to_string(face));
+    std::map<std::pair<float, float>, int> corners;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const glm::vec2 uv = cube.texcoords[0][4 * face + k];
+      ++corners[{uv.x, uv.y}];
+    }
+    EXPECT_EQ(corners, (std::map<std::pair<float, float>, int>{
+                           {{0.f, 0.f}, 1}, {{0.f, 1.f}, 1}, {{1.f, 0.f}, 1}, {{1.f, 1.f}, 1}}));
+    // Both triangles of the face use only its own four vertices.
+    for (const std::size_t t : {2 * face, 2 * face + 1})
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(cube.triangles[t][c] / 4, face);
+  }
 }
 
 TEST(Cube, HasNoDegenerateTriangles) {

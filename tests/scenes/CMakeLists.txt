@@ -7,6 +7,7 @@ covariant_add_test(scenes_test
   gltf_primitive_test.cpp
   gltf_color_test.cpp
   gltf_texture_test.cpp
+  texture_scene_test.cpp
   obj_reader_test.cpp
   input_file_test.cpp
   LIBS covariant_scenes nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)

@@ -8,14 +8,15 @@ namespace covariant {
 // Built-in shapes of the scene file. All are generated in double precision and stored as float.
 
 // Corners at +-1 on every axis, 12 triangles, counter-clockwise seen from outside, no vertex
-// normals (flat shading).
+// normals (flat shading); four vertices per face, with texture coordinates 0..1 across it.
 TriangleMesh makeCube();
 
 // Radius 1 at the origin; `around` segments in longitude (>= 3), `down` in latitude (>= 2);
 // smooth vertex normals equal to the positions.
 TriangleMesh makeSphere(int around, int down);
 
-// The square [-1,1]^2 in the xz-plane at y = 0, facing +y, two triangles, no vertex normals.
+// The square [-1,1]^2 in the xz-plane at y = 0, facing +y, two triangles, no vertex normals;
+// texture coordinates u = (x + 1) / 2, v = (z + 1) / 2.
 TriangleMesh makePlane();
 
 // A bicubic Bezier patch from 16 control points (row-major: controlPoints[4 * i + j] is P_ij, i
