@@ -4,7 +4,6 @@
 // texel at the object-space point it hit; with a bilinear, transformed, repeating texture and
 // real lights, `validate` finds every variant that must agree with the reference in agreement.
 
-#include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
 
@@ -13,6 +12,7 @@
 #include <cmath>
 #include <memory>
 
+#include "colour_at_hit.h"
 #include "test_scenes.h"
 
 namespace covariant {
@@ -58,32 +58,18 @@ TEST(Textures, EveryVariantShadesTheTexelAtTheHit) {
   Light ambient;
   ambient.type = LightType::kAmbient;
   scene.lights = {ambient};
-  const Affine objectFromWorld = inverse(m);
-  RenderSettings settings;
-  settings.aovs = kAovPosition | kAovInstance;
-  Renderer renderer(scene, settings);
-  const ShadingRegistry registry = ShadingRegistry::builtIn();  // .all() of a temporary dangles
-  for (const ShadingVariantInfo& variant : registry.all()) {
-    SCOPED_TRACE(variant.name);
-    const Image image = renderer.render(variant);
-    const int cP = image.channelIndex("P.X"), cI = image.channelIndex("instance");
-    int checked = 0;
-    double worst = 0.0;
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x) {
-        const float* px = image.at(x, y);
-        if (px[cI] != 0.f) continue;
-        const glm::dvec3 p = objectFromWorld.applyPoint(glm::dvec3(px[cP], px[cP + 1], px[cP + 2]));
-        const double s = (p.x + 1.0) / 2.0 * kTexels, t = (1.0 - p.y) / 2.0 * kTexels;
-        const double near = 0.05;  // texel borders: the hit's rounding may pick either side
-        if (std::abs(s - std::round(s)) < near || std::abs(t - std::round(t)) < near) continue;
-        const int tx = std::clamp(int(s), 0, kTexels - 1), ty = std::clamp(int(t), 0, kTexels - 1);
-        const glm::vec3 expected = texelColour(tx, ty);
-        ++checked;
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(px[c]) - expected[c]));
-      }
-    EXPECT_GT(checked, 500);
-    EXPECT_LT(worst, 1e-5);
+  const auto expected = [](const glm::dvec3& p) -> std::optional<glm::dvec3> {
+    const double s = (p.x + 1.0) / 2.0 * kTexels, t = (1.0 - p.y) / 2.0 * kTexels;
+    const double near = 0.05;  // texel borders: the hit's rounding may pick either side
+    if (std::abs(s - std::round(s)) < near || std::abs(t - std::round(t)) < near)
+      return std::nullopt;
+    return glm::dvec3(
+        texelColour(std::clamp(int(s), 0, kTexels - 1), std::clamp(int(t), 0, kTexels - 1)));
+  };
+  for (const test::HitComparison& c : test::compareAtHits(scene, m, expected)) {
+    SCOPED_TRACE(c.variant);
+    EXPECT_GT(c.compared, 500);
+    EXPECT_LT(c.worst, 1e-5);
   }
 }
 
