@@ -58,7 +58,11 @@ const std::map<std::string, std::string> kRefusedBeyondSchema = {
     {"gltf_scale_overflow.gltf",
      "nested scales of 1e200 overflow double precision: the renderer's own transform limit"},
     {"gltf_extension_required_draco.gltf",
-     "requires Draco mesh compression, which the importer does not decode"}};
+     "requires Draco mesh compression, which the importer does not decode"},
+    {"gltf_image_huge.gltf",
+     "a 100000x100000 PNG header (a decompression bomb): beyond the importer's pixel limit"},
+    {"gltf_image_not_png.gltf",
+     "the image is neither PNG nor JPEG: the validator only warns that it cannot recognise it"}};
 
 // A 1x1 PNG.
 const char* const kPng =
