@@ -16,6 +16,7 @@
 
 #include "gltf_accessor.h"
 #include "gltf_file.h"
+#include "gltf_material.h"
 #include "transform_check.h"
 
 namespace covariant {
@@ -65,6 +66,7 @@ class Importer {
         sceneIndex_(sceneIndex),
         limits_(limits),
         reader_(model, file, gltfLimits.maxBufferBytes),
+        materials_(model, file, gltfLimits.maxImagePixels, limits.maxBytes),
         materialIndex_(model.materials.size(), kNone) {}
 
   GltfImport run() {
@@ -391,10 +393,50 @@ class Importer {
                                               " entries but POSITION has " +
                                               std::to_string(vertices));
     }
+    if (const auto color = primitive.attributes.find("COLOR_0");
+        color != primitive.attributes.end()) {
+      mesh.colors = reader_.colors(color->second, "COLOR_0 of " + here);
+      if (mesh.colors.size() != vertices)
+        fail(here + "/attributes/COLOR_0", "COLOR_0 has " + std::to_string(mesh.colors.size()) +
+                                               " entries but POSITION has " +
+                                               std::to_string(vertices));
+    }
+    readTexcoords(primitive, here, quantized, mesh);
     mesh.triangles = assembleTriangles(
         primitive.mode, vertexSequence(primitive, vertices, here),
         here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"), warnings);
     return mesh;
+  }
+
+  // TEXCOORD_n for each set n the primitive's material samples; a set the primitive lacks
+  // stays empty, and the renderer looks the texture up at (0, 0).
+  void readTexcoords(const tinygltf::Primitive& primitive, const std::string& here, bool quantized,
+                     TriangleMesh& mesh) const {
+    for (const int set : sampledSets(primitive.material)) {
+      const std::string name = "TEXCOORD_" + std::to_string(set);
+      const auto found = primitive.attributes.find(name);
+      if (found == primitive.attributes.end()) continue;
+      std::vector<glm::vec2>& texcoords = mesh.texcoords[set];
+      texcoords = reader_.texcoords(found->second, quantized, name + " of " + here);
+      if (texcoords.size() != mesh.positions.size())
+        fail(here + "/attributes/" + name, name + " has " + std::to_string(texcoords.size()) +
+                                               " entries but POSITION has " +
+                                               std::to_string(mesh.positions.size()));
+    }
+  }
+
+  // The texture coordinate sets (0 or 1) that material `index`'s textures sample.
+  std::vector<int> sampledSets(int index) const {
+    if (index < 0) return {};
+    const tinygltf::Material& material = model_.materials[static_cast<std::size_t>(index)];
+    std::vector<int> sets;
+    for (const tinygltf::TextureInfo* info :
+         {&material.pbrMetallicRoughness.baseColorTexture, &material.emissiveTexture}) {
+      const int set = texCoordOf(*info);
+      if (info->index >= 0 && set <= 1 && std::find(sets.begin(), sets.end(), set) == sets.end())
+        sets.push_back(set);
+    }
+    return sets;
   }
 
   // The vertices in drawing order: the indices, checked against the vertex count, or 0 .. n-1.
@@ -458,10 +500,7 @@ class Importer {
     if (index < 0) {
       material.name = "default";
     } else {
-      const tinygltf::Material& source = model_.materials[static_cast<std::size_t>(index)];
-      material.name = source.name.empty() ? "material " + std::to_string(index) : source.name;
-      const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
-      if (factor.size() >= 3) material.albedo = glm::dvec3(factor[0], factor[1], factor[2]);
+      material = materials_.read(index, result_.warnings);
     }
     slot = static_cast<std::uint32_t>(result_.materials.size());
     result_.materials.push_back(std::move(material));
@@ -522,6 +561,7 @@ class Importer {
   int sceneIndex_;  // -1: the default scene
   const LoadLimits& limits_;
   AccessorReader reader_;
+  GltfMaterialReader materials_;
   std::string scenePointer_;
   std::map<std::pair<int, std::size_t>, std::uint32_t> prototypeIndex_;
   std::vector<std::uint32_t> materialIndex_;
