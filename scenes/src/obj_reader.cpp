@@ -307,8 +307,6 @@ ObjReadResult readObjFromString(const std::string& text, const std::string& path
     throw InputError(path, "invalid OBJ: " + message);
   }
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
-  const long positionCount = static_cast<long>(attrib.vertices.size() / 3);
-  const long normalCount = static_cast<long>(attrib.normals.size() / 3);
 
   bool allCornersHaveNormals = true, allCornersHaveTexcoords = true;
   for (const auto& shape : reader.GetShapes())

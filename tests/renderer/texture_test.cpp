@@ -83,7 +83,9 @@ TEST(Textures, ValidateStaysExactOnATexturedScene) {
   EXPECT_TRUE(report.pass);
   for (const VariantComparison& c : report.variants) {
     SCOPED_TRACE(c.name);
-    if (c.expectedEqual) EXPECT_EQ(c.pixelsOverTolerance, 0u);
+    if (c.expectedEqual) {
+      EXPECT_EQ(c.pixelsOverTolerance, 0u);
+    }
   }
 }
 

@@ -63,7 +63,7 @@ TEST(SceneTextures, MissingOrBrokenTextureIsRefusedAtTheKey) {
       loadScene(path);
       ADD_FAILURE() << "loaded";
     } catch (const InputError& e) {
-      EXPECT_EQ(e.location(), path + ": /materials/checker/albedo_texture");
+      EXPECT_EQ(e.location(), path + ":2:62: /materials/checker/albedo_texture");  // the key
     }
   }
 }

@@ -16,7 +16,9 @@ class ShadingRegistry {
   void add(ShadingVariantInfo info);  // replaces a variant of the same name
   const ShadingVariantInfo* find(std::string_view name) const;
   const ShadingVariantInfo& get(std::string_view name) const;  // std::out_of_range if missing
-  const std::vector<ShadingVariantInfo>& all() const { return variants_; }
+  const std::vector<ShadingVariantInfo>& all() const& { return variants_; }
+  // `for (auto& v : ShadingRegistry::builtIn().all())` would read a destroyed registry.
+  const std::vector<ShadingVariantInfo>& all() const&& = delete;
   std::string names(std::string_view separator = "|") const;
 
  private:
