@@ -23,7 +23,9 @@ enum Tag : int {
   kVerdict,      // 0 -> rank: [exit code, message]: how every rank ends
 };
 
-constexpr auto kPollInterval = std::chrono::microseconds(200);
+// How long the message pump sleeps when nothing arrived: the queue of requests in flight hides it,
+// and every wake-up takes a core from the rendering threads.
+constexpr auto kPollInterval = std::chrono::microseconds(1000);
 
 thread_local std::chrono::steady_clock::time_point tileStart;
 
@@ -79,7 +81,7 @@ void eachTileRow(const TilePass& pass, int index, Copy copy) {
 void TileExchange::prepare(RenderSettings& settings) {
   if (!cluster_.distributed()) return;
   threads_ = settings.threads > 0 ? settings.threads : tbb::info::default_concurrency();
-  depth_ = threads_ + 1;
+  depth_ = 8 * threads_ + 1;  // rank 0 answers late when all its cores render
   settings.tiles = this;
   settings.cancel = &stop_;
   if (!cluster_.root()) settings.progress = nullptr;

@@ -52,7 +52,7 @@ class TileExchange final : public TileSchedule {
   std::string packTile(int index) const;
 
   Cluster& cluster_;
-  int depth_ = 2;  // requests a rank keeps in flight: its threads + 1
+  int depth_ = 2;  // requests a rank keeps in flight: 8 per thread + 1 (distributed.md)
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::condition_variable changed_;
