@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "counting_iterator.h"
 #include "text_location.h"
 
 namespace covariant {
@@ -21,6 +22,18 @@ std::string parseErrorMessage(const std::string& what) {
   return bracket == std::string::npos ? what : what.substr(bracket + 2);
 }
 
+// The opening quote of the string token whose closing quote is the byte before `end`.
+std::size_t openingQuote(const std::string& text, std::size_t end) {
+  std::size_t i = end >= 2 ? end - 2 : 0;
+  for (; i > 0; --i) {
+    if (text[i] != '"') continue;
+    std::size_t backslashes = 0;
+    while (backslashes < i && text[i - 1 - backslashes] == '\\') ++backslashes;
+    if (backslashes % 2 == 0) return i;
+  }
+  return i;
+}
+
 // Builds the document from nlohmann's SAX events. Unlike json::parse it keeps the byte position
 // of every error (number overflow included) and rejects duplicate keys.
 template <class Json>
@@ -30,6 +43,8 @@ class DomBuilder {
   std::optional<std::size_t> errorOffset;  // 0-based byte of the syntax error
   std::string errorMessage;
   std::optional<std::string> duplicatePointer;
+  std::size_t duplicateEnd = 0;       // bytes read when the duplicate key came: just past it
+  const std::size_t* read = nullptr;  // the parse's byte count
 
   bool null() { return add(Json(nullptr)); }
   bool boolean(bool value) { return add(Json(value)); }
@@ -50,6 +65,7 @@ class DomBuilder {
     Json& object = *open_.back().container;
     if (object.contains(key)) {
       duplicatePointer = pointerOfOpen() + "/" + escapePointerToken(key);
+      duplicateEnd = read ? *read : 0;
       errorMessage = "duplicate key \"" + key + "\"";
       return false;
     }
@@ -156,9 +172,14 @@ template <class Json>
 Json parseJsonDocument(const std::string& text, const std::string& file,
                        const std::string& context) {
   DomBuilder<Json> builder;
-  if (!Json::sax_parse(text, &builder)) {
+  std::size_t read = 0;
+  builder.read = &read;
+  if (!Json::sax_parse(CountingIterator(text.data(), &read),
+                       CountingIterator(text.data() + text.size(), &read), &builder)) {
     if (builder.duplicatePointer)
-      throw InputError(locationOf(file, *builder.duplicatePointer), context + builder.errorMessage);
+      throw InputError(textLocation(file, text, openingQuote(text, builder.duplicateEnd)) + ": " +
+                           *builder.duplicatePointer,
+                       context + builder.errorMessage);
     throw InputError(textLocation(file, text, builder.errorOffset.value_or(text.size())),
                      context + builder.errorMessage);
   }

@@ -32,6 +32,14 @@ TEST(SceneErrorLocation, NamesLineAndColumnOfTheBadValue) {
             "s.json:5:35: /instances/1/transform/scale");
 }
 
+TEST(SceneErrorLocation, ADuplicateKeyIsWhereItsSecondKeyIs) {
+  EXPECT_EQ(locationOfError(kHead + R"(  {"mesh": "box",
+     "mesh": "box"}]})"),
+            "s.json:5:6: /instances/0/mesh");
+  // An escaped quote inside the key does not end it early.
+  EXPECT_EQ(locationOfError(R"({"a\"b": 1, "a\"b": 2})"), "s.json:1:13: /a\"b");
+}
+
 TEST(SceneErrorLocation, AMemberIsWhereItsKeyIs) {
   EXPECT_EQ(locationOfError(kHead + R"(  {"mesh": "box",
      "colour": 1}]})"),
