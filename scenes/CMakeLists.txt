@@ -9,6 +9,7 @@ covariant_add_library(covariant_scenes scenes
   src/transform_grammar.cpp
   src/mesh_spec.cpp
   src/load_estimates.cpp
+  src/format_bytes.cpp
   src/scene_loader.cpp
   src/instance_grid.cpp
   src/instance_record.cpp

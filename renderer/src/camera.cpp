@@ -8,9 +8,10 @@ namespace covariant {
 
 PinholeCamera::PinholeCamera(const Camera& camera, int width, int height)
     : eye_(camera.eye), width_(width), height_(height) {
-  forward_ = glm::normalize(camera.lookAt - camera.eye);
-  right_ = glm::normalize(glm::cross(forward_, camera.up));
-  up_ = glm::cross(right_, forward_);
+  const CameraFrame frame = cameraFrame(camera);
+  forward_ = frame.forward;
+  right_ = frame.right;
+  up_ = frame.up;
   fovY_ = camera.fovYDeg * glm::pi<double>() / 180.0;
   tanHalfFov_ = std::tan(fovY_ / 2.0);
   aspect_ = double(width) / double(height);

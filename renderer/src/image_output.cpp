@@ -3,6 +3,7 @@
 #include <covariant/renderer/output_file.h>
 #include <covariant/renderer/tone_mapping.h>
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/input_file.h>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
@@ -18,13 +19,6 @@ namespace covariant {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 float srgbEncode(float linear) {
   const float x = std::clamp(linear, 0.f, 1.f);
@@ -55,20 +49,20 @@ std::vector<float> firstChannels(const Image& image, int channels) {
 }  // namespace
 
 bool isDisplayFormat(const std::string& path) {
-  const std::string ext = lowerExtension(path);
+  const std::string ext = fileExtension(path);
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tga" ||
          ext == ".ppm" || ext == ".pnm" || ext == ".gif" || ext == ".webp";
 }
 
 void checkOutputPath(const std::string& path, bool needsExtraChannels) {
   if (path.empty()) throw InputError("-o", "output path is empty");
-  if (lowerExtension(path).empty())
+  if (fileExtension(path).empty())
     throw InputError(path,
                      "output has no extension, so its format is unknown (use .png, .exr ...)");
   auto output = OIIO::ImageOutput::create(path);
   if (!output)
-    throw InputError(path, "no image format for extension '" + lowerExtension(path) + "'");
-  if (needsExtraChannels && lowerExtension(path) != ".exr")
+    throw InputError(path, "no image format for extension '" + fileExtension(path) + "'");
+  if (needsExtraChannels && fileExtension(path) != ".exr")
     throw InputError(path, "AOV channels need an OpenEXR output (.exr)");
   checkWritableTarget(path);
 }

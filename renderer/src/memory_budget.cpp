@@ -117,23 +117,6 @@ std::uint64_t estimateImageBytes(int width, int height, std::size_t channels, st
   return saturate(pixels * double(channels) * sizeof(float) * double(images + 1));
 }
 
-std::string formatBytes(std::uint64_t bytes) {
-  if (bytes == kUnlimited) return "unlimited";
-  static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  double x = static_cast<double>(bytes);
-  int unit = 0;
-  while (x >= 1024.0 && unit < 6) {
-    x /= 1024.0;
-    ++unit;
-  }
-  char text[32];
-  if (unit == 0)
-    std::snprintf(text, sizeof text, "%llu B", static_cast<unsigned long long>(bytes));
-  else
-    std::snprintf(text, sizeof text, "%.1f %s", x, kUnits[unit]);
-  return text;
-}
-
 void requireMemory(std::uint64_t bytes, const std::string& what, std::uint64_t available) {
   if (bytes <= available) return;
   throw ResourceError(what + " needs about " + formatBytes(bytes) + ", more than the " +

@@ -1,4 +1,5 @@
 #include <covariant/scenes/file_source.h>
+#include <covariant/scenes/format_bytes.h>
 
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/input_file.h>
@@ -16,16 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string mebibytes(std::uint64_t bytes) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
-  return text;
-}
-
 void refuseOverCap(const std::string& path, std::uint64_t size, std::uint64_t maxBytes) {
   if (size > maxBytes)
-    throw ResourceError(path + ": the file is " + mebibytes(size) + ", more than the " +
-                        mebibytes(maxBytes) + " that can be read here");
+    throw ResourceError(path + ": the file is " + formatBytes(size) + ", more than the " +
+                        formatBytes(maxBytes) + " that can be read here");
 }
 
 class LocalFiles final : public FileSource {
@@ -68,7 +63,7 @@ class LocalFiles final : public FileSource {
       const std::streamsize got = in.gcount();
       if (got <= 0) break;
       if (bytes.size() + static_cast<std::uint64_t>(got) > cap)
-        throw ResourceError(path + ": holds more than " + mebibytes(cap) +
+        throw ResourceError(path + ": holds more than " + formatBytes(cap) +
                             (status.regular
                                  ? std::string(" (it grew while being read)")
                                  : std::string(", the most read from a pipe or device")));

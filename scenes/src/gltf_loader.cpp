@@ -588,9 +588,7 @@ Camera framingCamera(const Scene& scene) {
 
 // A directional key light from above the camera's left shoulder plus a dim ambient light.
 std::vector<Light> defaultLights(const Camera& camera) {
-  const glm::dvec3 f = glm::normalize(camera.lookAt - camera.eye);
-  const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));
-  const glm::dvec3 u = glm::cross(r, f);
+  const auto [f, r, u] = cameraFrame(camera);
   Light key;
   key.type = LightType::kDirectional;
   key.direction = -glm::normalize(-0.5 * r + 1.0 * u - 0.6 * f);

@@ -1,5 +1,7 @@
 #include "load_estimates.h"
 
+#include <covariant/scenes/format_bytes.h>
+
 #include <covariant/scenes/file_source.h>
 #include <covariant/scenes/input_error.h>
 
@@ -22,18 +24,6 @@ std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) {
 }
 
 }  // namespace
-
-std::string mebibytes(std::uint64_t bytes) {
-  static const char* const kUnits[] = {"MiB", "GiB", "TiB", "PiB", "EiB"};
-  double x = double(bytes) / double(1 << 20);
-  std::size_t unit = 0;
-  for (; x >= 1024.0 && unit + 1 < std::size(kUnits); ++unit) x /= 1024.0;
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(1);
-  out << x << " " << kUnits[unit];
-  return out.str();
-}
 
 // A container costs a heap block and a slot, a member or element its slot with the vectors'
 // growth slack, a string its own block.
@@ -71,8 +61,8 @@ void LoadBudget::commit(std::uint64_t bytes, const std::string& pointer, const s
   committed_ = saturatingAdd(committed_, bytes);
   if (committed_ > maxBytes_)
     throw ResourceError(locationOf(file_, pointer) + ": " + what + " needs about " +
-                        mebibytes(committed_) + " in all, more than the " + mebibytes(maxBytes_) +
-                        " available");
+                        formatBytes(committed_) + " in all, more than the " +
+                        formatBytes(maxBytes_) + " available");
 }
 
 }  // namespace covariant

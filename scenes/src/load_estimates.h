@@ -9,9 +9,6 @@
 
 namespace covariant {
 
-// "12.5 MiB", "3.0 GiB": sizes in ResourceError messages.
-std::string mebibytes(std::uint64_t bytes);
-
 // Upper bound of nlohmann's document for `text`.
 std::uint64_t estimateDocumentBytes(const std::string& text);
 

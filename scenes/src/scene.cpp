@@ -11,6 +11,12 @@
 
 namespace covariant {
 
+CameraFrame cameraFrame(const Camera& camera) {
+  const glm::dvec3 f = glm::normalize(camera.lookAt - camera.eye);
+  const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));
+  return {f, r, glm::cross(r, f)};
+}
+
 std::size_t Scene::trianglesUnique() const {
   std::size_t total = 0;
   for (const Prototype& prototype : prototypes) total += prototype.mesh.triangleCount();

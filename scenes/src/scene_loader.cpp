@@ -2,6 +2,7 @@
 // it stands on have their own files: json_document (syntax), json_node (typed values and where
 // they are), transform_grammar, mesh_spec, group_walker and load_estimates.
 
+#include <covariant/scenes/format_bytes.h>
 #include <covariant/scenes/scene_loader.h>
 
 #include <covariant/scenes/file_source.h>
@@ -499,8 +500,8 @@ Scene loadSceneFromString(const std::string& text, const std::string& path,
   const std::uint64_t documentBytes = estimateDocumentBytes(text);
   if (documentBytes > limits.maxBytes)
     throw ResourceError((path.empty() ? std::string("<string>") : path) + ": parsing needs about " +
-                        mebibytes(documentBytes) + ", more than the " + mebibytes(limits.maxBytes) +
-                        " available");
+                        formatBytes(documentBytes) + ", more than the " +
+                        formatBytes(limits.maxBytes) + " available");
   const Json json = parseJsonDocument<Json>(text, path);
   try {
     return Loader(path, limits, documentBytes).load(json);

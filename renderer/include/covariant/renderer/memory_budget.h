@@ -4,6 +4,7 @@
 // too large for the machine fails with ResourceError (exit 3) instead of dying in the middle of a
 // build (Linux overcommits: a failing allocation usually means the OOM killer, not bad_alloc).
 
+#include <covariant/scenes/format_bytes.h>
 #include <covariant/scenes/scene_loader.h>
 #include <cstddef>
 #include <cstdint>
@@ -34,8 +35,5 @@ void requireMemory(std::uint64_t bytes, const std::string& what);  // against av
 
 // LoadLimits{} whose maxBytes is what this machine has available right now.
 LoadLimits loadLimitsForAvailableMemory();
-
-// "512 B", "3.0 KiB", "1.2 GiB" ...
-std::string formatBytes(std::uint64_t bytes);
 
 }  // namespace covariant

@@ -22,6 +22,12 @@ struct Camera {
   int height = 480;
 };
 
+// The camera's orthonormal frame: f = normalize(lookAt - eye), r = normalize(f x up), u = r x f.
+struct CameraFrame {
+  glm::dvec3 forward, right, up;
+};
+CameraFrame cameraFrame(const Camera& camera);
+
 enum class LightType { kDirectional, kPoint, kAmbient };
 
 struct Light {
