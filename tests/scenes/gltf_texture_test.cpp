@@ -161,7 +161,7 @@ TEST(GltfTextures, BrokenHugeAndEscapingImagesAreRefusedAtTheirPointer) {
     const GltfWriter w = texturedTriangle(
         {{"uri", "data:image/png;base64," + test::base64(png.substr(0, png.size() / 2))}});
     const std::string path = dir.write("truncated.gltf", w.gltf()).string();
-    EXPECT_EQ(refusedAt(path).rfind(path + ": /images/0: cannot decode the image", 0), 0u)
+    EXPECT_EQ(refusedAt(path).rfind(path + ": /images/0: the PNG is truncated: its ", 0), 0u)
         << refusedAt(path);
   }
   {
