@@ -110,13 +110,15 @@ ReportImages encodeReportImages(const ValidationReport& report) {
         dataUri(encodePng(heatMapColourBar(kColourBarWidth, kColourBarHeight), false));
   });
   for (std::size_t v = 0; v < n; ++v) {
-    const VariantComparison& c = report.variants[v];
-    const Image& image = imageOf(report, c.name);
-    jobs.emplace_back(
-        [&, v] { images.variants[v] = dataUri(encodePng(boxReduced(image, factor), true)); });
-    jobs.emplace_back([&, v] {
+    // Pointers by value: the jobs run after this loop.
+    const VariantComparison* c = &report.variants[v];
+    const Image* image = &imageOf(report, c->name);
+    jobs.emplace_back([&, v, image] {
+      images.variants[v] = dataUri(encodePng(boxReduced(*image, factor), true));
+    });
+    jobs.emplace_back([&, v, c, image] {
       const Image heat =
-          heatMapOverReference(backdrop, reference, image, report.tolerance, c.ties, factor);
+          heatMapOverReference(backdrop, reference, *image, report.tolerance, c->ties, factor);
       images.heatMaps[v] = dataUri(encodePng(heat, false));
     });
   }
