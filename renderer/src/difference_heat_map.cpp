@@ -48,9 +48,9 @@ Image imageOf(const OIIO::ImageBuf& buffer, std::vector<std::string> channels) {
 // two image-sized copies (a tenth of a second a variant at 1024 x 1024).
 Image differenceScalePositions(const Image& reference, const Image& variant, double tolerance) {
   if (reference.width != variant.width || reference.height != variant.height)
-    throw std::invalid_argument("differenceHeatMap: images of different sizes");
+    throw std::invalid_argument("heat map: images of different sizes");
   if (reference.channelCount() < 3 || variant.channelCount() < 3)
-    throw std::invalid_argument("differenceHeatMap: fewer than 3 channels");
+    throw std::invalid_argument("heat map: fewer than 3 channels");
   const double low = std::max(tolerance, 1e-30) * std::pow(10.0, -kHeatMapDecadesBelow);
   const double decades = kHeatMapDecadesBelow + kHeatMapDecadesAbove;
   Image positions(reference.width, reference.height, {"Y"});
@@ -64,17 +64,6 @@ Image differenceScalePositions(const Image& reference, const Image& variant, dou
 
 Image heatMapColours(const Image& positions) {
   return imageOf(inferno(wrapImage(positions)), {"R", "G", "B"});
-}
-
-Image differenceHeatMap(const Image& reference, const Image& variant, double tolerance) {
-  const Image t = differenceScalePositions(reference, variant, tolerance);
-  const Image heat = heatMapColours(t);
-  Image out(heat.width, heat.height, {"R", "G", "B", "A"});
-  for (std::size_t p = 0; p < t.pixels.size(); ++p) {
-    std::copy_n(&heat.pixels[p * 3], 3, &out.pixels[p * 4]);
-    out.pixels[p * 4 + 3] = t.pixels[p] > 0.f ? 1.f : 0.f;
-  }
-  return out;
 }
 
 Image heatMapColourBar(int width, int height) {

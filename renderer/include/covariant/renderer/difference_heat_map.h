@@ -17,13 +17,9 @@ inline constexpr double kHeatMapDecadesAbove = 3.0;
 void writeDifferenceHeatMap(const Image& reference, const Image& variant, double tolerance,
                             const std::string& path);
 
-// The same heat map as display values R, G, B plus A: 1 where the difference reaches the scale
-// (above tolerance * 10^-3, or NaN), 0 where it is below and the map is black, so that a caller
-// can draw it over something else.
-Image differenceHeatMap(const Image& reference, const Image& variant, double tolerance);
-
 // Per pixel t in [0, 1], one channel: where the largest channel difference sits on that log scale
-// (0: below it or exact, 1: at or above its top, or NaN).
+// (0: below it or exact, so that a caller can draw something else there; 1: at or above its top,
+// or NaN). heatMapColours gives the map's colours of these positions.
 Image differenceScalePositions(const Image& reference, const Image& variant, double tolerance);
 
 // The colour map of scale positions t (one channel): display R, G, B.
