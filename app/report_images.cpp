@@ -44,29 +44,35 @@ int pageFactor(const Image& image) {
   return (std::max(image.width, image.height) + kMaxPageSide - 1) / kMaxPageSide;
 }
 
-// 1 where a factor x factor block holds a tie pixel.
-Image tieBlocks(const std::vector<std::uint8_t>& ties, int width, int height, int factor) {
-  Image blocks((width + factor - 1) / factor, (height + factor - 1) / factor, {"Y"});
-  if (ties.empty()) return blocks;
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      if (ties[static_cast<std::size_t>(y) * width + x]) *blocks.at(x / factor, y / factor) = 1.f;
-  return blocks;
-}
+// Per factor x factor block of the page: the largest difference outside ties (a tie pixel's is
+// excused), and 1 where the block holds a tie. One pass over both images.
+struct DifferenceBlocks {
+  Image largest, ties;
+};
 
-// Differences on tie pixels are excused: their scale positions count as 0.
-Image positionsOutsideTies(const Image& reference, const Image& variant, double tolerance,
-                           const std::vector<std::uint8_t>& ties) {
-  Image t = differenceScalePositions(reference, variant, tolerance);
-  for (std::size_t p = 0; p < ties.size(); ++p)
-    if (ties[p]) t.pixels[p] = 0.f;
-  return t;
+DifferenceBlocks differenceBlocks(const Image& reference, const Image& variant,
+                                  const std::vector<std::uint8_t>& ties, int factor) {
+  const int width = (reference.width + factor - 1) / factor;
+  const int height = (reference.height + factor - 1) / factor;
+  DifferenceBlocks blocks{Image(width, height, {"Y"}), Image(width, height, {"Y"})};
+  for (int y = 0; y < reference.height; ++y) {
+    std::size_t p = static_cast<std::size_t>(y) * reference.width;
+    const std::size_t row = static_cast<std::size_t>(y / factor) * width;
+    for (int x0 = 0, b = 0; x0 < reference.width; x0 += factor, ++b)
+      for (int x = x0; x < std::min(x0 + factor, reference.width); ++x, ++p)
+        if (!ties.empty() && ties[p])
+          blocks.ties.pixels[row + b] = 1.f;
+        else
+          blocks.largest.pixels[row + b] =
+              std::max(blocks.largest.pixels[row + b], largestDifference(reference, variant, p));
+  }
+  return blocks;
 }
 
 }  // namespace
 
-Image dimmedBackdrop(const Image& reference, int factor) {
-  const Image display = displayImage(boxReduced(reference, factor));
+Image dimmedBackdrop(const Image& reducedReference) {
+  const Image display = displayImage(reducedReference);
   Image grey(display.width, display.height, {"Y"});
   for (std::size_t p = 0; p < grey.pixels.size(); ++p)
     grey.pixels[p] = kDimmedReference * luma(&display.pixels[p * 3]);
@@ -75,8 +81,14 @@ Image dimmedBackdrop(const Image& reference, int factor) {
 
 Image heatMapOverReference(const Image& backdrop, const Image& reference, const Image& variant,
                            double tolerance, const std::vector<std::uint8_t>& ties, int factor) {
-  const Image t = maxReduced(positionsOutsideTies(reference, variant, tolerance, ties), factor);
-  const Image tie = tieBlocks(ties, reference.width, reference.height, factor);
+  if (reference.width != variant.width || reference.height != variant.height ||
+      reference.channelCount() < 3 || variant.channelCount() < 3 ||
+      (!ties.empty() && ties.size() != reference.pixels.size() / reference.channelCount()))
+    throw std::invalid_argument("heat map over the reference: images of different shapes");
+  // The scale is monotonic: reducing the differences first takes a quarter of the logarithms.
+  const DifferenceBlocks blocks = differenceBlocks(reference, variant, ties, factor);
+  const Image t = scalePositions(blocks.largest, tolerance);
+  const Image& tie = blocks.ties;
   const Image heat = heatMapColours(t);
   Image out(t.width, t.height, {"R", "G", "B"});
   for (std::size_t p = 0; p < t.pixels.size(); ++p) {
@@ -92,7 +104,8 @@ Image heatMapOverReference(const Image& backdrop, const Image& reference, const 
 ReportImages encodeReportImages(const ValidationReport& report) {
   const Image& reference = report.images[referenceIndex(report)];
   const int factor = pageFactor(reference);
-  const Image backdrop = dimmedBackdrop(reference, factor);
+  const Image reducedReference = boxReduced(reference, factor);
+  const Image backdrop = dimmedBackdrop(reducedReference);
   ReportImages images;
   images.width = backdrop.width;
   images.height = backdrop.height;
@@ -103,8 +116,7 @@ ReportImages encodeReportImages(const ValidationReport& report) {
   images.heatMaps.resize(n);
   // One job per picture: the pictures are independent.
   std::vector<std::function<void()>> jobs;
-  jobs.emplace_back(
-      [&] { images.reference = dataUri(encodePng(boxReduced(reference, factor), true)); });
+  jobs.emplace_back([&] { images.reference = dataUri(encodePng(reducedReference, true)); });
   jobs.emplace_back([&] {
     images.colourBar =
         dataUri(encodePng(heatMapColourBar(kColourBarWidth, kColourBarHeight), false));

@@ -30,8 +30,8 @@ struct ReportImages {
 // still shows. Full-size images are what --out-dir writes.
 ReportImages encodeReportImages(const ValidationReport& report);
 
-// The reference at kDimmedReference brightness, reduced by `factor`: one grey channel.
-Image dimmedBackdrop(const Image& reference, int factor);
+// The reference, reduced to the page's size, at kDimmedReference brightness: one grey channel.
+Image dimmedBackdrop(const Image& reducedReference);
 
 // The heat map of `variant` against `reference` (difference_heat_map.h), reduced by `factor`
 // (the largest difference of each block), over `backdrop` (dimmedBackdrop): blocks without a

@@ -90,9 +90,10 @@ std::string utcNow() {
 
 void writeHtmlReport(const ValidateOptions& options, const ValidationReport& report,
                      const Scene& scene, const ShadingRegistry& registry) {
-  // The page quotes ns/triangle as an aside: 3 short samples, not cull's 7 (a tenth of the time).
+  // The page quotes ns/triangle as an aside: 3 samples of 1 ms, not cull's 7 of 5 ms (a twelfth
+  // of the time).
   const CullReport culling =
-      classifyBackFaces(scene, cullCameraOf(scene.camera), CullTiming{3, 0.002});
+      classifyBackFaces(scene, cullCameraOf(scene.camera), CullTiming{3, 0.001});
   const ValidationPage page{&report, &scene, &registry, &culling, utcNow()};
   writeFileAtomically(options.report, validationPageHtml(page));
 }

@@ -15,18 +15,6 @@ namespace covariant {
 
 namespace {
 
-// The largest channel difference of R, G, B at pixel `p`; NaN if any channel's is.
-double largestDifference(const Image& a, const Image& b, std::size_t p) {
-  double d = 0.0;
-  for (std::size_t c = 0; c < 3; ++c) {
-    const double e = std::abs(double(a.pixels[p * a.channelCount() + c]) -
-                              double(b.pixels[p * b.channelCount() + c]));
-    if (std::isnan(e)) return e;
-    d = std::max(d, e);
-  }
-  return d;
-}
-
 OIIO::ImageBuf inferno(const OIIO::ImageBuf& positions) {
   OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(positions, 0, "inferno");
   if (heat.has_error()) throw std::runtime_error("heat map: " + heat.geterror());
@@ -44,22 +32,34 @@ Image imageOf(const OIIO::ImageBuf& buffer, std::vector<std::string> channels) {
 
 }  // namespace
 
-// One pass by hand: OIIO has no logarithm operator, and its absdiff and maxchan would first make
-// two image-sized copies (a tenth of a second a variant at 1024 x 1024).
-Image differenceScalePositions(const Image& reference, const Image& variant, double tolerance) {
+// One pass by hand: OIIO's absdiff and maxchan would first make two image-sized copies (a tenth
+// of a second a variant at 1024 x 1024).
+Image largestDifferences(const Image& reference, const Image& variant) {
   if (reference.width != variant.width || reference.height != variant.height)
     throw std::invalid_argument("heat map: images of different sizes");
   if (reference.channelCount() < 3 || variant.channelCount() < 3)
     throw std::invalid_argument("heat map: fewer than 3 channels");
+  Image differences(reference.width, reference.height, {"Y"});
+  for (std::size_t p = 0; p < differences.pixels.size(); ++p)
+    differences.pixels[p] = largestDifference(reference, variant, p);
+  return differences;
+}
+
+// By hand too: OIIO has no logarithm operator.
+Image scalePositions(const Image& differences, double tolerance) {
   const double low = std::max(tolerance, 1e-30) * std::pow(10.0, -kHeatMapDecadesBelow);
   const double decades = kHeatMapDecadesBelow + kHeatMapDecadesAbove;
-  Image positions(reference.width, reference.height, {"Y"});
-  for (std::size_t p = 0; p < positions.pixels.size(); ++p) {
-    const double d = largestDifference(reference, variant, p);
-    const double t = std::isnan(d) ? 1.0 : (d > low ? std::log10(d / low) / decades : 0.0);
-    positions.pixels[p] = static_cast<float>(std::clamp(t, 0.0, 1.0));
-  }
+  Image positions(differences.width, differences.height, {"Y"});
+  std::transform(differences.pixels.begin(), differences.pixels.end(), positions.pixels.begin(),
+                 [&](float d) {
+                   const double t = d > low ? std::log10(double(d) / low) / decades : 0.0;
+                   return static_cast<float>(std::min(t, 1.0));
+                 });
   return positions;
+}
+
+Image differenceScalePositions(const Image& reference, const Image& variant, double tolerance) {
+  return scalePositions(largestDifferences(reference, variant), tolerance);
 }
 
 Image heatMapColours(const Image& positions) {

@@ -46,6 +46,17 @@ std::vector<float> firstChannels(const Image& image, int channels) {
   return data;
 }
 
+// Display values in [0, 1] as 8-bit codes, rounded as OIIO rounds them (NaN: 0). Done here
+// because OIIO's own float conversion cost more than the PNG encoding that follows it.
+std::vector<unsigned char> quantized(const std::vector<float>& display) {
+  std::vector<unsigned char> codes(display.size());
+  std::transform(display.begin(), display.end(), codes.begin(), [](float x) {
+    const float v = x * 255.f + 0.5f;
+    return static_cast<unsigned char>(v >= 255.f ? 255.f : v > 0.f ? v : 0.f);
+  });
+  return codes;
+}
+
 }  // namespace
 
 bool isDisplayFormat(const std::string& path) {
@@ -134,13 +145,17 @@ Image displayImage(const Image& linear) {
 
 std::vector<unsigned char> encodePng(const Image& image, bool linear) {
   if (image.channelCount() < 3) throw std::invalid_argument("encodePng: fewer than 3 channels");
-  const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-  const std::vector<float> data = linear ? displayImage(image).pixels : firstChannels(image, 3);
+  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  // libpng's adaptive filter choice took three times as long as deflate itself on the report's
+  // pictures, and made them no smaller (measured on the showcase's): PNG_FILTER_NONE.
+  spec.attribute("png:filter", 0x08);
+  const std::vector<unsigned char> data =
+      quantized(linear ? displayImage(image).pixels : firstChannels(image, 3));
   std::vector<unsigned char> bytes;
   OIIO::Filesystem::IOVecOutput memory(bytes);
   auto output = OIIO::ImageOutput::create("png");
   bool ok = output && output->set_ioproxy(&memory) && output->open("memory.png", spec) &&
-            output->write_image(OIIO::TypeDesc::FLOAT, data.data()) && output->close();
+            output->write_image(OIIO::TypeDesc::UINT8, data.data()) && output->close();
   if (!ok)
     throw std::runtime_error("encoding a PNG in memory failed: " +
                              (output ? output->geterror() : OIIO::geterror()));

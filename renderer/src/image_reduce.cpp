@@ -1,7 +1,6 @@
 #include <covariant/renderer/image_reduce.h>
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 namespace covariant {
@@ -17,33 +16,24 @@ Image reducedShape(const Image& image, int factor) {
 }  // namespace
 
 // By hand: OIIO's resize with its box filter took 50 ms for a 1024 x 1024 RGBA image, the block
-// means below a few.
+// means below a few. Blocks are walked row by row, without a division per pixel.
 Image boxReduced(const Image& image, int factor) {
   if (factor == 1) return image;
   Image out = reducedShape(image, factor);
-  std::vector<float> count(static_cast<std::size_t>(out.width) * out.height, 0.f);
   const std::size_t channels = image.channelCount();
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      float* o = out.at(x / factor, y / factor);
-      const float* i = image.at(x, y);
-      for (std::size_t c = 0; c < channels; ++c) o[c] += i[c];
-      count[static_cast<std::size_t>(y / factor) * out.width + x / factor] += 1.f;
-    }
-  for (std::size_t p = 0; p < count.size(); ++p)
-    for (std::size_t c = 0; c < channels; ++c) out.pixels[p * channels + c] /= count[p];
-  return out;
-}
-
-Image maxReduced(const Image& image, int factor) {
-  Image out = reducedShape(image, factor);
-  const std::size_t channels = image.channelCount();
-  std::fill(out.pixels.begin(), out.pixels.end(), -std::numeric_limits<float>::infinity());
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      float* o = out.at(x / factor, y / factor);
-      const float* i = image.at(x, y);
-      for (std::size_t c = 0; c < channels; ++c) o[c] = std::max(o[c], i[c]);
+  for (int y = 0; y < image.height; ++y) {
+    const float* in = image.at(0, y);
+    float* sum = out.at(0, y / factor);
+    for (int x0 = 0; x0 < image.width; x0 += factor, sum += channels)
+      for (int x = x0; x < std::min(x0 + factor, image.width); ++x, in += channels)
+        for (std::size_t c = 0; c < channels; ++c) sum[c] += in[c];
+  }
+  for (int by = 0; by < out.height; ++by)
+    for (int bx = 0; bx < out.width; ++bx) {
+      const int count = (std::min(factor, image.width - bx * factor) *
+                         std::min(factor, image.height - by * factor));
+      float* mean = out.at(bx, by);
+      for (std::size_t c = 0; c < channels; ++c) mean[c] /= float(count);
     }
   return out;
 }

@@ -1,5 +1,5 @@
-// Smaller copies for pictures shown smaller than rendered: block means and block maxima, partial
-// blocks at the right and bottom edges included.
+// Smaller copies for pictures shown smaller than rendered: block means, partial blocks at the
+// right and bottom edges included.
 
 #include <covariant/renderer/image_reduce.h>
 
@@ -26,20 +26,9 @@ TEST(ImageReduce, BoxMeansEachBlockAndTheEdgeBlocksOverWhatTheyHold) {
   EXPECT_FLOAT_EQ(*reduced.at(2, 1), 24.f);             // the corner: one pixel
 }
 
-TEST(ImageReduce, MaxKeepsASinglePixelsValue) {
-  Image image(8, 8, {"R", "G"});
-  image.at(5, 6)[1] = 0.75f;
-  const Image reduced = maxReduced(image, 4);
-  ASSERT_EQ(reduced.width, 2);
-  EXPECT_EQ(reduced.at(1, 1)[1], 0.75f);
-  EXPECT_EQ(reduced.at(1, 1)[0], 0.f);
-  EXPECT_EQ(reduced.at(0, 1)[1], 0.f);
-}
-
 TEST(ImageReduce, FactorOneIsTheImageAndBelowOneIsRefused) {
   const Image image = ramp();
   EXPECT_EQ(boxReduced(image, 1).pixels, image.pixels);
-  EXPECT_EQ(maxReduced(image, 1).pixels, image.pixels);
   EXPECT_THROW(boxReduced(image, 0), std::invalid_argument);
 }
 

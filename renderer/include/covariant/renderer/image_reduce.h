@@ -10,8 +10,4 @@ namespace covariant {
 // Every channel averaged over its factor x factor block (a box filter).
 Image boxReduced(const Image& image, int factor);
 
-// Every channel's largest value over its factor x factor block, so that no single pixel's value
-// is lost (a heat map's one failing pixel).
-Image maxReduced(const Image& image, int factor);
-
 }  // namespace covariant
