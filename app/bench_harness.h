@@ -4,6 +4,8 @@
 // (nanoseconds per item); seconds-long figures go through measureRepeated. Both warm up first,
 // repeat, and report the median with its spread.
 
+#include <covariant/renderer/spread.h>
+
 #include <benchmark/benchmark.h>
 #include <cstdint>
 #include <functional>
@@ -12,15 +14,6 @@
 #include <vector>
 
 namespace covariant {
-
-struct Spread {
-  double median = 0.0;
-  double min = 0.0;
-  double max = 0.0;  // min and max over the repetitions are the spread
-  int repetitions = 0;
-};
-
-Spread summarize(std::vector<double> samples);
 
 // A figure whose repetitions range over more than this fraction of its median was measured on
 // a busy machine: the median is not to be trusted.

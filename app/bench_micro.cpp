@@ -4,12 +4,13 @@
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/instance_transforms.h>
-#include <covariant/renderer/shading_benchmark.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/shadow_start.h>
+#include <covariant/renderer/surface_points.h>
 #include <covariant/scenes/instance_grid.h>
 
 #include <cstdio>
+#include <memory>
 #include <random>
 
 #include "bench_harness.h"
@@ -27,6 +28,11 @@ std::vector<glm::mat3> linearParts(GridTransform kind, std::size_t count) {
   for (const Instance& instance : grid.instances) result.emplace_back(instance.worldFromObject.A);
   return result;
 }
+
+class EveryLightVisible final : public LightVisibility {
+ public:
+  bool visible(std::size_t) override { return true; }
+};
 
 void printRows(std::FILE* out, const char* title, const char* unit,
                const std::vector<std::string>& names, const std::vector<Spread>& spreads) {
@@ -172,8 +178,7 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
 }
 
 nlohmann::ordered_json benchShading(const BenchOptions& options) {
-  // Shading arithmetic alone (every light visible, no shadow rays), the variants interleaved
-  // within each repetition so that they share the machine's state.
+  // Shading arithmetic alone: every light visible, no shadow rays.
   Scene scene = makeInstanceGrid(1000, GridTransform::kAnisotropic, 5, 8);
   Light point;
   point.type = LightType::kPoint;
@@ -185,26 +190,30 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
   const ShadingContext context =
       makeShadingContext(scene, transforms, glm::vec3(camera.eye()),
                          glm::mat4(camera.clipFromView() * camera.viewFromWorld()));
-  const std::vector<SurfacePoint> points =
-      sampleSurfacePoints(scene, transforms, options.quick ? 16384 : 131072, 42);
+  const std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, kBatch * 4, 42);
   const ShadingRegistry registry = ShadingRegistry::builtIn();
-  std::vector<const ShadingVariantInfo*> variants;
-  for (const ShadingVariantInfo& info : registry.all()) variants.push_back(&info);
-  const std::vector<ShadingTiming> timings =
-      timeShading(context, points, variants, options.quick ? 5 : 31);
+  std::vector<std::unique_ptr<ShadingVariant>> shaders;
+  EveryLightVisible visibility;
+  std::vector<MicroCase> cases;
+  for (const ShadingVariantInfo& info : registry.all()) {
+    shaders.push_back(info.create(context));
+    cases.push_back({info.name, static_cast<std::int64_t>(points.size()),
+                     [&, shader = shaders.back().get()](benchmark::State& state) {
+                       for (auto _ : state) {
+                         glm::vec3 sum(0.f);
+                         for (const SurfacePoint& p : points) sum += shader->shade(p, visibility);
+                         benchmark::DoNotOptimize(sum);
+                       }
+                     }});
+  }
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::vector<std::string> names;
-  std::vector<Spread> spreads;
-  for (const ShadingTiming& t : timings) {
-    Spread spread;
-    spread.median = t.medianNsPerSample;
-    spread.min = t.minNsPerSample;
-    spread.max = t.maxNsPerSample;
-    spread.repetitions = t.repetitions;
-    rows.push_back(
-        {{"space", t.name}, {"ns_per_sample", t.medianNsPerSample}, {"spread", toJson(spread)}});
-    names.push_back(t.name);
-    spreads.push_back(spread);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"space", cases[i].name},
+                    {"ns_per_sample", spreads[i].median},
+                    {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
   }
   if (options.print)
     printRows(options.out, "shading", "ns per sample, 3 lights, no shadow rays", names, spreads);

@@ -11,7 +11,8 @@ covariant_add_library(covariant_renderer renderer
   src/hit_records.cpp
   src/difference_heat_map.cpp
   src/image_reduce.cpp
-  src/shading_benchmark.cpp
+  src/spread.cpp
+  src/surface_points.cpp
   src/renderer.cpp
   src/image_output.cpp
   src/tone_mapping.cpp

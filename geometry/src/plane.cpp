@@ -10,4 +10,10 @@ Plane planeOfTriangle(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
   return Plane(n, -glm::dot(n, p0));
 }
 
+Plane planeOfTriangle(const TriangleMesh& mesh, std::size_t triangle) {
+  const glm::uvec3 t = mesh.triangles[triangle];
+  return planeOfTriangle(glm::dvec3(mesh.positions[t.x]), glm::dvec3(mesh.positions[t.y]),
+                         glm::dvec3(mesh.positions[t.z]));
+}
+
 }  // namespace covariant

@@ -19,12 +19,7 @@ HitFilter makeFilter(const Scene& traced, Setup (*setup)(const Affine&, const Cu
   return [scene, setups](const Ray&, const Hit& hit) {
     const Prototype& prototype = scene->prototypes[scene->instances[hit.instance].prototype];
     if (prototype.kind != PrototypeKind::kTriangles) return true;
-    const TriangleMesh& mesh = prototype.mesh;
-    const glm::uvec3 tri = mesh.triangles[hit.primitive];
-    const Plane plane =
-        planeOfTriangle(glm::dvec3(mesh.positions[tri.x]), glm::dvec3(mesh.positions[tri.y]),
-                        glm::dvec3(mesh.positions[tri.z]));
-    return !backFacing((*setups)[hit.instance], plane);
+    return !backFacing((*setups)[hit.instance], planeOfTriangle(prototype.mesh, hit.primitive));
   };
 }
 

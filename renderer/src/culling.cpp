@@ -1,6 +1,7 @@
 #include <covariant/renderer/culling.h>
 
 #include <covariant/renderer/camera.h>
+#include <covariant/renderer/spread.h>
 
 #include <algorithm>
 #include <chrono>
@@ -36,12 +37,6 @@ void withSetup(CullSpace space, F&& f) {
   }
 }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n == 0 ? 0.0 : n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 using Clock = std::chrono::steady_clock;
 
 // Seconds per call of `pass`, repeated until minSeconds have gone by.
@@ -71,10 +66,8 @@ CullWorkload::CullWorkload(const Scene& scene) : scene_(scene), planes_(scene.pr
     if (prototype.kind != PrototypeKind::kTriangles) continue;
     const TriangleMesh& mesh = prototype.mesh;
     planes_[p].reserve(mesh.triangleCount());
-    for (const glm::uvec3& tri : mesh.triangles)
-      planes_[p].push_back(planeOfTriangle(glm::dvec3(mesh.positions[tri.x]),
-                                           glm::dvec3(mesh.positions[tri.y]),
-                                           glm::dvec3(mesh.positions[tri.z])));
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
+      planes_[p].push_back(planeOfTriangle(mesh, t));
   }
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const std::uint32_t prototype = scene.instances[i].prototype;
@@ -152,8 +145,9 @@ CullReport classifyBackFaces(const Scene& scene, const CullCamera& camera,
     result.space = kAllCullSpaces[k];
     result.backFacing = std::size_t(std::count(flags[k].begin(), flags[k].end(), std::uint8_t{1}));
     if (report.triangles > 0) {
-      result.nsPerTriangle = median(passSeconds[k]) * 1e9 / double(report.triangles);
-      result.setupNsPerInstance = median(setupSeconds[k]) * 1e9 / double(report.instances);
+      result.nsPerTriangle = summarize(passSeconds[k]).median * 1e9 / double(report.triangles);
+      result.setupNsPerInstance =
+          summarize(setupSeconds[k]).median * 1e9 / double(report.instances);
     }
     report.spaces.push_back(result);
   }

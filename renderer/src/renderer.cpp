@@ -8,7 +8,8 @@
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/nearest_name.h>
 
-#include <tbb/blocked_range.h>
+#include "tile_loop.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <algorithm>
@@ -329,7 +330,7 @@ Renderer::Traced& Renderer::traced(bool flattened) {
     t->scene = &scene_;
     t->transforms = &transforms_;
   }
-  tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena = arenaOf(settings_.threads);
   arena.execute([&] {
     t->embree = std::make_unique<EmbreeScene>(
         *device_, *t->scene, *t->transforms,
@@ -518,7 +519,6 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     return cancelled.load();
   };
 
-  tbb::task_arena arena(settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic);
   if (TileSchedule* schedule = settings_.tiles) {
     schedule->beginPass(TilePass{grid, images, tileFinished, records});
     struct EndPass {  // also when a worker throws: the schedule must let go of the images
@@ -526,6 +526,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       ~EndPass() { schedule->endPass(); }
     } endPass{schedule};
     // Each worker pulls tiles until the schedule has none left for this process.
+    tbb::task_arena arena = arenaOf(settings_.threads);
     arena.execute([&] {
       tbb::parallel_for(0, arena.max_concurrency(), [&](int) {
         for (int index = schedule->nextTile(); index >= 0 && !isCancelled();
@@ -537,14 +538,10 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       });
     });
   } else {
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1),
-                        [&](const tbb::blocked_range<int>& range) {
-                          for (int index = range.begin(); index != range.end(); ++index) {
-                            if (isCancelled() || !renderTile(index)) return;
-                            tileFinished();
-                          }
-                        });
+    forEachTile(grid, settings_.threads, [&](int index) {
+      if (isCancelled() || !renderTile(index)) return false;
+      tileFinished();
+      return true;
     });
   }
   if (isCancelled()) throw RenderCancelled();

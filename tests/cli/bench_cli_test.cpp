@@ -1,6 +1,8 @@
 // `covariant bench --quick` end to end: every documented section with its rows, plus the plot. No
 // figure is asserted (benchmarks measure; tests never time things), only that each was measured.
 
+#include <covariant/renderer/shading_registry.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -43,12 +45,15 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   EXPECT_EQ(methods, (std::vector<std::string>{"inverse-4x4", "inverse-3x3", "adjoint", "rigid"}));
   EXPECT_GT(j.at("hit_transform").at("ns_per_hit").get<double>(), 0.0);
 
-  std::vector<std::string> spaces;
+  std::vector<std::string> spaces, registered;
   for (const auto& row : j.at("shading")) {
     spaces.push_back(row.at("space"));
     EXPECT_GT(row.at("ns_per_sample").get<double>(), 0.0);
+    EXPECT_GE(row.at("spread").at("repetitions").get<int>(), 3);
   }
-  EXPECT_NE(std::find(spaces.begin(), spaces.end(), "world"), spaces.end());
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  for (const ShadingVariantInfo& info : registry.all()) registered.push_back(info.name);
+  EXPECT_EQ(spaces, registered) << "one row per registered variant, in registry order";
 
   std::vector<std::string> cullSpaces;
   for (const auto& row : j.at("culling")) {

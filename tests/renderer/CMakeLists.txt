@@ -15,7 +15,7 @@ covariant_add_test(renderer_test
   texture_test.cpp
   validation_test.cpp
   hit_records_test.cpp
-  shading_benchmark_test.cpp
+  surface_points_test.cpp
   render_settings_test.cpp
   shadow_terminator_test.cpp
   bench_harness_test.cpp

@@ -1,10 +1,8 @@
-// The shading timing harness returns what it promises; it never asserts on a time.
+// The surface points that the shading benchmark shades lie on the scene's instances.
 
-#include <covariant/renderer/shading_benchmark.h>
-#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/surface_points.h>
 
 #include <gtest/gtest.h>
-#include <cmath>
 
 #include "test_scenes.h"
 
@@ -20,7 +18,7 @@ Scene twoInstances() {
   return scene;
 }
 
-TEST(ShadingBenchmark, SurfacePointsLieOnTheInstances) {
+TEST(SurfacePoints, LieOnTheInstances) {
   const Scene scene = twoInstances();
   const auto transforms = makeInstanceTransforms(scene);
   const std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, 500, 7);
@@ -44,29 +42,6 @@ TEST(ShadingBenchmark, SurfacePointsLieOnTheInstances) {
   EXPECT_GT(seen[1], 150);
   // Seeded: the same seed gives the same points.
   EXPECT_EQ(sampleSurfacePoints(scene, transforms, 500, 7)[123].pWorld, points[123].pWorld);
-}
-
-TEST(ShadingBenchmark, TimesEveryVariantInOrder) {
-  const Scene scene = twoInstances();
-  const auto transforms = makeInstanceTransforms(scene);
-  const ShadingContext context =
-      makeShadingContext(scene, transforms, glm::vec3(0.f, 1.f, -6.f), glm::mat4(1.f));
-  const ShadingRegistry registry = ShadingRegistry::builtIn();
-  std::vector<const ShadingVariantInfo*> variants;
-  for (const char* name : {"world", "model", "model-euclidean", "clip"})
-    variants.push_back(registry.find(name));
-  const auto points = sampleSurfacePoints(scene, transforms, 200, 1);
-  const std::vector<ShadingTiming> rows = timeShading(context, points, variants, 3);
-  ASSERT_EQ(rows.size(), 4u);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i].name, variants[i]->name);
-    EXPECT_EQ(rows[i].repetitions, 3);
-    EXPECT_EQ(rows[i].samples, 200u);
-    EXPECT_TRUE(std::isfinite(rows[i].medianNsPerSample));
-    EXPECT_LE(rows[i].minNsPerSample, rows[i].medianNsPerSample);
-    EXPECT_LE(rows[i].medianNsPerSample, rows[i].maxNsPerSample);
-  }
-  EXPECT_THROW(timeShading(context, {}, variants, 3), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,20 +1,9 @@
-#include <covariant/renderer/shading_benchmark.h>
+#include <covariant/renderer/surface_points.h>
 
-#include <algorithm>
-#include <chrono>
 #include <random>
 #include <stdexcept>
 
 namespace covariant {
-
-namespace {
-
-class EveryLightVisible final : public LightVisibility {
- public:
-  bool visible(std::size_t) override { return true; }
-};
-
-}  // namespace
 
 std::vector<SurfacePoint> sampleSurfacePoints(const Scene& scene,
                                               const std::vector<InstanceTransforms>& transforms,
@@ -56,44 +45,6 @@ std::vector<SurfacePoint> sampleSurfacePoints(const Scene& scene,
     point.pWorld = m.worldFromObject * point.pObject + m.translation;
   }
   return points;
-}
-
-std::vector<ShadingTiming> timeShading(const ShadingContext& context,
-                                       const std::vector<SurfacePoint>& points,
-                                       const std::vector<const ShadingVariantInfo*>& variants,
-                                       int repetitions) {
-  if (points.empty() || repetitions < 1)
-    throw std::invalid_argument("timeShading: needs points and at least one repetition");
-  std::vector<std::unique_ptr<ShadingVariant>> shaders;
-  for (const ShadingVariantInfo* info : variants) shaders.push_back(info->create(context));
-  std::vector<std::vector<double>> nanoseconds(variants.size());
-  EveryLightVisible visibility;
-  volatile float sink = 0.f;  // keeps the shading from being optimised away
-  for (int r = 0; r < repetitions; ++r)
-    for (std::size_t v = 0; v < shaders.size(); ++v) {
-      glm::vec3 sum(0.f);
-      const auto start = std::chrono::steady_clock::now();
-      for (const SurfacePoint& point : points) sum += shaders[v]->shade(point, visibility);
-      const auto stop = std::chrono::steady_clock::now();
-      sink = sink + sum.r + sum.g + sum.b;
-      nanoseconds[v].push_back(std::chrono::duration<double, std::nano>(stop - start).count() /
-                               double(points.size()));
-    }
-  std::vector<ShadingTiming> rows;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    std::vector<double>& t = nanoseconds[v];
-    std::sort(t.begin(), t.end());
-    ShadingTiming row;
-    row.name = variants[v]->name;
-    const std::size_t n = t.size();
-    row.medianNsPerSample = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
-    row.minNsPerSample = t.front();
-    row.maxNsPerSample = t.back();
-    row.repetitions = repetitions;
-    row.samples = points.size();
-    rows.push_back(std::move(row));
-  }
-  return rows;
 }
 
 }  // namespace covariant
