@@ -14,6 +14,7 @@
 #include <map>
 #include <utility>
 
+#include "default_material.h"
 #include "gltf_accessor.h"
 #include "gltf_file.h"
 #include "gltf_material.h"
@@ -496,12 +497,7 @@ class Importer {
     std::uint32_t& slot =
         index < 0 ? defaultMaterial_ : materialIndex_[static_cast<std::size_t>(index)];
     if (slot != kNone) return slot;
-    Material material;  // grey diffuse
-    if (index < 0) {
-      material.name = "default";
-    } else {
-      material = materials_.read(index, result_.warnings);
-    }
+    Material material = index < 0 ? defaultMaterial() : materials_.read(index, result_.warnings);
     slot = static_cast<std::uint32_t>(result_.materials.size());
     result_.materials.push_back(std::move(material));
     return slot;

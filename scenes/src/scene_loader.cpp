@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "default_material.h"
 #include "group_walker.h"
 #include "json_document.h"
 #include "json_node.h"
@@ -338,7 +339,7 @@ class Loader {
         material->fail(unknownName("material", material->string(), materialNames()));
       instance.material = it->second;
     } else {
-      instance.material = gltf ? kFileMaterials : defaultMaterial();
+      instance.material = gltf ? kFileMaterials : defaultMaterialIndex();
     }
     instance.worldFromObject = worldFromGroup * parseOwnTransform(node, limits_);
     if (nested) checkComposedTransform(instance.worldFromObject, limits_, node);
@@ -432,13 +433,13 @@ class Loader {
     return names;
   }
 
-  // A grey diffuse material named "default", added only when an instance needs it.
-  std::uint32_t defaultMaterial() {
-    const auto it = materialIndex_.find("default");
+  // The default material (default_material.h), added only when an instance needs it; a
+  // material the file names "default" serves instead.
+  std::uint32_t defaultMaterialIndex() {
+    const Material material = defaultMaterial();
+    const auto it = materialIndex_.find(material.name);
     if (it != materialIndex_.end()) return it->second;
     const auto index = static_cast<std::uint32_t>(scene_.materials.size());
-    Material material;
-    material.name = "default";
     scene_.materials.push_back(material);
     materialIndex_.emplace(material.name, index);
     return index;
