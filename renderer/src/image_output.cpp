@@ -66,7 +66,7 @@ bool isDisplayFormat(const std::string& path) {
 }
 
 void checkOutputPath(const std::string& path, bool needsExtraChannels) {
-  if (path.empty()) throw InputError("-o", "output path is empty");
+  if (path.empty()) throw InputError("", "image output path is empty");
   if (fileExtension(path).empty())
     throw InputError(path,
                      "output has no extension, so its format is unknown (use .png, .exr ...)");
