@@ -14,6 +14,8 @@ covariant_add_library(covariant_renderer renderer
   src/spread.cpp
   src/surface_points.cpp
   src/renderer.cpp
+  src/surface_hit.cpp
+  src/tile_tracer.cpp
   src/image_output.cpp
   src/tone_mapping.cpp
   src/aov_pictures.cpp

@@ -1,0 +1,81 @@
+#pragma once
+
+// The lights' visibility from a surface point, as the shading variants ask for it.
+
+#include <covariant/renderer/embree_scene.h>
+#include <covariant/renderer/shading_variant.h>
+#include <covariant/renderer/shadow_start.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace covariant {
+
+// Shadow rays from one surface point, traced on first use and remembered for the other variants.
+class ShadowRays final : public LightVisibility {
+ public:
+  ShadowRays(const EmbreeScene& scene, const ShadingContext& context,
+             std::vector<signed char>& cache, std::uint64_t& counter, bool smoothStart)
+      : scene_(scene),
+        context_(context),
+        cache_(cache),
+        counter_(counter),
+        smoothStart_(smoothStart) {}
+
+  void reset(const SurfacePoint& point, const glm::vec2& uv, const glm::vec3& ngWorld,
+             float facing) {
+    point_ = &point;
+    uv_ = uv;
+    facing_ = facing;
+    ng_ = ngWorld;
+    const glm::vec3 a = glm::abs(point.pWorld);
+    epsilon_ = 1e-4f * std::max(1.f, std::max(a.x, std::max(a.y, a.z)));
+    started_ = false;
+    std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
+  }
+
+  bool visible(std::size_t k) override {
+    if (cache_[k] >= 0) return cache_[k] != 0;
+    const PreparedLight& light = context_.lights[k];
+    bool result = true;
+    if (light.shadows && light.type != LightType::kAmbient) {
+      if (!started_) {  // only points that a light's shadow test reaches pay for the smooth start
+        start_ = smoothStart_ ? smoothShadowStart(*context_.scene, *context_.transforms, *point_,
+                                                  uv_, facing_)
+                              : point_->pWorld;
+        started_ = true;
+      }
+      Ray ray;
+      ray.direction = light.toLight;
+      if (light.type == LightType::kPoint) {
+        const glm::vec3 d = light.position - start_;
+        const float distance = glm::length(d);
+        ray.direction = d / distance;
+        ray.tfar = distance * (1.f - 1e-4f);
+      }
+      // Step off the surface on the light's side so the ray cannot hit its own triangle.
+      const float side = glm::dot(ng_, ray.direction) >= 0.f ? 1.f : -1.f;
+      ray.origin = start_ + ng_ * (side * epsilon_);
+      ++counter_;
+      result = !scene_.occluded(ray);
+    }
+    cache_[k] = result ? 1 : 0;
+    return result;
+  }
+
+ private:
+  const EmbreeScene& scene_;
+  const ShadingContext& context_;
+  std::vector<signed char>& cache_;
+  std::uint64_t& counter_;
+  const bool smoothStart_;
+  const SurfacePoint* point_ = nullptr;
+  glm::vec2 uv_{0.f};
+  float facing_ = 1.f;
+  glm::vec3 ng_{0.f}, start_{0.f};
+  bool started_ = false;
+  float epsilon_ = 1e-4f;
+};
+
+}  // namespace covariant

@@ -1,0 +1,32 @@
+#pragma once
+
+// What the renderer makes of a primary hit before shading: the surface point every variant gets,
+// two-sided facing, and the AOV channels of a pixel.
+
+#include <covariant/renderer/embree_scene.h>
+#include <covariant/renderer/image.h>
+#include <covariant/renderer/instance_transforms.h>
+#include <covariant/renderer/shading_variant.h>
+#include <covariant/scenes/scene.h>
+
+#include <vector>
+
+namespace covariant {
+
+// The surface point of `hit`: world and object-space position, normals (smooth where the mesh
+// has vertex normals), and the albedo and emission its textures and vertex colour give.
+SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+                          const Ray& ray, const Hit& hit);
+
+// Two-sided shading: a hit on the back of a surface is shaded as the front of a surface facing
+// the other way. Decided once here, from the world geometric normal, and passed to every variant
+// as object-space normals of the opposite sign, which every normal map (linear) keeps opposite.
+// Returns -1 where it turned the normals round, else 1.
+float faceTheViewer(SurfacePoint& point, const glm::vec3& ngWorld, const glm::vec3& direction);
+
+// The AOV channels of one pixel, from its centre ray, into every image after R, G, B, A.
+void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+               const Ray& ray, const Hit& hit, unsigned aovs, std::vector<Image*>& images, int i,
+               int j);
+
+}  // namespace covariant

@@ -1,0 +1,117 @@
+#include "tile_tracer.h"
+
+#include <covariant/geometry/shading_math.h>
+
+#include "surface_hit.h"
+
+#include <algorithm>
+
+namespace covariant {
+
+TileTracer::TileTracer(const TraceJob& job)
+    : job_(job),
+      cache_(job.context.lights.size()),
+      shadows_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart),
+      sum_(job.shaders.size() * kPacket),
+      litWords_(litWordsFor(job.context.lights.size())),
+      sampleHits_(job.records ? std::size_t(kPacket) * job.settings.spp : 0),
+      sampleLit_(sampleHits_.size() * litWords_) {}
+
+bool TileTracer::render(const TileGrid::Rect& rect) {
+  for (int j = rect.y0; j < rect.y1; ++j) {
+    const std::atomic<bool>* cancel = job_.settings.cancel;
+    if (cancel && cancel->load()) return false;  // a tile of many samples takes long
+    for (int i0 = rect.x0; i0 < rect.x1; i0 += kPacket)
+      renderRun(i0, j, std::min(kPacket, rect.x1 - i0));
+  }
+  return true;
+}
+
+void TileTracer::renderRun(int i0, int j, int n) {
+  std::fill(sum_.begin(), sum_.end(), glm::vec3(0.f));
+  std::fill_n(covered_, n, 0);
+  for (int s = 0; s < job_.settings.spp; ++s) shadeSample(i0, j, n, s);
+  if (job_.settings.aovs) traceCentres(i0, j, n);
+  writePixels(i0, j, n);
+}
+
+void TileTracer::traceRays(const Ray* rays, Hit* hits, int n) {
+  if (job_.settings.packets) {
+    job_.embree.intersectPacket(rays, hits, n, job_.filter);
+  } else {
+    for (int k = 0; k < n; ++k)
+      hits[k] = job_.filter ? job_.embree.intersect(rays[k], *job_.filter)
+                            : job_.embree.intersect(rays[k]);
+  }
+  primary_ += static_cast<std::uint64_t>(n);
+}
+
+void TileTracer::shadeSample(int i0, int j, int n, int s) {
+  const int spp = job_.settings.spp;
+  for (int k = 0; k < n; ++k) {
+    const glm::dvec2 offset =
+        sampleOffset(job_.settings.seed, i0 + k, j, job_.camera.width(), s, spp);
+    rays_[k] = job_.camera.generateRay(i0 + k, j, offset.x, offset.y);
+  }
+  traceRays(rays_, hits_, n);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t sample = std::size_t(k) * spp + s;
+    if (job_.records) {  // a miss: no hit, no lights
+      sampleHits_[sample] = SampleHit{};
+      std::fill_n(sampleLit_.data() + sample * litWords_, litWords_, 0);
+    }
+    if (hits_[k].valid()) {
+      shadeHit(k, sample);
+    } else {
+      for (std::size_t v = 0; v < job_.shaders.size(); ++v)
+        sum_[v * kPacket + k] += job_.background;
+    }
+  }
+}
+
+void TileTracer::shadeHit(int k, std::size_t sample) {
+  ++covered_[k];
+  const Hit& hit = hits_[k];
+  SurfacePoint point = surfacePoint(job_.scene, job_.transforms, rays_[k], hit);
+  const glm::vec3 ngWorld = normalWorldFromObject(job_.transforms[hit.instance], point.ngObject);
+  const float facing =
+      job_.settings.twoSided ? faceTheViewer(point, ngWorld, rays_[k].direction) : 1.f;
+  shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing);
+  for (std::size_t v = 0; v < job_.shaders.size(); ++v)
+    sum_[v * kPacket + k] += job_.shaders[v]->shade(point, shadows_);
+  if (job_.records)
+    sampleHits_[sample] =
+        recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
+}
+
+void TileTracer::traceCentres(int i0, int j, int n) {
+  if (job_.settings.spp == 1) {  // sample 0 went through the pixel centre already
+    std::copy_n(rays_, n, centreRays_);
+    std::copy_n(hits_, n, centreHits_);
+    return;
+  }
+  for (int k = 0; k < n; ++k) centreRays_[k] = job_.camera.generateRay(i0 + k, j, 0.5, 0.5);
+  traceRays(centreRays_, centreHits_, n);
+}
+
+void TileTracer::writePixels(int i0, int j, int n) {
+  const int spp = job_.settings.spp;
+  for (int k = 0; k < n; ++k) {
+    for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
+      float* out = job_.images[v]->at(i0 + k, j);
+      const glm::vec3 color = sum_[v * kPacket + k] / float(spp);
+      out[0] = color.r;
+      out[1] = color.g;
+      out[2] = color.b;
+      out[3] = float(covered_[k]) / float(spp);
+    }
+    if (job_.settings.aovs)
+      writeAovs(job_.scene, job_.transforms, centreRays_[k], centreHits_[k], job_.settings.aovs,
+                job_.images, i0 + k, j);
+    if (job_.records)
+      job_.records->setPixel(i0 + k, j, sampleHits_.data() + std::size_t(k) * spp,
+                             sampleLit_.data() + std::size_t(k) * spp * litWords_);
+  }
+}
+
+}  // namespace covariant

@@ -1,0 +1,67 @@
+#pragma once
+
+// One tile of a render: primary rays in runs of neighbouring pixels (one Embree packet each, or
+// one ray at a time), every sample shaded by every variant, then the pixels, AOVs and hit records
+// written. What all tiles of a trace share is a TraceJob; a TileTracer holds one tile's scratch.
+
+#include <covariant/renderer/camera.h>
+#include <covariant/renderer/embree_scene.h>
+#include <covariant/renderer/hit_records.h>
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/shading_variant.h>
+
+#include "shadow_rays.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace covariant {
+
+struct TraceJob {
+  const Scene& scene;  // the traced one (instanced or flattened)
+  const std::vector<InstanceTransforms>& transforms;
+  const EmbreeScene& embree;
+  const PinholeCamera& camera;
+  const ShadingContext& context;
+  const std::vector<std::unique_ptr<ShadingVariant>>& shaders;
+  const RenderSettings& settings;  // spp, seed, aovs, packets, twoSided, cancel
+  const HitFilter* filter;         // null: none
+  glm::vec3 background;
+  std::vector<Image*>& images;  // one per shader
+  HitRecords* records;          // null: not recorded
+};
+
+class TileTracer {
+ public:
+  explicit TileTracer(const TraceJob& job);
+
+  // Renders the pixels of `rect`; false when cancelled part-way (the tile is incomplete).
+  bool render(const TileGrid::Rect& rect);
+  std::uint64_t primaryRays() const { return primary_; }
+  std::uint64_t shadowRays() const { return shadow_; }
+
+ private:
+  static constexpr int kPacket = EmbreeScene::kPacketSize;
+  void renderRun(int i0, int j, int n);  // n <= kPacket neighbouring pixels of row j
+  void traceRays(const Ray* rays, Hit* hits, int n);
+  void shadeSample(int i0, int j, int n, int s);
+  void shadeHit(int k, std::size_t sample);
+  void traceCentres(int i0, int j, int n);
+  void writePixels(int i0, int j, int n);
+
+  const TraceJob& job_;
+  std::uint64_t primary_ = 0, shadow_ = 0;
+  std::vector<signed char> cache_;
+  ShadowRays shadows_;
+  std::vector<glm::vec3> sum_;  // per variant, per pixel of the run
+  int covered_[kPacket] = {};
+  // The run's hit records, every sample of each pixel, kept until its pixels are written.
+  std::size_t litWords_;
+  std::vector<SampleHit> sampleHits_;
+  std::vector<std::uint64_t> sampleLit_;
+  Ray rays_[kPacket], centreRays_[kPacket];
+  Hit hits_[kPacket], centreHits_[kPacket];
+};
+
+}  // namespace covariant
