@@ -108,24 +108,23 @@ std::string outputPath(const RenderOptions& options) {
   return options.output;
 }
 
-int runRender(const RenderOptions& options) {
-  const ShadingRegistry registry = ShadingRegistry::builtIn();
-  const ShadingVariantInfo* variant = registry.find(options.shading);
-  if (!variant)
-    throw InputError("--shading", "unknown variant '" + options.shading + "' " +
-                                      nameHint(options.shading, variantNames(registry)));
-  checkSamplesPerPixel(options.spp);
-  checkThreadCount(options.threads);
-  DisplayMapping mapping = displayMapping(options);
+namespace {
 
+const ShadingVariantInfo& variantOf(const ShadingRegistry& registry, const std::string& name) {
+  const ShadingVariantInfo* variant = registry.find(name);
+  if (!variant)
+    throw InputError("--shading",
+                     "unknown variant '" + name + "' " + nameHint(name, variantNames(registry)));
+  return *variant;
+}
+
+// The renderer's settings from the options, each checked under its flag's name.
+RenderSettings renderSettingsOf(const RenderOptions& options) {
   RenderSettings settings;
   settings.spp = options.spp;
   settings.threads = options.threads;
   settings.seed = options.seed;
   settings.twoSided = !options.oneSided;
-  Cluster& cluster = Cluster::current();
-  installInterruptHandler(cluster.distributed());
-  settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   settings.aovs = parseOptionValue("--aov", [&] { return parseAovList(options.aov); });
   if (!options.cull.empty()) {
     const auto space = parseCullSpace(options.cull);
@@ -136,21 +135,47 @@ int runRender(const RenderOptions& options) {
   }
   if (!options.resolution.empty())
     parseResolution(options.resolution, settings.width, settings.height);
+  return settings;
+}
+
+// Every output, checked before the work starts so that a bad path costs nothing.
+void checkRenderOutputs(const RenderOptions& options, const std::string& output, unsigned aovs) {
+  checkOutputPath(output, aovs != 0 && !isDisplayFormat(output));
+  if (isDisplayFormat(output))
+    for (const std::string& aov : aovNames(aovs)) checkOutputPath(aovPicturePath(output, aov));
+  checkReportTarget(options.stats);
+}
+
+void writeRenderOutputs(const RenderOptions& options, DisplayMapping mapping, const Scene& scene,
+                        const Image& image, const std::string& output, unsigned aovs) {
+  // A background colour is meant to be seen: an 8-bit picture of it is opaque.
+  mapping.keepAlpha = !(scene.background && isDisplayFormat(output));
+  if (isDisplayFormat(output) && aovs) {
+    writeImage(colourOnly(image), output, mapping);
+    writeAovPictures(image, output, options.quiet);
+  } else {
+    writeImage(image, output, mapping);
+  }
+}
+
+}  // namespace
+
+int runRender(const RenderOptions& options) {
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  const ShadingVariantInfo& variant = variantOf(registry, options.shading);
+  checkSamplesPerPixel(options.spp);
+  checkThreadCount(options.threads);
+  const DisplayMapping mapping = displayMapping(options);
+  RenderSettings settings = renderSettingsOf(options);
+  Cluster& cluster = Cluster::current();
+  installInterruptHandler(cluster.distributed());
+  settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
 
   const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
                                         {options.gltfScene, &std::cerr});
   const std::string output = outputPath(options);
-  // Every output is checked before the work starts, so that a bad path costs nothing. Only
-  // rank 0 of a distributed run writes.
-  cluster.agree(
-      [&] {
-        checkOutputPath(output, settings.aovs != 0 && !isDisplayFormat(output));
-        if (isDisplayFormat(output))
-          for (const std::string& aov : aovNames(settings.aovs))
-            checkOutputPath(aovPicturePath(output, aov));
-        checkReportTarget(options.stats);
-      },
-      true);
+  // Only rank 0 of a distributed run writes.
+  cluster.agree([&] { checkRenderOutputs(options, output, settings.aovs); }, true);
 
   ProgressBar progress("rendering", !options.quiet && cluster.root());
   if (progress.enabled()) settings.progress = [&progress](double f) { progress.update(f); };
@@ -160,20 +185,13 @@ int runRender(const RenderOptions& options) {
   RenderStats stats;
   exchange.run([&] {
     Renderer renderer(scene, settings);
-    image = renderer.render(*variant);
+    image = renderer.render(variant);
     stats = renderer.stats();
   });
   progress.finish();
   stats = exchange.combine(std::move(stats));
   if (!cluster.root()) return 0;
-  // A background colour is meant to be seen: an 8-bit picture of it is opaque.
-  mapping.keepAlpha = !(scene.background && isDisplayFormat(output));
-  if (isDisplayFormat(output) && settings.aovs) {
-    writeImage(colourOnly(image), output, mapping);
-    writeAovPictures(image, output, options.quiet);
-  } else {
-    writeImage(image, output, mapping);
-  }
+  writeRenderOutputs(options, mapping, scene, image, output, settings.aovs);
   if (!options.stats.empty()) writeReport(options.stats, renderStatsJson(stats));
   if (!options.quiet)
     std::fprintf(textStream(options.stats),
