@@ -194,17 +194,65 @@ std::string trimmed(std::string text) {
   return text;
 }
 
+// The model's folder, resolved: every file the model names must lie inside it.
+fs::path modelFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  const std::optional<std::string> canonical =
+      fileSource().canonical(parent.empty() ? std::string(".") : parent.string());
+  if (!canonical) throw InputError(path, "cannot resolve the model's folder");
+  return *canonical;
+}
+
+// tinygltf's parse of the checked document, reading files inside `folder` only.
+tinygltf::Model parseWithTinygltf(std::string json, std::string bin, bool binary,
+                                  const std::string& path, const fs::path& folder,
+                                  const GltfLimits& limits) {
+  FsContext fsContext{folder, limits.maxFileBytes};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(
+      tinygltf::FsCallbacks{&fileExists, &expandNothing, &readWholeFile, &refuseWrite, &fsContext});
+  loader.SetImageLoader(&keepEncodedImage, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  if (binary) {
+    const std::string glb = buildGlb(std::move(json), std::move(bin), path);
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                     reinterpret_cast<const unsigned char*>(glb.data()),
+                                     static_cast<unsigned int>(glb.size()), folder.string());
+  } else {
+    if (json.size() > std::numeric_limits<unsigned int>::max())
+      throw InputError(path, "the JSON document is too large");
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
+                                    static_cast<unsigned int>(json.size()), folder.string());
+  }
+  if (!ok) throw InputError(path, "tinygltf: " + trimmed(err));
+  return model;
+}
+
+// The decoded sizes, after the fact, against the lengths checked before.
+void checkDecodedBuffers(const tinygltf::Model& model, const std::vector<std::uint64_t>& lengths,
+                         const std::string& path, const GltfLimits& limits) {
+  if (model.buffers.size() != lengths.size())
+    throw InputError(path + ": /buffers", "tinygltf read " + std::to_string(model.buffers.size()) +
+                                              " buffers, the file declares " +
+                                              std::to_string(lengths.size()));
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    const std::size_t size = model.buffers[i].data.size();
+    if (size != lengths[i] || size > limits.maxBufferBytes)
+      throw InputError(path + ": /buffers/" + std::to_string(i),
+                       "decoded to " + std::to_string(size) + " bytes, byteLength is " +
+                           std::to_string(lengths[i]));
+  }
+}
+
 }  // namespace
 
 tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
                               std::uint64_t memoryBudget, std::vector<std::string>& notes) {
   std::string bytes, error;
   if (!readCapped(path, limits.maxFileBytes, bytes, error)) throw InputError(path, error);
-  const fs::path parent = fs::path(path).parent_path();
-  const std::optional<std::string> canonical =
-      fileSource().canonical(parent.empty() ? std::string(".") : parent.string());
-  if (!canonical) throw InputError(path, "cannot resolve the model's folder");
-  const fs::path folder = *canonical;
+  const fs::path folder = modelFolder(path);
 
   const bool binary = fileExtension(path) == ".glb" || bytes.compare(0, 4, "glTF") == 0;
   GlbChunks chunks;
@@ -224,44 +272,12 @@ tinygltf::Model readGltfModel(const std::string& path, const GltfLimits& limits,
   if (const auto it = document.find("buffers"); it != document.end())
     for (const auto& buffer : *it)
       byteLengths.push_back(buffer.at("byteLength").get<std::uint64_t>());
-
   std::string json = document.dump();
-  document =
-      nlohmann::json();  // the data URIs are large; do not hold two copies longer than needed
+  document = nlohmann::json();  // the data URIs are large; do not hold two copies longer
 
-  FsContext fsContext{folder, limits.maxFileBytes};
-  tinygltf::TinyGLTF loader;
-  loader.SetFsCallbacks(
-      tinygltf::FsCallbacks{&fileExists, &expandNothing, &readWholeFile, &refuseWrite, &fsContext});
-  loader.SetImageLoader(&keepEncodedImage, nullptr);
-  tinygltf::Model model;
-  std::string err, warn;
-  bool ok = false;
-  if (binary) {
-    const std::string glb = buildGlb(std::move(json), std::move(chunks.bin), path);
-    ok = loader.LoadBinaryFromMemory(&model, &err, &warn,
-                                     reinterpret_cast<const unsigned char*>(glb.data()),
-                                     static_cast<unsigned int>(glb.size()), folder.string());
-  } else {
-    if (json.size() > std::numeric_limits<unsigned int>::max())
-      throw InputError(path, "the JSON document is too large");
-    ok = loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
-                                    static_cast<unsigned int>(json.size()), folder.string());
-  }
-  if (!ok) throw InputError(path, "tinygltf: " + trimmed(err));
-
-  // The decoded sizes, after the fact, against the lengths checked before.
-  if (model.buffers.size() != byteLengths.size())
-    throw InputError(path + ": /buffers", "tinygltf read " + std::to_string(model.buffers.size()) +
-                                              " buffers, the file declares " +
-                                              std::to_string(byteLengths.size()));
-  for (std::size_t i = 0; i < byteLengths.size(); ++i) {
-    const std::size_t size = model.buffers[i].data.size();
-    if (size != byteLengths[i] || size > limits.maxBufferBytes)
-      throw InputError(path + ": /buffers/" + std::to_string(i),
-                       "decoded to " + std::to_string(size) + " bytes, byteLength is " +
-                           std::to_string(byteLengths[i]));
-  }
+  tinygltf::Model model =
+      parseWithTinygltf(std::move(json), std::move(chunks.bin), binary, path, folder, limits);
+  checkDecodedBuffers(model, byteLengths, path, limits);
   return model;
 }
 
