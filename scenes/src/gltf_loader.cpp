@@ -88,9 +88,18 @@ class Importer {
 
   // Parents from the children lists; fails on a node with two parents or on a cycle, so that the
   // nodes form a forest. Returns the roots of the scene to render.
+  static constexpr std::size_t kNoParent = std::numeric_limits<std::size_t>::max();
+
+  // The roots of the chosen scene, once the nodes are known to form a forest.
   std::vector<std::size_t> checkHierarchy() {
+    const std::vector<std::size_t> parent = parentsOfNodes();
+    checkAcyclic(parent);
+    return sceneRoots(parent);
+  }
+
+  // Each node's parent (kNoParent for none); a node with two parents is refused.
+  std::vector<std::size_t> parentsOfNodes() {
     const std::size_t n = model_.nodes.size();
-    constexpr std::size_t kNoParent = std::numeric_limits<std::size_t>::max();
     std::vector<std::size_t> parent(n, kNoParent);
     for (std::size_t p = 0; p < n; ++p)
       for (const int child : model_.nodes[p].children) {
@@ -102,10 +111,14 @@ class Importer {
                                    nodePointer(p) + " (the node hierarchy must be a tree)");
         parent[c] = p;
       }
-    // Walk up from every node; meeting a node of the current walk again closes a cycle.
-    std::vector<unsigned char> state(n, 0);  // 0 unseen, 1 on the current walk, 2 done
+    return parent;
+  }
+
+  // Walks up from every node; meeting a node of the current walk again closes a cycle.
+  void checkAcyclic(const std::vector<std::size_t>& parent) {
+    std::vector<unsigned char> state(parent.size(), 0);  // 0 unseen, 1 on this walk, 2 done
     std::vector<std::size_t> walk;
-    for (std::size_t start = 0; start < n; ++start) {
+    for (std::size_t start = 0; start < parent.size(); ++start) {
       walk.clear();
       std::size_t x = start;
       while (x != kNoParent && state[x] == 0) {
@@ -124,7 +137,9 @@ class Importer {
       }
       for (std::size_t y : walk) state[y] = 2;
     }
+  }
 
+  std::vector<std::size_t> sceneRoots(const std::vector<std::size_t>& parent) {
     std::vector<std::size_t> roots;
     const int sceneIndex =
         sceneIndex_ >= 0
@@ -132,12 +147,12 @@ class Importer {
             : (model_.defaultScene >= 0 ? model_.defaultScene : (model_.scenes.empty() ? -1 : 0));
     if (sceneIndex < 0) {
       // No scenes: every node that has no parent.
-      for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t i = 0; i < parent.size(); ++i)
         if (parent[i] == kNoParent) roots.push_back(i);
       return roots;
     }
     scenePointer_ = "/scenes/" + std::to_string(sceneIndex);
-    std::vector<bool> isRoot(n, false);
+    std::vector<bool> isRoot(parent.size(), false);
     for (const int node : model_.scenes[static_cast<std::size_t>(sceneIndex)].nodes) {
       const auto r = static_cast<std::size_t>(node);
       if (parent[r] != kNoParent)
