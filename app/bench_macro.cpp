@@ -139,69 +139,107 @@ nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& opti
           {"spread", toJson(speedup)}};
 }
 
+namespace {
+
+// What one baked copy of the grid's mesh costs: its triangles in Embree plus the mesh arrays.
+std::int64_t bakedMeshBytes(EmbreeDevice& device, GridTransform kind, int resolution) {
+  const Scene baked = flattenScene(makeInstanceGrid(1, kind, 1, 24, resolution, resolution));
+  std::int64_t bytes = 0;
+  {
+    EmbreeScene one(device, baked, EmbreeScene::Mode::kFlattened);
+    bytes = one.embreeBytes();
+  }
+  const TriangleMesh& mesh = baked.prototypes[0].mesh;
+  return bytes + static_cast<std::int64_t>(mesh.positions.size() * 12 + mesh.normals.size() * 12 +
+                                           mesh.triangles.size() * 12);
+}
+
+// One row of the scaling table: `count` instances of `kind` at the grid's fixed view.
+nlohmann::ordered_json scalingRow(EmbreeDevice& device, GridTransform kind, std::size_t count,
+                                  int resolution, const BenchOptions& options) {
+  const Scene scene = makeInstanceGrid(count, kind, 1, 24, resolution, resolution);
+  const std::int64_t bakedBytes = bakedMeshBytes(device, kind, resolution);
+  // Builds of millions take seconds each: fewer repetitions, no warm-up.
+  const int buildReps = count >= 10000000 ? 1 : count >= 1000000 ? 3 : 5;
+  std::unique_ptr<EmbreeScene> built;
+  std::int64_t embreeBytes = 0;
+  const Spread build = measureRepeated(count >= 1000000 ? 0 : 1, buildReps, [&] {
+    built.reset();
+    built = std::make_unique<EmbreeScene>(device, scene);
+    embreeBytes = built->embreeBytes();
+    return built->buildSeconds();
+  });
+  const PinholeCamera camera(scene.camera, resolution, resolution);
+  std::vector<float> depth;
+  const double rays = double(resolution) * resolution;
+  const Spread rate = measureRepeated(1, options.quick ? 3 : 5, [&] {
+    return rays / traceBarePrimaryRays(*built, camera, options.threads, 16, depth) / 1e6;
+  });
+  const double bytesPerInstance =
+      double(embreeBytes + static_cast<std::int64_t>(instanceBytes(scene))) / double(count);
+  const double flattenedBytes = double(bakedBytes) * double(count);
+  if (options.print)
+    std::fprintf(options.out, "  %-12s %9zu %10.4f %10.3f %8.3f %8.3f %12.1f %16.1f\n",
+                 std::string(toString(kind)).c_str(), count, build.median, rate.median, rate.min,
+                 rate.max, bytesPerInstance, flattenedBytes / 1e6);
+  return {{"transform_class", toString(kind)},
+          {"instances", count},
+          {"build_seconds", build.median},
+          {"mrays_per_second", rate.median},
+          {"bytes_per_instance", bytesPerInstance},
+          {"embree_bytes_per_instance", double(embreeBytes) / double(count)},
+          {"flattened_bytes", flattenedBytes},
+          {"flattened_bytes_computed", true},
+          {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json benchScalingRatios(const nlohmann::ordered_json& rows,
+                                          const BenchOptions& options) {
+  const std::size_t high = options.quick ? 10000 : 1000000, low = high / 100;
+  nlohmann::ordered_json ratios = nlohmann::ordered_json::array();
+  if (options.print) std::fprintf(options.out, "  Mrays/s at %zu instances over %zu:", high, low);
+  for (GridTransform kind : kGridTransforms) {
+    Spread at[2];
+    for (const auto& row : rows)
+      if (row["transform_class"] == toString(kind))
+        for (int i = 0; i < 2; ++i)
+          if (row["instances"] == (i ? high : low)) {
+            const auto& spread = row["spread"]["mrays_per_second"];
+            at[i] = {spread["median"], spread["min"], spread["max"], spread["repetitions"]};
+          }
+    // The range pairs the extremes: slowest high over fastest low, and the other way round.
+    const double ratio = at[1].median / at[0].median;
+    ratios.push_back({{"transform_class", toString(kind)},
+                      {"low_instances", low},
+                      {"high_instances", high},
+                      {"mrays_ratio", ratio},
+                      {"range", {at[1].min / at[0].max, at[1].max / at[0].min}}});
+    if (options.print)
+      std::fprintf(options.out, " %s %.2f", std::string(toString(kind)).c_str(), ratio);
+  }
+  if (options.print) std::fprintf(options.out, "\n");
+  return ratios;
+}
+
 nlohmann::ordered_json benchScaling(const BenchOptions& options) {
-  const std::vector<std::size_t> counts = options.quick
-                                              ? std::vector<std::size_t>{1, 100, 10000}
-                                              : std::vector<std::size_t>{1, 100, 10000, 1000000};
-  const int resolution = options.quick ? 128 : 256;
+  const std::vector<std::size_t> counts =
+      options.quick ? std::vector<std::size_t>{1, 100, 10000}
+                    : std::vector<std::size_t>{1, 100, 10000, 1000000, 10000000};
+  const int resolution = options.quick ? 128 : 512;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   if (options.print)
-    std::fprintf(
-        options.out,
-        "\nscaling (sphere of 528 triangles per instance; build s and Mrays/s are medians)\n"
-        "  %-12s %9s %10s %10s %12s %16s\n",
-        "class", "instances", "build s", "Mrays/s", "B/instance", "flattened MB");
+    std::fprintf(options.out,
+                 "\nscaling (sphere of 528 triangles per instance, the grid at the same view at "
+                 "every count, %dx%d; build s and Mrays/s are medians, [min, max] of Mrays/s)\n"
+                 "  %-12s %9s %10s %10s %8s %8s %12s %16s\n",
+                 resolution, resolution, "class", "instances", "build s", "Mrays/s", "min", "max",
+                 "B/instance", "flattened MB");
   EmbreeDevice device(options.threads);
-  for (GridTransform kind : kGridTransforms) {
-    for (std::size_t count : counts) {
-      const Scene scene = makeInstanceGrid(count, kind, 1, 24, resolution, resolution);
-      // What one baked copy of the mesh costs: its triangles in Embree plus the mesh arrays.
-      Scene single = makeInstanceGrid(1, kind, 1, 24, resolution, resolution);
-      const Scene baked = flattenScene(single);
-      std::int64_t bakedBytes = 0;
-      {
-        EmbreeScene one(device, baked, EmbreeScene::Mode::kFlattened);
-        bakedBytes = one.embreeBytes();
-      }
-      const TriangleMesh& mesh = baked.prototypes[0].mesh;
-      bakedBytes += static_cast<std::int64_t>(
-          mesh.positions.size() * 12 + mesh.normals.size() * 12 + mesh.triangles.size() * 12);
-
-      const int buildReps = count >= 1000000 ? 3 : 5;
-      std::unique_ptr<EmbreeScene> built;
-      std::int64_t embreeBytes = 0;
-      const Spread build = measureRepeated(count >= 1000000 ? 0 : 1, buildReps, [&] {
-        built.reset();
-        built = std::make_unique<EmbreeScene>(device, scene);
-        embreeBytes = built->embreeBytes();
-        return built->buildSeconds();
-      });
-      const PinholeCamera camera(scene.camera, resolution, resolution);
-      std::vector<float> depth;
-      const double rays = double(resolution) * resolution;
-      const Spread rate = measureRepeated(1, options.quick ? 3 : 5, [&] {
-        return rays / traceBarePrimaryRays(*built, camera, options.threads, 16, depth) / 1e6;
-      });
-      built.reset();
-      const double bytesPerInstance =
-          double(embreeBytes + static_cast<std::int64_t>(instanceBytes(scene))) / double(count);
-      const double flattenedBytes = double(bakedBytes) * double(count);
-      rows.push_back(
-          {{"transform_class", toString(kind)},
-           {"instances", count},
-           {"build_seconds", build.median},
-           {"mrays_per_second", rate.median},
-           {"bytes_per_instance", bytesPerInstance},
-           {"embree_bytes_per_instance", double(embreeBytes) / double(count)},
-           {"flattened_bytes", flattenedBytes},
-           {"flattened_bytes_computed", true},
-           {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}});
-      if (options.print)
-        std::fprintf(options.out, "  %-12s %9zu %10.4f %10.3f %12.1f %16.1f\n",
-                     std::string(toString(kind)).c_str(), count, build.median, rate.median,
-                     bytesPerInstance, flattenedBytes / 1e6);
-    }
-  }
+  for (GridTransform kind : kGridTransforms)
+    for (std::size_t count : counts)
+      rows.push_back(scalingRow(device, kind, count, resolution, options));
   return rows;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 
 // The sections of `covariant bench` (README: normal_matrix, hit_transform, shading, culling,
-// traversal, scaling), each returning its JSON and printing its table.
+// traversal, threads, scaling,
+// scaling_ratios), each returning its JSON and printing its table.
 
 #include <covariant/scenes/scene.h>
 #include <cstdio>
@@ -24,5 +25,9 @@ nlohmann::ordered_json benchCulling(const BenchOptions& options);
 nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchScaling(const BenchOptions& options);
+// Per transform class, Mrays/s of the scaling rows at 10^6 instances over 10^4 (10^4 over 10^2
+// with --quick): what the count costs at the grid's fixed view.
+nlohmann::ordered_json benchScalingRatios(const nlohmann::ordered_json& rows,
+                                          const BenchOptions& options);
 
 }  // namespace covariant

@@ -53,6 +53,7 @@ nlohmann::ordered_json runSections(const Scene& scene, const BenchOptions& optio
   report["traversal"] = benchTraversal(scene, options);
   report["threads"] = benchThreads(scene, options);
   report["scaling"] = benchScaling(options);
+  report["scaling_ratios"] = benchScalingRatios(report["scaling"], options);
   report["peak_rss_bytes"] = peakRssBytes();
   return report;
 }

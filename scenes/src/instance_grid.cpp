@@ -72,10 +72,12 @@ Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed
                        int width, int height) {
   Scene scene;
   const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(count)) - 1e-9));
-  const double spacing = 2.5;  // cells of 2.5 around spheres of radius <= 1
-  const double extent = spacing * double(side);
+  // The same cube at every count, so the grid covers the same part of the image: the cells
+  // shrink with the count, and the sphere with them (radius 1/2.5 of a cell, so that the
+  // instances' own linear parts keep their class: a rigid one stays rigid).
+  const double spacing = kInstanceGridExtent / double(std::max<std::size_t>(side, 1));
   scene.camera.lookAt = glm::dvec3(0.0);
-  scene.camera.eye = glm::dvec3(0.35, 0.45, -1.0) * (1.6 * extent + 3.0);
+  scene.camera.eye = glm::dvec3(0.35, 0.45, -1.0) * (1.7 * kInstanceGridExtent);
   scene.camera.fovYDeg = 40.0;
   scene.camera.width = width;
   scene.camera.height = height;
@@ -95,6 +97,7 @@ Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed
   Prototype sphere;
   sphere.name = "sphere";
   sphere.mesh = makeSphere(segments, std::max(2, segments / 2));
+  for (glm::vec3& p : sphere.mesh.positions) p *= float(spacing / 2.5);
   scene.prototypes.push_back(std::move(sphere));
 
   std::mt19937_64 rng(seed);

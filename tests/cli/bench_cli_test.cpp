@@ -4,6 +4,7 @@
 #include <covariant/renderer/shading_registry.h>
 
 #include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -77,6 +78,23 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   }
   EXPECT_EQ(classes, (std::set<std::string>{"rigid", "uniform", "anisotropic", "shear", "mirror"}));
   EXPECT_EQ(j.at("scaling").size(), 15u) << "5 classes x 3 instance counts in --quick";
+
+  // The fixed-view ratios are the scaling rows' own medians, 10^4 over 10^2 in --quick.
+  std::map<std::pair<std::string, std::size_t>, double> rate;
+  for (const auto& row : j.at("scaling"))
+    rate[{row.at("transform_class"), row.at("instances")}] = row.at("mrays_per_second");
+  std::set<std::string> ratioClasses;
+  for (const auto& ratio : j.at("scaling_ratios")) {
+    const std::string kind = ratio.at("transform_class");
+    ratioClasses.insert(kind);
+    EXPECT_EQ(ratio.at("low_instances"), 100);
+    EXPECT_EQ(ratio.at("high_instances"), 10000);
+    const double expected = rate[{kind, 10000}] / rate[{kind, 100}];
+    EXPECT_DOUBLE_EQ(ratio.at("mrays_ratio").get<double>(), expected) << kind;
+    EXPECT_LE(ratio.at("range").at(0).get<double>(), ratio.at("mrays_ratio").get<double>());
+    EXPECT_GE(ratio.at("range").at(1).get<double>(), ratio.at("mrays_ratio").get<double>());
+  }
+  EXPECT_EQ(ratioClasses, classes);
 
   // A busy machine is named: every noisy spread is listed, and the run warns when there is one.
   const std::vector<std::string> noisy = noisySpreads(j);

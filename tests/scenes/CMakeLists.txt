@@ -11,4 +11,5 @@ covariant_add_test(scenes_test
   texture_scene_test.cpp
   obj_reader_test.cpp
   input_file_test.cpp
+  instance_grid_test.cpp
   LIBS covariant_scenes nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)

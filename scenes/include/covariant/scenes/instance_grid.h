@@ -15,8 +15,13 @@ inline constexpr GridTransform kGridTransforms[] = {GridTransform::kRigid, GridT
 
 std::string_view toString(GridTransform kind);
 
+// The edge of the cube the grid fills, whatever the count.
+inline constexpr double kInstanceGridExtent = 50.0;
+
 // `count` instances of one smooth sphere (`segments` around, half as many down) on a cubic grid
-// in front of the camera, each with a seeded random linear part of the given class that fits its
+// that fills the same cube (kInstanceGridExtent, centred on the origin) at every count, seen by
+// the same camera: the grid covers the same part of the image, and cells and spheres shrink as
+// the count grows. Each instance has a seeded random linear part of the given class that fits its
 // cell. One directional light with shadows and an ambient light. Generated in code so that a
 // million instances cost no JSON parsing.
 Scene makeInstanceGrid(std::size_t count, GridTransform kind, std::uint64_t seed = 1,
