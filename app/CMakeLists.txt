@@ -20,6 +20,8 @@ add_library(covariant_app STATIC
   bench_micro.cpp
   bench_macro.cpp
   bench_plot.cpp
+  embree_xml.cpp
+  bench_viewer.cpp
   failure.cpp
   usage_error.cpp
   common_options.cpp

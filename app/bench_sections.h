@@ -2,7 +2,7 @@
 
 // The sections of `covariant bench` (README: normal_matrix, hit_transform, shading, culling,
 // traversal, threads, scaling,
-// scaling_ratios), each returning its JSON and printing its table.
+// scaling_ratios, embree_viewer), each returning its JSON and printing its table.
 
 #include <covariant/scenes/scene.h>
 #include <cstdio>
@@ -25,6 +25,9 @@ nlohmann::ordered_json benchCulling(const BenchOptions& options);
 nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchScaling(const BenchOptions& options);
+// Embree's `viewer --benchmark` against the renderer's primary rays on the 10,000-instance
+// anisotropic grid, alternated; {"skipped": why} when the viewer is not installed.
+nlohmann::ordered_json benchEmbreeViewer(const BenchOptions& options);
 // Per transform class, Mrays/s of the scaling rows at 10^6 instances over 10^4 (10^4 over 10^2
 // with --quick): what the count costs at the grid's fixed view.
 nlohmann::ordered_json benchScalingRatios(const nlohmann::ordered_json& rows,

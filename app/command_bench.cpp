@@ -54,6 +54,7 @@ nlohmann::ordered_json runSections(const Scene& scene, const BenchOptions& optio
   report["threads"] = benchThreads(scene, options);
   report["scaling"] = benchScaling(options);
   report["scaling_ratios"] = benchScalingRatios(report["scaling"], options);
+  report["embree_viewer"] = benchEmbreeViewer(options);
   report["peak_rss_bytes"] = peakRssBytes();
   return report;
 }

@@ -96,6 +96,22 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   }
   EXPECT_EQ(ratioClasses, classes);
 
+  // Embree's viewer side by side when it is installed, else a reason.
+  const auto& viewer = j.at("embree_viewer");
+  if (std::system("command -v viewer >/dev/null 2>&1") == 0) {
+    ASSERT_FALSE(viewer.contains("skipped")) << viewer.dump();
+    EXPECT_EQ(viewer.at("instances"), 10000);
+    EXPECT_GT(viewer.at("viewer_mrays_per_second").get<double>(), 0.0);
+    EXPECT_GT(viewer.at("covariant_mrays_per_second").get<double>(), 0.0);
+    const auto& ratio = viewer.at("spread").at("ratio");
+    EXPECT_GE(viewer.at("ratio").get<double>(), ratio.at("min").get<double>());
+    EXPECT_LE(viewer.at("ratio").get<double>(), ratio.at("max").get<double>());
+    EXPECT_NE(r.err.find("covariant/viewer"), std::string::npos);
+  } else {
+    EXPECT_NE(viewer.at("skipped").get<std::string>().find("not installed"), std::string::npos);
+    EXPECT_NE(r.err.find("embree_viewer: skipped"), std::string::npos);
+  }
+
   // A busy machine is named: every noisy spread is listed, and the run warns when there is one.
   const std::vector<std::string> noisy = noisySpreads(j);
   EXPECT_EQ(j.at("noisy_figures").get<std::vector<std::string>>().size(), noisy.size());
