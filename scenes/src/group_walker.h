@@ -14,9 +14,10 @@ namespace covariant {
 
 // Calls visit(entry, pointer, enclosing, depth, inner) for every entry, `pointer` being its JSON
 // pointer and `depth` 0 at the top level. A group returns its list and sets `inner`, the State
-// that its entries see as `enclosing`; a leaf returns nullptr.
+// that its entries see as `enclosing`; a leaf returns nullptr. `instances` may be a part of the
+// list that starts at its element `firstIndex` (one streamed element at a time).
 template <class State, class Visit>
-void walkGroups(const Json& instances, State root, Visit&& visit) {
+void walkGroups(const Json& instances, State root, Visit&& visit, std::size_t firstIndex = 0) {
   struct Frame {
     const Json* items;
     std::size_t next;
@@ -35,7 +36,7 @@ void walkGroups(const Json& instances, State root, Visit&& visit) {
     const std::size_t index = top.next++;
     pointer.resize(top.pointerLength);
     pointer += '/';
-    pointer += std::to_string(index);
+    pointer += std::to_string(stack.size() == 1 ? firstIndex + index : index);
     State inner{};
     const Json* group = visit((*top.items)[index], pointer, top.state, stack.size() - 1, inner);
     if (!group) continue;

@@ -45,6 +45,7 @@ class DomBuilder {
   std::optional<std::string> duplicatePointer;
   std::size_t duplicateEnd = 0;       // bytes read when the duplicate key came: just past it
   const std::size_t* read = nullptr;  // the parse's byte count
+  const StreamedArray<Json>* streamed = nullptr;
 
   bool null() { return add(Json(nullptr)); }
   bool boolean(bool value) { return add(Json(value)); }
@@ -86,7 +87,8 @@ class DomBuilder {
  private:
   struct Open {
     Json* container;
-    std::string key;  // objects: the key of the member being read
+    std::string key;       // objects: the key of the member being read
+    bool element = false;  // an element of the streamed array
   };
 
   Json* place(Json&& value) {
@@ -103,19 +105,36 @@ class DomBuilder {
     return slot_;
   }
 
+  // Inside the streamed array itself (root object > its key > this array).
+  bool inStreamedArray() const {
+    return streamed && open_.size() == 2 && open_[0].container == &root &&
+           open_[0].key == streamed->key && open_[1].container->is_array();
+  }
+
+  // Hands the streamed array's last element over and keeps null in its place.
+  void deliver(Json& array) {
+    Json& element = array.back();
+    streamed->sink(element, array.size() - 1);
+    element = nullptr;
+  }
+
   bool add(Json&& value) {
     place(std::move(value));
+    if (inStreamedArray()) deliver(*open_.back().container);
     return true;
   }
 
   bool open(Json&& container) {
+    const bool element = inStreamedArray();
     // Pointers into a parent stay valid: it gains no members while this child is open.
-    open_.push_back(Open{place(std::move(container)), {}});
+    open_.push_back(Open{place(std::move(container)), {}, element});
     return true;
   }
 
   bool close() {
+    const bool element = open_.back().element;
     open_.pop_back();
+    if (element) deliver(*open_.back().container);
     return true;
   }
 
@@ -168,12 +187,15 @@ std::string locationOf(const std::string& file, const std::string& pointer) {
   return pointer.empty() ? file : file + ": " + pointer;
 }
 
+namespace {
+
 template <class Json>
-Json parseJsonDocument(const std::string& text, const std::string& file,
-                       const std::string& context) {
+Json parseDocument(const std::string& text, const std::string& file, const std::string& context,
+                   const StreamedArray<Json>* streamed) {
   DomBuilder<Json> builder;
   std::size_t read = 0;
   builder.read = &read;
+  builder.streamed = streamed;
   if (!Json::sax_parse(CountingIterator(text.data(), &read),
                        CountingIterator(text.data() + text.size(), &read), &builder)) {
     if (builder.duplicatePointer)
@@ -186,10 +208,26 @@ Json parseJsonDocument(const std::string& text, const std::string& file,
   return std::move(builder.root);
 }
 
+}  // namespace
+
+template <class Json>
+Json parseJsonDocument(const std::string& text, const std::string& file,
+                       const std::string& context) {
+  return parseDocument<Json>(text, file, context, nullptr);
+}
+
+template <class Json>
+Json parseJsonDocument(const std::string& text, const std::string& file,
+                       const StreamedArray<Json>& streamed) {
+  return parseDocument<Json>(text, file, "", &streamed);
+}
+
 template nlohmann::json parseJsonDocument<nlohmann::json>(const std::string&, const std::string&,
                                                           const std::string&);
 template nlohmann::ordered_json parseJsonDocument<nlohmann::ordered_json>(const std::string&,
                                                                           const std::string&,
                                                                           const std::string&);
+template nlohmann::ordered_json parseJsonDocument<nlohmann::ordered_json>(
+    const std::string&, const std::string&, const StreamedArray<nlohmann::ordered_json>&);
 
 }  // namespace covariant

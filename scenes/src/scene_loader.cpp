@@ -164,11 +164,20 @@ std::string unknownName(const char* what, const std::string& typed,
   return std::string("unknown ") + what + " " + inQuotes(typed) + " (" + hint + ")";
 }
 
-// The names of the instance entries on the way to `pointer`, "car > wheel", for messages.
-std::string namesAlong(const Json& root, const std::string& pointer) {
-  std::string names;
-  const Json* at = &root;
-  for (const std::string& token : pointerTokens(pointer)) {
+// Adds the name of `at` to `names` if it is an instance entry with a string "name".
+void appendEntryName(const Json& at, std::string& names) {
+  const bool entry = at.is_object() && (at.contains("mesh") || at.contains("group"));
+  const auto name = entry ? at.find("name") : at.end();
+  if (entry && name != at.end() && name->is_string())
+    names += (names.empty() ? "" : " > ") + name->get<std::string>();
+}
+
+// The names of the instance entries on the way down `tokens` from `at`, starting with token
+// `from`, after `names` (those above `at`): "car > wheel", for messages.
+std::string namesAlong(const Json* at, const std::vector<std::string>& tokens, std::size_t from,
+                       std::string names) {
+  for (std::size_t t = from; t < tokens.size(); ++t) {
+    const std::string& token = tokens[t];
     if (at->is_object()) {
       const auto it = at->find(token);
       if (it == at->end()) break;
@@ -179,12 +188,45 @@ std::string namesAlong(const Json& root, const std::string& pointer) {
     const unsigned long long index = std::strtoull(token.c_str(), &end, 10);
     if (!at->is_array() || *end != '\0' || index >= at->size()) break;
     at = &(*at)[index];
-    const bool entry = at->is_object() && (at->contains("mesh") || at->contains("group"));
-    const auto name = entry ? at->find("name") : at->end();
-    if (entry && name != at->end() && name->is_string())
-      names += (names.empty() ? "" : " > ") + name->get<std::string>();
+    appendEntryName(*at, names);
   }
   return names;
+}
+
+std::string namesAlong(const Json& root, const std::string& pointer) {
+  return namesAlong(&root, pointerTokens(pointer), 0, "");
+}
+
+// Leaf instances and the bytes of their pointers, counted element by element of "instances"
+// while the document is parsed, before anything is allocated for them.
+struct LeafCount {
+  std::size_t leaves = 0;
+  std::size_t pointerBytes = 0;
+};
+
+// `items` holds the list's elements from `firstIndex` on.
+void countLeaves(const Json& items, std::size_t firstIndex, LeafCount& count) {
+  struct Empty {};
+  walkGroups(
+      items, Empty{},
+      [&](const Json& item, const std::string& pointer, const Empty&, std::size_t,
+          Empty&) -> const Json* {
+        if (item.is_object()) {
+          const auto group = item.find("group");
+          if (group != item.end() && group->is_array()) return &*group;
+        }
+        ++count.leaves;
+        count.pointerBytes += pointer.size();
+        return nullptr;
+      },
+      firstIndex);
+}
+
+// One streamed element as a list of one, moved, not copied.
+Json listOf(Json& element) {
+  Json list = Json::array();
+  list.push_back(std::move(element));
+  return list;
 }
 
 // Calls add(key, node) for each member of the object `node`, in file order.
@@ -197,8 +239,14 @@ void forEachMember(const JsonNode& node, Add&& add) {
 
 class Loader {
  public:
-  Loader(const std::string& file, const LoadLimits& limits, std::uint64_t documentBytes)
-      : file_(file), limits_(limits), budget_(file, limits.maxBytes, documentBytes) {
+  // `text` is parsed a second time for the instances, one element of the list at a time.
+  Loader(const std::string& file, const std::string& text, const LoadLimits& limits,
+         std::uint64_t documentBytes, const LeafCount& leaves)
+      : file_(file),
+        text_(text),
+        limits_(limits),
+        leafCount_(leaves),
+        budget_(file, limits.maxBytes, documentBytes) {
     folder_ = std::filesystem::path(file).parent_path();
     if (folder_.empty()) folder_ = ".";
   }
@@ -226,32 +274,24 @@ class Loader {
       });
     if (auto instances = root.find("instances")) {
       instances->arraySize();
-      scene_.instances.reserve(countLeaves(instances->json()));
-      flattenInstances(instances->json());
+      scene_.instances.reserve(checkLeafCount());
+      flattenInstances();
     }
     buildPrototypes();
     return std::move(scene_);
   }
 
+  // For an error inside an instance entry: the names of the entries on the way to it, which the
+  // document (without its instances) no longer has.
+  const std::optional<std::string>& streamedNames() const { return streamedNames_; }
+
  private:
   // Stands for "the glTF file's own materials" until addGltfInstances resolves it.
   static constexpr std::uint32_t kFileMaterials = std::numeric_limits<std::uint32_t>::max();
-  struct Empty {};
 
-  // Counts leaves without allocating for them, so that a huge scene fails before using memory.
-  std::size_t countLeaves(const Json& instances) {
-    std::size_t leaves = 0, pointerBytes = 0;
-    walkGroups(instances, Empty{},
-               [&](const Json& item, const std::string& pointer, const Empty&, std::size_t,
-                   Empty&) -> const Json* {
-                 if (item.is_object()) {
-                   const auto group = item.find("group");
-                   if (group != item.end() && group->is_array()) return &*group;
-                 }
-                 ++leaves;
-                 pointerBytes += pointer.size();
-                 return nullptr;
-               });
+  // The leaves were counted while parsing, so that a huge scene fails before using memory.
+  std::size_t checkLeafCount() {
+    const std::size_t leaves = leafCount_.leaves, pointerBytes = leafCount_.pointerBytes;
     if (leaves > limits_.maxInstances)
       throw ResourceError(locationOf(file_, "/instances") + ": the scene has " +
                           std::to_string(leaves) + " leaf instances, more than the limit of " +
@@ -265,25 +305,46 @@ class Loader {
     return leaves;
   }
 
-  // The enclosing groups' transforms compose as worldFromGroup.
-  void flattenInstances(const Json& instances) {
-    walkGroups(instances, Affine{},
-               [this](const Json& item, const std::string& pointer, const Affine& worldFromGroup,
-                      std::size_t depth, Affine& inner) -> const Json* {
-                 const JsonNode node(item, file_, &pointer, "");
-                 node.requireTypeObject();
-                 closeNamedGroups(depth);
-                 if (node.json().contains("group")) {
-                   if (node.json().contains("mesh"))
-                     node.fail("an instance has either \"mesh\" or \"group\", not both");
-                   return enterGroup(node, worldFromGroup, depth, inner);
-                 }
-                 const auto first = static_cast<std::uint32_t>(scene_.instances.size());
-                 addLeaf(node, worldFromGroup, depth > 0);
-                 if (auto name = entryName(node)) addName(first, std::move(*name));
-                 return nullptr;
-               });
+  // The second parse of the text: each element of "instances" is flattened as soon as it is
+  // read and then dropped, so that the list is never held whole.
+  void flattenInstances() {
+    parseJsonDocument<Json>(
+        text_, file_, StreamedArray<Json>{"instances", [this](Json& element, std::size_t index) {
+                                            flattenElement(listOf(element), index);
+                                          }});
     closeNamedGroups(0);
+  }
+
+  void flattenElement(const Json& list, std::size_t index) {
+    auto visit = [this](const Json& item, const std::string& pointer, const Affine& worldFromGroup,
+                        std::size_t depth, Affine& inner) -> const Json* {
+      return visitEntry(item, pointer, worldFromGroup, depth, inner);
+    };
+    try {
+      walkGroups(list, Affine{}, visit, index);
+    } catch (const PointerError& e) {
+      std::string names;
+      appendEntryName(list[0], names);
+      streamedNames_ = namesAlong(&list[0], pointerTokens(e.pointer()), 2, names);
+      throw;
+    }
+  }
+
+  // The enclosing groups' transforms compose as worldFromGroup.
+  const Json* visitEntry(const Json& item, const std::string& pointer, const Affine& worldFromGroup,
+                         std::size_t depth, Affine& inner) {
+    const JsonNode node(item, file_, &pointer, "");
+    node.requireTypeObject();
+    closeNamedGroups(depth);
+    if (node.json().contains("group")) {
+      if (node.json().contains("mesh"))
+        node.fail("an instance has either \"mesh\" or \"group\", not both");
+      return enterGroup(node, worldFromGroup, depth, inner);
+    }
+    const auto first = static_cast<std::uint32_t>(scene_.instances.size());
+    addLeaf(node, worldFromGroup, depth > 0);
+    if (auto name = entryName(node)) addName(first, std::move(*name));
+    return nullptr;
   }
 
   // The entry's "name", a non-empty string, if it has one.
@@ -477,8 +538,11 @@ class Loader {
   }
 
   const std::string& file_;
+  const std::string& text_;
   std::filesystem::path folder_;
   const LoadLimits& limits_;
+  const LeafCount& leafCount_;
+  std::optional<std::string> streamedNames_;
   LoadBudget budget_;
   Scene scene_;
   std::unordered_map<std::string, std::uint32_t> materialIndex_;
@@ -503,12 +567,21 @@ Scene loadSceneFromString(const std::string& text, const std::string& path,
     throw ResourceError((path.empty() ? std::string("<string>") : path) + ": parsing needs about " +
                         formatBytes(documentBytes) + ", more than the " +
                         formatBytes(limits.maxBytes) + " available");
-  const Json json = parseJsonDocument<Json>(text, path);
+  // The instance list is not kept: its elements are counted here, and flattened by a second
+  // parse once the meshes and materials they name are known.
+  LeafCount leaves;
+  const Json json = parseJsonDocument<Json>(
+      text, path, StreamedArray<Json>{"instances", [&leaves](Json& element, std::size_t index) {
+                                        countLeaves(listOf(element), index, leaves);
+                                      }});
+  Loader loader(path, text, limits, documentBytes, leaves);
   try {
-    return Loader(path, limits, documentBytes).load(json);
+    return loader.load(json);
   } catch (const PointerError& e) {
     if (e.file() != path) throw;  // a glTF file's own
-    const std::string names = namesAlong(json, e.pointer());
+    const std::string names = loader.streamedNames() && e.pointer().rfind("/instances/", 0) == 0
+                                  ? *loader.streamedNames()
+                                  : namesAlong(json, e.pointer());
     throw InputError(
         pointerLocation(path, text, e.pointer()) + (names.empty() ? "" : " \"" + names + "\""),
         e.message());

@@ -12,4 +12,5 @@ covariant_add_test(scenes_test
   obj_reader_test.cpp
   input_file_test.cpp
   instance_grid_test.cpp
+  scene_loader_streaming_test.cpp
   LIBS covariant_scenes nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)
