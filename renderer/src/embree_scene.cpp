@@ -344,7 +344,9 @@ void EmbreeScene::build(EmbreeDevice& device, const Scene& scene, Mode mode) {
   addPrototypes(device, scene, mode);
   top_ = EmbreeHandle<RTCSceneTy>(rtcNewScene(device.handle()));
   device.throwIfError();
-  rtcSetSceneFlags(top_.get(), kSceneFlags);
+  rtcSetSceneFlags(top_.get(), path_ == InstancePath::kArrays
+                                   ? RTCSceneFlags(kSceneFlags | RTC_SCENE_FLAG_COMPACT)
+                                   : kSceneFlags);
   rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_MEDIUM);
   if (path_ == InstancePath::kArrays)
     addInstanceArrays(device, scene);
