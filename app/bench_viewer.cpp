@@ -33,6 +33,15 @@ bool runCapturing(const std::string& command, std::string& output) {
   return ::pclose(pipe) == 0;
 }
 
+// The `viewer` on the PATH if it is Embree's (its help lists --instancing), else empty.
+std::string embreeViewer() {
+  std::string path, help;
+  if (!runCapturing("command -v viewer", path) || path.empty()) return "";
+  path.erase(path.find_last_not_of('\n') + 1);
+  runCapturing("'" + path + "' --help", help);  // exits with 1 after printing its help
+  return help.find("--instancing") == std::string::npos ? "" : path;
+}
+
 // The value after "KEY " on its own line of the viewer's benchmark output, or a negative number.
 double benchmarkFigure(const std::string& output, const std::string& key) {
   std::istringstream lines(output);
@@ -53,11 +62,12 @@ std::string vector3(const glm::dvec3& v) {
 double viewerMrays(const std::string& viewer, const fs::path& xml, const Scene& scene, int size,
                    int frames, int threads) {
   const Camera& c = scene.camera;
-  std::string command = "'" + viewer + "' -i '" + xml.string() + "' --instancing geometry --size " +
-                        std::to_string(size) + " " + std::to_string(size) + " --vp " +
-                        vector3(c.eye) + " --vi " + vector3(c.lookAt) + " --vu " + vector3(c.up) +
-                        " --fov " + std::to_string(c.fovYDeg) + " --benchmark 2 " +
-                        std::to_string(frames);
+  // A bound on a run, so that a viewer that stalls cannot hang the bench.
+  std::string command = "timeout 600 '" + viewer + "' -i '" + xml.string() +
+                        "' --instancing geometry --size " + std::to_string(size) + " " +
+                        std::to_string(size) + " --vp " + vector3(c.eye) + " --vi " +
+                        vector3(c.lookAt) + " --vu " + vector3(c.up) + " --fov " +
+                        std::to_string(c.fovYDeg) + " --benchmark 2 " + std::to_string(frames);
   if (threads > 0) command += " --threads " + std::to_string(threads);
   std::string output;
   if (!runCapturing(command, output)) return -1.0;
@@ -81,10 +91,9 @@ nlohmann::ordered_json skipped(const BenchOptions& options, const std::string& w
 }  // namespace
 
 nlohmann::ordered_json benchEmbreeViewer(const BenchOptions& options) {
-  std::string viewer;
-  if (!runCapturing("command -v viewer", viewer) || viewer.empty())
+  const std::string viewer = embreeViewer();
+  if (viewer.empty())
     return skipped(options, "Embree's viewer is not installed (apt-get install embree-tools)");
-  viewer.erase(viewer.find_last_not_of("\n") + 1);
   const int size = options.quick ? 256 : 1024, frames = options.quick ? 3 : 10;
   const std::size_t count = 10000;
   Scene scene = makeInstanceGrid(count, GridTransform::kAnisotropic, 1, 24, size, size);
