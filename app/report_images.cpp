@@ -71,8 +71,7 @@ DifferenceBlocks differenceBlocks(const Image& reference, const Image& variant,
 
 }  // namespace
 
-Image dimmedBackdrop(const Image& reducedReference) {
-  const Image display = displayImage(reducedReference);
+Image dimmedBackdrop(const Image& display) {
   Image grey(display.width, display.height, {"Y"});
   for (std::size_t p = 0; p < grey.pixels.size(); ++p)
     grey.pixels[p] = kDimmedReference * luma(&display.pixels[p * 3]);
@@ -104,8 +103,8 @@ Image heatMapOverReference(const Image& backdrop, const Image& reference, const 
 ReportImages encodeReportImages(const ValidationReport& report) {
   const Image& reference = report.images[referenceIndex(report)];
   const int factor = pageFactor(reference);
-  const Image reducedReference = boxReduced(reference, factor);
-  const Image backdrop = dimmedBackdrop(reducedReference);
+  const Image referenceDisplay = displayImage(boxReduced(reference, factor));
+  const Image backdrop = dimmedBackdrop(referenceDisplay);
   ReportImages images;
   images.width = backdrop.width;
   images.height = backdrop.height;
@@ -116,7 +115,7 @@ ReportImages encodeReportImages(const ValidationReport& report) {
   images.heatMaps.resize(n);
   // One job per picture: the pictures are independent.
   std::vector<std::function<void()>> jobs;
-  jobs.emplace_back([&] { images.reference = dataUri(encodePng(reducedReference, true)); });
+  jobs.emplace_back([&] { images.reference = dataUri(encodePng(referenceDisplay, false)); });
   jobs.emplace_back([&] {
     images.colourBar =
         dataUri(encodePng(heatMapColourBar(kColourBarWidth, kColourBarHeight), false));

@@ -30,8 +30,9 @@ struct ReportImages {
 // still shows. Full-size images are what --out-dir writes.
 ReportImages encodeReportImages(const ValidationReport& report);
 
-// The reference, reduced to the page's size, at kDimmedReference brightness: one grey channel.
-Image dimmedBackdrop(const Image& reducedReference);
+// The reference's display values (displayImage) at the page's size, at kDimmedReference
+// brightness: one grey channel.
+Image dimmedBackdrop(const Image& display);
 
 // The heat map of `variant` against `reference` (difference_heat_map.h), reduced by `factor`
 // (the largest difference of each block), over `backdrop` (dimmedBackdrop): blocks without a

@@ -146,9 +146,11 @@ Image displayImage(const Image& linear) {
 std::vector<unsigned char> encodePng(const Image& image, bool linear) {
   if (image.channelCount() < 3) throw std::invalid_argument("encodePng: fewer than 3 channels");
   OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-  // libpng's adaptive filter choice took three times as long as deflate itself on the report's
-  // pictures, and made them no smaller (measured on the showcase's): PNG_FILTER_NONE.
+  // Measured on the showcase report's pictures: libpng's adaptive filter choice took three
+  // times as long as deflate itself and made them no smaller (PNG_FILTER_NONE instead); zlib
+  // level 3 takes half the time of the default 6 for a quarter more bytes.
   spec.attribute("png:filter", 0x08);
+  spec.attribute("png:compressionLevel", 3);
   const std::vector<unsigned char> data =
       quantized(linear ? displayImage(image).pixels : firstChannels(image, 3));
   std::vector<unsigned char> bytes;

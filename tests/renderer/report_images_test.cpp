@@ -34,8 +34,8 @@ struct ReducedHeatMap : ::testing::Test {
   Image variant = grey(0.5f);
   std::vector<std::uint8_t> ties = std::vector<std::uint8_t>(std::size_t(kWidth) * kHeight, 0);
   Image heatMap() {
-    return heatMapOverReference(dimmedBackdrop(boxReduced(reference, 2)), reference, variant, 1e-3,
-                                ties, 2);
+    return heatMapOverReference(dimmedBackdrop(displayImage(boxReduced(reference, 2))), reference,
+                                variant, 1e-3, ties, 2);
   }
   void differAt(int x, int y) { variant.at(x, y)[1] = 0.9f; }
   void tieAt(int x, int y) { ties[std::size_t(y) * kWidth + x] = 1; }
