@@ -11,6 +11,7 @@ covariant_add_library(covariant_scenes scenes
   src/load_estimates.cpp
   src/format_bytes.cpp
   src/scene_loader.cpp
+  src/scene_textures.cpp
   src/instance_grid.cpp
   src/instance_record.cpp
   src/text_location.cpp
@@ -25,6 +26,7 @@ covariant_add_library(covariant_scenes scenes
   src/gltf_loader.cpp
   src/nearest_name.cpp
   src/texture.cpp
+  src/texture_cache.cpp
   src/texture_image.cpp
   src/gltf_material.cpp)
 target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader

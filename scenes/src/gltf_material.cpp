@@ -10,7 +10,9 @@ namespace covariant {
 
 namespace {
 
-constexpr int kNearest = 9728;
+constexpr int kNearest = 9728, kLinear = 9729;
+constexpr int kNearestMipmapNearest = 9984, kLinearMipmapNearest = 9985;
+constexpr int kNearestMipmapLinear = 9986;
 constexpr int kClampToEdge = 33071, kMirroredRepeat = 33648;
 
 // emissiveFactor times KHR_materials_emissive_strength's emissiveStrength.
@@ -28,6 +30,15 @@ TextureWrap wrapOf(int mode) {
   if (mode == kClampToEdge) return TextureWrap::kClampToEdge;
   if (mode == kMirroredRepeat) return TextureWrap::kMirroredRepeat;
   return TextureWrap::kRepeat;
+}
+
+// minFilter: whether it reads MIP levels, and which texel of one.
+void applyMinFilter(int mode, TextureSlot& slot) {
+  if (mode == kNearest || mode == kLinear) slot.mip = MipFilter::kNone;
+  if (mode == kNearestMipmapNearest || mode == kLinearMipmapNearest)
+    slot.mip = MipFilter::kNearestLevel;
+  slot.minNearest =
+      mode == kNearest || mode == kNearestMipmapNearest || mode == kNearestMipmapLinear;
 }
 
 const tinygltf::Value* transformOf(const tinygltf::TextureInfo& info) {
@@ -106,6 +117,7 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
     slot.wrapS = wrapOf(sampler.wrapS);
     slot.wrapT = wrapOf(sampler.wrapT);
     slot.nearest = sampler.magFilter == kNearest;
+    applyMinFilter(sampler.minFilter, slot);
   }
   if (const tinygltf::Value* transform = transformOf(info))
     slot.uvFromMesh = uvTransform(*transform);
@@ -120,7 +132,7 @@ std::shared_ptr<const Texture> GltfMaterialReader::image(int index) {
   if (source.image.empty()) throw InputError(location, "the image's bytes could not be read");
   decoded = decodeColorTexture(std::string(source.image.begin(), source.image.end()),
                                maxImagePixels_, location);
-  decodedBytes_ += decoded->texels.size() * sizeof(glm::vec3);
+  decodedBytes_ += decoded->memoryBytes();
   if (decodedBytes_ > memoryBudget_ / 4)
     throw ResourceError(location + ": the decoded textures need " + std::to_string(decodedBytes_) +
                         " bytes, more than a quarter of the memory budget (" +

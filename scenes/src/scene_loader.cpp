@@ -30,7 +30,7 @@
 #include "load_estimates.h"
 #include "mesh_spec.h"
 #include "pointer_error.h"
-#include "texture_image.h"
+#include "scene_textures.h"
 #include "transform_check.h"
 #include "transform_grammar.h"
 
@@ -108,26 +108,8 @@ Light parseLight(const JsonNode& node) {
 }
 
 // "albedo_texture": an image file (PNG or JPEG, sRGB) relative to the scene's folder, sampled
-// with texture coordinate set 0, repeating, bilinear.
-TextureSlot parseAlbedoTexture(const JsonNode& node, const std::filesystem::path& folder,
-                               std::uint64_t maxFileBytes) {
-  const std::string& relative = node.string();
-  if (relative.empty()) node.fail("file name is empty");
-  const std::filesystem::path p(relative);
-  const std::string path = (p.is_absolute() ? p : folder / p).string();
-  TextureSlot slot;
-  try {
-    slot.texture = decodeColorTexture(readInputFile(path, maxFileBytes), kMaxTexturePixels, path);
-  } catch (const InputError& e) {
-    node.fail(e.what());
-  } catch (const ResourceError& e) {
-    throw ResourceError(node.location() + ": " + e.what());
-  }
-  return slot;
-}
-
-Material parseMaterial(const std::string& name, const JsonNode& node,
-                       const std::filesystem::path& folder, std::uint64_t maxFileBytes) {
+// with texture coordinate set 0, repeating, bilinear, MIP levels blended.
+Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextures& textures) {
   Material material;
   material.name = name;
   node.requireTypeObject();
@@ -151,7 +133,7 @@ Material parseMaterial(const std::string& name, const JsonNode& node,
   }
   if (auto albedo = node.find("albedo")) material.albedo = albedo->colour();
   if (auto texture = node.find("albedo_texture"))
-    material.albedoTexture = parseAlbedoTexture(*texture, folder, maxFileBytes);
+    material.albedoTexture.texture = textures.albedo(*texture);
   return material;
 }
 
@@ -262,11 +244,13 @@ class Loader {
       const std::size_t n = lights->arraySize();
       for (std::size_t i = 0; i < n; ++i) scene_.lights.push_back(parseLight(lights->at(i)));
     }
-    if (auto materials = root.find("materials"))
-      forEachMember(*materials, [this](const std::string& name, const JsonNode& node) {
+    if (auto materials = root.find("materials")) {
+      SceneTextures textures(folder_, limits_.maxBytes / 10, budget_);
+      forEachMember(*materials, [&](const std::string& name, const JsonNode& node) {
         materialIndex_.emplace(name, static_cast<std::uint32_t>(scene_.materials.size()));
-        scene_.materials.push_back(parseMaterial(name, node, folder_, limits_.maxBytes / 10));
+        scene_.materials.push_back(parseMaterial(name, node, textures));
       });
+    }
     if (auto meshes = root.find("meshes"))
       forEachMember(*meshes, [this](const std::string& name, const JsonNode& node) {
         meshIndex_.emplace(name, static_cast<std::uint32_t>(meshes_.size()));

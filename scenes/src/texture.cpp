@@ -1,59 +1,112 @@
 #include <covariant/scenes/texture.h>
 
+#include <covariant/scenes/input_error.h>
+
+#include <OpenImageIO/imagecache.h>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <string>
+
+#include "texture_cache.h"
 
 namespace covariant {
 
+struct Texture::Registration {
+  OIIO::ustring name;
+  OIIO::TextureSystem::TextureHandle* handle = nullptr;
+};
+
 namespace {
 
-// Texel index `i` (any integer) of an axis of `n` texels, by the wrap mode.
-int wrapIndex(long i, int n, TextureWrap wrap) {
-  const long size = n;
-  if (wrap == TextureWrap::kClampToEdge) return static_cast<int>(std::clamp(i, 0L, size - 1));
-  if (wrap == TextureWrap::kRepeat) return static_cast<int>(((i % size) + size) % size);
-  const long m = ((i % (2 * size)) + 2 * size) % (2 * size);
-  return static_cast<int>(m < size ? m : 2 * size - 1 - m);
+// A name no file can have, unique in the process.
+OIIO::ustring uniqueName() {
+  static std::atomic<std::uint64_t> next{0};
+  return OIIO::ustring("covariant texture #" + std::to_string(next++));
+}
+
+OIIO::TextureOpt::Wrap wrapOf(TextureWrap wrap) {
+  if (wrap == TextureWrap::kClampToEdge) return OIIO::TextureOpt::WrapClamp;
+  if (wrap == TextureWrap::kMirroredRepeat) return OIIO::TextureOpt::WrapMirror;
+  return OIIO::TextureOpt::WrapPeriodic;
+}
+
+OIIO::TextureOpt::MipMode mipModeOf(MipFilter mip) {
+  if (mip == MipFilter::kNone) return OIIO::TextureOpt::MipModeNoMIP;
+  if (mip == MipFilter::kNearestLevel) return OIIO::TextureOpt::MipModeOneLevel;
+  return OIIO::TextureOpt::MipModeTrilinear;
 }
 
 // `t` brought into a small range with the same wrapped result, so that the texel index of
-// t * n fits a long: one period for repeat (1) and mirror (2), just outside [0, 1] for clamp.
-double reduce(double t, TextureWrap wrap) {
-  if (!std::isfinite(t)) return 0.0;
-  if (wrap == TextureWrap::kClampToEdge) return std::clamp(t, -1.0, 2.0);
-  const double period = wrap == TextureWrap::kRepeat ? 1.0 : 2.0;
+// t * n fits an int inside the TextureSystem: one period for repeat (1) and mirror (2), just
+// outside [0, 1] for clamp.
+float reduce(float t, TextureWrap wrap) {
+  if (!std::isfinite(t)) return 0.f;
+  if (wrap == TextureWrap::kClampToEdge) return std::clamp(t, -1.f, 2.f);
+  const float period = wrap == TextureWrap::kRepeat ? 1.f : 2.f;
   return t - period * std::floor(t / period);
 }
 
-glm::vec3 nearestTexel(const Texture& texture, const TextureSlot& slot, double s, double t) {
-  const auto x = static_cast<long>(std::floor(s * texture.width));
-  const auto y = static_cast<long>(std::floor(t * texture.height));
-  return texture.at(wrapIndex(x, texture.width, slot.wrapS),
-                    wrapIndex(y, texture.height, slot.wrapT));
+// Whether the footprint covers more than one texel along some axis (minification).
+bool minified(const Texture& texture, const UvFootprint& st) {
+  const glm::vec2 size(float(texture.width), float(texture.height));
+  const glm::vec2 x = glm::abs(st.dx) * size, y = glm::abs(st.dy) * size;
+  return std::max({x.x, x.y, y.x, y.y}) > 1.f;
 }
 
-// Texel centres sit at half-integers; between four of them the weights are linear.
-glm::vec3 bilinear(const Texture& texture, const TextureSlot& slot, double s, double t) {
-  const double x = s * texture.width - 0.5, y = t * texture.height - 0.5;
-  const double x0 = std::floor(x), y0 = std::floor(y);
-  const auto fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
-  const int xa = wrapIndex(static_cast<long>(x0), texture.width, slot.wrapS);
-  const int xb = wrapIndex(static_cast<long>(x0) + 1, texture.width, slot.wrapS);
-  const int ya = wrapIndex(static_cast<long>(y0), texture.height, slot.wrapT);
-  const int yb = wrapIndex(static_cast<long>(y0) + 1, texture.height, slot.wrapT);
-  const glm::vec3 top = glm::mix(texture.at(xa, ya), texture.at(xb, ya), fx);
-  const glm::vec3 bottom = glm::mix(texture.at(xa, yb), texture.at(xb, yb), fx);
-  return glm::mix(top, bottom, fy);
+OIIO::TextureOpt options(const TextureSlot& slot, bool minifying) {
+  OIIO::TextureOpt opt;
+  opt.swrap = wrapOf(slot.wrapS);
+  opt.twrap = wrapOf(slot.wrapT);
+  opt.mipmode = mipModeOf(slot.mip);
+  const bool closest = minifying ? slot.minNearest : slot.nearest;
+  opt.interpmode = closest ? OIIO::TextureOpt::InterpClosest : OIIO::TextureOpt::InterpBilinear;
+  return opt;
 }
 
 }  // namespace
 
-glm::vec3 sampleTexture(const TextureSlot& slot, glm::vec2 uv) {
+Texture::Texture(int w, int h, std::vector<glm::vec3> linear)
+    : width(w),
+      height(h),
+      texels(std::move(linear)),
+      registration_(std::make_unique<Registration>()) {
+  if (w <= 0 || h <= 0 || texels.size() != std::size_t(w) * std::size_t(h))
+    throw std::invalid_argument("Texture: the texels do not fill width x height");
+  OIIO::TextureSystem& ts = textureSystem();
+  registration_->name = uniqueName();
+  float probe[3];
+  OIIO::TextureOpt opt;
+  if (addToImageCache(registration_->name, *this))
+    registration_->handle = ts.get_texture_handle(registration_->name);
+  if (!registration_->handle ||
+      !ts.texture(registration_->handle, nullptr, opt, 0.5f, 0.5f, 0, 0, 0, 0, 3, probe))
+    throw ResourceError("the texture system cannot take the texture: " + ts.geterror());
+}
+
+Texture::~Texture() {
+  textureSystem().imagecache()->invalidate(registration_->name, true);
+}
+
+std::uint64_t Texture::memoryBytes() const {
+  const std::uint64_t bytes = texels.size() * sizeof(glm::vec3);
+  return bytes + bytes * 4 / 3;  // the cache's copy: level 0 and the MIP levels below it
+}
+
+glm::vec3 sampleTexture(const TextureSlot& slot, glm::vec2 uv, const UvFootprint& footprint) {
   if (!slot.texture) return glm::vec3(1.f);
   const glm::vec3 st = slot.uvFromMesh * glm::vec3(uv, 1.f);
-  const double s = reduce(st.x, slot.wrapS), t = reduce(st.y, slot.wrapT);
-  return slot.nearest ? nearestTexel(*slot.texture, slot, s, t)
-                      : bilinear(*slot.texture, slot, s, t);
+  const glm::mat2 linear(slot.uvFromMesh);
+  const UvFootprint d{linear * footprint.dx, linear * footprint.dy};
+  OIIO::TextureOpt opt = options(slot, minified(*slot.texture, d));
+  OIIO::TextureSystem& ts = textureSystem();
+  glm::vec3 rgb(1.f);
+  // A lookup fails only if the cache cannot read texels it took at construction: white then.
+  if (!ts.texture(slot.texture->registration().handle, ts.get_perthread_info(), opt,
+                  reduce(st.x, slot.wrapS), reduce(st.y, slot.wrapT), d.dx.x, d.dx.y, d.dy.x,
+                  d.dy.y, 3, &rgb.x))
+    return glm::vec3(1.f);
+  return rgb;
 }
 
 }  // namespace covariant

@@ -60,16 +60,12 @@ void checkSpec(const OIIO::ImageSpec& spec, std::uint64_t maxPixels, const std::
 // Interleaved channels as decoded (0..1) into linear RGB texels.
 std::shared_ptr<Texture> linearTexture(const OIIO::ImageSpec& spec,
                                        const std::vector<float>& values) {
-  auto texture = std::make_shared<Texture>();
-  texture->width = spec.width;
-  texture->height = spec.height;
   const auto channels = static_cast<std::size_t>(spec.nchannels);
-  const std::size_t count = values.size() / channels;
-  texture->texels.resize(count);
-  for (std::size_t i = 0; i < count; ++i)
+  std::vector<glm::vec3> texels(values.size() / channels);
+  for (std::size_t i = 0; i < texels.size(); ++i)
     for (std::size_t c = 0; c < 3; ++c)
-      texture->texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
-  return texture;
+      texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
+  return std::make_shared<Texture>(spec.width, spec.height, std::move(texels));
 }
 
 }  // namespace

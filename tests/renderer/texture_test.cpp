@@ -34,11 +34,10 @@ glm::vec3 texelColour(int x, int y) {
 }
 
 std::shared_ptr<const Texture> checkerTexture() {
-  auto texture = std::make_shared<Texture>();
-  texture->width = texture->height = kTexels;
+  std::vector<glm::vec3> texels;
   for (int y = 0; y < kTexels; ++y)
-    for (int x = 0; x < kTexels; ++x) texture->texels.push_back(texelColour(x, y));
-  return texture;
+    for (int x = 0; x < kTexels; ++x) texels.push_back(texelColour(x, y));
+  return std::make_shared<Texture>(kTexels, kTexels, std::move(texels));
 }
 
 Scene texturedScene(const TextureSlot& slot, const Affine& m) {

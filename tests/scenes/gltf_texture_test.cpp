@@ -191,12 +191,10 @@ TEST(GltfTextures, BrokenHugeAndEscapingImagesAreRefusedAtTheirPointer) {
 
 // The lookup itself: a 4x1 texture of texels 0..3 (red = index / 4).
 TextureSlot rampSlot(TextureWrap wrap, bool nearest) {
-  auto texture = std::make_shared<Texture>();
-  texture->width = 4;
-  texture->height = 1;
-  for (int x = 0; x < 4; ++x) texture->texels.emplace_back(float(x) / 4.f, 0.f, 1.f);
+  std::vector<glm::vec3> texels;
+  for (int x = 0; x < 4; ++x) texels.emplace_back(float(x) / 4.f, 0.f, 1.f);
   TextureSlot slot;
-  slot.texture = texture;
+  slot.texture = std::make_shared<Texture>(4, 1, std::move(texels));
   slot.wrapS = slot.wrapT = wrap;
   slot.nearest = nearest;
   return slot;
@@ -231,6 +229,30 @@ TEST(TextureLookup, BilinearBetweenTexelCentresAndTransformFirst) {
   EXPECT_FLOAT_EQ(red(repeat, 0.0f), 0.375f);                    // blends texels 3 and 0
   repeat.uvFromMesh = glm::mat3(1, 0, 0, 0, 1, 0, 0.25f, 0, 1);  // offset u by a texel
   EXPECT_FLOAT_EQ(red(repeat, 0.125f), 0.25f);
+}
+
+// Minification: a 4x4 texture whose columns are red 1, 0, 0, 0. A footprint of the whole
+// texture reads the MIP level of one texel (their mean, 0.25) where the sampler blends levels;
+// one of two texels reads level 1 (0.5, 0) where it takes the nearest level; without MIP
+// levels (minFilter NEAREST or LINEAR) the full-resolution image by minFilter's rule.
+TEST(TextureLookup, MinificationByTheSamplersMipAndMinFilter) {
+  std::vector<glm::vec3> texels;
+  for (int k = 0; k < 16; ++k) texels.emplace_back(k % 4 == 0 ? 1.f : 0.f, 0.f, 0.f);
+  TextureSlot trilinear;
+  trilinear.texture = std::make_shared<Texture>(4, 4, std::move(texels));
+  const UvFootprint whole{{1.f, 0.f}, {0.f, 1.f}}, half{{0.5f, 0.f}, {0.f, 0.5f}};
+  EXPECT_NEAR(sampleTexture(trilinear, {0.3f, 0.5f}, whole).r, 0.25f, 1e-5f);
+  EXPECT_NEAR(sampleTexture(trilinear, {0.8f, 0.1f}, whole).r, 0.25f, 1e-5f);
+  TextureSlot oneLevel = trilinear;
+  oneLevel.mip = MipFilter::kNearestLevel;
+  // u = 0.125 is a quarter texel left of level 1's texel 0: 3/4 of 0.5 and 1/4 of 0 (repeat).
+  EXPECT_NEAR(sampleTexture(oneLevel, {0.125f, 0.5f}, half).r, 0.375f, 1e-5f);
+  EXPECT_FLOAT_EQ(sampleTexture(oneLevel, {0.125f, 0.5f}).r, 1.f);  // a point: level 0
+  TextureSlot noMip = trilinear;
+  noMip.mip = MipFilter::kNone;
+  noMip.minNearest = true;
+  EXPECT_FLOAT_EQ(sampleTexture(noMip, {0.3f, 0.5f}, whole).r, 0.f);  // texel 1 itself
+  EXPECT_FLOAT_EQ(sampleTexture(noMip, {0.3f, 0.5f}).r, 0.3f);        // magnified: bilinear
 }
 
 }  // namespace

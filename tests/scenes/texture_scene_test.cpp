@@ -17,12 +17,13 @@
 namespace covariant {
 namespace {
 
-// A 2x1 PNG: sRGB white, black.
-void writePng(const std::filesystem::path& path) {
-  const std::vector<std::uint8_t> pixels = {255, 255, 255, 0, 0, 0};
+// A 2x1 PNG: sRGB white, black (wider: the rest black).
+void writePng(const std::filesystem::path& path, int width = 2) {
+  std::vector<std::uint8_t> pixels = {255, 255, 255, 0, 0, 0};
+  pixels.resize(std::size_t(width) * 3, 0);
   std::filesystem::create_directories(path.parent_path());
   auto png = OIIO::ImageOutput::create(path.string());
-  ASSERT_TRUE(png->open(path.string(), OIIO::ImageSpec(2, 1, 3, OIIO::TypeDesc::UINT8)));
+  ASSERT_TRUE(png->open(path.string(), OIIO::ImageSpec(width, 1, 3, OIIO::TypeDesc::UINT8)));
   ASSERT_TRUE(png->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
   png->close();
 }
@@ -51,6 +52,49 @@ TEST(SceneTextures, AlbedoTextureOnAMaterialWithThePlanesTexcoords) {
     EXPECT_EQ(plane.texcoords[0][v].x, (plane.positions[v].x + 1.f) / 2.f);
     EXPECT_EQ(plane.texcoords[0][v].y, (plane.positions[v].z + 1.f) / 2.f);
   }
+}
+
+// Two materials name one file, spelled two ways; a third names another copy of it.
+std::string sharedTextureScene() {
+  return R"({"camera": {"eye": [0, 2, -3], "look_at": [0, 0, 0]},
+            "materials": {"a": {"albedo_texture": "images/two.png"},
+                          "b": {"albedo_texture": "./images/../images/two.png"},
+                          "c": {"albedo_texture": "copy.png"}},
+            "meshes": {"floor": {"shape": "plane"}},
+            "instances": [{"mesh": "floor", "material": "a"}]})";
+}
+
+TEST(SceneTextures, ATextureUsedByManyMaterialsIsDecodedOnceAndCounted) {
+  test::ScratchFolder dir("scene_texture_shared");
+  constexpr int kWidth = 100'000;  // 1.2 MB of texels, 2.8 MB with the cache's copy
+  writePng(dir.path / "images" / "two.png", kWidth);
+  writePng(dir.path / "copy.png", kWidth);
+  const std::string path = dir.write("scene.json", sharedTextureScene()).string();
+  const Scene scene = loadScene(path);
+  ASSERT_EQ(scene.materials.size(), 3u);
+  EXPECT_EQ(scene.materials[0].albedoTexture.texture, scene.materials[1].albedoTexture.texture);
+  EXPECT_NE(scene.materials[0].albedoTexture.texture, scene.materials[2].albedoTexture.texture);
+  // A texture costs its texels (12 bytes each) and the image cache's copy with MIP levels.
+  const std::uint64_t texture = scene.materials[0].albedoTexture.texture->memoryBytes();
+  EXPECT_EQ(texture, std::uint64_t{kWidth} * 12 * 7 / 3);
+  // Room for one decoded texture and the rest of the scene, not for two: "b" shares "a"'s.
+  LoadLimits limits;
+  limits.maxBytes = texture + texture / 2;
+  try {
+    loadScene(path, limits);
+    ADD_FAILURE() << "loaded without room for the second texture";
+  } catch (const ResourceError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path +
+                                              ": /materials/c/albedo_texture: decoding "
+                                              "the texture " +
+                                              (dir.path / "copy.png").string() + " needs about ",
+                                          0),
+              0u)
+        << e.what();
+  }
+  dir.write("scene.json", sharedTextureScene().replace(sharedTextureScene().find("copy.png"), 8,
+                                                       "images/two.png"));
+  EXPECT_NO_THROW(loadScene(path, limits));
 }
 
 TEST(SceneTextures, MissingOrBrokenTextureIsRefusedAtTheKey) {
