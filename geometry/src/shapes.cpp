@@ -33,32 +33,41 @@ TriangleMesh makeCube() {
   return mesh;
 }
 
-TriangleMesh makeSphere(int around, int down) {
+TriangleMesh makeSphere(int around, int down, bool texcoords) {
   if (around < 3 || down < 2)
     throw std::invalid_argument("makeSphere: needs around >= 3, down >= 2");
   TriangleMesh mesh;
   const double pi = glm::pi<double>();
-  // theta from +y (pole) down, phi around; dp/dphi x dp/dtheta points outward.
-  auto vertex = [&](int i, int j) -> unsigned {
-    if (j == 0) return 0;
-    if (j == down) return 1;
-    return 2 + static_cast<unsigned>((j - 1) * around + (i % around));
+  // theta from +y (pole) down, phi around; dp/dphi x dp/dtheta points outward. Without texture
+  // coordinates each pole is one vertex and the seam column is shared; with them each pole has
+  // a vertex per segment (u at the segment's middle) and the seam two columns (u = 1 and 0).
+  const int columns = texcoords ? around + 1 : around;
+  const unsigned poles = texcoords ? 2 * unsigned(around) : 2;
+  auto vertex = [&](int i, int j, int segment) -> unsigned {
+    if (j == 0) return texcoords ? unsigned(segment) : 0;
+    if (j == down) return texcoords ? unsigned(around + segment) : 1;
+    return poles + static_cast<unsigned>((j - 1) * columns + (texcoords ? i : i % around));
   };
-  mesh.positions.emplace_back(0.f, 1.f, 0.f);
-  mesh.positions.emplace_back(0.f, -1.f, 0.f);
+  auto u = [&](double i) { return float(1.0 - i / around); };  // reads unmirrored from outside
+  for (const float y : {1.f, -1.f})
+    for (int i = 0; i < int(poles) / 2; ++i) {
+      mesh.positions.emplace_back(0.f, y, 0.f);
+      if (texcoords) mesh.texcoords[0].emplace_back(u(i + 0.5), y > 0.f ? 0.f : 1.f);
+    }
   for (int j = 1; j < down; ++j) {
     const double theta = pi * j / down;
-    for (int i = 0; i < around; ++i) {
-      const double phi = 2.0 * pi * i / around;
+    for (int i = 0; i < columns; ++i) {
+      const double phi = 2.0 * pi * (i % around) / around;  // the seam's copies: equal positions
       mesh.positions.emplace_back(glm::dvec3(std::sin(theta) * std::cos(phi), std::cos(theta),
                                              std::sin(theta) * std::sin(phi)));
+      if (texcoords) mesh.texcoords[0].emplace_back(u(i), float(double(j) / down));
     }
   }
   mesh.normals = mesh.positions;
   for (int j = 0; j < down; ++j) {
     for (int i = 0; i < around; ++i) {
-      const unsigned a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i, j + 1),
-                     d = vertex(i + 1, j + 1);
+      const unsigned a = vertex(i, j, i), b = vertex(i + 1, j, i), c = vertex(i, j + 1, i),
+                     d = vertex(i + 1, j + 1, i);
       if (j != 0) mesh.triangles.emplace_back(a, b, c);
       if (j != down - 1) mesh.triangles.emplace_back(b, d, c);
     }
@@ -116,6 +125,7 @@ TriangleMesh makeBezierPatch(const std::array<glm::dvec3, 16>& P, int resolution
       const double len = glm::length(normal);
       mesh.positions.emplace_back(p);
       mesh.normals.emplace_back(len > 0.0 ? normal / len : glm::dvec3(0.0));
+      mesh.texcoords[0].emplace_back(u, v);
     }
   }
   auto index = [n](int a, int b) { return static_cast<unsigned>(a * (n + 1) + b); };

@@ -38,12 +38,12 @@ std::uint64_t estimateDocumentBytes(const std::string& text) {
   return text.size() + 64 * containers + 96 * members + 32 * elements + 24 * quotes;
 }
 
-// Positions and normals (24 bytes a vertex), indices (12 a triangle), doubled for the vectors'
-// growth; an OBJ file about ten times its size (the text, tinyobjloader's copy and attributes,
-// the mesh).
+// Positions, normals and texture coordinates (32 bytes a vertex), indices (12 a triangle),
+// doubled for the vectors' growth; an OBJ file about ten times its size (the text, tinyobjloader's
+// copy and attributes, the mesh).
 std::uint64_t estimateMeshBytes(const MeshSpec& spec) {
   auto grid = [](std::uint64_t across, std::uint64_t down) {
-    return 2 * ((across + 1) * (down + 1) * 24 + 2 * across * down * 12);
+    return 2 * ((across + 1) * (down + 1) * 32 + 2 * across * down * 12);
   };
   switch (spec.source) {
     case MeshSource::kSphere:

@@ -109,7 +109,7 @@ Prototype buildPrototype(const MeshSpec& spec, const std::string& file,
       prototype.mesh = makeCube();
       break;
     case MeshSource::kSphere:
-      prototype.mesh = makeSphere(spec.around, spec.down);
+      prototype.mesh = makeSphere(spec.around, spec.down, /*texcoords=*/true);
       break;
     case MeshSource::kPlane:
       prototype.mesh = makePlane();

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -158,6 +159,39 @@ INSTANTIATE_TEST_SUITE_P(Segments, SphereTest,
                                            std::pair{4, 3}, std::pair{7, 5}, std::pair{16, 8},
                                            std::pair{32, 16}, std::pair{64, 3}));
 
+// With texture coordinates the sphere is the same triangles at the same positions (so it
+// renders the same), and every vertex's (u, v) is the longitude and colatitude of its position.
+TEST_P(SphereTest, TextureCoordinatesAreLongitudeAndColatitude) {
+  const auto [around, down] = GetParam();
+  const TriangleMesh plain = makeSphere(around, down);
+  const TriangleMesh sphere = makeSphere(around, down, /*texcoords=*/true);
+  ASSERT_EQ(sphere.triangleCount(), plain.triangleCount());
+  ASSERT_EQ(sphere.texcoords[0].size(), sphere.positions.size());
+  EXPECT_EQ(sphere.normals, sphere.positions);
+  expectIndicesInRange(sphere);
+  expectClosedAndConsistent(sphere);
+  const double pi = 3.14159265358979323846;
+  for (std::size_t i = 0; i < sphere.triangleCount(); ++i) {
+    double lowest = 1.0, highest = 0.0;  // the triangle's u range, to see it does not wrap
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 p = sphere.positions[sphere.triangles[i][k]];
+      ASSERT_EQ(p, plain.positions[plain.triangles[i][k]]) << "triangle " << i;
+      const glm::vec2 uv = sphere.texcoords[0][sphere.triangles[i][k]];
+      EXPECT_NEAR(uv.y, std::acos(std::clamp(double(p.y), -1.0, 1.0)) / pi, 1e-6);
+      lowest = std::min(lowest, double(uv.x));
+      highest = std::max(highest, double(uv.x));
+      if (std::abs(p.y) == 1.f) continue;  // a pole: u is its segment's middle
+      const double u = std::atan2(-double(p.z), double(p.x)) / (2.0 * pi);
+      const double wrapped = u - std::floor(u);
+      const double got = uv.x;
+      EXPECT_TRUE(std::abs(got - wrapped) < 1e-6 || std::abs(got - wrapped - 1.0) < 1e-6 ||
+                  (wrapped < 1e-6 && std::abs(got - 1.0) < 1e-6))
+          << uv.x << " vs " << wrapped;
+    }
+    EXPECT_LE(highest - lowest, 1.0 / around + 1e-6) << "triangle " << i << " wraps the seam";
+  }
+}
+
 TEST(Sphere, RejectsTooFewSegments) {
   EXPECT_THROW(makeSphere(2, 4), std::invalid_argument);
   EXPECT_THROW(makeSphere(8, 1), std::invalid_argument);
@@ -301,6 +335,18 @@ TEST(BezierPatch, CollapsedEdgeStillHasUnitNormals) {
     expectUnitNormalsAgreeingWithWinding(patch);
     for (int b = 0; b <= n; ++b) EXPECT_GT(patch.normals[patchVertex(n, 0, b)].y, 0.f);
   }
+}
+
+TEST(BezierPatch, TextureCoordinatesAreTheParameters) {
+  const int n = 4;
+  const TriangleMesh patch = makeBezierPatch(defaultBezierControlPoints(), n);
+  ASSERT_EQ(patch.texcoords[0].size(), patch.positions.size());
+  for (int a = 0; a <= n; ++a)
+    for (int b = 0; b <= n; ++b)
+      EXPECT_EQ(patch.texcoords[0][std::size_t(a * (n + 1) + b)],
+                glm::vec2(float(a) / n, float(b) / n));
+  // The corner (u, v) = (1, 0) is control point P_30.
+  EXPECT_EQ(patch.positions[std::size_t(n * (n + 1))], glm::vec3(defaultBezierControlPoints()[12]));
 }
 
 TEST(BezierPatch, RejectsNonPositiveResolution) {
