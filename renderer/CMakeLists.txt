@@ -16,6 +16,7 @@ covariant_add_library(covariant_renderer renderer
   src/renderer.cpp
   src/surface_hit.cpp
   src/tile_tracer.cpp
+  src/uv_footprint.cpp
   src/image_output.cpp
   src/tone_mapping.cpp
   src/aov_pictures.cpp

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "uv_footprint.h"
+
 namespace covariant {
 
 namespace {
@@ -17,26 +19,39 @@ T interpolate(const std::vector<T>& values, const glm::uvec3& tri, const Hit& hi
   return (1.f - hit.u - hit.v) * values[tri.x] + hit.u * values[tri.y] + hit.v * values[tri.z];
 }
 
+// The eye and the rays through the next pixel right and down, in the instance's object space.
+NeighbourRays neighbourRays(const PixelSample& sample, const InstanceTransforms& m) {
+  const glm::dmat3 objectFromWorld(m.objectFromWorld);
+  const PinholeCamera& camera = *sample.camera;
+  const glm::dvec2 o = sample.offset;
+  return {objectFromWorld * (camera.eye() - glm::dvec3(m.translation)),
+          objectFromWorld * camera.directionThrough(sample.i, sample.j, o.x + 1.0, o.y),
+          objectFromWorld * camera.directionThrough(sample.i, sample.j, o.x, o.y + 1.0)};
+}
+
 // What the material's textures and the vertex colour make of its albedo and emission at the
-// hit: computed once here, so that every shading variant gets the same albedo.
+// hit: computed once here, so that every shading variant gets the same albedo. Textures are
+// filtered over the pixel's footprint.
 void applyColors(const TriangleMesh& mesh, const Material& material, const Hit& hit,
-                 SurfacePoint& point) {
+                 const InstanceTransforms& m, const PixelSample& sample, SurfacePoint& point) {
   const glm::uvec3 tri = mesh.triangles[hit.primitive];
   if (mesh.hasVertexColors()) point.color = interpolate(mesh.colors, tri, hit);
-  auto uv = [&](const TextureSlot& slot) {
-    return mesh.hasTexcoords(slot.texCoord) ? interpolate(mesh.texcoords[slot.texCoord], tri, hit)
-                                            : glm::vec2(0.f);
+  auto lookup = [&](const TextureSlot& slot) {
+    if (!mesh.hasTexcoords(slot.texCoord)) return sampleTexture(slot, glm::vec2(0.f));
+    const glm::vec2 uv = interpolate(mesh.texcoords[slot.texCoord], tri, hit);
+    if (!sample.camera) return sampleTexture(slot, uv);
+    return sampleTexture(slot, uv,
+                         uvFootprint(mesh, hit.primitive, slot.texCoord, glm::dvec3(point.pObject),
+                                     neighbourRays(sample, m)));
   };
-  if (material.albedoTexture.texture)
-    point.color *= sampleTexture(material.albedoTexture, uv(material.albedoTexture));
-  if (material.emissionTexture.texture)
-    point.emissive = sampleTexture(material.emissionTexture, uv(material.emissionTexture));
+  if (material.albedoTexture.texture) point.color *= lookup(material.albedoTexture);
+  if (material.emissionTexture.texture) point.emissive = lookup(material.emissionTexture);
 }
 
 }  // namespace
 
 SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
-                          const Ray& ray, const Hit& hit) {
+                          const Ray& ray, const Hit& hit, const PixelSample& sample) {
   SurfacePoint point;
   point.instance = hit.instance;
   point.primitive = hit.primitive;
@@ -53,7 +68,7 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
     const glm::vec3 n = interpolate(mesh.normals, mesh.triangles[hit.primitive], hit);
     if (glm::dot(n, n) > 0.f) point.nObject = n;
   }
-  applyColors(mesh, scene.materials[instance.material], hit, point);
+  applyColors(mesh, scene.materials[instance.material], hit, m, sample, point);
   return point;
 }
 

@@ -3,6 +3,7 @@
 // What the renderer makes of a primary hit before shading: the surface point every variant gets,
 // two-sided facing, and the AOV channels of a pixel.
 
+#include <covariant/renderer/camera.h>
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/image.h>
 #include <covariant/renderer/instance_transforms.h>
@@ -13,10 +14,18 @@
 
 namespace covariant {
 
+// Which pixel sample a primary ray came from, for its texture footprint; no camera: a point.
+struct PixelSample {
+  const PinholeCamera* camera = nullptr;
+  int i = 0, j = 0;
+  glm::dvec2 offset{0.5};
+};
+
 // The surface point of `hit`: world and object-space position, normals (smooth where the mesh
-// has vertex normals), and the albedo and emission its textures and vertex colour give.
+// has vertex normals), and the albedo and emission its textures and vertex colour give, the
+// textures filtered over the footprint of `sample`'s pixel.
 SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
-                          const Ray& ray, const Hit& hit);
+                          const Ray& ray, const Hit& hit, const PixelSample& sample = {});
 
 // Two-sided shading: a hit on the back of a surface is shaded as the front of a surface facing
 // the other way. Decided once here, from the world geometric normal, and passed to every variant

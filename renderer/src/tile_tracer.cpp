@@ -49,9 +49,8 @@ void TileTracer::traceRays(const Ray* rays, Hit* hits, int n) {
 void TileTracer::shadeSample(int i0, int j, int n, int s) {
   const int spp = job_.settings.spp;
   for (int k = 0; k < n; ++k) {
-    const glm::dvec2 offset =
-        sampleOffset(job_.settings.seed, i0 + k, j, job_.camera.width(), s, spp);
-    rays_[k] = job_.camera.generateRay(i0 + k, j, offset.x, offset.y);
+    offsets_[k] = sampleOffset(job_.settings.seed, i0 + k, j, job_.camera.width(), s, spp);
+    rays_[k] = job_.camera.generateRay(i0 + k, j, offsets_[k].x, offsets_[k].y);
   }
   traceRays(rays_, hits_, n);
   for (int k = 0; k < n; ++k) {
@@ -61,7 +60,7 @@ void TileTracer::shadeSample(int i0, int j, int n, int s) {
       std::fill_n(sampleLit_.data() + sample * litWords_, litWords_, 0);
     }
     if (hits_[k].valid()) {
-      shadeHit(k, sample);
+      shadeHit(k, sample, PixelSample{&job_.camera, i0 + k, j, offsets_[k]});
     } else {
       for (std::size_t v = 0; v < job_.shaders.size(); ++v)
         sum_[v * kPacket + k] += job_.background;
@@ -69,10 +68,10 @@ void TileTracer::shadeSample(int i0, int j, int n, int s) {
   }
 }
 
-void TileTracer::shadeHit(int k, std::size_t sample) {
+void TileTracer::shadeHit(int k, std::size_t sample, const PixelSample& pixel) {
   ++covered_[k];
   const Hit& hit = hits_[k];
-  SurfacePoint point = surfacePoint(job_.scene, job_.transforms, rays_[k], hit);
+  SurfacePoint point = surfacePoint(job_.scene, job_.transforms, rays_[k], hit, pixel);
   const glm::vec3 ngWorld = normalWorldFromObject(job_.transforms[hit.instance], point.ngObject);
   const float facing =
       job_.settings.twoSided ? faceTheViewer(point, ngWorld, rays_[k].direction) : 1.f;

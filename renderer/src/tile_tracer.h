@@ -11,6 +11,7 @@
 #include <covariant/renderer/shading_variant.h>
 
 #include "shadow_rays.h"
+#include "surface_hit.h"
 
 #include <cstdint>
 #include <memory>
@@ -46,7 +47,7 @@ class TileTracer {
   void renderRun(int i0, int j, int n);  // n <= kPacket neighbouring pixels of row j
   void traceRays(const Ray* rays, Hit* hits, int n);
   void shadeSample(int i0, int j, int n, int s);
-  void shadeHit(int k, std::size_t sample);
+  void shadeHit(int k, std::size_t sample, const PixelSample& pixel);
   void traceCentres(int i0, int j, int n);
   void writePixels(int i0, int j, int n);
 
@@ -61,6 +62,7 @@ class TileTracer {
   std::vector<SampleHit> sampleHits_;
   std::vector<std::uint64_t> sampleLit_;
   Ray rays_[kPacket], centreRays_[kPacket];
+  glm::dvec2 offsets_[kPacket];  // of rays_ in their pixels
   Hit hits_[kPacket], centreHits_[kPacket];
 };
 

@@ -2,9 +2,9 @@
 
 // glTF materials as the renderer shades them: baseColorFactor as the diffuse albedo times
 // baseColorTexture, emissiveFactor (times KHR_materials_emissive_strength) times
-// emissiveTexture. A texture slot carries its texture coordinate set, its sampler's wrap and
-// magnification filter and the KHR_texture_transform matrix; images are decoded on first use
-// (texture_image.h) and shared between the materials that use them.
+// emissiveTexture. A texture slot carries its texture coordinate set, its sampler's wrap modes,
+// magnification and minification filters and the KHR_texture_transform matrix; images are decoded
+// on first use (texture_image.h) and shared between the materials that use them.
 
 #include <covariant/scenes/scene.h>
 

@@ -2,7 +2,8 @@
 // quad whose texture coordinates map its object-space square onto a 4x4 texture (nearest
 // texels), under an ambient light of 1 with a white albedo, shows on every pixel exactly the
 // texel at the object-space point it hit; with a bilinear, transformed, repeating texture and
-// real lights, `validate` finds every variant that must agree with the reference in agreement.
+// real lights, `validate` finds every variant that must agree with the reference in agreement;
+// a minified checker is filtered over each pixel's footprint.
 
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
@@ -69,6 +70,30 @@ TEST(Textures, EveryVariantShadesTheTexelAtTheHit) {
     SCOPED_TRACE(c.variant);
     EXPECT_GT(c.compared, 500);
     EXPECT_LT(c.worst, 1e-5);
+  }
+}
+
+// A texel-sized checker of 512 x 512 on a quad some 44 pixels wide: about twelve texels fall in a
+// pixel. The lookup is filtered over the pixel's footprint, so every MIP level it reads (each
+// averages 2 x 2 blocks or more of the checker) shows 0.5 grey in every variant; a point
+// lookup of the full-resolution image would show each pixel black or white.
+TEST(Textures, AMinifiedTextureIsFilteredOverThePixelsFootprint) {
+  constexpr int kChecker = 512;
+  std::vector<glm::vec3> texels;
+  for (int y = 0; y < kChecker; ++y)
+    for (int x = 0; x < kChecker; ++x) texels.emplace_back(float((x + y) % 2));
+  TextureSlot slot;
+  slot.texture = std::make_shared<Texture>(kChecker, kChecker, std::move(texels));
+  const Affine m{test::shearMatrix(), {0.0, 0.0, 0.0}};
+  Scene scene = texturedScene(slot, m);
+  Light ambient;
+  ambient.type = LightType::kAmbient;
+  scene.lights = {ambient};
+  const auto grey = [](const glm::dvec3&) -> std::optional<glm::dvec3> { return glm::dvec3(0.5); };
+  for (const test::HitComparison& c : test::compareAtHits(scene, m, grey)) {
+    SCOPED_TRACE(c.variant);
+    EXPECT_GT(c.compared, 500);
+    EXPECT_LT(c.worst, 1e-3);
   }
 }
 

@@ -65,7 +65,8 @@ struct TextureSlot {
 };
 
 // The footprint of a lookup: how mesh texture coordinates change from one pixel to the next
-// (x) and to the one below (y). Zero is a point: the full-resolution image, magnified.
+// (x) and to the one below (y). Zero is a point: the full-resolution image, magnified. The
+// renderer gives each primary ray its pixel's.
 struct UvFootprint {
   glm::vec2 dx{0.f};
   glm::vec2 dy{0.f};
