@@ -35,6 +35,7 @@ find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)
 # Debian's OpenImageIOConfig.cmake names a missing OpenCV include folder; pkg-config is clean.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 

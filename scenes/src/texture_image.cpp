@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "png_check.h"
+
 namespace covariant {
 
 namespace {
@@ -18,29 +20,6 @@ const char* formatOf(const std::string& bytes) {
   if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return "texture.png";
   if (bytes.size() >= 3 && bytes.compare(0, 3, "\xFF\xD8\xFF") == 0) return "texture.jpg";
   return nullptr;
-}
-
-std::uint32_t bigEndian32(const std::string& bytes, std::size_t at) {
-  std::uint32_t value = 0;
-  for (std::size_t i = 0; i < 4; ++i)
-    value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
-  return value;
-}
-
-// Why a PNG's chunks do not reach IEND inside its bytes, or "". Checked before libpng sees the
-// file: its error path through OIIO prints a line of its own and leaks the message (LeakSanitizer).
-std::string pngTruncation(const std::string& bytes) {
-  std::size_t at = 8;
-  while (at + 12 <= bytes.size()) {
-    const std::uint64_t length = bigEndian32(bytes, at);
-    const std::string type = bytes.substr(at + 4, 4);
-    if (at + 12 + length > bytes.size())
-      return "the PNG is truncated: its " + type + " chunk at byte " + std::to_string(at) +
-             " runs past the end of its " + std::to_string(bytes.size()) + " bytes";
-    if (type == "IEND") return "";
-    at += 12 + length;
-  }
-  return "the PNG is truncated: it ends before its IEND chunk";
 }
 
 float srgbDecode(float encoded) {
@@ -75,7 +54,8 @@ std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std:
   const char* format = formatOf(bytes);
   if (!format) throw InputError(location, "the image is neither a PNG nor a JPEG file");
   if (format == std::string("texture.png"))
-    if (const std::string why = pngTruncation(bytes); !why.empty()) throw InputError(location, why);
+    if (const std::string why = pngDamage(bytes, maxPixels); !why.empty())
+      throw InputError(location, why);
   OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
   auto input = OIIO::ImageInput::open(format, nullptr, &memory);
   if (!input) throw InputError(location, "cannot decode the image: " + OIIO::geterror());

@@ -9,8 +9,9 @@ covariant_add_test(scenes_test
   gltf_color_test.cpp
   gltf_texture_test.cpp
   texture_scene_test.cpp
+  png_check_test.cpp
   obj_reader_test.cpp
   input_file_test.cpp
   instance_grid_test.cpp
   scene_loader_streaming_test.cpp
-  LIBS covariant_scenes nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)
+  LIBS covariant_scenes nlohmann_json::nlohmann_json PkgConfig::OpenImageIO ZLIB::ZLIB)
