@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "png_check.h"
+
 namespace covariant {
 
 namespace {
@@ -18,29 +20,6 @@ const char* formatOf(const std::string& bytes) {
   if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return "texture.png";
   if (bytes.size() >= 3 && bytes.compare(0, 3, "\xFF\xD8\xFF") == 0) return "texture.jpg";
   return nullptr;
-}
-
-std::uint32_t bigEndian32(const std::string& bytes, std::size_t at) {
-  std::uint32_t value = 0;
-  for (std::size_t i = 0; i < 4; ++i)
-    value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
-  return value;
-}
-
-// Why a PNG's chunks do not reach IEND inside its bytes, or "". Checked before libpng sees the
-// file: its error path through OIIO prints a line of its own and leaks the message (LeakSanitizer).
-std::string pngTruncation(const std::string& bytes) {
-  std::size_t at = 8;
-  while (at + 12 <= bytes.size()) {
-    const std::uint64_t length = bigEndian32(bytes, at);
-    const std::string type = bytes.substr(at + 4, 4);
-    if (at + 12 + length > bytes.size())
-      return "the PNG is truncated: its " + type + " chunk at byte " + std::to_string(at) +
-             " runs past the end of its " + std::to_string(bytes.size()) + " bytes";
-    if (type == "IEND") return "";
-    at += 12 + length;
-  }
-  return "the PNG is truncated: it ends before its IEND chunk";
 }
 
 float srgbDecode(float encoded) {
@@ -60,16 +39,12 @@ void checkSpec(const OIIO::ImageSpec& spec, std::uint64_t maxPixels, const std::
 // Interleaved channels as decoded (0..1) into linear RGB texels.
 std::shared_ptr<Texture> linearTexture(const OIIO::ImageSpec& spec,
                                        const std::vector<float>& values) {
-  auto texture = std::make_shared<Texture>();
-  texture->width = spec.width;
-  texture->height = spec.height;
   const auto channels = static_cast<std::size_t>(spec.nchannels);
-  const std::size_t count = values.size() / channels;
-  texture->texels.resize(count);
-  for (std::size_t i = 0; i < count; ++i)
+  std::vector<glm::vec3> texels(values.size() / channels);
+  for (std::size_t i = 0; i < texels.size(); ++i)
     for (std::size_t c = 0; c < 3; ++c)
-      texture->texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
-  return texture;
+      texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
+  return std::make_shared<Texture>(spec.width, spec.height, std::move(texels));
 }
 
 }  // namespace
@@ -79,7 +54,8 @@ std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std:
   const char* format = formatOf(bytes);
   if (!format) throw InputError(location, "the image is neither a PNG nor a JPEG file");
   if (format == std::string("texture.png"))
-    if (const std::string why = pngTruncation(bytes); !why.empty()) throw InputError(location, why);
+    if (const std::string why = pngDamage(bytes, maxPixels); !why.empty())
+      throw InputError(location, why);
   OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
   auto input = OIIO::ImageInput::open(format, nullptr, &memory);
   if (!input) throw InputError(location, "cannot decode the image: " + OIIO::geterror());
