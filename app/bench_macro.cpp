@@ -30,6 +30,26 @@ std::size_t instanceBytes(const Scene& scene) {
   return bytes;
 }
 
+// The traversal table: bare Embree, the renderer with packets and one ray at a time.
+struct TraversalSpreads {
+  Spread bare, renderer, overhead, single, singleOverhead;
+};
+
+void printTraversal(std::FILE* out, int width, int height, std::size_t instances,
+                    const TraversalSpreads& s) {
+  std::fprintf(out,
+               "\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
+               width, height, instances, s.bare.repetitions);
+  std::fprintf(out, "  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1", s.bare.median,
+               s.bare.min, s.bare.max);
+  std::fprintf(out, "  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets", s.renderer.median,
+               s.renderer.min, s.renderer.max);
+  std::fprintf(out, "  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead", 100 * s.overhead.median,
+               100 * s.overhead.min, 100 * s.overhead.max);
+  std::fprintf(out, "  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1",
+               s.single.median, s.single.min, s.single.max, 100 * s.singleOverhead.median);
+}
+
 }  // namespace
 
 nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options) {
@@ -75,21 +95,9 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
   const Spread bareSpread = summarize(bareRates), rendererSpread = summarize(rendererRates);
   const Spread overhead = summarize(ratios);
   const Spread singleSpread = summarize(singleRates), singleOverhead = summarize(singleRatios);
-  if (options.print) {
-    std::fprintf(
-        options.out,
-        "\ntraversal (%dx%d primary rays, %zu instances, Mrays/s median [min, max] of %d)\n",
-        renderer.width(), renderer.height(), scene.instances.size(), repetitions);
-    std::fprintf(options.out, "  %-18s %10.3f  [%.3f, %.3f]\n", "bare rtcIntersect1",
-                 bareSpread.median, bareSpread.min, bareSpread.max);
-    std::fprintf(options.out, "  %-18s %10.3f  [%.3f, %.3f]\n", "renderer, packets",
-                 rendererSpread.median, rendererSpread.min, rendererSpread.max);
-    std::fprintf(options.out, "  %-18s %9.1f%%  [%.1f%%, %.1f%%]\n", "overhead",
-                 100 * overhead.median, 100 * overhead.min, 100 * overhead.max);
-    std::fprintf(options.out, "  %-18s %10.3f  [%.3f, %.3f]  overhead %.1f%%\n", "renderer, 1 by 1",
-                 singleSpread.median, singleSpread.min, singleSpread.max,
-                 100 * singleOverhead.median);
-  }
+  if (options.print)
+    printTraversal(options.out, renderer.width(), renderer.height(), scene.instances.size(),
+                   {bareSpread, rendererSpread, overhead, singleSpread, singleOverhead});
   return {{"width", renderer.width()},
           {"height", renderer.height()},
           {"instances", scene.instances.size()},

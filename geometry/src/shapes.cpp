@@ -96,6 +96,34 @@ glm::dvec3 bernstein2(double t) {
   return {s * s, 2.0 * t * s, t * t};
 }
 
+// A degenerate corner (collapsed control points) has no derivative normal. It gets the
+// area-weighted normal of the faces around its point: every face touching a vertex at the same
+// position, since collapsed control points make several grid vertices coincide and some of
+// them touch only zero-area triangles (whose own normal would be NaN).
+void normalsForDegenerateCorners(TriangleMesh& mesh) {
+  using Key = std::array<float, 3>;
+  const auto key = [](const glm::vec3& p) { return Key{p.x, p.y, p.z}; };
+  std::map<Key, glm::dvec3> around;
+  for (std::size_t v = 0; v < mesh.normals.size(); ++v)
+    if (mesh.normals[v] == glm::vec3(0.f)) around.emplace(key(mesh.positions[v]), glm::dvec3(0.0));
+  if (around.empty()) return;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const glm::dvec3 fn = faceNormal(mesh, i);
+    for (int k = 0; k < 3; ++k) {
+      const auto it = around.find(key(mesh.positions[mesh.triangles[i][k]]));
+      if (it != around.end()) it->second += fn;
+    }
+  }
+  // A point with no face of non-zero area keeps (0,0,0): only zero-area triangles use it,
+  // and removeDegenerateTriangles drops those.
+  for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
+    if (mesh.normals[v] != glm::vec3(0.f)) continue;
+    const glm::dvec3 sum = around[key(mesh.positions[v])];
+    const double len = glm::length(sum);
+    if (len > 0.0) mesh.normals[v] = glm::vec3(sum / len);
+  }
+}
+
 }  // namespace
 
 TriangleMesh makeBezierPatch(const std::array<glm::dvec3, 16>& P, int resolution) {
@@ -135,32 +163,7 @@ TriangleMesh makeBezierPatch(const std::array<glm::dvec3, 16>& P, int resolution
       mesh.triangles.emplace_back(index(a, b), index(a + 1, b), index(a, b + 1));
       mesh.triangles.emplace_back(index(a + 1, b), index(a + 1, b + 1), index(a, b + 1));
     }
-  // A degenerate corner (collapsed control points) has no derivative normal. It gets the
-  // area-weighted normal of the faces around its point: every face touching a vertex at the same
-  // position, since collapsed control points make several grid vertices coincide and some of
-  // them touch only zero-area triangles (whose own normal would be NaN).
-  using Key = std::array<float, 3>;
-  const auto key = [](const glm::vec3& p) { return Key{p.x, p.y, p.z}; };
-  std::map<Key, glm::dvec3> around;
-  for (std::size_t v = 0; v < mesh.normals.size(); ++v)
-    if (mesh.normals[v] == glm::vec3(0.f)) around.emplace(key(mesh.positions[v]), glm::dvec3(0.0));
-  if (!around.empty()) {
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-      const glm::dvec3 fn = faceNormal(mesh, i);
-      for (int k = 0; k < 3; ++k) {
-        const auto it = around.find(key(mesh.positions[mesh.triangles[i][k]]));
-        if (it != around.end()) it->second += fn;
-      }
-    }
-    // A point with no face of non-zero area keeps (0,0,0): only zero-area triangles use it,
-    // and removeDegenerateTriangles drops those.
-    for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
-      if (mesh.normals[v] != glm::vec3(0.f)) continue;
-      const glm::dvec3 sum = around[key(mesh.positions[v])];
-      const double len = glm::length(sum);
-      if (len > 0.0) mesh.normals[v] = glm::vec3(sum / len);
-    }
-  }
+  normalsForDegenerateCorners(mesh);
   return mesh;
 }
 
