@@ -47,6 +47,18 @@ std::shared_ptr<Texture> linearTexture(const OIIO::ImageSpec& spec,
   return std::make_shared<Texture>(spec.width, spec.height, std::move(texels));
 }
 
+// OIIO's message on one line (a damaged JPEG gives one line per libjpeg complaint), without the
+// decoder's internal file name.
+std::string decoderMessage(std::string message, const char* format) {
+  const std::string name = std::string(" (\"") + format + "\")";
+  for (std::size_t at; (at = message.find(name)) != std::string::npos;)
+    message.erase(at, name.size());
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  for (std::size_t at; (at = message.find('\n')) != std::string::npos;)
+    message.replace(at, 1, "; ");
+  return "cannot decode the image: " + message;
+}
+
 }  // namespace
 
 std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std::uint64_t maxPixels,
@@ -58,13 +70,13 @@ std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std:
       throw InputError(location, why);
   OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
   auto input = OIIO::ImageInput::open(format, nullptr, &memory);
-  if (!input) throw InputError(location, "cannot decode the image: " + OIIO::geterror());
+  if (!input) throw InputError(location, decoderMessage(OIIO::geterror(), format));
   const OIIO::ImageSpec spec = input->spec();
   checkSpec(spec, maxPixels, location);
   std::vector<float> values(std::size_t(spec.width) * std::size_t(spec.height) *
                             std::size_t(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()))
-    throw InputError(location, "cannot decode the image: " + input->geterror());
+    throw InputError(location, decoderMessage(input->geterror(), format));
   return linearTexture(spec, values);
 }
 
