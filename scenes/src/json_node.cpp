@@ -175,4 +175,11 @@ void JsonNode::requireType(bool ok, const char* expected) const {
   if (!ok) fail(std::string("expected ") + expected + ", got " + value_->type_name());
 }
 
+std::string fileRelativeTo(const JsonNode& node, const std::filesystem::path& folder) {
+  const std::string& relative = node.string();
+  if (relative.empty()) node.fail("file name is empty");
+  const std::filesystem::path p(relative);
+  return (p.is_absolute() ? p : folder / p).string();
+}
+
 }  // namespace covariant

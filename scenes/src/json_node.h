@@ -3,6 +3,7 @@
 // A typed cursor over a scene document: a JSON value, where it is (FILE: /json/pointer), and the
 // checks that turn it into numbers, strings and vectors or fail there with InputError.
 
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
@@ -70,5 +71,9 @@ class JsonNode {
   const std::string* prefix_;
   std::string suffix_;
 };
+
+// The file a string node names, relative to `folder` unless absolute (mesh files, textures);
+// an empty name fails at the node.
+std::string fileRelativeTo(const JsonNode& node, const std::filesystem::path& folder);
 
 }  // namespace covariant

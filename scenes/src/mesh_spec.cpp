@@ -21,13 +21,10 @@ constexpr int kMaxBezierResolution = 2048;
 MeshSpec parseFileMesh(MeshSpec spec, const JsonNode& node, const std::filesystem::path& folder) {
   node.expectObject({"file"});
   const JsonNode file = node.at("file");
-  const std::string& relative = file.string();
-  if (relative.empty()) file.fail("file name is empty");
-  const bool gltf = isGltfPath(relative);
-  if (!gltf && fileExtension(relative) != ".obj")
+  spec.file = fileRelativeTo(file, folder);
+  const bool gltf = isGltfPath(spec.file);
+  if (!gltf && fileExtension(spec.file) != ".obj")
     file.fail("unsupported mesh format (expected .obj, .gltf or .glb)");
-  const std::filesystem::path p(relative);
-  spec.file = (p.is_absolute() ? p : folder / p).string();
   spec.source = gltf ? MeshSource::kGltf : MeshSource::kFile;
   return spec;
 }

@@ -21,16 +21,14 @@ std::filesystem::path resolved(const std::filesystem::path& path) {
 }  // namespace
 
 std::shared_ptr<const Texture> SceneTextures::albedo(const JsonNode& node) {
-  const std::string& relative = node.string();
-  if (relative.empty()) node.fail("file name is empty");
-  const std::filesystem::path p(relative);
-  const std::string path = (p.is_absolute() ? p : folder_ / p).string();
-  std::shared_ptr<const Texture>& texture = decoded_[resolved(path)];
+  const std::string path = fileRelativeTo(node, folder_);
+  const std::filesystem::path key = resolved(path);
+  std::shared_ptr<const Texture>& texture = decoded_[key];
   if (texture) return texture;
   try {
     texture = decodeColorTexture(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path);
   } catch (const InputError& e) {
-    decoded_.erase(resolved(path));
+    decoded_.erase(key);
     node.fail(e.what());
   } catch (const ResourceError& e) {
     throw ResourceError(node.location() + ": " + e.what());
