@@ -48,16 +48,15 @@ void applyColors(const TriangleMesh& mesh, const Material& material, const Hit& 
   if (material.emissionTexture.texture) point.emissive = lookup(material.emissionTexture);
 }
 
-}  // namespace
-
-SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
-                          const Ray& ray, const Hit& hit, const PixelSample& sample) {
+// The hit's position and normals (smooth where the mesh has vertex normals), without colours:
+// all the AOVs need.
+SurfacePoint surfaceGeometry(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+                             const Ray& ray, const Hit& hit) {
   SurfacePoint point;
   point.instance = hit.instance;
   point.primitive = hit.primitive;
   const InstanceTransforms& m = transforms[hit.instance];
-  const Instance& instance = scene.instances[hit.instance];
-  const Prototype& prototype = scene.prototypes[instance.prototype];
+  const Prototype& prototype = scene.prototypes[scene.instances[hit.instance].prototype];
   point.pWorld = ray.origin + hit.t * ray.direction;
   point.pObject = objectFromWorldPoint(m.objectFromWorld, m.translation, point.pWorld);
   point.ngObject = hit.ngObject;
@@ -68,7 +67,19 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
     const glm::vec3 n = interpolate(mesh.normals, mesh.triangles[hit.primitive], hit);
     if (glm::dot(n, n) > 0.f) point.nObject = n;
   }
-  applyColors(mesh, scene.materials[instance.material], hit, m, sample, point);
+  return point;
+}
+
+}  // namespace
+
+SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
+                          const Ray& ray, const Hit& hit, const PixelSample& sample) {
+  SurfacePoint point = surfaceGeometry(scene, transforms, ray, hit);
+  const Instance& instance = scene.instances[hit.instance];
+  const Prototype& prototype = scene.prototypes[instance.prototype];
+  if (prototype.kind == PrototypeKind::kTriangles)
+    applyColors(prototype.mesh, scene.materials[instance.material], hit, transforms[hit.instance],
+                sample, point);
   return point;
 }
 
@@ -87,7 +98,7 @@ void writeAovs(const Scene& scene, const std::vector<InstanceTransforms>& transf
   SurfacePoint point;
   glm::vec3 n(0.f), ng(0.f);
   if (hit.valid()) {
-    point = surfacePoint(scene, transforms, ray, hit);
+    point = surfaceGeometry(scene, transforms, ray, hit);
     const InstanceTransforms& m = transforms[hit.instance];
     n = normalWorldFromObject(m, point.nObject);
     ng = normalWorldFromObject(m, point.ngObject);

@@ -25,7 +25,7 @@ struct PixelSample {
 // has vertex normals), and the albedo and emission its textures and vertex colour give, the
 // textures filtered over the footprint of `sample`'s pixel.
 SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
-                          const Ray& ray, const Hit& hit, const PixelSample& sample = {});
+                          const Ray& ray, const Hit& hit, const PixelSample& sample);
 
 // Two-sided shading: a hit on the back of a surface is shaded as the front of a surface facing
 // the other way. Decided once here, from the world geometric normal, and passed to every variant
