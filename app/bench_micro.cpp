@@ -62,8 +62,9 @@ Spread benchSmoothShadowStart(const Scene& grid, const std::vector<InstanceTrans
     const TriangleMesh& mesh = grid.prototypes[0].mesh;
     const glm::uvec3 t = mesh.triangles[p.primitive];
     const InstanceTransforms& m = transforms[p.instance];
-    p.pWorld = m.worldFromObject * ((1.f - u - v) * mesh.positions[t.x] + u * mesh.positions[t.y] +
-                                    v * mesh.positions[t.z]) +
+    p.pWorld = linearOf(grid.instances[p.instance].worldFromObject) *
+                   ((1.f - u - v) * mesh.positions[t.x] + u * mesh.positions[t.y] +
+                    v * mesh.positions[t.z]) +
                m.translation;
   }
   std::vector<glm::vec3> out(kBatch);

@@ -104,11 +104,13 @@ void EmbreeDevice::throwIfError() {
 // One prototype's instances as one user geometry: primitive k is the instance members[k] (or
 // first + k when the prototype's instances are contiguous in the scene), whose record moves the
 // ray into object space before it continues in the prototype scene (Embree's user_geometry
-// tutorial). Hits carry the instance index in instID[0], as native instances do.
+// tutorial). Hits carry the instance index in instID[0], as native instances do. The build
+// bounds each instance from the scene's matrices; the records exist only after it.
 struct EmbreeScene::InstanceArray {
   RTCScene prototype = nullptr;
-  const InstanceRecord* records = nullptr;
-  std::vector<std::uint32_t> members;  // empty: contiguous from `first`
+  const Instance* instances = nullptr;      // the scene's, read by the build
+  const InstanceRecord* records = nullptr;  // read by traversal
+  std::vector<std::uint32_t> members;       // empty: contiguous from `first`
   std::uint32_t first = 0;
   glm::vec3 centre{0.f}, halfExtent{0.f};  // the prototype's object-space box
 
@@ -216,12 +218,13 @@ void objectRay(const InstanceRecord& m, RTCRayN* world, unsigned N, unsigned i, 
 
 void arrayBounds(const RTCBoundsFunctionArguments* args) {
   const auto* array = static_cast<const InstanceArray*>(args->geometryUserPtr);
-  const InstanceRecord& m = array->records[array->instance(args->primID)];
+  const Affine& worldFromObject = array->instances[array->instance(args->primID)].worldFromObject;
+  const glm::mat3 A = linearOf(worldFromObject);
   // The box's image under A p + t: centre A c + t, half extents |A| e. Float rounding of both
   // is covered by a relative margin, so the box never cuts off a sliver of the instance.
-  const glm::vec3 c = m.worldFromObject * array->centre + m.translation;
+  const glm::vec3 c = A * array->centre + glm::vec3(worldFromObject.t);
   glm::vec3 e(0.f);
-  for (int col = 0; col < 3; ++col) e += glm::abs(m.worldFromObject[col]) * array->halfExtent[col];
+  for (int col = 0; col < 3; ++col) e += glm::abs(A[col]) * array->halfExtent[col];
   e = e * (1.f + 1e-5f) + 1e-6f * (glm::abs(c) + 1.f);
   *args->bounds_o = {c.x - e.x, c.y - e.y, c.z - e.z, 0.f, c.x + e.x, c.y + e.y, c.z + e.z, 0.f};
 }
@@ -302,11 +305,13 @@ EmbreeHandle<RTCGeometryTy> newUnitSphereGeometry(RTCDevice device) {
   return geometry;
 }
 
-void setInstanceTransform(RTCGeometry geometry, const InstanceRecord& m) {
+void setInstanceTransform(RTCGeometry geometry, const Affine& worldFromObject) {
+  const glm::mat3 A = linearOf(worldFromObject);
+  const glm::vec3 t(worldFromObject.t);
   float columns[12];  // FLOAT3X4_COLUMN_MAJOR: the columns of A, then t
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) columns[3 * c + r] = m.worldFromObject[c][r];
-  for (int r = 0; r < 3; ++r) columns[9 + r] = m.translation[r];
+    for (int r = 0; r < 3; ++r) columns[3 * c + r] = A[c][r];
+  for (int r = 0; r < 3; ++r) columns[9 + r] = t[r];
   rtcSetGeometryTransform(geometry, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, columns);
 }
 
@@ -319,15 +324,14 @@ std::vector<bool> usedPrototypes(const Scene& scene) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(EmbreeDevice& device, const Scene& scene,
-                         const std::vector<InstanceRecord>& records, Mode mode, InstancePath path)
-    : records_(&records), path_(path) {
-  build(device, scene, mode);
-}
-
 EmbreeScene::EmbreeScene(EmbreeDevice& device, const Scene& scene, Mode mode, InstancePath path)
-    : ownRecords_(makeInstanceTransforms(scene)), records_(&ownRecords_), path_(path) {
+    : path_(path) {
   build(device, scene, mode);
+  // After the build: its temporary primitive arrays are gone before the records take their
+  // place, so the two never add up in the peak.
+  records_ = makeInstanceTransforms(scene);
+  for (const std::unique_ptr<InstanceArray>& array : arrays_)
+    if (array) array->records = records_.data();
 }
 
 EmbreeScene::~EmbreeScene() = default;
@@ -391,7 +395,7 @@ void EmbreeScene::addNativeInstances(EmbreeDevice& device, const Scene& scene, M
       geometry = EmbreeHandle<RTCGeometryTy>(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_INSTANCE));
       device.throwIfError();
       rtcSetGeometryInstancedScene(geometry.get(), prototype);
-      setInstanceTransform(geometry.get(), (*records_)[i]);
+      setInstanceTransform(geometry.get(), instance.worldFromObject);
       rtcCommitGeometry(geometry.get());
     } else if (mode == Mode::kFlattened) {
       geometry = newTriangleGeometry(dev, scene.prototypes[instance.prototype].mesh);
@@ -412,7 +416,7 @@ void EmbreeScene::addInstanceArrays(EmbreeDevice& device, const Scene& scene) {
     arrays_[p] = std::make_unique<InstanceArray>();
     InstanceArray& array = *arrays_[p];
     array.prototype = prototypes_[p].get();
-    array.records = records_->data();
+    array.instances = scene.instances.data();
     const Prototype& prototype = scene.prototypes[p];
     if (prototype.kind == PrototypeKind::kAnalyticSphere) {
       array.halfExtent = glm::vec3(1.f);

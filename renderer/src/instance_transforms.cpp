@@ -8,8 +8,7 @@ namespace covariant {
 std::vector<InstanceRecord> makeInstanceTransforms(const Scene& scene) {
   std::vector<InstanceRecord> result(scene.instances.size());
   tbb::parallel_for(std::size_t(0), result.size(), [&](std::size_t i) {
-    const Instance& instance = scene.instances[i];
-    result[i] = makeInstanceRecord(instance.prototype, instance.material, instance.worldFromObject);
+    result[i] = makeInstanceRecord(scene.instances[i].worldFromObject);
   });
   return result;
 }

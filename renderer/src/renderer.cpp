@@ -105,9 +105,8 @@ glm::dvec2 sampleOffset(std::uint64_t seed, int i, int j, int width, int sample,
 struct Renderer::Traced {
   Scene flattenedScene;  // owned only in flattened mode
   const Scene* scene = nullptr;
-  std::vector<InstanceTransforms> flattenedTransforms;
-  const std::vector<InstanceTransforms>* transforms = nullptr;
   std::unique_ptr<EmbreeScene> embree;
+  const std::vector<InstanceTransforms>* transforms = nullptr;  // the Embree scene's records
 };
 
 TileGrid::Rect TileGrid::rect(int index) const {
@@ -152,7 +151,6 @@ void Renderer::prepare() {
   device_ = std::make_unique<EmbreeDevice>(settings_.threads);
   device_->setMemoryLimit(
       static_cast<std::int64_t>(std::min<std::uint64_t>(availableMemoryBytes(), INT64_MAX)));
-  transforms_ = makeInstanceTransforms(scene);
   stats_.width = width_;
   stats_.height = height_;
   stats_.spp = settings_.spp;
@@ -174,20 +172,18 @@ Renderer::Traced& Renderer::traced(bool flattened) {
                       ": the flattened scene (" + std::to_string(scene_.trianglesInstanced()) +
                       " triangles)");
     t->flattenedScene = flattenScene(scene_);
-    t->flattenedTransforms = makeInstanceTransforms(t->flattenedScene);
     t->scene = &t->flattenedScene;
-    t->transforms = &t->flattenedTransforms;
   } else {
     t->scene = &scene_;
-    t->transforms = &transforms_;
   }
   tbb::task_arena arena = arenaOf(settings_.threads);
   arena.execute([&] {
     t->embree = std::make_unique<EmbreeScene>(
-        *device_, *t->scene, *t->transforms,
+        *device_, *t->scene,
         flattened ? EmbreeScene::Mode::kFlattened : EmbreeScene::Mode::kInstanced,
         settings_.instancePath);
   });
+  t->transforms = &t->embree->records();
   stats_.buildSeconds += t->embree->buildSeconds();
   stats_.embreeBytes += t->embree->embreeBytes();
   slot = std::move(t);

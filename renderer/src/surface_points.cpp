@@ -42,7 +42,8 @@ std::vector<SurfacePoint> sampleSurfacePoints(const Scene& scene,
                                               : point.ngObject;
     }
     const InstanceTransforms& m = transforms[point.instance];
-    point.pWorld = m.worldFromObject * point.pObject + m.translation;
+    point.pWorld =
+        linearOf(scene.instances[point.instance].worldFromObject) * point.pObject + m.translation;
   }
   return points;
 }

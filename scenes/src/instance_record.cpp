@@ -5,14 +5,10 @@
 
 namespace covariant {
 
-InstanceRecord makeInstanceRecord(std::uint32_t prototype, std::uint32_t material,
-                                  const Affine& worldFromObject) {
+InstanceRecord makeInstanceRecord(const Affine& worldFromObject) {
   InstanceRecord m;
-  m.worldFromObject = glm::mat3(worldFromObject.A);
   m.objectFromWorld = glm::mat3(objectFromWorldOf(worldFromObject.A, classify(worldFromObject.A)));
   m.translation = glm::vec3(worldFromObject.t);
-  m.prototype = prototype;
-  m.material = material;
   return m;
 }
 

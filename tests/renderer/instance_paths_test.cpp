@@ -69,7 +69,8 @@ void expectSameHit(const Scene& scene, const Hit& a, const Hit& b,
   EXPECT_EQ(a.primitive, b.primitive);
   EXPECT_NEAR(a.t, b.t, 1e-5f * std::max(1.f, a.t));
   const InstanceRecord& m = records[a.instance];
-  const bool analytic = scene.prototypes[m.prototype].kind == PrototypeKind::kAnalyticSphere;
+  const bool analytic = scene.prototypes[scene.instances[a.instance].prototype].kind ==
+                        PrototypeKind::kAnalyticSphere;
   const float tolerance = analytic ? 4e-6f : 1e-6f;
   const glm::vec3 na = normalWorldFromObject(m, a.ngObject);
   const glm::vec3 nb = normalWorldFromObject(m, b.ngObject);
@@ -79,12 +80,10 @@ void expectSameHit(const Scene& scene, const Hit& a, const Hit& b,
 // Every pixel's primary ray, one by one and in packets, with and without a back-face filter,
 // plus an occlusion ray towards a light.
 void expectPathsAgree(const Scene& scene) {
-  const std::vector<InstanceRecord> records = makeInstanceTransforms(scene);
   EmbreeDevice device(1);
-  const EmbreeScene native(device, scene, records, EmbreeScene::Mode::kInstanced,
-                           InstancePath::kNative);
-  const EmbreeScene arrays(device, scene, records, EmbreeScene::Mode::kInstanced,
-                           InstancePath::kArrays);
+  const EmbreeScene native(device, scene, EmbreeScene::Mode::kInstanced, InstancePath::kNative);
+  const EmbreeScene arrays(device, scene, EmbreeScene::Mode::kInstanced, InstancePath::kArrays);
+  const std::vector<InstanceRecord>& records = arrays.records();
   ASSERT_EQ(native.path(), InstancePath::kNative);
   ASSERT_EQ(arrays.path(), InstancePath::kArrays);
   const HitFilter cull = backFaceCullingFilter(CullSpace::kWorld)(scene, records);

@@ -14,9 +14,8 @@ class TangentShading final : public ShadingVariant {
   explicit TangentShading(const ShadingContext& context) : context_(context) {}
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    const EuclideanFrame<float> frame(m.worldFromObject * point.nObject,
-                                      context_.eye - point.pWorld);
+    const glm::mat3 A = linearOf(context_.scene->instances[point.instance].worldFromObject);
+    const EuclideanFrame<float> frame(A * point.nObject, context_.eye - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
   }
 

@@ -138,11 +138,8 @@ class EmbreeScene {
     kFlattened,  // triangle meshes attached directly (their transforms must be identity)
   };
 
-  // `records` (one per scene instance, instance_transforms.h) must outlive this scene: the
-  // instance arrays read them during traversal.
-  EmbreeScene(EmbreeDevice& device, const Scene& scene, const std::vector<InstanceRecord>& records,
-              Mode mode = Mode::kInstanced, InstancePath path = InstancePath::kAuto);
-  // Makes and keeps its own records.
+  // Builds Embree's scene, then the records (one per scene instance, instance_transforms.h) that
+  // traversal and shading read. `scene` must outlive it.
   explicit EmbreeScene(EmbreeDevice& device, const Scene& scene, Mode mode = Mode::kInstanced,
                        InstancePath path = InstancePath::kAuto);
   ~EmbreeScene();
@@ -166,6 +163,7 @@ class EmbreeScene {
   double buildSeconds() const { return buildSeconds_; }
   std::int64_t embreeBytes() const { return embreeBytes_; }  // held by this scene after build
   InstancePath path() const { return path_; }                // kNative or kArrays once built
+  const std::vector<InstanceRecord>& records() const { return records_; }
 
   struct InstanceArray;  // the payload of one user geometry, in embree_scene.cpp
 
@@ -175,8 +173,7 @@ class EmbreeScene {
   void addNativeInstances(EmbreeDevice& device, const Scene& scene, Mode mode);
   void addInstanceArrays(EmbreeDevice& device, const Scene& scene);
 
-  std::vector<InstanceRecord> ownRecords_;
-  const std::vector<InstanceRecord>* records_ = nullptr;
+  std::vector<InstanceRecord> records_;
   InstancePath path_;
   std::vector<EmbreeHandle<RTCSceneTy>> prototypes_;  // index = Scene prototype
   std::vector<std::unique_ptr<InstanceArray>> arrays_;

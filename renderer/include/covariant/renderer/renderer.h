@@ -153,7 +153,6 @@ class Renderer {
 
   const RenderStats& stats() const { return stats_; }
   const Scene& scene() const { return scene_; }
-  const std::vector<InstanceTransforms>& transforms() const { return transforms_; }
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -171,7 +170,6 @@ class Renderer {
   RenderSettings settings_;
   int width_ = 0, height_ = 0;
   std::unique_ptr<EmbreeDevice> device_;
-  std::vector<InstanceTransforms> transforms_;
   std::unique_ptr<Traced> instanced_, flattened_;
   RenderStats stats_;
 };

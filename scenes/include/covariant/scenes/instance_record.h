@@ -6,25 +6,25 @@
 
 namespace covariant {
 
-// One leaf instance as the renderer keeps it: 96 bytes, everything a hit needs and nothing it
-// would have to compute per hit. A^{-1} comes from A in double once (A^T for a rigid A, eq. 13);
-// the normal matrix A^{-T} is its transpose, so it is not stored.
+// One leaf instance as the renderer keeps it: 48 bytes, what moving a ray into object space and
+// a normal out of it need. A^{-1} comes from A in double once (A^T for a rigid A, eq. 13); the
+// normal matrix A^{-T} is its transpose, so it is not stored. A itself is not stored either: the
+// scene keeps it in double, and the few users of A per hit take it from there (linearOf).
 struct alignas(16) InstanceRecord {
-  glm::mat3 worldFromObject{1.f};  // A
   glm::mat3 objectFromWorld{1.f};  // A^{-1}
   glm::vec3 translation{0.f};      // t
-  std::uint32_t prototype = 0;
-  std::uint32_t material = 0;
 
   // A^{-T}, the normal matrix: the covector map (normalWorldFromObject applies it).
   glm::mat3 normalMatrix() const { return glm::transpose(objectFromWorld); }
-  // The stored matrix in double: what every double-precision consumer starts from.
-  Affine affine() const { return Affine{glm::dmat3(worldFromObject), glm::dvec3(translation)}; }
 };
-static_assert(sizeof(InstanceRecord) == 96, "the record layout is part of the memory budget");
+static_assert(sizeof(InstanceRecord) == 48, "the record layout is part of the memory budget");
 
-InstanceRecord makeInstanceRecord(std::uint32_t prototype, std::uint32_t material,
-                                  const Affine& worldFromObject);
+// A in float, as a record's A^{-1} and t are: the one conversion of the scene's double matrix.
+inline glm::mat3 linearOf(const Affine& worldFromObject) {
+  return glm::mat3(worldFromObject.A);
+}
+
+InstanceRecord makeInstanceRecord(const Affine& worldFromObject);
 
 // n_w = A^{-T} n_m, normalised: as a row vector, n_m^T A^{-1}.
 inline glm::vec3 normalWorldFromObject(const InstanceRecord& m, const glm::vec3& nObject) {
