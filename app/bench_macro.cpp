@@ -5,6 +5,7 @@
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/scenes/instance_grid.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -201,12 +202,31 @@ nlohmann::ordered_json scalingRow(EmbreeDevice& device, GridTransform kind, std:
           {"spread", {{"build_seconds", toJson(build)}, {"mrays_per_second", toJson(rate)}}}};
 }
 
+// Whether some row has each of `counts` instances.
+bool holdsCounts(const nlohmann::ordered_json& rows, const std::vector<std::size_t>& counts) {
+  return std::all_of(counts.begin(), counts.end(), [&](std::size_t count) {
+    return std::any_of(rows.begin(), rows.end(),
+                       [&](const auto& row) { return row["instances"] == count; });
+  });
+}
+
 }  // namespace
+
+std::vector<std::size_t> scalingCounts(const BenchOptions& options) {
+  if (!options.scalingCounts.empty()) return options.scalingCounts;
+  return options.quick ? std::vector<std::size_t>{1, 100, 10000}
+                       : std::vector<std::size_t>{1, 100, 10000, 1000000, 10000000};
+}
 
 nlohmann::ordered_json benchScalingRatios(const nlohmann::ordered_json& rows,
                                           const BenchOptions& options) {
   const std::size_t high = options.quick ? 10000 : 1000000, low = high / 100;
   nlohmann::ordered_json ratios = nlohmann::ordered_json::array();
+  if (!holdsCounts(rows, {low, high})) {
+    if (options.print)
+      std::fprintf(options.out, "  no ratios: the rows hold no %zu and %zu instances\n", low, high);
+    return ratios;
+  }
   if (options.print) std::fprintf(options.out, "  Mrays/s at %zu instances over %zu:", high, low);
   for (GridTransform kind : kGridTransforms) {
     Spread at[2];
@@ -232,9 +252,7 @@ nlohmann::ordered_json benchScalingRatios(const nlohmann::ordered_json& rows,
 }
 
 nlohmann::ordered_json benchScaling(const BenchOptions& options) {
-  const std::vector<std::size_t> counts =
-      options.quick ? std::vector<std::size_t>{1, 100, 10000}
-                    : std::vector<std::size_t>{1, 100, 10000, 1000000, 10000000};
+  const std::vector<std::size_t> counts = scalingCounts(options);
   const int resolution = options.quick ? 128 : 512;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   if (options.print)

@@ -1,5 +1,6 @@
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/scenes/format_bytes.h>
 #include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/nearest_name.h>
 #include <covariant/scenes/scene_file.h>
@@ -7,6 +8,7 @@
 #include "render_limits.h"
 #include "run_stats.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -30,7 +32,79 @@ struct BenchCommandOptions {
   std::string plot;
   bool quick = false;
   int threads = 0;
+  std::vector<std::string> sections;     // empty: all
+  std::vector<long long> scalingCounts;  // empty: the section's defaults
 };
+
+using Report = nlohmann::ordered_json;
+
+// The sections in the order they run; "scaling" writes scaling_ratios too.
+struct Section {
+  const char* name;
+  void (*run)(const Scene& scene, const BenchOptions& options, Report& report);
+};
+
+const std::vector<Section>& benchSections() {
+  static const std::vector<Section> sections = {
+      {"normal_matrix", [](const Scene&, const BenchOptions& o,
+                           Report& r) { r["normal_matrix"] = benchNormalMatrix(o); }},
+      {"hit_transform", [](const Scene&, const BenchOptions& o,
+                           Report& r) { r["hit_transform"] = benchHitTransform(o); }},
+      {"shading",
+       [](const Scene&, const BenchOptions& o, Report& r) { r["shading"] = benchShading(o); }},
+      {"culling",
+       [](const Scene&, const BenchOptions& o, Report& r) { r["culling"] = benchCulling(o); }},
+      {"traversal", [](const Scene& s, const BenchOptions& o,
+                       Report& r) { r["traversal"] = benchTraversal(s, o); }},
+      {"threads",
+       [](const Scene& s, const BenchOptions& o, Report& r) { r["threads"] = benchThreads(s, o); }},
+      {"scaling",
+       [](const Scene&, const BenchOptions& o, Report& r) {
+         r["scaling"] = benchScaling(o);
+         r["scaling_ratios"] = benchScalingRatios(r["scaling"], o);
+       }},
+      {"embree_viewer", [](const Scene&, const BenchOptions& o,
+                           Report& r) { r["embree_viewer"] = benchEmbreeViewer(o); }},
+  };
+  return sections;
+}
+
+std::vector<std::string> sectionNames() {
+  std::vector<std::string> names;
+  for (const Section& section : benchSections()) names.push_back(section.name);
+  return names;
+}
+
+void checkSections(const std::vector<std::string>& sections) {
+  const std::vector<std::string> known = sectionNames();
+  for (const std::string& name : sections)
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw InputError("--sections", "unknown section '" + name + "' " + nameHint(name, known));
+}
+
+bool selected(const std::vector<std::string>& sections, const std::string& name) {
+  return sections.empty() || std::find(sections.begin(), sections.end(), name) != sections.end();
+}
+
+// Counts within what a scene may hold, whose grid, records and Embree scene fit in memory now:
+// exit 2 or 3 before minutes of other sections.
+std::vector<std::size_t> checkScalingCounts(const std::vector<long long>& counts) {
+  const std::size_t most = LoadLimits{}.maxInstances;
+  std::vector<std::size_t> result;
+  for (long long count : counts) {
+    if (count < 1 || static_cast<unsigned long long>(count) > most)
+      throw InputError("--scaling-counts",
+                       "instance counts must be between 1 and " + std::to_string(most));
+    result.push_back(static_cast<std::size_t>(count));
+  }
+  std::sort(result.begin(), result.end());  // the table reads by count, each once
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  if (result.empty()) return result;
+  const std::size_t largest = *std::max_element(result.begin(), result.end());
+  requireMemory(largest * sizeof(Instance) + estimateInstanceTraceBytes(largest),
+                "--scaling-counts: the scaling row of " + std::to_string(largest) + " instances");
+  return result;
+}
 
 // "warning: ..." on stderr when figures spread so wide that the machine was busy.
 void warnIfNoisy(const nlohmann::ordered_json& report) {
@@ -42,44 +116,46 @@ void warnIfNoisy(const nlohmann::ordered_json& report) {
                noisy.size(), 100 * kNoisySpread, listNames(noisy, 4).c_str());
 }
 
-nlohmann::ordered_json runSections(const Scene& scene, const BenchOptions& options) {
-  nlohmann::ordered_json report;
+Report runSections(const Scene& scene, const std::vector<std::string>& sections,
+                   const BenchOptions& options) {
+  Report report;
   report["quick"] = options.quick;
   report["hardware_threads"] = std::thread::hardware_concurrency();
-  report["normal_matrix"] = benchNormalMatrix(options);
-  report["hit_transform"] = benchHitTransform(options);
-  report["shading"] = benchShading(options);
-  report["culling"] = benchCulling(options);
-  report["traversal"] = benchTraversal(scene, options);
-  report["threads"] = benchThreads(scene, options);
-  report["scaling"] = benchScaling(options);
-  report["scaling_ratios"] = benchScalingRatios(report["scaling"], options);
-  report["embree_viewer"] = benchEmbreeViewer(options);
+  for (const Section& section : benchSections())
+    if (selected(sections, section.name)) section.run(scene, options, report);
   report["peak_rss_bytes"] = peakRssBytes();
   return report;
 }
 
 int runBench(const BenchCommandOptions& o) {
   checkThreadCount(o.threads);
+  checkSections(o.sections);
+  const std::vector<std::size_t> counts = checkScalingCounts(
+      selected(o.sections, "scaling") ? o.scalingCounts : std::vector<long long>{});
   const auto start = std::chrono::steady_clock::now();
   // The traversal scene: the one given, or the 10,000-instance anisotropic grid.
   const Scene scene = o.scene.empty()
                           ? makeInstanceGrid(10000, GridTransform::kAnisotropic, 1, 24, 1024, 1024)
                           : loadAnyScene(o.scene, loadLimitsForAvailableMemory(), {-1, &std::cerr});
   checkReportTarget(o.json);
+  if (!o.plot.empty() && !selected(o.sections, "scaling"))
+    throw InputError("--plot", "it draws the scaling section, which --sections leaves out");
   if (!o.plot.empty()) checkWritableTarget(o.plot);
 
   BenchOptions options;
   options.quick = o.quick;
   options.threads = o.threads;
+  options.scalingCounts = counts;
   options.out = textStream(o.json);
   std::fprintf(options.out, "covariant bench%s: %u hardware threads\n", o.quick ? " --quick" : "",
                std::thread::hardware_concurrency());
-  nlohmann::ordered_json report = runSections(scene, options);
+  Report report = runSections(scene, o.sections, options);
   report["noisy_figures"] = noisyFigures(report);
   report["seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(options.out, "\nbench took %.1f s\n", report["seconds"].get<double>());
+  std::fprintf(options.out, "\nbench took %.1f s, peak resident set %s\n",
+               report["seconds"].get<double>(),
+               formatBytes(static_cast<std::uint64_t>(peakRssBytes())).c_str());
   warnIfNoisy(report);
   writeReport(o.json, report.dump(2) + "\n");
   if (!o.plot.empty() && plotScaling(report["scaling"], o.plot))
@@ -102,6 +178,15 @@ void addBenchCommand(CLI::App& app, CommandAction& run) {
                       "Draw the scaling curves with gnuplot into this PNG (default: no plot)");
   command->add_flag("--quick", options->quick,
                     "Small sizes and few repetitions (well under a minute)");
+  command
+      ->add_option("--sections", options->sections,
+                   "Run only these sections, comma-separated: " + listNames(sectionNames()))
+      ->delimiter(',');
+  command
+      ->add_option("--scaling-counts", options->scalingCounts,
+                   "The scaling section's instance counts, comma-separated (default: 1,100,10000,"
+                   "1000000,10000000; 1,100,10000 with --quick)")
+      ->delimiter(',');
   addThreadsOption(*command, options->threads);
   command->callback([&run, options] { run = [options] { return runBench(*options); }; });
 }

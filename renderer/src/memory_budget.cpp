@@ -87,13 +87,17 @@ std::uint64_t availableMemoryBytes() {
   return std::min({memAvailable(), addressSpaceHeadroom(), cgroupHeadroom()});
 }
 
+std::uint64_t estimateInstanceTraceBytes(std::size_t instances) {
+  const double embree =
+      instances >= kInstanceArrayThreshold ? kEmbreeBytesPerArrayInstance : kEmbreeBytesPerInstance;
+  return saturate(double(instances) * (sizeof(InstanceTransforms) + embree));
+}
+
 std::uint64_t estimateTracedSceneBytes(const Scene& scene, bool flattened) {
   const double instances = static_cast<double>(scene.instances.size());
   double bytes = instances * static_cast<double>(sizeof(InstanceTransforms));
   if (!flattened) {
-    bytes += instances * (scene.instances.size() >= kInstanceArrayThreshold
-                              ? kEmbreeBytesPerArrayInstance
-                              : kEmbreeBytesPerInstance);
+    bytes = double(estimateInstanceTraceBytes(scene.instances.size()));
     for (const Prototype& p : scene.prototypes)
       bytes += static_cast<double>(p.mesh.triangles.size()) * kEmbreeBytesPerTriangle +
                static_cast<double>(p.mesh.positions.size()) * kEmbreeBytesPerVertex;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "child_process.h"
 #include "cli_runner.h"
 
 namespace covariant {
@@ -128,6 +129,47 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   } else {
     EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos);
   }
+}
+
+// --sections runs those alone, in the usual order; --scaling-counts sets the scaling rows (sorted,
+// each once), and the ratios are left out when those rows lack the counts they divide.
+TEST(BenchCli, SectionsAndScalingCountsChooseWhatRuns) {
+  test::ScratchFolder scratch("bench_cli_sections");
+  const auto r = test::runCli(
+      "bench --quick --sections scaling,normal_matrix --scaling-counts 100,1,100 --json -",
+      scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);
+  std::vector<std::string> keys;
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"quick", "hardware_threads", "normal_matrix", "scaling",
+                                            "scaling_ratios", "peak_rss_bytes", "noisy_figures",
+                                            "seconds"}));
+  std::map<std::string, std::vector<std::size_t>> counts;
+  for (const auto& row : j.at("scaling"))
+    counts[row.at("transform_class")].push_back(row.at("instances"));
+  EXPECT_EQ(counts.size(), 5u);
+  for (const auto& [kind, rows] : counts)
+    EXPECT_EQ(rows, (std::vector<std::size_t>{1, 100})) << kind;
+  EXPECT_TRUE(j.at("scaling_ratios").empty()) << "--quick divides 10^4 by 10^2";
+  EXPECT_NE(r.err.find("no ratios: the rows hold no 100 and 10000 instances"), std::string::npos);
+  EXPECT_NE(r.err.find("peak resident set"), std::string::npos);
+}
+
+// Scaling rows too large for the memory there is are exit 3 before anything is measured.
+TEST(BenchCli, ScalingCountsBeyondMemoryFailBeforeMeasuring) {
+  if (test::kAddressSanitizer) GTEST_SKIP() << "ulimit -v and AddressSanitizer exclude each other";
+  test::ScratchFolder scratch("bench_cli_memory");
+  const auto r =
+      test::runCli("bench --quick --scaling-counts 100,50000000 --json out.json", scratch.path,
+                   "cd '" + scratch.path.string() + "' && ulimit -v 4000000 &&");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(
+      r.err.find("error: --scaling-counts: the scaling row of 50000000 instances needs about"),
+      std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("normal_matrix"), std::string::npos) << "nothing was measured";
+  EXPECT_TRUE(test::folderListing(scratch.path).empty()) << "no report";
 }
 
 TEST(BenchCli, UnwritableReportFailsBeforeMeasuring) {

@@ -14,6 +14,19 @@
 
 namespace covariant::test {
 
+// Whether this build runs under AddressSanitizer, which cannot start under `ulimit -v`.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 struct CliResult {
   int code = -1;
   std::string out;

@@ -22,20 +22,9 @@ namespace fs = std::filesystem;
 using test::ChildGuard;
 using test::CliResult;
 using test::folderListing;
+using test::kAddressSanitizer;
 using test::runCli;
 using test::ScratchFolder;
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 
 const fs::path kScenes = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples";
 

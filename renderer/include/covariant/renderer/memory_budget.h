@@ -24,6 +24,10 @@ std::uint64_t availableMemoryBytes();
 // triangle geometry for each, so instances x triangles.
 std::uint64_t estimateTracedSceneBytes(const Scene& scene, bool flattened);
 
+// What `instances` leaf instances add once traced, by the path their count selects: their records
+// and their share of Embree (a geometry each, or a primitive of an instance array).
+std::uint64_t estimateInstanceTraceBytes(std::size_t instances);
+
 // Framebuffers of `images` renders with `channels` float channels each, plus the conversion
 // buffer of the image writer. Samples are summed per pixel, so spp does not add memory.
 std::uint64_t estimateImageBytes(int width, int height, std::size_t channels, std::size_t images);
