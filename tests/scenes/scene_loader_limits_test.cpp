@@ -55,6 +55,32 @@ TEST(SceneLoaderLimits, EachStageIsCheckedBeforeItAllocates) {
   EXPECT_EQ(stages, (std::vector<std::string>{"document", "instances", "meshes", "loaded"}));
 }
 
+// `count` instances in the root's list, each named with JSON's own brackets and quotes inside the
+// string, which must not end the list for the estimate.
+std::string longList(int count) {
+  std::string text = R"({"camera": {"eye": [0, 1, -5], "look_at": [0, 0, 0]},
+    "meshes": {"c": {"shape": "cube"}}, "instances": [)";
+  for (int i = 0; i < count; ++i)
+    text += std::string(i ? "," : "") + R"({"mesh": "c", "name": "n]}\"[)" + std::to_string(i) +
+            R"(", "transform": [{"translate": [1, 2, 3]}, {"scale": [1, 2, 3]}]})";
+  return text + "]}";
+}
+
+// The list is streamed, so parsing is charged its text and one element at a time, not a document
+// of every element: 20,000 elements load within twice their text, where a document of them all
+// (six containers, six members and eight strings each, about 1 KB) would need five times more.
+TEST(SceneLoaderLimits, TheStreamedListIsChargedOneElementAtATime) {
+  const std::string text = longList(20000);
+  EXPECT_EQ(outcome(text, 2 * text.size() + 20000 * 200), "loaded");
+  EXPECT_EQ(outcome(text, text.size()), "document") << "the text itself is charged";
+}
+
+// The element in hand is charged whole: one element holding every leaf needs its document.
+TEST(SceneLoaderLimits, TheLargestElementIsCharged) {
+  const std::string text = layeredScene();
+  EXPECT_EQ(outcome(text, 2 * text.size()), "document");
+}
+
 TEST(SceneLoaderLimits, DefaultLimitsDoNotRefuseOrdinaryScenes) {
   EXPECT_EQ(outcome(layeredScene(), LoadLimits{}.maxBytes), "loaded");
 }
