@@ -86,9 +86,9 @@ bool selected(const std::vector<std::string>& sections, const std::string& name)
   return sections.empty() || std::find(sections.begin(), sections.end(), name) != sections.end();
 }
 
-// Counts within what a scene may hold, whose grid, records and Embree scene fit in memory now:
-// exit 2 or 3 before minutes of other sections.
-std::vector<std::size_t> checkScalingCounts(const std::vector<long long>& counts) {
+// Counts within what a scene may hold, whose largest grid (the default ones too) with its records
+// and Embree scene fits in memory now: exit 2 or 3 before minutes of other sections.
+std::vector<std::size_t> checkScalingCounts(const std::vector<long long>& counts, bool quick) {
   const std::size_t most = LoadLimits{}.maxInstances;
   std::vector<std::size_t> result;
   for (long long count : counts) {
@@ -99,10 +99,13 @@ std::vector<std::size_t> checkScalingCounts(const std::vector<long long>& counts
   }
   std::sort(result.begin(), result.end());  // the table reads by count, each once
   result.erase(std::unique(result.begin(), result.end()), result.end());
-  if (result.empty()) return result;
-  const std::size_t largest = *std::max_element(result.begin(), result.end());
+  BenchOptions effective;
+  effective.quick = quick;
+  effective.scalingCounts = result;
+  const std::size_t largest = scalingCounts(effective).back();
   requireMemory(largest * sizeof(Instance) + estimateInstanceTraceBytes(largest),
-                "--scaling-counts: the scaling row of " + std::to_string(largest) + " instances");
+                std::string(counts.empty() ? "the scaling section" : "--scaling-counts") +
+                    ": the scaling row of " + std::to_string(largest) + " instances");
   return result;
 }
 
@@ -130,16 +133,17 @@ Report runSections(const Scene& scene, const std::vector<std::string>& sections,
 int runBench(const BenchCommandOptions& o) {
   checkThreadCount(o.threads);
   checkSections(o.sections);
-  const std::vector<std::size_t> counts = checkScalingCounts(
-      selected(o.sections, "scaling") ? o.scalingCounts : std::vector<long long>{});
+  const bool scaling = selected(o.sections, "scaling");
+  if (!o.plot.empty() && !scaling)
+    throw InputError("--plot", "it draws the scaling section, which --sections leaves out");
+  const std::vector<std::size_t> counts =
+      scaling ? checkScalingCounts(o.scalingCounts, o.quick) : std::vector<std::size_t>{};
   const auto start = std::chrono::steady_clock::now();
   // The traversal scene: the one given, or the 10,000-instance anisotropic grid.
   const Scene scene = o.scene.empty()
                           ? makeInstanceGrid(10000, GridTransform::kAnisotropic, 1, 24, 1024, 1024)
                           : loadAnyScene(o.scene, loadLimitsForAvailableMemory(), {-1, &std::cerr});
   checkReportTarget(o.json);
-  if (!o.plot.empty() && !selected(o.sections, "scaling"))
-    throw InputError("--plot", "it draws the scaling section, which --sections leaves out");
   if (!o.plot.empty()) checkWritableTarget(o.plot);
 
   BenchOptions options;
