@@ -334,6 +334,8 @@ EmbreeScene::~EmbreeScene() = default;
 
 void EmbreeScene::build(EmbreeDevice& device, const Scene& scene, Mode mode) {
   const auto start = std::chrono::steady_clock::now();
+  native16_ =
+      rtcGetDeviceProperty(device.handle(), RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
   const std::int64_t bytesBefore = device.bytesInUse();
   if (mode == Mode::kFlattened || path_ == InstancePath::kAuto)
     path_ = mode == Mode::kInstanced && scene.instances.size() >= kInstanceArrayThreshold
@@ -466,22 +468,41 @@ Hit EmbreeScene::intersect(const Ray& ray, const HitFilter& filter) const {
                0);
 }
 
-void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count,
-                                  const HitFilter* filter) const {
-  static_assert(kPacketSize == 8, "the packet calls below are rtcIntersect8");
+namespace {
+
+// One rtcIntersect8 or rtcIntersect16 call over `count` <= N rays; the other lanes are inactive.
+template <unsigned N, typename RayHitN, typename Intersect>
+void tracePacket(RTCScene scene, const Ray* rays, Hit* hits, int count, const HitFilter* filter,
+                 Intersect intersect) {
   FilterContext context = makeContext(filter, true);
-  alignas(32) int valid[8];
-  alignas(32) RTCRayHit8 packet;
+  alignas(4 * N) int valid[N];
+  alignas(4 * N) RayHitN packet;
   auto* packetRays = reinterpret_cast<RTCRayN*>(&packet.ray);
   auto* packetHits = reinterpret_cast<RTCHitN*>(&packet.hit);
-  for (unsigned k = 0; k < 8; ++k) {
+  for (unsigned k = 0; k < N; ++k) {
     const bool active = int(k) < count;
     valid[k] = active ? -1 : 0;
-    fillRay(rays[active ? k : 0], packetRays, 8, k);
-    clearHit(packetHits, 8, k);
+    fillRay(rays[active ? k : 0], packetRays, N, k);
+    clearHit(packetHits, N, k);
   }
-  rtcIntersect8(valid, top_.get(), &context.context, &packet);
-  for (int k = 0; k < count; ++k) hits[k] = hitOf(packetRays, packetHits, 8, unsigned(k));
+  intersect(valid, scene, &context.context, &packet);
+  for (int k = 0; k < count; ++k) hits[k] = hitOf(packetRays, packetHits, N, unsigned(k));
+}
+
+}  // namespace
+
+// Without native 16-wide packets (no AVX-512) Embree would trace rtcIntersect16 one ray at a
+// time, so the 16 rays go as two packets of 8 instead.
+void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count,
+                                  const HitFilter* filter) const {
+  static_assert(kPacketSize == 16, "the packet calls below are rtcIntersect16 or two of 8");
+  if (native16_) {
+    tracePacket<16, RTCRayHit16>(top_.get(), rays, hits, count, filter, rtcIntersect16);
+    return;
+  }
+  for (int first = 0; first < count; first += 8)
+    tracePacket<8, RTCRayHit8>(top_.get(), rays + first, hits + first, std::min(8, count - first),
+                               filter, rtcIntersect8);
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

@@ -18,21 +18,24 @@ TileTracer::TileTracer(const TraceJob& job)
       sampleLit_(sampleHits_.size() * litWords_) {}
 
 bool TileTracer::render(const TileGrid::Rect& rect) {
-  for (int j = rect.y0; j < rect.y1; ++j) {
+  for (int j0 = rect.y0; j0 < rect.y1; j0 += kRows) {
     const std::atomic<bool>* cancel = job_.settings.cancel;
     if (cancel && cancel->load()) return false;  // a tile of many samples takes long
-    for (int i0 = rect.x0; i0 < rect.x1; i0 += kPacket)
-      renderRun(i0, j, std::min(kPacket, rect.x1 - i0));
+    const int rows = std::min(kRows, rect.y1 - j0);
+    for (int i0 = rect.x0; i0 < rect.x1; i0 += kColumns) {
+      const int columns = std::min(kColumns, rect.x1 - i0);
+      renderBlock(Block{i0, j0, columns, columns * rows});
+    }
   }
   return true;
 }
 
-void TileTracer::renderRun(int i0, int j, int n) {
+void TileTracer::renderBlock(const Block& block) {
   std::fill(sum_.begin(), sum_.end(), glm::vec3(0.f));
-  std::fill_n(covered_, n, 0);
-  for (int s = 0; s < job_.settings.spp; ++s) shadeSample(i0, j, n, s);
-  if (job_.settings.aovs) traceCentres(i0, j, n);
-  writePixels(i0, j, n);
+  std::fill_n(covered_, block.n, 0);
+  for (int s = 0; s < job_.settings.spp; ++s) shadeSample(block, s);
+  if (job_.settings.aovs) traceCentres(block);
+  writePixels(block);
 }
 
 void TileTracer::traceRays(const Ray* rays, Hit* hits, int n) {
@@ -46,21 +49,22 @@ void TileTracer::traceRays(const Ray* rays, Hit* hits, int n) {
   primary_ += static_cast<std::uint64_t>(n);
 }
 
-void TileTracer::shadeSample(int i0, int j, int n, int s) {
+void TileTracer::shadeSample(const Block& block, int s) {
   const int spp = job_.settings.spp;
-  for (int k = 0; k < n; ++k) {
-    offsets_[k] = sampleOffset(job_.settings.seed, i0 + k, j, job_.camera.width(), s, spp);
-    rays_[k] = job_.camera.generateRay(i0 + k, j, offsets_[k].x, offsets_[k].y);
+  for (int k = 0; k < block.n; ++k) {
+    const int i = block.i(k), j = block.j(k);
+    offsets_[k] = sampleOffset(job_.settings.seed, i, j, job_.camera.width(), s, spp);
+    rays_[k] = job_.camera.generateRay(i, j, offsets_[k].x, offsets_[k].y);
   }
-  traceRays(rays_, hits_, n);
-  for (int k = 0; k < n; ++k) {
+  traceRays(rays_, hits_, block.n);
+  for (int k = 0; k < block.n; ++k) {
     const std::size_t sample = std::size_t(k) * spp + s;
     if (job_.records) {  // a miss: no hit, no lights
       sampleHits_[sample] = SampleHit{};
       std::fill_n(sampleLit_.data() + sample * litWords_, litWords_, 0);
     }
     if (hits_[k].valid()) {
-      shadeHit(k, sample, PixelSample{&job_.camera, i0 + k, j, offsets_[k]});
+      shadeHit(k, sample, PixelSample{&job_.camera, block.i(k), block.j(k), offsets_[k]});
     } else {
       for (std::size_t v = 0; v < job_.shaders.size(); ++v)
         sum_[v * kPacket + k] += job_.background;
@@ -83,21 +87,23 @@ void TileTracer::shadeHit(int k, std::size_t sample, const PixelSample& pixel) {
         recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
 }
 
-void TileTracer::traceCentres(int i0, int j, int n) {
+void TileTracer::traceCentres(const Block& block) {
   if (job_.settings.spp == 1) {  // sample 0 went through the pixel centre already
-    std::copy_n(rays_, n, centreRays_);
-    std::copy_n(hits_, n, centreHits_);
+    std::copy_n(rays_, block.n, centreRays_);
+    std::copy_n(hits_, block.n, centreHits_);
     return;
   }
-  for (int k = 0; k < n; ++k) centreRays_[k] = job_.camera.generateRay(i0 + k, j, 0.5, 0.5);
-  traceRays(centreRays_, centreHits_, n);
+  for (int k = 0; k < block.n; ++k)
+    centreRays_[k] = job_.camera.generateRay(block.i(k), block.j(k), 0.5, 0.5);
+  traceRays(centreRays_, centreHits_, block.n);
 }
 
-void TileTracer::writePixels(int i0, int j, int n) {
+void TileTracer::writePixels(const Block& block) {
   const int spp = job_.settings.spp;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < block.n; ++k) {
+    const int i = block.i(k), j = block.j(k);
     for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
-      float* out = job_.images[v]->at(i0 + k, j);
+      float* out = job_.images[v]->at(i, j);
       const glm::vec3 color = sum_[v * kPacket + k] / float(spp);
       out[0] = color.r;
       out[1] = color.g;
@@ -106,9 +112,9 @@ void TileTracer::writePixels(int i0, int j, int n) {
     }
     if (job_.settings.aovs)
       writeAovs(job_.scene, job_.transforms, centreRays_[k], centreHits_[k], job_.settings.aovs,
-                job_.images, i0 + k, j);
+                job_.images, i, j);
     if (job_.records)
-      job_.records->setPixel(i0 + k, j, sampleHits_.data() + std::size_t(k) * spp,
+      job_.records->setPixel(i, j, sampleHits_.data() + std::size_t(k) * spp,
                              sampleLit_.data() + std::size_t(k) * spp * litWords_);
   }
 }

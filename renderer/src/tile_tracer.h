@@ -1,6 +1,6 @@
 #pragma once
 
-// One tile of a render: primary rays in runs of neighbouring pixels (one Embree packet each, or
+// One tile of a render: primary rays in blocks of neighbouring pixels (one Embree packet each, or
 // one ray at a time), every sample shaded by every variant, then the pixels, AOVs and hit records
 // written. What all tiles of a trace share is a TraceJob; a TileTracer holds one tile's scratch.
 
@@ -44,20 +44,28 @@ class TileTracer {
 
  private:
   static constexpr int kPacket = EmbreeScene::kPacketSize;
-  void renderRun(int i0, int j, int n);  // n <= kPacket neighbouring pixels of row j
+  // A block's shape: kColumns x kRows pixels, one packet (a square traces faster than a row).
+  static constexpr int kColumns = 4, kRows = kPacket / kColumns;
+  // Pixel k of the block is (i0 + k % width, j0 + k / width); n = width * height <= kPacket.
+  struct Block {
+    int i0, j0, width, n;
+    int i(int k) const { return i0 + k % width; }
+    int j(int k) const { return j0 + k / width; }
+  };
+  void renderBlock(const Block& block);
   void traceRays(const Ray* rays, Hit* hits, int n);
-  void shadeSample(int i0, int j, int n, int s);
+  void shadeSample(const Block& block, int s);
   void shadeHit(int k, std::size_t sample, const PixelSample& pixel);
-  void traceCentres(int i0, int j, int n);
-  void writePixels(int i0, int j, int n);
+  void traceCentres(const Block& block);
+  void writePixels(const Block& block);
 
   const TraceJob& job_;
   std::uint64_t primary_ = 0, shadow_ = 0;
   std::vector<signed char> cache_;
   ShadowRays shadows_;
-  std::vector<glm::vec3> sum_;  // per variant, per pixel of the run
+  std::vector<glm::vec3> sum_;  // per variant, per pixel of the block
   int covered_[kPacket] = {};
-  // The run's hit records, every sample of each pixel, kept until its pixels are written.
+  // The block's hit records, every sample of each pixel, kept until its pixels are written.
   std::size_t litWords_;
   std::vector<SampleHit> sampleHits_;
   std::vector<std::uint64_t> sampleLit_;

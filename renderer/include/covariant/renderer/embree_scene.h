@@ -151,9 +151,10 @@ class EmbreeScene {
 
   Hit intersect(const Ray& ray) const;
   Hit intersect(const Ray& ray, const HitFilter& filter) const;
-  // Coherent rays (neighbouring primary rays) in one Embree packet of up to kPacketSize; the
+  // Coherent rays (a 4x4 block of neighbouring primary rays) in one Embree packet of up to
+  // kPacketSize (rtcIntersect16, or two rtcIntersect8 where the CPU has no 16-wide packets); the
   // filter, if any, applies to every ray. Same hits as intersect() one ray at a time.
-  static constexpr int kPacketSize = 8;
+  static constexpr int kPacketSize = 16;
   void intersectPacket(const Ray* rays, Hit* hits, int count,
                        const HitFilter* filter = nullptr) const;
 
@@ -183,6 +184,7 @@ class EmbreeScene {
   EmbreeHandle<RTCSceneTy> top_;  // last: released before the arrays it points into
   double buildSeconds_ = 0.0;
   std::int64_t embreeBytes_ = 0;
+  bool native16_ = false;  // the device traces 16-wide packets natively (AVX-512)
 };
 
 }  // namespace covariant

@@ -72,9 +72,9 @@ struct RenderSettings {
   // they start on the flat triangle, as before (for comparisons).
   bool smoothShadowStart = true;
   int tileSize = 16;  // 1..kMaxImageSide
-  // Primary rays through rtcIntersect8 packets of neighbouring pixels, or one by one. Packets win
-  // on coherent views (bench: showcase 800x600 2.0x, 10,000 instances at 1024x1024 1.5x) and lose
-  // when instances are a few pixels wide (10,000 instances at 256x256: 0.8x).
+  // Primary rays through Embree packets of 4x4 neighbouring pixels (rtcIntersect16), or one by
+  // one. Packets win on coherent views and lose when instances are a few pixels wide (figures:
+  // docs/design.md, "Benchmarks").
   bool packets = true;
   // Native Embree instances or instance arrays (embree_scene.h); kAuto picks by the count.
   InstancePath instancePath = InstancePath::kAuto;
