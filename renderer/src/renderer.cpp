@@ -202,7 +202,10 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
                 std::to_string(variants.size()) + " image(s) of " + std::to_string(width_) + "x" +
                     std::to_string(height_) + " pixels and " + std::to_string(channels.size()) +
                     " channels");
-  std::vector<Image> images(variants.size(), Image(width_, height_, channels));
+  // Each image made in place: copies of one would write every pixel twice per render.
+  std::vector<Image> images;
+  images.reserve(variants.size());
+  for (std::size_t v = 0; v < variants.size(); ++v) images.emplace_back(width_, height_, channels);
 
   double renderSeconds = 0.0;
   const int groups = (std::any_of(variants.begin(), variants.end(),
