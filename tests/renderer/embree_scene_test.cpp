@@ -1,8 +1,12 @@
+#include <covariant/renderer/camera.h>
 #include <covariant/renderer/embree_scene.h>
 
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/instance_grid.h>
 
+#include <embree3/rtcore.h>
 #include <gtest/gtest.h>
+#include <string>
 
 #include "test_scenes.h"
 
@@ -95,6 +99,41 @@ TEST(EmbreeScene, FlattenedModeReportsInstanceIndices) {
   EXPECT_EQ(hit.instance, 1u);
   // World winding after baking gives the outward normal, also for the mirror.
   EXPECT_LT(hit.ngObject.z, 0.f);
+}
+
+// A packet is a 4x4 block of pixels: one rtcIntersect16 where the CPU traces 16 lanes natively,
+// two rtcIntersect8 where it does not (Embree's AVX2 code, asked for by its "isa" config here).
+// Either way each ray finds what it finds alone.
+TEST(EmbreeScene, PacketsFindWhatSingleRaysFind) {
+  const Scene scene = makeInstanceGrid(216, GridTransform::kShear, 7, 12, 48, 48);
+  const PinholeCamera camera(scene.camera, 48, 48);
+  for (const std::string config : {"threads=1", "threads=1,isa=avx2"}) {
+    SCOPED_TRACE(config);
+    EmbreeDevice device(config);
+    const bool native16 =
+        rtcGetDeviceProperty(device.handle(), RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
+    if (config.find("avx2") != std::string::npos) ASSERT_FALSE(native16) << "the 8-wide path";
+    const EmbreeScene embree(device, scene);
+    int hits = 0;
+    for (int j0 = 0; j0 < 48; j0 += 4)
+      for (int i0 = 0; i0 < 48; i0 += 4) {
+        Ray rays[EmbreeScene::kPacketSize];
+        Hit packet[EmbreeScene::kPacketSize];
+        for (int k = 0; k < EmbreeScene::kPacketSize; ++k)
+          rays[k] = camera.generateRay(i0 + k % 4, j0 + k / 4, 0.5, 0.5);
+        embree.intersectPacket(rays, packet, EmbreeScene::kPacketSize);
+        for (int k = 0; k < EmbreeScene::kPacketSize; ++k) {
+          const Hit alone = embree.intersect(rays[k]);
+          ASSERT_EQ(packet[k].valid(), alone.valid()) << i0 + k % 4 << "," << j0 + k / 4;
+          hits += alone.valid();
+          if (!alone.valid()) continue;
+          EXPECT_EQ(packet[k].instance, alone.instance);
+          EXPECT_EQ(packet[k].primitive, alone.primitive);
+          EXPECT_NEAR(packet[k].t, alone.t, 1e-5f * alone.t);
+        }
+      }
+    EXPECT_GT(hits, 48 * 48 / 10) << "the grid fills part of the view";
+  }
 }
 
 TEST(EmbreeDevice, ARefusedConfigIsAnEmbreeErrorNamingIt) {
