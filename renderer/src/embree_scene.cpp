@@ -113,6 +113,7 @@ struct EmbreeScene::InstanceArray {
   std::vector<std::uint32_t> members;       // empty: contiguous from `first`
   std::uint32_t first = 0;
   glm::vec3 centre{0.f}, halfExtent{0.f};  // the prototype's object-space box
+  float radius = 0.f;                      // of the ball about `centre` that holds it
 
   std::uint32_t instance(unsigned primitive) const {
     return members.empty() ? first + primitive : members[primitive];
@@ -220,11 +221,17 @@ void arrayBounds(const RTCBoundsFunctionArguments* args) {
   const auto* array = static_cast<const InstanceArray*>(args->geometryUserPtr);
   const Affine& worldFromObject = array->instances[array->instance(args->primID)].worldFromObject;
   const glm::mat3 A = linearOf(worldFromObject);
-  // The box's image under A p + t: centre A c + t, half extents |A| e. Float rounding of both
+  // Both the box's image under A p + t (half extents |A| e) and the ball's (an ellipsoid, whose
+  // half extent along axis i is r |row i of A|) hold the instance, so the box around the smaller
+  // of the two does: the ball's is tighter for rotated and sheared round shapes. Float rounding
   // is covered by a relative margin, so the box never cuts off a sliver of the instance.
   const glm::vec3 c = A * array->centre + glm::vec3(worldFromObject.t);
-  glm::vec3 e(0.f);
-  for (int col = 0; col < 3; ++col) e += glm::abs(A[col]) * array->halfExtent[col];
+  glm::vec3 e(0.f), rows(0.f);
+  for (int col = 0; col < 3; ++col) {
+    e += glm::abs(A[col]) * array->halfExtent[col];
+    rows += A[col] * A[col];
+  }
+  e = glm::min(e, array->radius * glm::sqrt(rows));
   e = e * (1.f + 1e-5f) + 1e-6f * (glm::abs(c) + 1.f);
   *args->bounds_o = {c.x - e.x, c.y - e.y, c.z - e.z, 0.f, c.x + e.x, c.y + e.y, c.z + e.z, 0.f};
 }
@@ -313,6 +320,14 @@ void setInstanceTransform(RTCGeometry geometry, const Affine& worldFromObject) {
     for (int r = 0; r < 3; ++r) columns[3 * c + r] = A[c][r];
   for (int r = 0; r < 3; ++r) columns[9 + r] = t[r];
   rtcSetGeometryTransform(geometry, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, columns);
+}
+
+// The largest distance of a vertex from `centre`.
+float radiusAbout(const TriangleMesh& mesh, const glm::vec3& centre) {
+  float squared = 0.f;
+  for (const glm::vec3& p : mesh.positions)
+    squared = std::max(squared, glm::dot(p - centre, p - centre));
+  return std::sqrt(squared);
 }
 
 // Which prototypes some instance uses.
@@ -422,10 +437,12 @@ void EmbreeScene::addInstanceArrays(EmbreeDevice& device, const Scene& scene) {
     const Prototype& prototype = scene.prototypes[p];
     if (prototype.kind == PrototypeKind::kAnalyticSphere) {
       array.halfExtent = glm::vec3(1.f);
+      array.radius = 1.f;
     } else {
       const Bounds3 box = bounds(prototype.mesh);
       array.centre = glm::vec3(0.5 * (box.lo + box.hi));
       array.halfExtent = glm::vec3(0.5 * (box.hi - box.lo));
+      array.radius = radiusAbout(prototype.mesh, array.centre);
     }
   }
   // Members: none needed when a prototype's instances are one contiguous run of the scene.
