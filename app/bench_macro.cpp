@@ -224,7 +224,8 @@ nlohmann::ordered_json benchScalingRatios(const nlohmann::ordered_json& rows,
   nlohmann::ordered_json ratios = nlohmann::ordered_json::array();
   if (!holdsCounts(rows, {low, high})) {
     if (options.print)
-      std::fprintf(options.out, "  no ratios: the rows hold no %zu and %zu instances\n", low, high);
+      std::fprintf(options.out, "  no ratios: they need rows of both %zu and %zu instances\n", low,
+                   high);
     return ratios;
   }
   if (options.print) std::fprintf(options.out, "  Mrays/s at %zu instances over %zu:", high, low);

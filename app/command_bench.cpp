@@ -104,7 +104,7 @@ std::vector<std::size_t> checkScalingCounts(const std::vector<long long>& counts
   effective.scalingCounts = result;
   const std::size_t largest = scalingCounts(effective).back();
   requireMemory(largest * sizeof(Instance) + estimateInstanceTraceBytes(largest),
-                std::string(counts.empty() ? "the scaling section" : "--scaling-counts") +
+                std::string(counts.empty() ? "bench" : "--scaling-counts") +
                     ": the scaling row of " + std::to_string(largest) + " instances");
   return result;
 }
@@ -159,7 +159,7 @@ int runBench(const BenchCommandOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(options.out, "\nbench took %.1f s, peak resident set %s\n",
                report["seconds"].get<double>(),
-               formatBytes(static_cast<std::uint64_t>(peakRssBytes())).c_str());
+               formatBytes(report["peak_rss_bytes"].get<std::uint64_t>()).c_str());
   warnIfNoisy(report);
   writeReport(o.json, report.dump(2) + "\n");
   if (!o.plot.empty() && plotScaling(report["scaling"], o.plot))

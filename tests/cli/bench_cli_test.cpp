@@ -152,7 +152,8 @@ TEST(BenchCli, SectionsAndScalingCountsChooseWhatRuns) {
   for (const auto& [kind, rows] : counts)
     EXPECT_EQ(rows, (std::vector<std::size_t>{1, 100})) << kind;
   EXPECT_TRUE(j.at("scaling_ratios").empty()) << "--quick divides 10^4 by 10^2";
-  EXPECT_NE(r.err.find("no ratios: the rows hold no 100 and 10000 instances"), std::string::npos);
+  EXPECT_NE(r.err.find("no ratios: they need rows of both 100 and 10000 instances"),
+            std::string::npos);
   EXPECT_NE(r.err.find("peak resident set"), std::string::npos);
 }
 
