@@ -94,16 +94,16 @@ std::uint64_t estimateInstanceTraceBytes(std::size_t instances) {
 }
 
 std::uint64_t estimateTracedSceneBytes(const Scene& scene, bool flattened) {
-  const double instances = static_cast<double>(scene.instances.size());
-  double bytes = instances * static_cast<double>(sizeof(InstanceTransforms));
   if (!flattened) {
-    bytes = double(estimateInstanceTraceBytes(scene.instances.size()));
+    double bytes = double(estimateInstanceTraceBytes(scene.instances.size()));
     for (const Prototype& p : scene.prototypes)
       bytes += static_cast<double>(p.mesh.triangles.size()) * kEmbreeBytesPerTriangle +
                static_cast<double>(p.mesh.positions.size()) * kEmbreeBytesPerVertex;
     return saturate(bytes);
   }
-  // Baked mesh (positions, normals, indices) and its Embree geometry, for every instance.
+  // The records, and the baked mesh (positions, normals, indices) and its Embree geometry, for
+  // every instance.
+  double bytes = double(scene.instances.size()) * sizeof(InstanceTransforms);
   for (const Instance& instance : scene.instances) {
     const TriangleMesh& mesh = scene.prototypes[instance.prototype].mesh;
     const double triangles = static_cast<double>(mesh.triangles.size());
