@@ -14,6 +14,7 @@ covariant_add_library(covariant_renderer renderer
   src/spread.cpp
   src/surface_points.cpp
   src/renderer.cpp
+  src/sobol_sampler.cpp
   src/surface_hit.cpp
   src/tile_tracer.cpp
   src/uv_footprint.cpp

@@ -2,6 +2,7 @@ covariant_add_test(renderer_test
   embree_scene_test.cpp
   instance_paths_test.cpp
   camera_test.cpp
+  sampler_test.cpp
   normal_aov_test.cpp
   flattened_equivalence_test.cpp
   determinism_test.cpp

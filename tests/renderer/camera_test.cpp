@@ -46,22 +46,5 @@ TEST(PinholeCamera, ClipSpaceKeepsPixelCentresOnTheirRays) {
   EXPECT_NEAR((1 - ndcY) / 2 * 60, 50.5, 1e-9);
 }
 
-TEST(SampleOffset, CentreAtOneSampleAndStratifiedOtherwise) {
-  EXPECT_EQ(sampleOffset(7, 3, 4, 10, 0, 1), glm::dvec2(0.5, 0.5));
-  // 4 samples: one per quadrant.
-  bool quadrant[2][2] = {};
-  for (int s = 0; s < 4; ++s) {
-    const glm::dvec2 o = sampleOffset(7, 3, 4, 10, s, 4);
-    ASSERT_GE(o.x, 0.0);
-    ASSERT_LT(o.x, 1.0);
-    ASSERT_GE(o.y, 0.0);
-    ASSERT_LT(o.y, 1.0);
-    quadrant[o.x >= 0.5][o.y >= 0.5] = true;
-  }
-  EXPECT_TRUE(quadrant[0][0] && quadrant[0][1] && quadrant[1][0] && quadrant[1][1]);
-  EXPECT_EQ(sampleOffset(7, 3, 4, 10, 2, 4), sampleOffset(7, 3, 4, 10, 2, 4));
-  EXPECT_NE(sampleOffset(7, 3, 4, 10, 2, 4), sampleOffset(8, 3, 4, 10, 2, 4));
-}
-
 }  // namespace
 }  // namespace covariant
