@@ -12,13 +12,10 @@
 #include <filesystem>
 
 #include "failure.h"
-#include "interrupt.h"
 
 namespace covariant {
 
 namespace {
-
-Cluster* instance = nullptr;
 
 bool launchedByMpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
@@ -37,8 +34,8 @@ std::string modulePath() {
 
 }  // namespace
 
-Cluster::Cluster(int& argc, char**& argv, std::string version) : version_(std::move(version)) {
-  instance = this;
+Cluster::Cluster(int& argc, char**& argv, std::string version, const std::atomic<bool>* cancel)
+    : cancel_(cancel), version_(std::move(version)) {
   if (!launchedByMpirun()) return;
   const std::string path = modulePath();
   // Global: Open MPI's own plugins resolve their symbols against libmpi.
@@ -61,14 +58,7 @@ Cluster::Cluster(int& argc, char**& argv, std::string version) : version_(std::m
 Cluster::~Cluster() {
   if (transport_) transport_->finish();
   transport_.reset();
-  if (instance == this) instance = nullptr;
   // The module stays loaded: Open MPI's atexit handlers live in it.
-}
-
-Cluster& Cluster::current() {
-  if (instance) return *instance;
-  static Cluster single;
-  return single;
 }
 
 void Cluster::checkVersions() {
@@ -98,7 +88,7 @@ void Cluster::agree(const std::function<void()>& step, bool rootOnly) {
   } catch (...) {
     mine = onRank(describeFailure(std::current_exception()), rank());
   }
-  if (mine.code == 0 && interruptRequested().load())
+  if (mine.code == 0 && cancel_ && cancel_->load())
     mine = describeFailure(std::make_exception_ptr(RenderCancelled()));
   const int first = transport_->minimum(mine.code != 0 ? rank() : size());
   if (first == size()) return;

@@ -7,6 +7,7 @@
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,18 +22,18 @@ inline constexpr const char* kReportedVersionVariable = "COVARIANT_TEST_REPORTED
 
 class Cluster {
  public:
+  // A cluster of one: every call does what one process does.
+  Cluster() = default;
   // Under mpirun (OMPI_COMM_WORLD_SIZE or PMIX_RANK in the environment) loads the MPI module and
-  // starts MPI; ResourceError when that fails.
-  Cluster(int& argc, char**& argv, std::string version);
+  // starts MPI; ResourceError when that fails. Once `cancel` is true (Ctrl-C), agree() stops
+  // every rank.
+  Cluster(int& argc, char**& argv, std::string version, const std::atomic<bool>* cancel = nullptr);
   // Every rank must run the same version (the tile messages have no other check); otherwise
   // every rank throws ClusterStop naming both versions.
   void checkVersions();
   ~Cluster();
   Cluster(const Cluster&) = delete;
   Cluster& operator=(const Cluster&) = delete;
-  // The cluster main() started; a cluster of one where none was (commands called by tests).
-  static Cluster& current();
-
   bool started() const { return transport_ != nullptr; }  // MPI runs (even on one rank)
   bool distributed() const { return started() && transport_->size() > 1; }
   int rank() const { return transport_ ? transport_->rank() : 0; }
@@ -40,8 +41,8 @@ class Cluster {
   bool root() const { return rank() == 0; }
   Transport& transport() { return *transport_; }
 
-  // Runs `step` on every rank (rootOnly: on rank 0 alone). If it fails, or Ctrl-C came, on some
-  // rank, every rank throws ClusterStop with the failure of the lowest such rank.
+  // Runs `step` on every rank (rootOnly: on rank 0 alone). If it fails, or the cancel flag rose,
+  // on some rank, every rank throws ClusterStop with the failure of the lowest such rank.
   void agree(const std::function<void()>& step, bool rootOnly = false);
 
   // Rank 0 reads the scene and every file it names and sends their bytes to the other ranks,
@@ -51,8 +52,8 @@ class Cluster {
                   const SceneFileOptions& options = {});
 
  private:
-  Cluster() = default;
   void* module_ = nullptr;
+  const std::atomic<bool>* cancel_ = nullptr;
   std::unique_ptr<Transport> transport_;
   std::string version_;
 };

@@ -192,7 +192,7 @@ void addBenchCommand(CLI::App& app, CommandAction& run) {
                    "1000000,10000000; 1,100,10000 with --quick)")
       ->delimiter(',');
   addThreadsOption(*command, options->threads);
-  command->callback([&run, options] { run = [options] { return runBench(*options); }; });
+  command->callback([&run, options] { run = [options](Cluster&) { return runBench(*options); }; });
 }
 
 }  // namespace covariant

@@ -59,7 +59,7 @@ void addCullCommand(CLI::App& app, CommandAction& run) {
   addGltfSceneOption(*command, options->gltfScene);
   command->add_option("--json", options->json,
                       "Write the classification and timings as JSON to this file (- for stdout)");
-  command->callback([&run, options] { run = [options] { return runCull(*options); }; });
+  command->callback([&run, options] { run = [options](Cluster&) { return runCull(*options); }; });
 }
 
 }  // namespace covariant

@@ -49,7 +49,7 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
                     "condition number, pointer and name");
   command->add_option("--json", options->json,
                       "Write the same as JSON to this file (- for stdout)");
-  command->callback([&run, options] { run = [options] { return runInfo(*options); }; });
+  command->callback([&run, options] { run = [options](Cluster&) { return runInfo(*options); }; });
 }
 
 }  // namespace covariant

@@ -160,14 +160,13 @@ void writeRenderOutputs(const RenderOptions& options, DisplayMapping mapping, co
 
 }  // namespace
 
-int runRender(const RenderOptions& options) {
+int runRender(const RenderOptions& options, Cluster& cluster) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo& variant = variantOf(registry, options.shading);
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
   const DisplayMapping mapping = displayMapping(options);
   RenderSettings settings = renderSettingsOf(options);
-  Cluster& cluster = Cluster::current();
   installInterruptHandler(cluster.distributed());
   settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
 
@@ -262,7 +261,9 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
   command->add_flag("--one-sided", options->oneSided,
                     "Shade the back of a surface with its outward normal (shows wrongly "
                     "oriented normals dark) instead of as a surface facing the viewer");
-  command->callback([&run, options] { run = [options] { return runRender(*options); }; });
+  command->callback([&run, options] {
+    run = [options](Cluster& cluster) { return runRender(*options, cluster); };
+  });
 }
 
 }  // namespace covariant

@@ -21,7 +21,7 @@ struct ValidateCliOptions {
   std::string resolution;
 };
 
-int runValidate(ValidateCliOptions& options) {
+int runValidate(ValidateCliOptions& options, Cluster& cluster) {
   if (!options.resolution.empty())
     parseResolution(options.resolution, options.validate.width, options.validate.height);
   ProgressBar progress("validating", !options.validate.quiet);
@@ -31,10 +31,10 @@ int runValidate(ValidateCliOptions& options) {
       progress.update(f);
       if (f >= 1.0) progress.finish();
     };
-  installInterruptHandler(Cluster::current().distributed());
+  installInterruptHandler(cluster.distributed());
   options.validate.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
   const ShadingRegistry registry = ShadingRegistry::builtIn();
-  return runValidateCommand(options.validate, registry, textStream(options.validate.json));
+  return runValidateCommand(options.validate, registry, cluster, textStream(options.validate.json));
 }
 
 }  // namespace
@@ -63,7 +63,9 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
   addThreadsOption(*command, v.threads);
   addResolutionOption(*command, options->resolution);
   command->add_flag("--quiet", v.quiet, "Print results only: the table, no progress bar");
-  command->callback([&run, options] { run = [options] { return runValidate(*options); }; });
+  command->callback([&run, options] {
+    run = [options](Cluster& cluster) { return runValidate(*options, cluster); };
+  });
 }
 
 }  // namespace covariant

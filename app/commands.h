@@ -5,9 +5,12 @@
 
 namespace covariant {
 
-// Each command adds its subcommand and sets `run` to what it does when chosen; run returns the
-// exit code (README: 0 success, 1 validation disagreement; errors are exceptions caught in main).
-using CommandAction = std::function<int()>;
+class Cluster;
+
+// Each command adds its subcommand and sets `run` to what it does when chosen, in the cluster
+// main() started; run returns the exit code (README: 0 success, 1 validation disagreement;
+// errors are exceptions caught in main).
+using CommandAction = std::function<int(Cluster&)>;
 
 void addRenderCommand(CLI::App& app, CommandAction& run);
 void addInfoCommand(CLI::App& app, CommandAction& run);

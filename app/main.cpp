@@ -15,6 +15,7 @@
 #include "cluster.h"
 #include "commands.h"
 #include "failure.h"
+#include "interrupt.h"
 #include "usage_error.h"
 
 namespace {
@@ -26,7 +27,7 @@ std::string versionLine() {
          ")";
 }
 
-int runCommand(int argc, char** argv, bool root) {
+int runCommand(int argc, char** argv, covariant::Cluster& cluster) {
   CLI::App app{
       "covariant: ray traces instanced scenes with Embree and proves which shading spaces agree"};
   app.require_subcommand(1);
@@ -45,9 +46,9 @@ int runCommand(int argc, char** argv, bool root) {
     // reported by main like every input error (on rank 0 of a distributed run).
     if (e.get_exit_code() != 0)
       throw covariant::InputError("", covariant::usageErrorMessage(app, e));
-    return root ? app.exit(e) : 0;
+    return cluster.root() ? app.exit(e) : 0;
   }
-  return run();
+  return run(cluster);
 }
 
 }  // namespace
@@ -57,9 +58,10 @@ int main(int argc, char** argv) {
   int code = 0;
   try {
     // Under mpirun, MPI starts before anything else reads the command line.
-    cluster = std::make_unique<covariant::Cluster>(argc, argv, COVARIANT_VERSION);
+    cluster = std::make_unique<covariant::Cluster>(argc, argv, COVARIANT_VERSION,
+                                                   &covariant::interruptRequested());
     cluster->checkVersions();
-    code = runCommand(argc, argv, cluster->root());
+    code = runCommand(argc, argv, *cluster);
   } catch (...) {
     // A distributed run's failure was decided by every rank together; rank 0 prints it.
     const covariant::Failure failure = covariant::describeFailure(std::current_exception());

@@ -6,8 +6,6 @@
 #include <cstring>
 #include <thread>
 
-#include "interrupt.h"
-
 namespace covariant {
 
 namespace {
@@ -83,6 +81,7 @@ void TileExchange::prepare(RenderSettings& settings) {
   threads_ = settings.threads > 0 ? settings.threads : tbb::info::default_concurrency();
   depth_ = 8 * threads_ + 1;  // rank 0 answers late when all its cores render
   settings.tiles = this;
+  cancel_ = settings.cancel;
   settings.cancel = &stop_;
   if (!cluster_.root()) settings.progress = nullptr;
   reported_.assign(static_cast<std::size_t>(cluster_.size()), false);
@@ -119,7 +118,7 @@ void TileExchange::run(const std::function<void()>& work) {
 void TileExchange::pump(const std::atomic<bool>& workDone) {
   Transport& transport = cluster_.transport();
   for (;;) {
-    if (interruptRequested().load() && !stop_) {
+    if (cancel_ && cancel_->load() && !stop_) {
       if (cluster_.root()) fail(describeFailure(std::make_exception_ptr(RenderCancelled())));
       stop_ = true;
       changed_.notify_all();

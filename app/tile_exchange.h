@@ -27,6 +27,7 @@ class TileExchange final : public TileSchedule {
   explicit TileExchange(Cluster& cluster) : cluster_(cluster) {}
 
   // Points the renderer's settings at this exchange; nothing changes outside a distributed run.
+  // The settings' cancel flag (Ctrl-C) then stops every rank.
   void prepare(RenderSettings& settings);
   // Runs `work`, which renders with the prepared settings, on a helper thread while this thread
   // (the one that started MPI) exchanges the messages. When some rank fails or Ctrl-C comes,
@@ -54,6 +55,7 @@ class TileExchange final : public TileSchedule {
   Cluster& cluster_;
   int depth_ = 2;  // requests a rank keeps in flight: 8 per thread + 1 (distributed.md)
   std::atomic<bool> stop_{false};
+  const std::atomic<bool>* cancel_ = nullptr;  // the caller's flag, which prepare() replaces
   std::mutex mutex_;
   std::condition_variable changed_;
 

@@ -113,7 +113,7 @@ void writeImages(const ValidateOptions& options, const ValidationReport& report)
 }  // namespace
 
 int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& registry,
-                       std::FILE* out) {
+                       Cluster& cluster, std::FILE* out) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance))
     throw InputError("--tolerance", "tolerance must be a finite number >= 0 (0: the default)");
   checkSamplesPerPixel(options.spp);
@@ -121,7 +121,6 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
 
   // Under mpirun every rank loads the scene from rank 0's bytes and renders the tiles it is
   // handed; rank 0 alone holds the complete images, compares them and writes (distributed.md).
-  Cluster& cluster = Cluster::current();
   const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
                                         {options.gltfScene, &std::cerr});
   cluster.agree([&] { checkTargets(options, registry); }, true);

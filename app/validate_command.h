@@ -2,6 +2,8 @@
 
 #include <covariant/renderer/shading_registry.h>
 
+#include "cluster.h"
+
 #include <atomic>
 #include <cstdio>
 #include <functional>
@@ -25,13 +27,13 @@ struct ValidateOptions {
   const std::atomic<bool>* cancel = nullptr;
 };
 
-// `covariant validate`: checks every output target first, renders the scene with every variant
-// of `registry` and compares each to `world` (validation.h), prints the table to `out`, writes the
-// JSON report and the HTML page (validation_page.h) and, with an output folder, each variant's
-// image as <name>.png and a heat map of its difference to world as <name>-diff.png. Returns 0 when
-// every variant expected equal agrees and 1 when one differs (the outputs are written either way);
-// user errors are InputError.
+// `covariant validate` in `cluster` (a cluster of one outside mpirun): checks every output target
+// first, renders the scene with every variant of `registry` and compares each to `world`
+// (validation.h), prints the table to `out`, writes the JSON report and the HTML page
+// (validation_page.h) and, with an output folder, each variant's image as <name>.png and a heat map
+// of its difference to world as <name>-diff.png. Returns 0 when every variant expected equal agrees
+// and 1 when one differs (the outputs are written either way); user errors are InputError.
 int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& registry,
-                       std::FILE* out);
+                       Cluster& cluster, std::FILE* out);
 
 }  // namespace covariant

@@ -261,6 +261,7 @@ std::string sceneFile(const char* name) {
 
 TEST(ValidateCommand, ReturnsOneWhenAVariantExpectedEqualDiffers) {
   Scratch scratch;
+  Cluster single;
   ShadingRegistry registry = ShadingRegistry::builtIn();
   registry.add(scaledWorld("slightly-bright", 1.001f, false));
   ValidateOptions options;
@@ -271,7 +272,7 @@ TEST(ValidateCommand, ReturnsOneWhenAVariantExpectedEqualDiffers) {
   options.json = (scratch.path / "report.json").string();
   options.outDir = (scratch.path / "images").string();
   std::FILE* out = std::tmpfile();
-  EXPECT_EQ(runValidateCommand(options, registry, out), 1);
+  EXPECT_EQ(runValidateCommand(options, registry, single, out), 1);
   std::fclose(out);
   // Written anyway, so that the failure can be looked at.
   std::ifstream in(options.json);
@@ -283,12 +284,13 @@ TEST(ValidateCommand, ReturnsOneWhenAVariantExpectedEqualDiffers) {
   EXPECT_FALSE(fs::exists(scratch.path / "images" / "world-diff.png"));
 
   out = std::tmpfile();
-  EXPECT_EQ(runValidateCommand(options, ShadingRegistry::builtIn(), out), 0);
+  EXPECT_EQ(runValidateCommand(options, ShadingRegistry::builtIn(), single, out), 0);
   std::fclose(out);
 }
 
 TEST(ValidateCommand, ChecksOutputsBeforeRendering) {
   Scratch scratch;
+  Cluster single;
   ValidateOptions options;
   options.scene = sceneFile("rigid.json");
   options.width = 16;
@@ -297,15 +299,15 @@ TEST(ValidateCommand, ChecksOutputsBeforeRendering) {
   bool rendered = false;
   options.progress = [&rendered](double) { rendered = true; };
   std::FILE* out = std::tmpfile();
-  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), out), InputError);
+  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), single, out), InputError);
   EXPECT_FALSE(rendered);
   options.json.clear();
   options.outDir = (scratch.path / "a" / "b").string();  // parent missing
-  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), out), InputError);
+  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), single, out), InputError);
   EXPECT_FALSE(rendered);
   options.outDir.clear();
   options.tolerance = -1.0;
-  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), out), InputError);
+  EXPECT_THROW(runValidateCommand(options, ShadingRegistry::builtIn(), single, out), InputError);
   std::fclose(out);
   EXPECT_TRUE(fs::is_empty(scratch.path));
 }
