@@ -39,14 +39,27 @@ find_package(ZLIB REQUIRED)
 # Debian's OpenImageIOConfig.cmake names a missing OpenCV include folder; pkg-config is clean.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# The layers, each using only those above it (docs/design.md): util, geometry, scenes, renderer,
+# then cluster, report and bench beside each other; app is the command alone.
+set(COVARIANT_LIBRARIES covariant_util covariant_geometry covariant_scenes covariant_renderer
+  covariant_cluster covariant_report covariant_bench)
+add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(scenes)
 add_subdirectory(renderer)
+add_subdirectory(cluster)
+add_subdirectory(report)
+add_subdirectory(bench)
 add_subdirectory(app)
+# The umbrella target a host application links.
+add_library(covariant INTERFACE)
+add_library(covariant::covariant ALIAS covariant)
+target_link_libraries(covariant INTERFACE ${COVARIANT_LIBRARIES})
+install(TARGETS covariant EXPORT covariantTargets)
 if(COVARIANT_SANITIZE)
   # Instrumented static libraries need the sanitizer runtimes wherever they are linked, in
   # applications built against the installed package too.
-  foreach(library covariant_geometry covariant_scenes covariant_renderer)
+  foreach(library ${COVARIANT_LIBRARIES})
     target_link_options(${library} INTERFACE -fsanitize=address,undefined)
   endforeach()
 endif()

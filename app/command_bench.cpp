@@ -1,12 +1,12 @@
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/renderer/output_file.h>
-#include <covariant/scenes/format_bytes.h>
+#include <covariant/report/run_stats.h>
 #include <covariant/scenes/instance_grid.h>
-#include <covariant/scenes/nearest_name.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/format_bytes.h>
+#include <covariant/util/nearest_name.h>
+#include <covariant/util/output_file.h>
 #include "render_limits.h"
-#include "run_stats.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,9 +15,9 @@
 #include <memory>
 #include <thread>
 
-#include "bench_harness.h"
-#include "bench_plot.h"
-#include "bench_sections.h"
+#include <covariant/bench/harness.h>
+#include <covariant/bench/plot.h>
+#include <covariant/bench/sections.h>
 #include "commands.h"
 #include "common_options.h"
 #include "report_output.h"

@@ -1,8 +1,8 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/renderer/output_file.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/output_file.h>
 
 #include <cstdio>
 #include <iostream>

@@ -7,9 +7,9 @@
 #include <iostream>
 #include <memory>
 
+#include <covariant/report/info_report.h>
 #include "commands.h"
 #include "common_options.h"
-#include "info_report.h"
 #include "report_output.h"
 
 namespace covariant {

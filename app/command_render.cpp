@@ -2,15 +2,15 @@
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/renderer/output_file.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/nearest_name.h>
+#include <covariant/report/run_stats.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/nearest_name.h>
+#include <covariant/util/output_file.h>
 #include "render_limits.h"
-#include "run_stats.h"
 
 #include <charconv>
 #include <cmath>
@@ -23,7 +23,8 @@
 #include <string>
 #include <system_error>
 
-#include "cluster.h"
+#include <covariant/cluster/cluster.h>
+#include <covariant/cluster/tile_exchange.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"
@@ -31,7 +32,6 @@
 #include "progress_bar.h"
 #include "report_output.h"
 #include "resolution_option.h"
-#include "tile_exchange.h"
 
 namespace covariant {
 

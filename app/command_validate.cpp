@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "cluster.h"
+#include <covariant/cluster/cluster.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"

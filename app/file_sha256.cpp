@@ -1,6 +1,6 @@
 #include "file_sha256.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <openssl/evp.h>
 #include <cstdio>

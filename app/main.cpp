@@ -4,7 +4,7 @@
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/versions.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -12,9 +12,9 @@
 #include <iostream>
 #include <memory>
 
-#include "cluster.h"
+#include <covariant/cluster/cluster.h>
+#include <covariant/cluster/failure.h>
 #include "commands.h"
-#include "failure.h"
 #include "interrupt.h"
 #include "usage_error.h"
 

@@ -2,7 +2,7 @@
 
 // Library parsers report a bad value without knowing which flag carried it; the command adds it.
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <string>
 

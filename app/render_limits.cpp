@@ -1,6 +1,6 @@
 #include "render_limits.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "report_output.h"
 
-#include <covariant/renderer/output_file.h>
+#include <covariant/util/output_file.h>
 
 namespace covariant {
 

@@ -1,6 +1,6 @@
 #include "resolution_option.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <regex>
 

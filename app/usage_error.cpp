@@ -1,6 +1,6 @@
 #include "usage_error.h"
 
-#include <covariant/scenes/nearest_name.h>
+#include <covariant/util/nearest_name.h>
 
 #include <vector>
 

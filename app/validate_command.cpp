@@ -1,21 +1,21 @@
 #include "validate_command.h"
 
+#include <covariant/cluster/cluster.h>
+#include <covariant/cluster/tile_exchange.h>
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/renderer/output_file.h>
 #include <covariant/renderer/validation.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/report/run_stats.h>
+#include <covariant/report/validation_page.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
-#include "cluster.h"
+#include <covariant/util/input_error.h>
+#include <covariant/util/output_file.h>
 #include "file_sha256.h"
 #include "render_limits.h"
 #include "report_output.h"
-#include "run_stats.h"
-#include "tile_exchange.h"
-#include "validation_page.h"
 
 #include <cmath>
 #include <ctime>

@@ -2,7 +2,7 @@
 
 #include <covariant/renderer/shading_registry.h>
 
-#include "cluster.h"
+#include <covariant/cluster/cluster.h>
 
 #include <atomic>
 #include <cstdio>

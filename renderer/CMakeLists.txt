@@ -22,7 +22,6 @@ covariant_add_library(covariant_renderer renderer
   src/aov_pictures.cpp
   src/shadow_start.cpp
   src/scene_info.cpp
-  src/output_file.cpp
   src/memory_budget.cpp
   src/culling.cpp
   src/cull_filter.cpp
@@ -33,10 +32,4 @@ set_source_files_properties(src/versions.cpp PROPERTIES COMPILE_DEFINITIONS COVA
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm
   PRIVATE embree TBB::tbb PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)
-
-# The umbrella target a host application links.
-add_library(covariant INTERFACE)
-add_library(covariant::covariant ALIAS covariant)
-target_link_libraries(covariant INTERFACE covariant_renderer covariant_scenes covariant_geometry)
-install(TARGETS covariant EXPORT covariantTargets)
 

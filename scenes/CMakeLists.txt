@@ -1,7 +1,5 @@
 covariant_add_library(covariant_scenes scenes
   src/scene.cpp
-  src/file_source.cpp
-  src/input_file.cpp
   src/obj_reader.cpp
   src/json_document.cpp
   src/json_pointer_offset.cpp
@@ -9,7 +7,6 @@ covariant_add_library(covariant_scenes scenes
   src/transform_grammar.cpp
   src/mesh_spec.cpp
   src/load_estimates.cpp
-  src/format_bytes.cpp
   src/scene_loader.cpp
   src/scene_textures.cpp
   src/instance_grid.cpp
@@ -24,11 +21,10 @@ covariant_add_library(covariant_scenes scenes
   src/gltf_file.cpp
   src/gltf_accessor.cpp
   src/gltf_loader.cpp
-  src/nearest_name.cpp
   src/texture.cpp
   src/texture_cache.cpp
   src/texture_image.cpp
   src/png_check.cpp
   src/gltf_material.cpp)
-target_link_libraries(covariant_scenes PUBLIC covariant_geometry PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
+target_link_libraries(covariant_scenes PUBLIC covariant_geometry covariant_util PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
   PkgConfig::OpenImageIO ZLIB::ZLIB)

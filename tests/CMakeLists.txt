@@ -39,9 +39,13 @@ set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 900)
 find_program(COVARIANT_CLANG_FORMAT clang-format)
 if(COVARIANT_CLANG_FORMAT)
   file(GLOB_RECURSE format_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/util/*.h ${PROJECT_SOURCE_DIR}/util/*.cpp
     ${PROJECT_SOURCE_DIR}/geometry/*.h ${PROJECT_SOURCE_DIR}/geometry/*.cpp
     ${PROJECT_SOURCE_DIR}/scenes/*.h ${PROJECT_SOURCE_DIR}/scenes/*.cpp
     ${PROJECT_SOURCE_DIR}/renderer/*.h ${PROJECT_SOURCE_DIR}/renderer/*.cpp
+    ${PROJECT_SOURCE_DIR}/cluster/*.h ${PROJECT_SOURCE_DIR}/cluster/*.cpp
+    ${PROJECT_SOURCE_DIR}/report/*.h ${PROJECT_SOURCE_DIR}/report/*.cpp
+    ${PROJECT_SOURCE_DIR}/bench/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp
     ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp
     ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_test(NAME format.clang_format

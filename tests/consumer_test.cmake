@@ -27,7 +27,7 @@ run(${CMAKE_COMMAND} --install "${COVARIANT_BUILD}" --prefix "${WORK}/prefix")
 # Only what <covariant/covariant.h> reaches is installed: nothing else under include/covariant.
 file(GLOB_RECURSE installed RELATIVE "${WORK}/prefix/include" "${WORK}/prefix/include/*")
 foreach(header IN LISTS installed)
-  if(NOT header MATCHES "^covariant/(covariant\\.h|(geometry|scenes|renderer)/[a-z_]+\\.h)$")
+  if(NOT header MATCHES "^covariant/(covariant\\.h|(util|geometry|scenes|renderer|cluster|report|bench)/[a-z_]+\\.h)$")
     message(FATAL_ERROR "installed a file that is not a public header: include/${header}")
   endif()
 endforeach()

@@ -1,6 +1,6 @@
 #include <covariant/renderer/difference_heat_map.h>
 
-#include <covariant/renderer/output_file.h>
+#include <covariant/util/output_file.h>
 
 #include "image_buf.h"
 

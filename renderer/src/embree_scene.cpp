@@ -1,8 +1,8 @@
 #include <covariant/renderer/embree_scene.h>
 
 #include <covariant/renderer/instance_transforms.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene.h>
+#include <covariant/util/input_error.h>
 
 #include <embree3/rtcore.h>
 #include <algorithm>

@@ -1,9 +1,9 @@
 #include <covariant/renderer/image_output.h>
 
-#include <covariant/renderer/output_file.h>
 #include <covariant/renderer/tone_mapping.h>
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
+#include <covariant/util/output_file.h>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>

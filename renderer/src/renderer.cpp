@@ -2,8 +2,8 @@
 
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/nearest_name.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/nearest_name.h>
 
 #include "tile_loop.h"
 #include "tile_tracer.h"

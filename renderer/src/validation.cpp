@@ -2,7 +2,7 @@
 
 #include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/versions.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,6 +1,6 @@
 #include "gltf_accessor.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <algorithm>
 #include <cmath>

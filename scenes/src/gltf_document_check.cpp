@@ -1,7 +1,7 @@
 #include "gltf_document_check.h"
 
-#include <covariant/scenes/file_source.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/file_source.h>
+#include <covariant/util/input_error.h>
 
 #include <cctype>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include <covariant/scenes/gltf_loader.h>
 
 #include <covariant/geometry/triangle_mesh.h>
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
 
 #include <algorithm>
 #include <cctype>

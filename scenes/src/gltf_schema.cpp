@@ -1,6 +1,6 @@
 #include "gltf_schema.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <cmath>
 #include <map>

@@ -1,6 +1,6 @@
 #include "gltf_uri.h"
 
-#include <covariant/scenes/file_source.h>
+#include <covariant/util/file_source.h>
 
 #include <cctype>
 #include <system_error>

@@ -1,6 +1,6 @@
 #include "json_document.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <optional>
 #include <utility>

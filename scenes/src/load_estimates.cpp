@@ -1,9 +1,9 @@
 #include "load_estimates.h"
 
-#include <covariant/scenes/format_bytes.h>
+#include <covariant/util/format_bytes.h>
 
-#include <covariant/scenes/file_source.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/file_source.h>
+#include <covariant/util/input_error.h>
 
 #include <algorithm>
 #include <filesystem>

@@ -2,9 +2,9 @@
 
 #include <covariant/geometry/shapes.h>
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
 #include <covariant/scenes/obj_reader.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
 
 #include <utility>
 

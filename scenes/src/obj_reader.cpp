@@ -1,7 +1,7 @@
 #include <covariant/scenes/obj_reader.h>
 
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
 
 #include <tiny_obj_loader.h>
 #include <cctype>

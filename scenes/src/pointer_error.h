@@ -4,7 +4,7 @@
 // thrown; loadSceneFromString, which alone holds the text, turns it into
 // "FILE:LINE:COL: /pointer: message".
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <string>
 

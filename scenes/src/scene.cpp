@@ -1,7 +1,7 @@
 #include <covariant/scenes/scene.h>
 
 #include <covariant/geometry/normal_matrix.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <algorithm>
 #include <cmath>

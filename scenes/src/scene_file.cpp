@@ -1,7 +1,7 @@
 #include <covariant/scenes/scene_file.h>
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <ostream>
 

@@ -2,14 +2,14 @@
 // it stands on have their own files: json_document (syntax), json_node (typed values and where
 // they are), transform_grammar, mesh_spec, group_walker and load_estimates.
 
-#include <covariant/scenes/format_bytes.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/format_bytes.h>
 
-#include <covariant/scenes/file_source.h>
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
-#include <covariant/scenes/nearest_name.h>
+#include <covariant/util/file_source.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
+#include <covariant/util/nearest_name.h>
 
 #include <algorithm>
 #include <cmath>

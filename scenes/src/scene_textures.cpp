@@ -1,7 +1,7 @@
 #include "scene_textures.h"
 
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
 
 #include <system_error>
 

@@ -1,6 +1,6 @@
 #include <covariant/scenes/texture.h>
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <OpenImageIO/imagecache.h>
 #include <algorithm>

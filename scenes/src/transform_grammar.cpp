@@ -1,6 +1,6 @@
 #include "transform_grammar.h"
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <array>
 #include <optional>

@@ -1,8 +1,8 @@
 // The documentation cannot rot: every JSON example in README.md and docs/*.md is loaded (scenes)
 // or parsed, and every `sh` example is run against the built command.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 // limits keep one input cheap.
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <cstddef>
 #include <cstdint>

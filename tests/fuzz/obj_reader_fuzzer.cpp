@@ -2,8 +2,8 @@
 // Every input must give a mesh or an InputError; whatever is returned must be a valid mesh:
 // every index inside the positions, normals either absent or one per position.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/obj_reader.h>
+#include <covariant/util/input_error.h>
 
 #include <cstddef>
 #include <cstdint>

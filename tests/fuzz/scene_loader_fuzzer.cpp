@@ -3,8 +3,8 @@
 // bug (tests/corpus/README.md: how a crash becomes a corpus case). Whatever loads must be
 // usable: every instance names an existing prototype and material, every mesh is valid.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -6,7 +6,7 @@
 // the importer handles some of them itself.
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>

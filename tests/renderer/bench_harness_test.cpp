@@ -1,7 +1,7 @@
 // bench's spreads: a figure whose repetitions range over more than 10% of its median is noisy,
 // and the report lists every noisy figure by its JSON pointer.
 
-#include "bench_harness.h"
+#include <covariant/bench/harness.h>
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/embree_scene.h>
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/instance_grid.h>
+#include <covariant/util/input_error.h>
 
 #include <embree3/rtcore.h>
 #include <gtest/gtest.h>

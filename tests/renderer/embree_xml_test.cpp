@@ -9,8 +9,8 @@
 #include <sstream>
 #include <vector>
 
+#include <covariant/bench/embree_xml.h>
 #include "../scratch_folder.h"
-#include "embree_xml.h"
 #include "test_scenes.h"
 
 namespace covariant {

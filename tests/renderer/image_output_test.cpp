@@ -1,7 +1,7 @@
 #include <covariant/renderer/image_output.h>
-#include <covariant/renderer/output_file.h>
 #include <covariant/renderer/tone_mapping.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/output_file.h>
 
 #include <gtest/gtest.h>
 #include <filesystem>

@@ -2,7 +2,7 @@
 
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

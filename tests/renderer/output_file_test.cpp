@@ -1,10 +1,10 @@
 // Output targets that are not plain files: symbolic links are written through (the link stays),
 // devices and pipes are never renamed over (text goes straight into them, images refuse them).
 
-#include <covariant/renderer/output_file.h>
+#include <covariant/util/output_file.h>
 
 #include <covariant/renderer/image_output.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // validate's HTML report reduces large renders for the page: a heat map keeps a single differing
 // pixel, a tie shows in its block, and a difference outside ties shows rather than a tie.
 
-#include "report_images.h"
+#include <covariant/report/report_images.h>
 
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/image_reduce.h>

@@ -4,7 +4,7 @@
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/validation.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 #include "validate_command.h"
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // POSITION are refused at their pointer.
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 

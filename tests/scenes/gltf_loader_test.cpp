@@ -4,9 +4,9 @@
 
 #include <covariant/geometry/transform_class.h>
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -2,7 +2,7 @@
 // KHR_mesh_quantization, and the warnings for what is not rendered as written.
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <algorithm>

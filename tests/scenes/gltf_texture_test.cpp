@@ -4,8 +4,8 @@
 // images refused at their pointer.
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/texture.h>
+#include <covariant/util/input_error.h>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>

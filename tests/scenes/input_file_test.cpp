@@ -1,9 +1,9 @@
 // Input files are read whole but never without bound: a regular file over the cap is refused
 // before it is read, a pipe or device that does not end is cut off at the cap.
 
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_file.h>
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,5 +1,5 @@
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/obj_reader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 

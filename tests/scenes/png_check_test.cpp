@@ -2,8 +2,8 @@
 // pixels, and damage inside a complete file (chunks reaching IEND) is one InputError at the
 // material's key with nothing on stderr, where libpng's error path printed lines of its own.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <zlib.h>

@@ -1,8 +1,8 @@
 // Meaning errors of a scene file name the line and column of the value (or of the key of the
 // member) beside its JSON pointer.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <string>

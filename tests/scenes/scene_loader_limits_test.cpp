@@ -2,8 +2,8 @@
 // instances, the meshes) and fails with ResourceError before allocating, at the place that
 // crosses the limit.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <string>

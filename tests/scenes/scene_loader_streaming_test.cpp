@@ -2,8 +2,8 @@
 // same wherever "instances" is written in the file, and errors inside a streamed element keep
 // their FILE:LINE:COL, pointer and entry names.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <string>

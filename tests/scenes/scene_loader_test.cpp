@@ -1,6 +1,6 @@
 #include <covariant/geometry/shapes.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>
 #include <atomic>

@@ -2,9 +2,9 @@
 // with texture coordinates from OBJ `vt` lines and from the built-in plane; a missing or broken
 // image is refused at the key.
 
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/obj_reader.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

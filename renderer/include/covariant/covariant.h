@@ -22,9 +22,9 @@
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/obj_reader.h>
 #include <covariant/scenes/scene.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>

@@ -4,8 +4,8 @@
 // too large for the machine fails with ResourceError (exit 3) instead of dying in the middle of a
 // build (Linux overcommits: a failing allocation usually means the OOM killer, not bad_alloc).
 
-#include <covariant/scenes/format_bytes.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/format_bytes.h>
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -6,8 +6,8 @@
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_variant.h>
 #include <covariant/renderer/tile_schedule.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene.h>
+#include <covariant/util/input_error.h>
 #include <atomic>
 #include <cstdint>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "info_report.h"
+#include <covariant/report/info_report.h>
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "embree_xml.h"
+#include <covariant/bench/embree_xml.h>
 
 #include <cstdio>
 #include <stdexcept>

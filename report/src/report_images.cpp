@@ -1,4 +1,4 @@
-#include "report_images.h"
+#include <covariant/report/report_images.h>
 
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>

@@ -1,4 +1,4 @@
-#include "bench_harness.h"
+#include <covariant/bench/harness.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include <covariant/renderer/output_file.h>
+#include <covariant/util/output_file.h>
 
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <unistd.h>
 #include <cerrno>

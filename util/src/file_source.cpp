@@ -1,8 +1,8 @@
-#include <covariant/scenes/file_source.h>
-#include <covariant/scenes/format_bytes.h>
+#include <covariant/util/file_source.h>
+#include <covariant/util/format_bytes.h>
 
-#include <covariant/scenes/input_error.h>
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_error.h>
+#include <covariant/util/input_file.h>
 
 #include <algorithm>
 #include <cerrno>

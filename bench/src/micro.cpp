@@ -13,8 +13,8 @@
 #include <memory>
 #include <random>
 
-#include "bench_harness.h"
-#include "bench_sections.h"
+#include <covariant/bench/harness.h>
+#include <covariant/bench/sections.h>
 
 namespace covariant {
 

@@ -1,9 +1,9 @@
-#include "cluster.h"
+#include <covariant/cluster/cluster.h>
 
 #include <covariant/renderer/renderer.h>
-#include <covariant/scenes/file_source.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_file.h>
+#include <covariant/util/file_source.h>
+#include <covariant/util/input_error.h>
 
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "failure.h"
+#include <covariant/cluster/failure.h>
 
 namespace covariant {
 

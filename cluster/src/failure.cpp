@@ -1,8 +1,8 @@
-#include "failure.h"
+#include <covariant/cluster/failure.h>
 
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>
-#include <covariant/scenes/input_error.h>
+#include <covariant/util/input_error.h>
 
 #include <new>
 

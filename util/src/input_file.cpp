@@ -1,6 +1,6 @@
-#include <covariant/scenes/input_file.h>
+#include <covariant/util/input_file.h>
 
-#include <covariant/scenes/file_source.h>
+#include <covariant/util/file_source.h>
 
 #include <algorithm>
 #include <cctype>

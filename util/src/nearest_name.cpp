@@ -1,4 +1,4 @@
-#include <covariant/scenes/nearest_name.h>
+#include <covariant/util/nearest_name.h>
 
 #include <algorithm>
 #include <cstddef>

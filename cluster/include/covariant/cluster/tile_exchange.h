@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "cluster.h"
-#include "failure.h"
+#include <covariant/cluster/cluster.h>
+#include <covariant/cluster/failure.h>
 
 namespace covariant {
 

@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "bench_harness.h"
-#include "bench_sections.h"
-#include "embree_xml.h"
+#include <covariant/bench/embree_xml.h>
+#include <covariant/bench/harness.h>
+#include <covariant/bench/sections.h>
 
 namespace covariant {
 

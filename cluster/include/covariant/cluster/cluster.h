@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "mpi_transport.h"
+#include <covariant/cluster/transport.h>
 
 namespace covariant {
 

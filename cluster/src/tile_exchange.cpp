@@ -1,4 +1,4 @@
-#include "tile_exchange.h"
+#include <covariant/cluster/tile_exchange.h>
 
 #include <tbb/info.h>
 #include <algorithm>

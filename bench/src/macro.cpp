@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "bench_harness.h"
-#include "bench_sections.h"
+#include <covariant/bench/harness.h>
+#include <covariant/bench/sections.h>
 
 namespace covariant {
 

@@ -1,4 +1,4 @@
-#include "run_stats.h"
+#include <covariant/report/run_stats.h>
 
 #include <sys/resource.h>
 #include <cstdio>

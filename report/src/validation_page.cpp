@@ -1,4 +1,4 @@
-#include "validation_page.h"
+#include <covariant/report/validation_page.h>
 
 #include <covariant/geometry/transform_class.h>
 #include <covariant/renderer/difference_heat_map.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "report_images.h"
+#include <covariant/report/report_images.h>
 
 namespace covariant {
 

@@ -1,4 +1,4 @@
-#include <covariant/scenes/format_bytes.h>
+#include <covariant/util/format_bytes.h>
 
 #include <cstdio>
 #include <limits>

@@ -1,6 +1,6 @@
-#include "bench_plot.h"
+#include <covariant/bench/plot.h>
 
-#include <covariant/renderer/output_file.h>
+#include <covariant/util/output_file.h>
 
 #include <unistd.h>
 #include <cstdio>

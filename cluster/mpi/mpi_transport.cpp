@@ -1,7 +1,7 @@
 // The Open MPI side of a distributed run, built as the module covariant_mpi (see
 // mpi_transport.h). MPI is started with MPI_THREAD_FUNNELED: only the main thread calls it.
 
-#include "mpi_transport.h"
+#include <covariant/cluster/transport.h>
 
 #include <mpi.h>
 #include <algorithm>

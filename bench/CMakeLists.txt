@@ -1,0 +1,14 @@
+# The sections of `covariant bench` and their measurement machinery (Google Benchmark for the
+# micro-benchmarks, repeated runs for seconds-long figures), gnuplot's plot of the scaling rows
+# and the Embree XML scene that Embree's own viewer is timed on.
+find_package(benchmark REQUIRED)
+covariant_add_library(covariant_bench bench
+  src/harness.cpp
+  src/micro.cpp
+  src/macro.cpp
+  src/plot.cpp
+  src/embree_xml.cpp
+  src/viewer.cpp)
+target_link_libraries(covariant_bench
+  PUBLIC covariant_renderer benchmark::benchmark nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb)
