@@ -12,3 +12,6 @@ covariant_add_library(covariant_bench bench
 target_link_libraries(covariant_bench
   PUBLIC covariant_renderer benchmark::benchmark nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb)
+# The micro-benchmarks time renderer internals (surface points, the smooth shadow start, bare
+# primary rays): the renderer's own headers, in the build tree only.
+target_include_directories(covariant_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)

@@ -6,3 +6,4 @@ covariant_add_library(covariant_geometry geometry
   src/plane.cpp
   src/backface.cpp)
 target_link_libraries(covariant_geometry PUBLIC glm::glm)
+target_include_directories(covariant_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

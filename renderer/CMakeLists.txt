@@ -28,6 +28,8 @@ covariant_add_library(covariant_renderer renderer
   src/primary_rays.cpp
   src/versions.cpp
   src/render_settings.cpp)
+# The headers in src/ are the renderer's own: a variant's light loop, the tile tracer's helpers.
+target_include_directories(covariant_renderer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_source_files_properties(src/versions.cpp PROPERTIES COMPILE_DEFINITIONS COVARIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm

@@ -1,9 +1,9 @@
 // Macro benchmarks: traversal against a bare Embree loop, thread scaling, and instance scaling.
 
-#include <covariant/renderer/primary_rays.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/scenes/instance_grid.h>
+#include "primary_rays.h"
 
 #include <algorithm>
 #include <chrono>

@@ -5,9 +5,9 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_registry.h>
-#include <covariant/renderer/shadow_start.h>
-#include <covariant/renderer/surface_points.h>
 #include <covariant/scenes/instance_grid.h>
+#include "shadow_start.h"
+#include "surface_points.h"
 
 #include <cstdio>
 #include <memory>

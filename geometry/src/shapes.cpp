@@ -1,6 +1,6 @@
 #include <covariant/geometry/shapes.h>
 
-#include <covariant/geometry/surface_normal.h>
+#include "surface_normal.h"
 
 #include <cmath>
 #include <glm/gtc/constants.hpp>

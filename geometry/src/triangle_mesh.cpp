@@ -1,6 +1,6 @@
 #include <covariant/geometry/triangle_mesh.h>
 
-#include <covariant/geometry/surface_normal.h>
+#include "surface_normal.h"
 
 namespace covariant {
 

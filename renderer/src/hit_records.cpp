@@ -1,6 +1,6 @@
 #include <covariant/renderer/hit_records.h>
 
-#include <covariant/renderer/light_loop.h>
+#include "light_loop.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <covariant/renderer/primary_rays.h>
+#include "primary_rays.h"
 
 #include "tile_loop.h"
 

@@ -4,7 +4,7 @@
 
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/shading_variant.h>
-#include <covariant/renderer/shadow_start.h>
+#include "shadow_start.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include <covariant/renderer/shadow_start.h>
+#include "shadow_start.h"
 
 #include <covariant/geometry/shadow_terminator.h>
 

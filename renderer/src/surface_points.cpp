@@ -1,4 +1,4 @@
-#include <covariant/renderer/surface_points.h>
+#include "surface_points.h"
 
 #include <random>
 #include <stdexcept>

@@ -24,6 +24,8 @@ covariant_add_test(renderer_test
   report_images_test.cpp
   embree_xml_test.cpp
   LIBS covariant_renderer covariant_report covariant_bench covariant_app)
+# White-box tests see the renderer's own headers (renderer/src) too.
+target_include_directories(renderer_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
 
 # "A variant is one file and one line", tried: the registry compiled again beside a copy of the
 # built-in list with one more line, and the new variant's file; the rest is the renderer library.
@@ -40,3 +42,4 @@ covariant_add_test(extra_variant_test
   extra_variant/world_halved.cpp
   ${extra_variant_dir}/shading_registry.cpp
   LIBS covariant_renderer)
+target_include_directories(extra_variant_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)

@@ -1,6 +1,6 @@
 // The surface points that the shading benchmark shades lie on the scene's instances.
 
-#include <covariant/renderer/surface_points.h>
+#include "surface_points.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/geometry/shading_math.h>
-#include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
+#include "light_loop.h"
 
 #include <vector>
 

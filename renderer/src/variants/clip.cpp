@@ -1,6 +1,6 @@
 #include <covariant/geometry/shading_math.h>
-#include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
+#include "light_loop.h"
 
 #include <vector>
 

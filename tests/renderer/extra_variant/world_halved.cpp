@@ -2,8 +2,8 @@
 // build (tests/renderer/CMakeLists.txt) compiles it with the registry and the built-in list plus
 // that line. Half of world's light: expected to differ from world, and it does.
 #include <covariant/geometry/shading_math.h>
-#include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
+#include "light_loop.h"
 
 namespace covariant {
 

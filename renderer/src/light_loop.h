@@ -1,8 +1,8 @@
 #pragma once
 
-#include <covariant/renderer/lighting.h>
 #include <covariant/renderer/shading_variant.h>
 #include <glm/glm.hpp>
+#include "lighting.h"
 
 namespace covariant {
 
