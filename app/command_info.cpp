@@ -7,9 +7,9 @@
 #include <iostream>
 #include <memory>
 
+#include <covariant/report/info_report.h>
 #include "commands.h"
 #include "common_options.h"
-#include "info_report.h"
 #include "report_output.h"
 
 namespace covariant {
@@ -49,7 +49,7 @@ void addInfoCommand(CLI::App& app, CommandAction& run) {
                     "condition number, pointer and name");
   command->add_option("--json", options->json,
                       "Write the same as JSON to this file (- for stdout)");
-  command->callback([&run, options] { run = [options] { return runInfo(*options); }; });
+  command->callback([&run, options] { run = [options](Cluster&) { return runInfo(*options); }; });
 }
 
 }  // namespace covariant
