@@ -71,6 +71,7 @@ if(COVARIANT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)
 
 # Installed package: find_package(covariant) gives covariant::covariant, and the public headers
 # are those <covariant/covariant.h> includes.

@@ -47,6 +47,7 @@ if(COVARIANT_CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/report/*.h ${PROJECT_SOURCE_DIR}/report/*.cpp
     ${PROJECT_SOURCE_DIR}/bench/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp
     ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp
+    ${PROJECT_SOURCE_DIR}/python/*.h ${PROJECT_SOURCE_DIR}/python/*.cpp
     ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_test(NAME format.clang_format
     COMMAND ${COVARIANT_CLANG_FORMAT} --dry-run --Werror ${format_sources})

@@ -6,6 +6,7 @@
 #include <covariant/util/format_bytes.h>
 
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/scene_entries.h>
 #include <covariant/util/file_source.h>
 #include <covariant/util/input_error.h>
 #include <covariant/util/input_file.h>
@@ -578,6 +579,50 @@ Scene loadScene(const std::string& path, const LoadLimits& limits) {
   if (status.directory) throw InputError(path, "is a folder, not a scene file");
   // Half the budget: the text and the parsed document are in memory at once.
   return loadSceneFromString(readInputFile(path, limits.maxBytes / 2), path, limits);
+}
+
+}  // namespace covariant
+
+namespace covariant {
+
+namespace {
+
+// `json` as the entry at `pointer`; syntax errors are located there too, the text having no file.
+template <class Parse>
+auto parseEntry(const std::string& json, const std::string& pointer, Parse&& parse) {
+  Json value;
+  try {
+    value = Json::parse(json);
+  } catch (const Json::parse_error& e) {
+    throw InputError(pointer, std::string("not valid JSON: ") + e.what());
+  }
+  const std::string file;
+  return parse(JsonNode(value, file, &pointer, ""));
+}
+
+}  // namespace
+
+Camera parseCameraEntry(const std::string& json) {
+  return parseEntry(json, "/camera", [](const JsonNode& node) { return parseCamera(node); });
+}
+
+glm::dvec3 parseBackgroundEntry(const std::string& json) {
+  return parseEntry(json, "/background", [](const JsonNode& node) { return node.colour(); });
+}
+
+Light parseLightEntry(const std::string& json, std::size_t index) {
+  return parseEntry(json, "/lights/" + std::to_string(index),
+                    [](const JsonNode& node) { return parseLight(node); });
+}
+
+Material parseMaterialEntry(const std::string& name, const std::string& json,
+                            const std::string& folder, const LoadLimits& limits) {
+  return parseEntry(json, "/materials/" + escapePointerToken(name), [&](const JsonNode& node) {
+    const std::string file;  // the budget keeps a reference
+    LoadBudget budget(file, limits.maxBytes, 0);
+    SceneTextures textures(folder, limits.maxBytes / 10, budget);
+    return parseMaterial(name, node, textures);
+  });
 }
 
 }  // namespace covariant

@@ -25,6 +25,7 @@
 #include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/obj_reader.h>
 #include <covariant/scenes/scene.h>
+#include <covariant/scenes/scene_entries.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 #include <covariant/util/input_error.h>
