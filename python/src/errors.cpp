@@ -11,13 +11,12 @@ namespace covariant::python {
 
 namespace {
 
-// The JSON pointer inside a location ("scene.json:3:5: /materials/clay \"names\"" or
-// "/lights/0/color"), or None when the place is no scene entry (an argument, a file).
-py::object pointerOf(const std::string& location) {
-  std::size_t start = location.rfind('/', 0) == 0 ? 0 : location.find(": /");
+// The JSON pointer in a file's location ("scene.json:3:5: /materials/clay \"names\"",
+// "model.gltf: /nodes/2"), or None (a syntax error, a missing file).
+py::object filePointerOf(const std::string& location) {
+  const std::size_t start = location.find(": /");
   if (start == std::string::npos) return py::none();
-  if (start != 0) start += 2;
-  std::string pointer = location.substr(start);
+  std::string pointer = location.substr(start + 2);
   const std::size_t names = pointer.find(" \"");  // the entries' names, after the pointer
   if (names != std::string::npos && pointer.back() == '"') pointer.resize(names);
   return py::str(pointer);
@@ -29,26 +28,29 @@ PyObject* inputErrorType = nullptr;
 PyObject* resourceErrorType = nullptr;
 PyObject* cancelledType = nullptr;
 
-void raise(PyObject* type, const std::string& message, const std::string& location) {
+void raise(PyObject* type, const std::string& message, const std::string& location,
+           const py::object& pointer) {
   const py::object error = py::reinterpret_borrow<py::object>(type)(message);
   error.attr("location") = location.empty() ? py::object(py::none()) : py::str(location);
-  error.attr("pointer") = pointerOf(location);
+  error.attr("pointer") = pointer;
   PyErr_SetObject(type, error.ptr());
 }
 
 void translate(std::exception_ptr error) {
   try {
     std::rethrow_exception(error);
+  } catch (const EntryError& e) {
+    raise(inputErrorType, e.what(), e.location(), py::str(e.location()));
   } catch (const InputError& e) {
-    raise(inputErrorType, e.what(), e.location());
+    raise(inputErrorType, e.what(), e.location(), filePointerOf(e.location()));
   } catch (const Cancelled& e) {
     PyErr_SetString(cancelledType, e.what());
   } catch (const ResourceError& e) {
-    raise(resourceErrorType, e.what(), "");
+    raise(resourceErrorType, e.what(), "", py::none());
   } catch (const EmbreeError& e) {
-    raise(resourceErrorType, e.what(), "");
+    raise(resourceErrorType, e.what(), "", py::none());
   } catch (const std::bad_alloc&) {
-    raise(resourceErrorType, "out of memory", "");
+    raise(resourceErrorType, "out of memory", "", py::none());
   }
 }
 

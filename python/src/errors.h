@@ -17,6 +17,14 @@ class Cancelled : public std::runtime_error {
   Cancelled() : std::runtime_error("cancelled by the progress callback: nothing was returned") {}
 };
 
+// An InputError inside a scene entry given as a dict: its location is the entry's JSON pointer
+// alone, which becomes covariant.InputError.pointer.
+class EntryError : public InputError {
+ public:
+  explicit EntryError(const InputError& error)
+      : InputError(error.location(), std::string(error.what()).substr(error.location().size() + 2)) {}
+};
+
 // Adds InputError, ResourceError and Cancelled to `module` and translates the C++ errors.
 void registerErrors(pybind11::module_& module);
 

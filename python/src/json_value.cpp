@@ -12,12 +12,6 @@ namespace covariant::python {
 
 namespace {
 
-std::string pointerToken(std::string key) {  // RFC 6901: ~ as ~0, / as ~1
-  for (std::size_t at = 0; (at = key.find_first_of("~/", at)) != std::string::npos; at += 2)
-    key.replace(at, 1, key[at] == '~' ? "~0" : "~1");
-  return key;
-}
-
 void write(const py::handle& value, const std::string& pointer, std::string& out);
 
 void writeObject(const py::dict& object, const std::string& pointer, std::string& out) {
@@ -82,6 +76,12 @@ std::string jsonText(const py::handle& value, const std::string& pointer) {
   std::string out;
   write(value, pointer, out);
   return out;
+}
+
+std::string pointerToken(std::string key) {
+  for (std::size_t at = 0; (at = key.find_first_of("~/", at)) != std::string::npos; at += 2)
+    key.replace(at, 1, key[at] == '~' ? "~0" : "~1");
+  return key;
 }
 
 py::object fromJson(const std::string& text) {

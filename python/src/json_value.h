@@ -14,6 +14,9 @@ namespace covariant::python {
 // (a non-finite number, a key that is no string, an object of another type).
 std::string jsonText(const pybind11::handle& value, const std::string& pointer);
 
+// `key` as a JSON pointer token (RFC 6901: "~" as "~0", "/" as "~1").
+std::string pointerToken(std::string key);
+
 // json.loads(text).
 pybind11::object fromJson(const std::string& text);
 

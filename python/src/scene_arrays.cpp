@@ -34,10 +34,12 @@ py::array checkedArray(const py::handle& value, const char* name, std::vector<py
   const auto array = py::reinterpret_borrow<py::array>(value);
   bool ok = array.ndim() == static_cast<py::ssize_t>(trailing.size() + 1);
   for (std::size_t d = 0; ok && d < trailing.size(); ++d) ok = array.shape(d + 1) == trailing[d];
-  if (!ok)
-    throw InputError(name, std::string("expected shape ") + shape + ", got " +
-                               std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
-                                   array.shape(), array.shape() + array.ndim()))))));
+  if (!ok) {
+    std::string got;
+    for (py::ssize_t d = 0; d < array.ndim(); ++d)
+      got += (d ? ", " : "") + std::to_string(array.shape(d));
+    throw InputError(name, std::string("expected shape ") + shape + ", got (" + got + ")");
+  }
   if (!(array.flags() & py::array::c_style))
     throw InputError(name, "is not C-contiguous (a strided view): pass np.ascontiguousarray(" +
                                std::string(name) + ")");

@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 
+#include "errors.h"
 #include "json_value.h"
 #include "scene_arrays.h"
 
@@ -30,6 +31,16 @@ std::vector<std::string> namesOf(const Items& items) {
                           const std::vector<std::string>& known) {
   throw InputError(argument,
                    std::string("unknown ") + what + " '" + name + "' " + nameHint(name, known));
+}
+
+// parse() of a dict entry, its errors located at the entry's pointer.
+template <class Parse>
+auto atEntry(Parse&& parse) {
+  try {
+    return parse();
+  } catch (const InputError& e) {
+    throw EntryError(e);
+  }
 }
 
 py::list listOf(const glm::dvec3& v) {
@@ -88,9 +99,10 @@ std::uint32_t SceneObject::addMaterial(const std::string& name, const py::handle
   requireIdle();
   if (name.empty()) throw InputError("name", "a material name must not be empty");
   if (materials_.count(name)) throw InputError("name", "a material named '" + name + "' exists");
-  const std::string pointer = "/materials/" + name;
-  Material material =
-      parseMaterialEntry(name, jsonText(entry, pointer), ".", loadLimitsForAvailableMemory());
+  const std::string pointer = "/materials/" + pointerToken(name);
+  Material material = atEntry([&] {
+    return parseMaterialEntry(name, jsonText(entry, pointer), ".", loadLimitsForAvailableMemory());
+  });
   const auto index = static_cast<std::uint32_t>(scene_.materials.size());
   scene_.materials.push_back(std::move(material));
   materials_.emplace(name, index);
@@ -100,14 +112,14 @@ std::uint32_t SceneObject::addMaterial(const std::string& name, const py::handle
 std::uint32_t SceneObject::addLight(const py::handle& entry) {
   requireIdle();
   const std::size_t index = scene_.lights.size();
-  scene_.lights.push_back(
-      parseLightEntry(jsonText(entry, "/lights/" + std::to_string(index)), index));
+  scene_.lights.push_back(atEntry(
+      [&] { return parseLightEntry(jsonText(entry, "/lights/" + std::to_string(index)), index); }));
   return static_cast<std::uint32_t>(index);
 }
 
 void SceneObject::setCamera(const py::handle& entry) {
   requireIdle();
-  scene_.camera = parseCameraEntry(jsonText(entry, "/camera"));
+  scene_.camera = atEntry([&] { return parseCameraEntry(jsonText(entry, "/camera")); });
 }
 
 py::dict SceneObject::camera() const {
@@ -126,7 +138,8 @@ void SceneObject::setBackground(const py::handle& colour) {
   if (colour.is_none())
     scene_.background.reset();
   else
-    scene_.background = parseBackgroundEntry(jsonText(colour, "/background"));
+    scene_.background =
+        atEntry([&] { return parseBackgroundEntry(jsonText(colour, "/background")); });
 }
 
 py::object SceneObject::background() const {
