@@ -156,6 +156,11 @@ std::string utcNow() {
   return text;
 }
 
+// The scene's file for reports, or what built it.
+std::string sceneName(const Scene& scene) {
+  return scene.path.empty() ? std::string("<arrays>") : scene.path;
+}
+
 py::dict validate(SceneObject& scene, const py::object& resolution, int spp, int threads,
                   std::uint64_t seed, const py::object& tolerance, const py::object& page,
                   const py::object& progress) {
@@ -181,6 +186,7 @@ py::dict validate(SceneObject& scene, const py::object& resolution, int spp, int
         run.render.cancel = control.cancel;
         run.render.progress = control.progress;
         report = validateShading(scene.scene(), registry, run);
+        report.scene = sceneName(scene.scene());
         if (!pagePath) return;
         // The page quotes ns/triangle as an aside: 3 samples of 1 ms, as the command does.
         const CullReport culling = classifyBackFaces(
@@ -190,11 +196,6 @@ py::dict validate(SceneObject& scene, const py::object& resolution, int spp, int
       progress);
   if (pagePath) writeFileAtomically(*pagePath, html);
   return fromJson(validationJson(report));
-}
-
-// The scene's file for reports, or what built it.
-std::string sceneName(const Scene& scene) {
-  return scene.path.empty() ? std::string("<arrays>") : scene.path;
 }
 
 py::dict info(SceneObject& scene, bool instances) {

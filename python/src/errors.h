@@ -22,7 +22,8 @@ class Cancelled : public std::runtime_error {
 class EntryError : public InputError {
  public:
   explicit EntryError(const InputError& error)
-      : InputError(error.location(), std::string(error.what()).substr(error.location().size() + 2)) {}
+      : InputError(error.location(),
+                   std::string(error.what()).substr(error.location().size() + 2)) {}
 };
 
 // Adds InputError, ResourceError and Cancelled to `module` and translates the C++ errors.
