@@ -69,9 +69,11 @@ endif()
 
 if(COVARIANT_BUILD_TESTS)
   enable_testing()
+endif()
+add_subdirectory(python)  # before tests/: the docs' Python examples run with its module
+if(COVARIANT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-add_subdirectory(python)
 
 # Installed package: find_package(covariant) gives covariant::covariant, and the public headers
 # are those <covariant/covariant.h> includes.

@@ -60,6 +60,9 @@ if(COVARIANT_SANITIZE)
   list(APPEND python_environment "LD_PRELOAD=${libasan} ${libubsan}"
     ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
 endif()
+# How tests/docs runs the documentation's ```python examples: this python3 with this package.
+list(JOIN python_environment "' '" quoted)
+set_property(GLOBAL PROPERTY COVARIANT_PYTHON_COMMAND "env '${quoted}' ${Python3_EXECUTABLE}")
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
 foreach(test ${python_tests})
   get_filename_component(name ${test} NAME_WE)

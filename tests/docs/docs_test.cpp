@@ -1,5 +1,6 @@
 // The documentation cannot rot: every JSON example in README.md and docs/*.md is loaded (scenes)
-// or parsed, and every `sh` example is run against the built command.
+// or parsed, and every `sh` example is run against the built command, every `python` example
+// with the built module.
 
 #include <covariant/scenes/scene_loader.h>
 #include <covariant/util/input_error.h>
@@ -73,7 +74,17 @@ std::vector<std::string> namedOutputs(const std::string& script) {
   return outputs;
 }
 
-// One document's shell examples, run in order in one scratch folder.
+// How a block of `language` runs in the scratch folder, or "" for a block that is not run.
+std::string runnerOf(const std::string& language) {
+  if (language == "sh") return "PATH=\"$PWD/.bin:$PATH\" bash -e .block.sh";
+#ifdef COVARIANT_PYTHON_COMMAND
+  // Debian's python3 with the built package (python/CMakeLists.txt), whatever python3 PATH has.
+  if (language == "python") return COVARIANT_PYTHON_COMMAND " .block.py";
+#endif
+  return {};
+}
+
+// One document's shell and Python examples, run in the order written in one scratch folder.
 class ShellBlocks : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(ShellBlocks, Run) {
@@ -90,15 +101,19 @@ TEST_P(ShellBlocks, Run) {
     if (block.language == "json" && !block.fileName.empty())
       scratch.write(block.fileName, block.text);
   for (const FencedBlock& block : blocks) {
-    if (block.language != "sh") continue;
-    const fs::path script = scratch.write(".block.sh", block.text);
-    const std::string command = "cd '" + scratch.path.string() + "' && PATH=\"$PWD/.bin:$PATH\" " +
-                                "bash -e .block.sh >.out.txt 2>.err.txt </dev/null";
+    const std::string runner = runnerOf(block.language);
+    if (block.language == "python" && runner.empty())
+      GTEST_SKIP() << "no Python module in this build: its examples cannot run";
+    if (runner.empty()) continue;
+    scratch.write(".block." + std::string(block.language == "sh" ? "sh" : "py"), block.text);
+    const std::string command =
+        "cd '" + scratch.path.string() + "' && " + runner + " >.out.txt 2>.err.txt </dev/null";
     const int status = std::system(command.c_str());
     ASSERT_EQ(status, 0) << where(block) << ": the example failed:\n"
                          << block.text << "stdout:\n"
                          << test::slurp(scratch.path / ".out.txt") << "stderr:\n"
                          << test::slurp(scratch.path / ".err.txt");
+    if (block.language != "sh") continue;
     for (const std::string& output : namedOutputs(block.text))
       EXPECT_TRUE(fs::exists(scratch.path / output))
           << where(block) << ": the example did not write " << output;
@@ -109,7 +124,7 @@ std::vector<fs::path> documentsWithShellBlocks() {
   std::vector<fs::path> out;
   for (const fs::path& document : test::documentationFiles(kSource))
     for (const FencedBlock& block : test::readFencedBlocks(kSource, document))
-      if (block.language == "sh") {
+      if (block.language == "sh" || block.language == "python") {
         out.push_back(document);
         break;
       }
