@@ -49,7 +49,8 @@ if(NOT COVARIANT_BUILD_TESTS)
 endif()
 # One ctest per test file, run by Debian's pytest against the build tree's package.
 set(python_environment PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
-  COVARIANT_SOURCE_DIR=${PROJECT_SOURCE_DIR} COVARIANT_CLI=$<TARGET_FILE:covariant_cli>)
+  COVARIANT_SOURCE_DIR=${PROJECT_SOURCE_DIR} COVARIANT_CLI=$<TARGET_FILE:covariant_cli>
+  COVARIANT_BUILD_DIR=${PROJECT_BINARY_DIR} COVARIANT_CMAKE=${CMAKE_COMMAND})
 if(COVARIANT_SANITIZE)
   # python3 itself is not instrumented: the sanitizer runtimes must be loaded first, and
   # CPython's interned objects, alive until exit, are no leaks.
