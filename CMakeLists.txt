@@ -69,6 +69,9 @@ endif()
 
 if(COVARIANT_BUILD_TESTS)
   enable_testing()
+endif()
+add_subdirectory(python)  # before tests/: the docs' Python examples run with its module
+if(COVARIANT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
