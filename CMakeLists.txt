@@ -58,6 +58,8 @@ if(COVARIANT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The Blender add-on's zip target and tests, after the Python module they render with.
+add_subdirectory(blender)
 
 # Installed package: find_package(covariant) gives covariant::covariant, and the public headers
 # are those <covariant/covariant.h> includes.

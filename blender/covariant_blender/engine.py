@@ -1,0 +1,76 @@
+"""The "covariant" render engine: Blender's evaluated depsgraph rendered by the covariant module."""
+import tempfile
+import time
+
+import bpy
+
+from . import camera, convert, passes
+
+
+def import_covariant():
+    """The covariant module, or None after reporting how to install it."""
+    try:
+        import covariant
+    except ImportError as error:
+        return None, (f"the covariant Python module is not importable ({error}): install it with "
+                      "cmake --install (see the add-on's docs/blender.md)")
+    return covariant, None
+
+
+def convert_scene(covariant, depsgraph, image_folder):
+    """The Converted scene, or None and the error's one line."""
+    try:
+        return convert.build(depsgraph, covariant, image_folder), None
+    except (camera.ConversionError, covariant.InputError, ValueError) as error:
+        return None, f"covariant: {error}"
+
+
+class CovariantRenderEngine(bpy.types.RenderEngine):
+    bl_idname = "COVARIANT"
+    bl_label = "covariant"
+    bl_use_preview = False
+
+    def update_render_passes(self, scene=None, renderlayer=None):
+        self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
+        for name, channels, ids, kind, _, _ in passes.wanted(renderlayer):
+            self.register_pass(scene, renderlayer, name, channels, ids, kind)
+
+    def render(self, depsgraph):
+        covariant, error = import_covariant()
+        if covariant is None:
+            self.report({"ERROR"}, error)
+            return
+        with tempfile.TemporaryDirectory(prefix="covariant-blender-") as image_folder:
+            converted, error = convert_scene(covariant, depsgraph, image_folder)
+            if converted is None:
+                self.report({"ERROR"}, error)
+                return
+            for warning in converted.warnings:
+                self.report({"WARNING"}, f"covariant: {warning}")
+            self.render_converted(covariant, converted, depsgraph)
+
+    def _progress(self, fraction):
+        """covariant's progress callback: Blender's bar, and False (stop) on Esc / cancel."""
+        self.update_progress(fraction)
+        return not self.test_break()
+
+    def render_converted(self, covariant, converted, depsgraph):
+        scene, view_layer = depsgraph.scene, depsgraph.view_layer
+        aovs = tuple(row[5] for row in passes.wanted(view_layer))
+        self.update_stats("", "covariant: rendering")
+        start = time.perf_counter()
+        try:
+            out = covariant.render(converted.scene, spp=scene.covariant.samples, aovs=aovs,
+                                   progress=self._progress)
+        except KeyboardInterrupt:
+            return
+        if self.test_break():
+            return
+        self.update_stats("", f"covariant: {time.perf_counter() - start:.2f} s")
+        width, height = camera.resolution(scene.render)
+        opaque = converted.scene.background is not None
+        result = self.begin_result(0, 0, width, height)
+        layer = result.layers[0]
+        for name, rows in passes.images(out, converted, view_layer, opaque).items():
+            layer.passes[name].rect = rows
+        self.end_result(result)

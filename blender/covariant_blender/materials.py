@@ -1,0 +1,103 @@
+"""Blender materials as covariant materials.
+
+`principled` reads what is converted of a material (its Principled BSDF) into the keys of the
+scene format's "pbr" material; `to_module` is the one place that decides what the module is
+given: the "pbr" material when the module accepts it, else the "diffuse" material it had before.
+"""
+import os
+
+MATERIAL_OUTPUT = "ShaderNodeOutputMaterial"
+PRINCIPLED = "ShaderNodeBsdfPrincipled"
+IMAGE_TEXTURE = "ShaderNodeTexImage"
+# The image files covariant's texture reader takes, by Blender's file_format name.
+IMAGE_SUFFIXES = {"PNG": ".png", "JPEG": ".jpg"}
+
+
+def _output_node(tree):
+    outputs = [n for n in tree.nodes if n.bl_idname == MATERIAL_OUTPUT]
+    active = [n for n in outputs if n.is_active_output and n.target in ("ALL", "CYCLES")]
+    return (active or outputs or [None])[0]
+
+
+def _linked_node(socket):
+    return socket.links[0].from_node if socket.is_linked else None
+
+
+def _principled_node(material):
+    if not material.use_nodes or material.node_tree is None:
+        return None
+    output = _output_node(material.node_tree)
+    if output is None:
+        return None
+    node = _linked_node(output.inputs["Surface"])
+    return node if node is not None and node.bl_idname == PRINCIPLED else None
+
+
+class ImageFiles:
+    """Paths covariant can read for Blender images: the file itself, or for a packed image its
+    bytes written once to a temporary folder that the caller removes after the render."""
+
+    def __init__(self, folder, warn):
+        self.folder, self.warn, self.paths = folder, warn, {}
+
+    def path(self, image):
+        if image.name not in self.paths:
+            self.paths[image.name] = self._path(image)
+        return self.paths[image.name]
+
+    def _path(self, image):
+        suffix = IMAGE_SUFFIXES.get(image.file_format)
+        if suffix is None:
+            self.warn(f"image '{image.name}': {image.file_format} is not converted (PNG and JPEG are)")
+            return None
+        if image.packed_file is not None:
+            path = os.path.join(self.folder, f"image{len(self.paths)}{suffix}")
+            with open(path, "wb") as out:
+                out.write(image.packed_file.data)
+            return path
+        path = os.path.abspath(image.filepath_from_user())
+        if not os.path.isfile(path):
+            self.warn(f"image '{image.name}': {path} does not exist")
+            return None
+        return path
+
+
+def _base_color(node, images):
+    socket = node.inputs["Base Color"]
+    texture = _linked_node(socket)
+    if texture is not None and texture.bl_idname == IMAGE_TEXTURE and texture.image is not None:
+        return [1.0, 1.0, 1.0], images.path(texture.image)
+    if texture is not None:
+        images.warn(f"'{node.id_data.name}': a {texture.bl_idname} into Base Color is not converted")
+    return list(socket.default_value)[:3], None
+
+
+def principled(material, images):
+    """The pbr keys of a Blender material: its Principled BSDF's unlinked values and base colour
+    image; a material without one gives its viewport colour."""
+    if material is None:
+        return {"base_color": [0.8, 0.8, 0.8], "metallic": 0.0, "roughness": 0.5}
+    node = _principled_node(material)
+    if node is None:
+        images.warn(f"material '{material.name}': no Principled BSDF on its output, its viewport colour is used")
+        return {"base_color": list(material.diffuse_color)[:3], "metallic": material.metallic,
+                "roughness": material.roughness}
+    base_color, texture = _base_color(node, images)
+    out = {"base_color": base_color, "metallic": node.inputs["Metallic"].default_value,
+           "roughness": node.inputs["Roughness"].default_value,
+           "emissive": list(node.inputs["Emission"].default_value)[:3],
+           "emissive_strength": node.inputs["Emission Strength"].default_value}
+    if texture is not None:
+        out["base_color_texture"] = texture
+    return out
+
+
+def to_module(pbr, accepts_pbr):
+    """The material dict handed to covariant: "pbr" as it is when the module takes it, else the
+    "diffuse" material (base colour and its image; metal, roughness and emission dropped)."""
+    if accepts_pbr:
+        return {"type": "pbr", **pbr}
+    out = {"type": "diffuse", "albedo": pbr["base_color"]}
+    if "base_color_texture" in pbr:
+        out["albedo_texture"] = pbr["base_color_texture"]
+    return out
