@@ -62,7 +62,7 @@ class CovariantRenderEngine(bpy.types.RenderEngine):
         try:
             out = covariant.render(converted.scene, spp=scene.covariant.samples, aovs=aovs,
                                    progress=self._progress)
-        except KeyboardInterrupt:
+        except (covariant.Cancelled, KeyboardInterrupt):
             return
         if self.test_break():
             return

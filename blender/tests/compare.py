@@ -6,7 +6,7 @@ same Blender and compares their passes; run by ctest (blender.normals_match_cycl
 
 It checks, on the pixels away from silhouettes (those whose 3x3 neighbourhood has one object
 index in both renders and no background):
-  - the Normal passes agree within 1e-3 rad on at least 99.9% of them,
+  - the Normal passes agree within 1e-3 rad on at least 99.9% of them (Cycles' at 1 sample),
   - the IndexOB passes are equal on at least 99.9% of them, and every object's index is there,
   - the Depth passes agree within 1e-4 relative on at least 99.9% of them,
   - covariant's Combined pass is not black where there are objects.
@@ -37,7 +37,7 @@ def arguments():
     parser.add_argument("--screenshot", help="PNG to write: both renders' Combined and Normal")
     parser.add_argument("--validate-report",
                         help="also run render.covariant_validate and check it wrote this page")
-    parser.add_argument("--spp", type=int, default=4, help="samples per pixel of both renders")
+    parser.add_argument("--spp", type=int, default=1, help="samples per pixel of both renders")
     parser.add_argument("--resolution", type=int, nargs=3, default=(320, 240, 50),
                         metavar=("W", "H", "PERCENT"))
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
@@ -85,14 +85,20 @@ def render(scene, engine, folder):
     return read_passes(folder, scene.frame_current), seconds
 
 
-def cycles_settings(scene, spp):
-    """Cycles on the CPU with a pixel-centre sample (a 0.01 px box filter), no denoising."""
+def cycles_settings(scene):
+    """Cycles on the CPU, one sample at the pixel centre (a 0.01 px wide Gaussian pixel filter:
+    Cycles makes a box filter 1 px wide whatever its width says), no denoising.
+
+    The Normal pass is the mean of the samples' normals: even within 0.01 px, 4 samples move a
+    smooth normal by more than 1e-3 rad on 0.08% of the pixels (16 samples on 0.12%), so the
+    reference is one sample; with --spp N > 1 Cycles also renders N samples, for the picture
+    and the time."""
     cycles = scene.cycles
     cycles.device = "CPU"
-    cycles.samples = spp
+    cycles.samples = 1
     cycles.use_adaptive_sampling = False
     cycles.use_denoising = False
-    cycles.pixel_filter_type = "BOX"
+    cycles.pixel_filter_type = "GAUSSIAN"
     cycles.filter_width = 0.01
 
 
@@ -184,15 +190,19 @@ def main():
     width, height, percentage = args.resolution
     scene = test_scene.build((width, height), percentage)
     scene.covariant.samples = args.spp
-    cycles_settings(scene, args.spp)
+    cycles_settings(scene)
     ours, ours_seconds = render(scene, "COVARIANT", os.path.join(args.out, "covariant"))
-    cycles, cycles_seconds = render(scene, "CYCLES", os.path.join(args.out, "cycles"))
+    reference, cycles_seconds = render(scene, "CYCLES", os.path.join(args.out, "cycles"))
+    cycles = reference
+    if args.spp > 1:
+        scene.cycles.samples = args.spp
+        cycles, cycles_seconds = render(scene, "CYCLES", os.path.join(args.out, "cycles-spp"))
     size = ours["Image"].shape
     print(f"{size[1]}x{size[0]}, {args.spp} spp: covariant add-on {ours_seconds:.2f} s, "
           f"Cycles {cycles_seconds:.2f} s (render operator wall time, conversion included)")
     if args.screenshot:
         screenshot(args.screenshot, ours, cycles)
-    ok = compare(ours, cycles, test_scene.PASS_INDICES)
+    ok = compare(ours, reference, test_scene.PASS_INDICES)
     if args.validate_report:
         ok &= validate_report(args.validate_report)
     return 0 if ok else 1
