@@ -1,8 +1,8 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/renderer/output_file.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/output_file.h>
 
 #include <cstdio>
 #include <iostream>
@@ -59,7 +59,7 @@ void addCullCommand(CLI::App& app, CommandAction& run) {
   addGltfSceneOption(*command, options->gltfScene);
   command->add_option("--json", options->json,
                       "Write the classification and timings as JSON to this file (- for stdout)");
-  command->callback([&run, options] { run = [options] { return runCull(*options); }; });
+  command->callback([&run, options] { run = [options](Cluster&) { return runCull(*options); }; });
 }
 
 }  // namespace covariant

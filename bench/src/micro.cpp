@@ -1,0 +1,260 @@
+// Micro-benchmarks: normal matrices per instance, the per-hit normal mapping, shading per sample.
+
+#include <covariant/geometry/normal_matrix.h>
+#include <covariant/renderer/camera.h>
+#include <covariant/renderer/culling.h>
+#include <covariant/renderer/instance_transforms.h>
+#include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/shadow_start.h>
+#include <covariant/renderer/surface_points.h>
+#include <covariant/scenes/instance_grid.h>
+
+#include <cstdio>
+#include <memory>
+#include <random>
+
+#include <covariant/bench/harness.h>
+#include <covariant/bench/sections.h>
+
+namespace covariant {
+
+namespace {
+
+constexpr std::size_t kBatch = 4096;  // items per timed iteration: big enough to amortise the loop
+
+std::vector<glm::mat3> linearParts(GridTransform kind, std::size_t count) {
+  const Scene grid = makeInstanceGrid(count, kind, 7, 8);
+  std::vector<glm::mat3> result;
+  for (const Instance& instance : grid.instances) result.emplace_back(instance.worldFromObject.A);
+  return result;
+}
+
+class EveryLightVisible final : public LightVisibility {
+ public:
+  bool visible(std::size_t) override { return true; }
+};
+
+void printRows(std::FILE* out, const char* title, const char* unit,
+               const std::vector<std::string>& names, const std::vector<Spread>& spreads) {
+  std::fprintf(out, "\n%s (%s, median [min, max] of %d)\n", title, unit,
+               spreads.empty() ? 0 : spreads[0].repetitions);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    std::fprintf(out, "  %-18s %10.3f  [%.3f, %.3f]\n", names[i].c_str(), spreads[i].median,
+                 spreads[i].min, spreads[i].max);
+}
+
+// The shadow-terminator fix's own cost, paid once per shaded point that casts a shadow ray (the
+// same start serves every light): vertices and normals fetched and mapped to world space, then
+// projected (shadow_start.h). Random triangles of the grid's smooth spheres, random barycentrics.
+Spread benchSmoothShadowStart(const Scene& grid, const std::vector<InstanceTransforms>& transforms,
+                              const std::vector<std::uint32_t>& instance, bool quick) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  const std::size_t triangles = grid.prototypes[0].mesh.triangles.size();
+  std::vector<SurfacePoint> points(kBatch);
+  std::vector<glm::vec2> uvs(kBatch);
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    SurfacePoint& p = points[i];
+    p.instance = instance[i];
+    p.primitive = static_cast<std::uint32_t>(rng() % triangles);
+    const float u = unit(rng), v = unit(rng) * (1.f - u);
+    uvs[i] = {u, v};
+    const TriangleMesh& mesh = grid.prototypes[0].mesh;
+    const glm::uvec3 t = mesh.triangles[p.primitive];
+    const InstanceTransforms& m = transforms[p.instance];
+    p.pWorld = linearOf(grid.instances[p.instance].worldFromObject) *
+                   ((1.f - u - v) * mesh.positions[t.x] + u * mesh.positions[t.y] +
+                    v * mesh.positions[t.z]) +
+               m.translation;
+  }
+  std::vector<glm::vec3> out(kBatch);
+  const std::vector<MicroCase> cases = {
+      {"smooth_start", static_cast<std::int64_t>(kBatch), [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i)
+             out[i] = smoothShadowStart(grid, transforms, points[i], uvs[i], 1.f);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }}};
+  return runMicroBenchmarks(cases, quick).front();
+}
+
+}  // namespace
+
+nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options) {
+  const std::vector<glm::mat3> anisotropic = linearParts(GridTransform::kShear, kBatch);
+  const std::vector<glm::mat3> rigid = linearParts(GridTransform::kRigid, kBatch);
+  std::vector<glm::mat4> full;
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    glm::mat4 m(anisotropic[i]);
+    m[3] = glm::vec4(1.f, 2.f, 3.f, 1.f);
+    full.push_back(m);
+  }
+  std::vector<glm::mat3> out(kBatch);
+  const auto n = static_cast<std::int64_t>(kBatch);
+  const std::vector<MicroCase> cases = {
+      {"inverse-4x4", n,
+       [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = inverseTransposeVia4x4(full[i]);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+      {"inverse-3x3", n,
+       [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = inverseTranspose(anisotropic[i]);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+      {"adjoint", n,
+       [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = orientedCofactor(anisotropic[i]);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+      {"rigid", n,
+       [&](benchmark::State& state) {
+         // A^T A = I: the normal matrix is A itself (eq. 13), what makeInstanceRecord does.
+         const TransformClass rigidClass{MetricClass::kRigid, false};
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i) out[i] = normalMatrixOf(rigid[i], rigidClass);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }},
+  };
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"method", cases[i].name},
+                    {"ns_per_instance", spreads[i].median},
+                    {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
+  }
+  if (options.print) printRows(options.out, "normal_matrix", "ns per instance", names, spreads);
+  return rows;
+}
+
+nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
+  const Scene grid = makeInstanceGrid(10000, GridTransform::kAnisotropic, 11, 8);
+  const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(grid);
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<std::uint32_t> pick(
+      0, static_cast<std::uint32_t>(transforms.size() - 1));
+  std::normal_distribution<float> normal(0.f, 1.f);
+  std::vector<std::uint32_t> instance(kBatch);
+  std::vector<glm::vec3> ng(kBatch), out(kBatch);
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    instance[i] = pick(rng);
+    ng[i] = {normal(rng), normal(rng), normal(rng)};
+  }
+  const std::vector<MicroCase> cases = {
+      {"hit_transform", static_cast<std::int64_t>(kBatch), [&](benchmark::State& state) {
+         for (auto _ : state) {
+           for (std::size_t i = 0; i < kBatch; ++i)
+             out[i] = normalWorldFromObject(transforms[instance[i]], ng[i]);
+           benchmark::DoNotOptimize(out.data());
+           benchmark::ClobberMemory();
+         }
+       }}};
+  const Spread spread = runMicroBenchmarks(cases, options.quick).front();
+  if (options.print)
+    printRows(options.out, "hit_transform", "ns per hit, A^{-T} Ng then normalise",
+              {"hit_transform"}, {spread});
+  const Spread smooth = benchSmoothShadowStart(grid, transforms, instance, options.quick);
+  if (options.print)
+    printRows(options.out, "smooth_shadow_start",
+              "ns per shaded point, the terminator fix's extra work", {"smooth_start"}, {smooth});
+  return {{"ns_per_hit", spread.median},
+          {"spread", toJson(spread)},
+          {"smooth_shadow_start_ns", smooth.median},
+          {"smooth_shadow_start_spread", toJson(smooth)}};
+}
+
+nlohmann::ordered_json benchShading(const BenchOptions& options) {
+  // Shading arithmetic alone: every light visible, no shadow rays.
+  Scene scene = makeInstanceGrid(1000, GridTransform::kAnisotropic, 5, 8);
+  Light point;
+  point.type = LightType::kPoint;
+  point.position = {2.0, 6.0, -4.0};
+  point.intensity = 30.0;
+  scene.lights.push_back(point);
+  const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(scene);
+  const PinholeCamera camera(scene.camera, scene.camera.width, scene.camera.height);
+  const ShadingContext context =
+      makeShadingContext(scene, transforms, glm::vec3(camera.eye()),
+                         glm::mat4(camera.clipFromView() * camera.viewFromWorld()));
+  const std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, kBatch * 4, 42);
+  const ShadingRegistry registry = ShadingRegistry::builtIn();
+  std::vector<std::unique_ptr<ShadingVariant>> shaders;
+  EveryLightVisible visibility;
+  std::vector<MicroCase> cases;
+  for (const ShadingVariantInfo& info : registry.all()) {
+    shaders.push_back(info.create(context));
+    cases.push_back({info.name, static_cast<std::int64_t>(points.size()),
+                     [&, shader = shaders.back().get()](benchmark::State& state) {
+                       for (auto _ : state) {
+                         glm::vec3 sum(0.f);
+                         for (const SurfacePoint& p : points) sum += shader->shade(p, visibility);
+                         benchmark::DoNotOptimize(sum);
+                       }
+                     }});
+  }
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"space", cases[i].name},
+                    {"ns_per_sample", spreads[i].median},
+                    {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
+  }
+  if (options.print)
+    printRows(options.out, "shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
+  return rows;
+}
+
+nlohmann::ordered_json benchCulling(const BenchOptions& options) {
+  // A whole pass per space over every triangle of every instance, per-instance setup included.
+  const Scene scene = makeInstanceGrid(options.quick ? 200 : 2000, GridTransform::kShear, 13, 8);
+  const CullWorkload workload(scene);
+  const CullCamera camera = cullCameraOf(scene.camera);
+  std::vector<MicroCase> cases;
+  std::vector<std::vector<std::uint8_t>> backFacing(std::size(kAllCullSpaces));
+  for (std::size_t k = 0; k < std::size(kAllCullSpaces); ++k) {
+    const CullSpace space = kAllCullSpaces[k];
+    cases.push_back({std::string(toString(space)), static_cast<std::int64_t>(workload.triangles()),
+                     [&, space, k](benchmark::State& state) {
+                       for (auto _ : state) {
+                         workload.classify(space, camera, backFacing[k]);
+                         benchmark::DoNotOptimize(backFacing[k].data());
+                         benchmark::ClobberMemory();
+                       }
+                     }});
+  }
+  const std::vector<Spread> spreads = runMicroBenchmarks(cases, options.quick);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    rows.push_back({{"space", cases[i].name},
+                    {"ns_per_triangle", spreads[i].median},
+                    {"spread", toJson(spreads[i])}});
+    names.push_back(cases[i].name);
+  }
+  if (options.print)
+    printRows(
+        options.out, "culling",
+        ("ns per triangle, " + std::to_string(workload.triangles()) + " triangles, setup included")
+            .c_str(),
+        names, spreads);
+  return rows;
+}
+
+}  // namespace covariant
