@@ -41,20 +41,21 @@ class CovariantRenderEngine(bpy.types.RenderEngine):
             self.report({"ERROR"}, error)
             return
         with tempfile.TemporaryDirectory(prefix="covariant-blender-") as image_folder:
+            start = time.perf_counter()
             converted, error = convert_scene(covariant, depsgraph, image_folder)
             if converted is None:
                 self.report({"ERROR"}, error)
                 return
             for warning in converted.warnings:
                 self.report({"WARNING"}, f"covariant: {warning}")
-            self.render_converted(covariant, converted, depsgraph)
+            self.render_converted(covariant, converted, depsgraph, time.perf_counter() - start)
 
     def _progress(self, fraction):
         """covariant's progress callback: Blender's bar, and False (stop) on Esc / cancel."""
         self.update_progress(fraction)
         return not self.test_break()
 
-    def render_converted(self, covariant, converted, depsgraph):
+    def render_converted(self, covariant, converted, depsgraph, convert_seconds):
         scene, view_layer = depsgraph.scene, depsgraph.view_layer
         aovs = tuple(row[5] for row in passes.wanted(view_layer))
         self.update_stats("", "covariant: rendering")
@@ -66,7 +67,8 @@ class CovariantRenderEngine(bpy.types.RenderEngine):
             return
         if self.test_break():
             return
-        self.update_stats("", f"covariant: {time.perf_counter() - start:.2f} s")
+        self.update_stats("", f"covariant: {converted.scene.instance_count} instances converted in "
+                              f"{convert_seconds:.2f} s, rendered in {time.perf_counter() - start:.2f} s")
         width, height = camera.resolution(scene.render)
         opaque = converted.scene.background is not None
         result = self.begin_result(0, 0, width, height)
