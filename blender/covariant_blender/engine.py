@@ -71,7 +71,7 @@ class CovariantRenderEngine(bpy.types.RenderEngine):
                               f"{convert_seconds:.2f} s, rendered in {time.perf_counter() - start:.2f} s")
         width, height = camera.resolution(scene.render)
         opaque = converted.scene.background is not None
-        result = self.begin_result(0, 0, width, height)
+        result = self.begin_result(0, 0, width, height, layer=view_layer.name)
         layer = result.layers[0]
         for name, rows in passes.images(out, converted, view_layer, opaque).items():
             layer.passes[name].rect = rows

@@ -39,8 +39,12 @@ class CovariantValidate(bpy.types.Operator):
             if converted is None:
                 self.report({"ERROR"}, error)
                 return {"CANCELLED"}
-            report = covariant.validate(converted.scene, resolution=(self.width, self.height),
-                                        report=path)
+            try:
+                report = covariant.validate(converted.scene, resolution=(self.width, self.height),
+                                            report=path)
+            except (covariant.InputError, covariant.ResourceError) as error:
+                self.report({"ERROR"}, f"covariant: {error}")
+                return {"CANCELLED"}
         verdict = "PASS" if report["pass"] else "FAIL"
         self.report({"INFO"}, f"covariant validate: {verdict}, report written to {path}")
         return {"FINISHED"}
