@@ -9,7 +9,8 @@ add_custom_target(blender_addon_zip
 if(NOT COVARIANT_BUILD_TESTS)
   return()
 endif()
-set(blender_tests blender.install_addon blender.addon_zip blender.normals_match_cycles)
+set(blender_tests blender.install_addon blender.addon_zip blender.normals_match_cycles
+  blender.light_units)
 find_program(COVARIANT_BLENDER blender)
 if(NOT COVARIANT_BLENDER OR NOT TARGET covariant_python)
   if(NOT COVARIANT_BLENDER)
@@ -44,3 +45,8 @@ add_test(NAME blender.normals_match_cycles COMMAND ${CMAKE_COMMAND} -E env ${ble
   --validate-report ${work}/compare/validate.html)
 set_tests_properties(blender.normals_match_cycles PROPERTIES FIXTURES_REQUIRED blender_addon
   TIMEOUT 300 DEPENDS covariant_python)
+# A point light and a sun on a Lambertian plane: covariant's Combined equals Cycles' direct light.
+add_test(NAME blender.light_units COMMAND ${CMAKE_COMMAND} -E env ${blender_environment}
+  ${COVARIANT_BLENDER} -b --factory-startup --addons covariant_blender
+  --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/light_units.py -- --out ${work}/light-units)
+set_tests_properties(blender.light_units PROPERTIES FIXTURES_REQUIRED blender_addon TIMEOUT 300)

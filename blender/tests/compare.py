@@ -208,13 +208,19 @@ def main():
     return 0 if ok else 1
 
 
-if __name__ == "__main__":
+def exit_with(main_function):
+    """Ends Blender with main's exit code; any exception fails (Blender's own exit code after a
+    --python script that raised would be 0)."""
     try:
-        code = main()
-    except Exception as error:  # any failure must fail the test, not end Blender with 0
+        code = main_function()
+    except Exception as error:
         import traceback
         traceback.print_exc()
         print(f"FAIL: {error}")
         code = 1
     sys.stdout.flush()
     os._exit(code)
+
+
+if __name__ == "__main__":
+    exit_with(main)

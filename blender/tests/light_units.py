@@ -1,0 +1,94 @@
+"""The add-on's light units against Cycles; run by ctest (blender.light_units) as
+
+  blender -b --factory-startup --addons covariant_blender --python blender/tests/light_units.py -- --out FOLDER
+
+A grey Lambertian plane (a Diffuse BSDF, whose viewport colour the add-on takes) seen from above,
+lit by one light at a time: a point light of radius 0 and a sun of angle 0, so that Cycles'
+direct light (no bounces) is exact at one sample. Where the plane is, covariant's Combined pass
+must equal Cycles' within 1% per pixel: the point light's P / (4 pi^2) and the sun's S / pi
+make covariant's BRDF without 1/pi light the plane as Cycles' albedo / pi does.
+"""
+import os
+import sys
+
+import bpy
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare  # noqa: E402  (beside this file: its render and pass reading)
+
+ALBEDO = 0.6
+MAX_RELATIVE = 0.01
+# name, Blender light type, power (W) or strength (W/m^2), location, rotation (radians)
+LIGHTS = (
+    ("point", "POINT", 300.0, (0.7, -0.4, 2.5), (0.0, 0.0, 0.0)),
+    ("sun", "SUN", 2.5, (0.0, 0.0, 5.0), (0.5, 0.3, 0.0)),
+)
+
+
+def plane_scene():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    bpy.ops.mesh.primitive_plane_add(size=8.0)
+    plane = bpy.context.active_object
+    plane.pass_index = 1
+    material = bpy.data.materials.new("grey")
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    nodes.remove(nodes["Principled BSDF"])
+    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = (ALBEDO, ALBEDO, ALBEDO, 1.0)
+    material.node_tree.links.new(diffuse.outputs["BSDF"], nodes["Material Output"].inputs["Surface"])
+    material.diffuse_color = (ALBEDO, ALBEDO, ALBEDO, 1.0)
+    plane.data.materials.append(material)
+    camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    scene.collection.objects.link(camera)
+    camera.location = (0.0, 0.0, 6.0)
+    scene.camera = camera
+    scene.render.resolution_x, scene.render.resolution_y = 64, 48
+    layer = scene.view_layers[0]
+    layer.use_pass_z = layer.use_pass_normal = layer.use_pass_object_index = True
+    compare.cycles_settings(scene)
+    scene.cycles.max_bounces = 0
+    scene.covariant.samples = 1
+    return scene
+
+
+def add_light(scene, kind, energy, location, rotation):
+    data = bpy.data.lights.new("light", kind)
+    data.energy = energy
+    if kind == "SUN":
+        data.angle = 0.0
+    else:
+        data.shadow_soft_size = 0.0
+    light = bpy.data.objects.new("light", data)
+    light.location, light.rotation_euler = location, rotation
+    scene.collection.objects.link(light)
+    return light
+
+
+def check(name, ours, cycles):
+    plane = cycles["IndexOB"][..., 0] == 1
+    a, b = ours["Image"][..., :3][plane], cycles["Image"][..., :3][plane]
+    relative = np.abs(a - b) / np.maximum(b, 1e-6)
+    ok = plane.sum() > plane.size // 2 and relative.max() <= MAX_RELATIVE
+    print(f"{'ok' if ok else 'FAIL'}: {name}: {int(plane.sum())} plane pixels, covariant/Cycles "
+          f"{(a / b).min():.4f}..{(a / b).max():.4f} (largest difference {relative.max():.2%})")
+    return ok
+
+
+def main():
+    out = sys.argv[sys.argv.index("--out") + 1]
+    ok = True
+    scene = plane_scene()  # once: reading the factory settings again would drop the add-on
+    for name, kind, energy, location, rotation in LIGHTS:
+        light = add_light(scene, kind, energy, location, rotation)
+        ours, _ = compare.render(scene, "COVARIANT", os.path.join(out, name, "covariant"))
+        cycles, _ = compare.render(scene, "CYCLES", os.path.join(out, name, "cycles"))
+        ok &= check(name, ours, cycles)
+        bpy.data.objects.remove(light)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    compare.exit_with(main)
