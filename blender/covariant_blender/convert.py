@@ -9,8 +9,9 @@ import numpy as np
 from . import camera, lights, materials, meshes
 
 MESH_TYPES = {"MESH", "CURVE", "SURFACE", "FONT", "META"}
-# An instance whose matrix is this close to singular is flat: Blender shows nothing of it.
-SINGULAR_DETERMINANT = 1e-12
+# Blender's matrices are float32: a singular value this small next to the largest is zero there
+# (a zero scale), and covariant renders no singular instance.
+FLAT = float(np.finfo(np.float32).eps)
 
 
 class Capabilities:
@@ -105,9 +106,10 @@ class _Builder:
 
     def group(self, group, warn):
         matrices = np.array(group.matrices, dtype=np.float64).reshape(-1, 4, 4)
-        keep = np.abs(np.linalg.det(matrices[:, :3, :3])) > SINGULAR_DETERMINANT
+        singular_values = np.linalg.svd(matrices[:, :3, :3], compute_uv=False)
+        keep = singular_values[:, 2] > FLAT * singular_values[:, 0]
         if not keep.all():
-            warn(f"'{group.name}': {np.count_nonzero(~keep)} flat (singular) instances are left out")
+            warn(f"'{group.name}': {np.count_nonzero(~keep)} instances with a zero scale (a singular matrix) are left out")
         matrices = np.ascontiguousarray(matrices[keep])
         names = [n for n, k in zip(group.names, keep) if k]
         pass_index = np.asarray(group.pass_index, np.float32)[keep]
