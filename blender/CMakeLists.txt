@@ -9,8 +9,8 @@ add_custom_target(blender_addon_zip
 if(NOT COVARIANT_BUILD_TESTS)
   return()
 endif()
-set(blender_tests blender.install_addon blender.addon_zip blender.normals_match_cycles
-  blender.light_units)
+set(blender_tests blender.install_addon blender.addon_zip blender.conversion
+  blender.normals_match_cycles blender.light_units)
 find_program(COVARIANT_BLENDER blender)
 if(NOT COVARIANT_BLENDER OR NOT TARGET covariant_python OR COVARIANT_SANITIZE)
   if(NOT COVARIANT_BLENDER)
@@ -41,15 +41,20 @@ add_test(NAME blender.addon_zip COMMAND ${CMAKE_COMMAND}
   -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/install-blender-addon -DBLENDER=${COVARIANT_BLENDER}
   -DWORK=${work}/zip -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/addon_zip_test.cmake)
 set_tests_properties(blender.addon_zip PROPERTIES TIMEOUT 120)
+# What the add-on makes of the camera, multi-material and flat instances, spot and area lights.
+add_test(NAME blender.conversion COMMAND ${CMAKE_COMMAND} -E env ${blender_environment}
+  ${COVARIANT_BLENDER} -b --factory-startup --python-exit-code 1 --addons covariant_blender
+  --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/conversion.py)
+set_tests_properties(blender.conversion PROPERTIES FIXTURES_REQUIRED blender_addon TIMEOUT 120)
 # The test scene through the add-on and through Cycles: passes compared (tests/compare.py).
 add_test(NAME blender.normals_match_cycles COMMAND ${CMAKE_COMMAND} -E env ${blender_environment}
-  ${COVARIANT_BLENDER} -b --factory-startup --addons covariant_blender
+  ${COVARIANT_BLENDER} -b --factory-startup --python-exit-code 1 --addons covariant_blender
   --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare.py -- --out ${work}/compare
   --validate-report ${work}/compare/validate.html)
 set_tests_properties(blender.normals_match_cycles PROPERTIES FIXTURES_REQUIRED blender_addon
   TIMEOUT 300 DEPENDS covariant_python)
 # A point light and a sun on a Lambertian plane: covariant's Combined equals Cycles' direct light.
 add_test(NAME blender.light_units COMMAND ${CMAKE_COMMAND} -E env ${blender_environment}
-  ${COVARIANT_BLENDER} -b --factory-startup --addons covariant_blender
+  ${COVARIANT_BLENDER} -b --factory-startup --python-exit-code 1 --addons covariant_blender
   --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/light_units.py -- --out ${work}/light-units)
 set_tests_properties(blender.light_units PROPERTIES FIXTURES_REQUIRED blender_addon TIMEOUT 300)

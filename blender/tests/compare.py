@@ -1,7 +1,7 @@
 """Renders blender/tests/test_scene.py through the covariant add-on and through Cycles in the
 same Blender and compares their passes; run by ctest (blender.normals_match_cycles) as
 
-  blender -b --factory-startup --addons covariant_blender --python blender/tests/compare.py -- \
+  blender -b --factory-startup --python-exit-code 1 --addons covariant_blender --python blender/tests/compare.py -- \
       --out FOLDER [--validate-report HTML] [--screenshot PNG] [--spp N] [--resolution W H PERCENT]
 
 It checks, on the pixels away from silhouettes (those whose 3x3 neighbourhood has one object

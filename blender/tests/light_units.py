@@ -1,6 +1,6 @@
 """The add-on's light units against Cycles; run by ctest (blender.light_units) as
 
-  blender -b --factory-startup --addons covariant_blender --python blender/tests/light_units.py -- --out FOLDER
+  blender -b --factory-startup --python-exit-code 1 --addons covariant_blender --python blender/tests/light_units.py -- --out FOLDER
 
 A grey Lambertian plane (a Diffuse BSDF, whose viewport colour the add-on takes) seen from above,
 lit by one light at a time: a point light of radius 0 and a sun of angle 0, so that Cycles'

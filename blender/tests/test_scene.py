@@ -1,8 +1,7 @@
 """The Blender scene of the add-on's test and of docs/blender.png, built by script.
 
 Instances with non-uniform scale, shear and a mirror: two instances of one collection (one
-scaled non-uniformly, one mirrored and sheared through its parent inverse; a third, flat one is
-out of view), geometry-nodes
+scaled non-uniformly, one mirrored and sheared through its parent inverse), geometry-nodes
 instances (Instance on Points, a rotation and a non-uniform scale per point), a mesh with
 modifiers, a textured plane, a point, a sun, a spot and an area light and a world colour.
 """
@@ -194,9 +193,6 @@ def build(resolution=(320, 240), percentage=50):
     _collection_instance("mirrored", protos, Matrix.LocRotScale(
         Vector((0.9, -1.6, 0.6)), Matrix.Rotation(-0.3, 3, "Z"), Vector((-0.9, 0.8, 1.2))),
         parent_inverse=_shear_xz(0.6))
-    # Flat (scale 0 on z) and behind the camera: covariant leaves it out, Cycles shows nothing.
-    _collection_instance("flattened", protos, Matrix.LocRotScale(
-        Vector((0.0, -20.0, 0.0)), None, Vector((1.0, 1.0, 0.0))))
     _instance_on_points(ball)
     _modified_mesh()
     _ground()
