@@ -43,44 +43,57 @@ class _Group:
         self.name, self.submeshes, self.slot_materials = name, submeshes, slot_materials
         self.matrices, self.pass_index, self.names = [], [], []
 
-    def add(self, instance):
-        m = instance.matrix_world
-        self.matrices.extend(m[0])
-        self.matrices.extend(m[1])
-        self.matrices.extend(m[2])
-        self.matrices.extend(m[3])
-        self.pass_index.append(instance.object.pass_index)
-        self.names.append(instance.object.name)
+    def add(self, matrix, pass_index, name):
+        self.matrices.extend(matrix[0])
+        self.matrices.extend(matrix[1])
+        self.matrices.extend(matrix[2])
+        self.matrices.extend(matrix[3])
+        self.pass_index.append(pass_index)
+        self.names.append(name)
 
 
-def _slot_materials(obj):
-    return tuple(slot.material for slot in obj.material_slots)
+class _Groups:
+    """The groups by unique evaluated data and material list. What an instance's object gives
+    (group, pass index, name) is looked up once per original object, data and instancer: the
+    depsgraph hands every instance the same temporary object."""
 
+    def __init__(self):
+        self.by_key, self.by_source = {}, {}
 
-def _group_key(obj, slot_materials):
-    data = obj.data.as_pointer() if obj.data is not None else obj.as_pointer()
-    return data, tuple(m.name if m is not None else "" for m in slot_materials)
+    def of(self, instance):
+        obj = instance.object
+        data = obj.data.as_pointer() if obj.data is not None else 0
+        parent = instance.parent.as_pointer() if instance.is_instance else 0
+        source = (obj.original.as_pointer(), data, parent)
+        found = self.by_source.get(source)
+        if found is None:
+            found = self.by_source[source] = (self._group(obj, data), obj.pass_index, obj.name)
+        return found
+
+    def _group(self, obj, data):
+        slot_materials = tuple(slot.material for slot in obj.material_slots)
+        key = (data or obj.original.as_pointer(),
+               tuple(m.name if m is not None else "" for m in slot_materials))
+        if key not in self.by_key:
+            self.by_key[key] = _Group(obj.name, meshes.from_object(obj), slot_materials)
+        return self.by_key[key]
 
 
 def _walk(depsgraph, capabilities, warn):
     """The mesh groups and the light dicts of the depsgraph's visible object instances."""
-    groups, light_dicts = {}, []
+    groups, light_dicts = _Groups(), []
     for instance in depsgraph.object_instances:
         if not instance.show_self:
             continue
-        obj = instance.object
-        if obj.type == "LIGHT":
-            light_dicts.append(lights.convert(obj.data, instance.matrix_world.copy(),
+        kind = instance.object.type
+        if kind == "LIGHT":
+            light_dicts.append(lights.convert(instance.object.data, instance.matrix_world.copy(),
                                               capabilities.light_types, warn))
-        elif obj.type in MESH_TYPES:
-            slot_materials = _slot_materials(obj)
-            key = _group_key(obj, slot_materials)
-            group = groups.get(key)
-            if group is None:
-                group = groups[key] = _Group(obj.name, meshes.from_object(obj), slot_materials)
+        elif kind in MESH_TYPES:
+            group, pass_index, name = groups.of(instance)
             if group.submeshes:
-                group.add(instance)
-    return groups, light_dicts
+                group.add(instance.matrix_world, pass_index, name)
+    return groups.by_key, light_dicts
 
 
 class Converted:
