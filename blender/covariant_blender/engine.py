@@ -29,6 +29,10 @@ class CovariantRenderEngine(bpy.types.RenderEngine):
     bl_idname = "COVARIANT"
     bl_label = "covariant"
     bl_use_preview = False
+    # Blender's own shader nodes (the Principled BSDF the add-on reads) in the node editor, and
+    # EEVEE for the viewport's material preview and rendered shading.
+    bl_use_shading_nodes_custom = False
+    bl_use_eevee_viewport = True
 
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
