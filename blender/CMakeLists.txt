@@ -53,7 +53,8 @@ add_test(NAME blender.normals_match_cycles COMMAND ${CMAKE_COMMAND} -E env ${ble
   --validate-report ${work}/compare/validate.html)
 set_tests_properties(blender.normals_match_cycles PROPERTIES FIXTURES_REQUIRED blender_addon
   TIMEOUT 300 DEPENDS covariant_python)
-# A point light and a sun on a Lambertian plane: covariant's Combined equals Cycles' direct light.
+# A point light and a sun on a Lambertian plane: covariant's Combined equals Cycles' direct light;
+# then a base colour image on it.
 add_test(NAME blender.light_units COMMAND ${CMAKE_COMMAND} -E env ${blender_environment}
   ${COVARIANT_BLENDER} -b --factory-startup --python-exit-code 1 --addons covariant_blender
   --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/light_units.py -- --out ${work}/light-units)

@@ -7,6 +7,12 @@ lit by one light at a time: a point light of radius 0 and a sun of angle 0, so t
 direct light (no bounces) is exact at one sample. Where the plane is, covariant's Combined pass
 must equal Cycles' within 1% per pixel: the point light's P / (4 pi^2) and the sun's S / pi
 make covariant's BRDF without 1/pi light the plane as Cycles' albedo / pi does.
+
+Then the plane gets a Principled BSDF (specular 0) whose base colour is a checker image file,
+lit by the sun straight down and seen from straight above, where Cycles' Principled diffuse is
+Lambertian: at least 60% of the plane's pixels must agree within 1% (the rest are near the
+squares' edges, where covariant's texture filter and Cycles' bilinear one differ); an image
+read upside down or not at all would agree on almost none.
 """
 import os
 import sys
@@ -67,6 +73,47 @@ def add_light(scene, kind, energy, location, rotation):
     return light
 
 
+def checker_material(folder):
+    """A Principled BSDF (no specular) whose Base Color is a PNG file of 4 x 4 squares."""
+    size, squares = 32, 4
+    image = bpy.data.images.new("checker", size, size)
+    pixels = np.zeros((size, size, 4), np.float32)
+    rows, columns = np.indices((size, size)) * squares // size
+    pixels[..., :3] = np.where(((rows + columns) % 2 == 1)[..., None], 0.85, 0.2)
+    pixels[0:size // squares, 0:size // squares, :3] = (0.9, 0.3, 0.1)  # one corner marked
+    pixels[..., 3] = 1.0
+    image.pixels.foreach_set(pixels.ravel())
+    image.filepath_raw = os.path.join(folder, "checker.png")
+    image.file_format = "PNG"
+    image.save()
+    material = bpy.data.materials.new("checker")
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    principled = nodes["Principled BSDF"]
+    principled.inputs["Specular"].default_value = 0.0
+    texture = nodes.new("ShaderNodeTexImage")
+    texture.image = image
+    material.node_tree.links.new(texture.outputs["Color"], principled.inputs["Base Color"])
+    return material
+
+
+def check_texture(scene, out):
+    os.makedirs(out, exist_ok=True)
+    plane = next(o for o in scene.objects if o.type == "MESH")
+    plane.data.materials[0] = checker_material(out)
+    light = add_light(scene, "SUN", 3.0, (0.0, 0.0, 5.0), (0.0, 0.0, 0.0))
+    ours, _ = compare.render(scene, "COVARIANT", os.path.join(out, "covariant"))
+    cycles, _ = compare.render(scene, "CYCLES", os.path.join(out, "cycles"))
+    bpy.data.objects.remove(light)
+    plane_pixels = cycles["IndexOB"][..., 0] == 1
+    a, b = ours["Image"][..., :3][plane_pixels], cycles["Image"][..., :3][plane_pixels]
+    agree = (np.abs(a - b) <= MAX_RELATIVE * b).all(axis=-1)
+    ok = agree.mean() >= 0.6
+    print(f"{'ok' if ok else 'FAIL'}: base colour image: {int(agree.sum())} of {agree.size} plane "
+          f"pixels within {MAX_RELATIVE:.0%} of Cycles ({agree.mean():.1%})")
+    return ok
+
+
 def check(name, ours, cycles):
     plane = cycles["IndexOB"][..., 0] == 1
     a, b = ours["Image"][..., :3][plane], cycles["Image"][..., :3][plane]
@@ -87,6 +134,7 @@ def main():
         cycles, _ = compare.render(scene, "CYCLES", os.path.join(out, name, "cycles"))
         ok &= check(name, ours, cycles)
         bpy.data.objects.remove(light)
+    ok &= check_texture(scene, os.path.join(out, "texture"))
     return 0 if ok else 1
 
 
