@@ -8,7 +8,8 @@ direct light (no bounces) is exact at one sample. Where the plane is, covariant'
 must equal Cycles' within 1% per pixel: the point light's P / (4 pi^2) and the sun's S / pi
 make covariant's BRDF without 1/pi light the plane as Cycles' albedo / pi does.
 
-Then the plane gets a Principled BSDF (specular 0) whose base colour is a checker image file,
+A world colour C alone must light it as Cycles' uniform sky does, albedo x C (on average over
+the plane, within 2%: Cycles samples the sky). Then the plane gets a Principled BSDF (specular 0) whose base colour is a checker image file,
 lit by the sun straight down and seen from straight above, where Cycles' Principled diffuse is
 Lambertian: at least 60% of the plane's pixels must agree within 1% (the rest are near the
 squares' edges, where covariant's texture filter and Cycles' bilinear one differ); an image
@@ -25,6 +26,7 @@ import compare  # noqa: E402  (beside this file: its render and pass reading)
 
 ALBEDO = 0.6
 MAX_RELATIVE = 0.01
+WORLD, WORLD_MAX_RELATIVE = (0.3, 0.4, 0.5), 0.02
 # name, Blender light type, power (W) or strength (W/m^2), location, rotation (radians)
 LIGHTS = (
     ("point", "POINT", 300.0, (0.7, -0.4, 2.5), (0.0, 0.0, 0.0)),
@@ -114,6 +116,23 @@ def check_texture(scene, out):
     return ok
 
 
+def check_world(scene, out):
+    """A uniform world colour C lights the open plane with albedo x C: covariant's ambient light
+    against Cycles' sky, averaged over the plane (Cycles samples the sky: 64 samples)."""
+    scene.world = bpy.data.worlds.new("sky")
+    scene.world.color = WORLD
+    scene.cycles.samples = 64
+    ours, _ = compare.render(scene, "COVARIANT", os.path.join(out, "covariant"))
+    cycles, _ = compare.render(scene, "CYCLES", os.path.join(out, "cycles"))
+    scene.world, scene.cycles.samples = None, 1
+    plane = cycles["IndexOB"][..., 0] == 1
+    ratio = ours["Image"][..., :3][plane].mean(axis=0) / cycles["Image"][..., :3][plane].mean(axis=0)
+    ok = bool(np.all(np.abs(ratio - 1.0) <= WORLD_MAX_RELATIVE))
+    print(f"{'ok' if ok else 'FAIL'}: world colour: mean covariant/Cycles per channel "
+          f"{np.round(ratio, 4).tolist()} (at most {WORLD_MAX_RELATIVE:.0%} off)")
+    return ok
+
+
 def check(name, ours, cycles):
     plane = cycles["IndexOB"][..., 0] == 1
     a, b = ours["Image"][..., :3][plane], cycles["Image"][..., :3][plane]
@@ -134,6 +153,7 @@ def main():
         cycles, _ = compare.render(scene, "CYCLES", os.path.join(out, name, "cycles"))
         ok &= check(name, ours, cycles)
         bpy.data.objects.remove(light)
+    ok &= check_world(scene, os.path.join(out, "world"))
     ok &= check_texture(scene, os.path.join(out, "texture"))
     return 0 if ok else 1
 
