@@ -37,13 +37,19 @@ def sun(light, matrix):
             "intensity": light.energy / math.pi}
 
 
+# covariant's inner cone must be narrower than the outer one: Blender's hard edge (blend 0)
+# becomes an edge this wide.
+HARD_SPOT_EDGE_DEG = 0.01
+
+
 def spot_cones_deg(light):
     """Blender's spot_size is the full cone; its blend is the fraction of the cosine range over
     which the edge is smoothed (Cycles: smoothstep from cos(size/2) up to
-    cos(size/2) + (1 - cos(size/2)) * blend)."""
+    cos(size/2) + (1 - cos(size/2)) * blend). The edge's shape is covariant's (glTF's)."""
     outer = light.spot_size / 2.0
     inner_cos = math.cos(outer) + (1.0 - math.cos(outer)) * light.spot_blend
-    return math.degrees(math.acos(min(1.0, inner_cos))), math.degrees(outer)
+    inner = math.degrees(math.acos(min(1.0, inner_cos)))
+    return max(0.0, min(inner, math.degrees(outer) - HARD_SPOT_EDGE_DEG)), math.degrees(outer)
 
 
 def spot(light, matrix):
