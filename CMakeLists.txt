@@ -71,6 +71,8 @@ if(COVARIANT_BUILD_TESTS)
   enable_testing()
 endif()
 add_subdirectory(python)  # before tests/: the docs' Python examples run with its module
+# The Blender add-on's zip target and tests, after the Python module they render with.
+add_subdirectory(blender)
 if(COVARIANT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
