@@ -178,14 +178,24 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
           {"smooth_shadow_start_spread", toJson(smooth)}};
 }
 
-nlohmann::ordered_json benchShading(const BenchOptions& options) {
-  // Shading arithmetic alone: every light visible, no shadow rays.
+namespace {
+
+// The shading section's scene: the anisotropic grid (phong clay), its key and ambient lights and
+// a point light.
+Scene shadingScene() {
   Scene scene = makeInstanceGrid(1000, GridTransform::kAnisotropic, 5, 8);
   Light point;
   point.type = LightType::kPoint;
   point.position = {2.0, 6.0, -4.0};
   point.intensity = 30.0;
   scene.lights.push_back(point);
+  return scene;
+}
+
+// Every registered variant shading the same points of `scene`, one row per variant.
+nlohmann::ordered_json shadingRows(const Scene& scene, const BenchOptions& options,
+                                   const char* title) {
+  // Shading arithmetic alone: every light visible, no shadow rays.
   const std::vector<InstanceTransforms> transforms = makeInstanceTransforms(scene);
   const PinholeCamera camera(scene.camera, scene.camera.width, scene.camera.height);
   const ShadingContext context =
@@ -217,8 +227,24 @@ nlohmann::ordered_json benchShading(const BenchOptions& options) {
     names.push_back(cases[i].name);
   }
   if (options.print)
-    printRows(options.out, "shading", "ns per sample, 3 lights, no shadow rays", names, spreads);
+    printRows(options.out, title, "ns per sample, 3 lights, no shadow rays", names, spreads);
   return rows;
+}
+
+}  // namespace
+
+nlohmann::ordered_json benchShading(const BenchOptions& options) {
+  return shadingRows(shadingScene(), options, "shading");
+}
+
+nlohmann::ordered_json benchShadingGgx(const BenchOptions& options) {
+  Scene scene = shadingScene();
+  for (Material& material : scene.materials) {  // a half-metallic, fairly smooth base colour
+    material.type = MaterialType::kPbr;
+    material.metallic = 0.5;
+    material.roughness = 0.4;
+  }
+  return shadingRows(scene, options, "shading_ggx");
 }
 
 nlohmann::ordered_json benchCulling(const BenchOptions& options) {

@@ -1,6 +1,7 @@
 #pragma once
 
-// The sections of `covariant bench` (README: normal_matrix, hit_transform, shading, culling,
+// The sections of `covariant bench` (README: normal_matrix, hit_transform, shading with
+// shading_ggx, culling,
 // traversal, threads, scaling,
 // scaling_ratios, embree_viewer), each returning its JSON and printing its table.
 
@@ -22,6 +23,8 @@ struct BenchOptions {
 nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options);
 nlohmann::ordered_json benchHitTransform(const BenchOptions& options);
 nlohmann::ordered_json benchShading(const BenchOptions& options);
+// The same points shaded with the glTF metallic-roughness BRDF (GGX) instead of Blinn-Phong.
+nlohmann::ordered_json benchShadingGgx(const BenchOptions& options);
 nlohmann::ordered_json benchCulling(const BenchOptions& options);
 nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& options);
 nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& options);

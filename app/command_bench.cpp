@@ -38,7 +38,8 @@ struct BenchCommandOptions {
 
 using Report = nlohmann::ordered_json;
 
-// The sections in the order they run; "scaling" writes scaling_ratios too.
+// The sections in the order they run; "shading" writes shading_ggx too, "scaling" writes
+// scaling_ratios.
 struct Section {
   const char* name;
   void (*run)(const Scene& scene, const BenchOptions& options, Report& report);
@@ -51,7 +52,10 @@ const std::vector<Section>& benchSections() {
       {"hit_transform", [](const Scene&, const BenchOptions& o,
                            Report& r) { r["hit_transform"] = benchHitTransform(o); }},
       {"shading",
-       [](const Scene&, const BenchOptions& o, Report& r) { r["shading"] = benchShading(o); }},
+       [](const Scene&, const BenchOptions& o, Report& r) {
+         r["shading"] = benchShading(o);
+         r["shading_ggx"] = benchShadingGgx(o);
+       }},
       {"culling",
        [](const Scene&, const BenchOptions& o, Report& r) { r["culling"] = benchCulling(o); }},
       {"traversal", [](const Scene& s, const BenchOptions& o,

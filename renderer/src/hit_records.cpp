@@ -144,8 +144,8 @@ SampleHit recordSample(const ShadingContext& context, const SurfacePoint& point,
     const PreparedLight& light = context.lights[k];
     if (light.type == LightType::kAmbient) continue;
     glm::vec3 l;
-    float distanceSquared;
-    worldLightDirection(light, point.pWorld, l, distanceSquared);
+    float falloff;
+    worldLightDirection(light, point.pWorld, l, falloff);
     if (glm::dot(n, l) > 0.f && visibility.visible(k)) lit[k / 64] |= std::uint64_t(1) << (k % 64);
   }
   const glm::vec3 ng = normalWorldFromObject(m, point.ngObject);

@@ -1,3 +1,4 @@
+#include <covariant/geometry/punctual_light.h>
 #include <covariant/renderer/shading_variant.h>
 
 namespace covariant {
@@ -19,6 +20,12 @@ ShadingContext makeShadingContext(const Scene& scene,
     prepared.position = glm::vec3(light.position);
     prepared.radiance = glm::vec3(light.color * light.intensity);
     prepared.shadows = light.shadows;
+    if (light.type == LightType::kSpot) {
+      prepared.spotAxis = glm::vec3(glm::normalize(light.direction));
+      const SpotCone cone = spotCone(light.innerCone, light.outerCone);
+      prepared.coneScale = static_cast<float>(cone.scale);
+      prepared.coneOffset = static_cast<float>(cone.offset);
+    }
     context.lights.push_back(prepared);
   }
   for (const Material& material : scene.materials) {
@@ -28,6 +35,9 @@ ShadingContext makeShadingContext(const Scene& scene,
     prepared.specular = glm::vec3(material.specular);
     prepared.shininess = static_cast<float>(material.shininess);
     prepared.emission = glm::vec3(material.emission);
+    prepared.metallic = static_cast<float>(material.metallic);
+    prepared.roughness = static_cast<float>(material.roughness);
+    prepared.unlit = material.unlit;
     context.materials.push_back(prepared);
   }
   return context;

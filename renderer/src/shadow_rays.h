@@ -48,7 +48,7 @@ class ShadowRays final : public LightVisibility {
       }
       Ray ray;
       ray.direction = light.toLight;
-      if (light.type == LightType::kPoint) {
+      if (isPositional(light.type)) {
         const glm::vec3 d = light.position - start_;
         const float distance = glm::length(d);
         ray.direction = d / distance;

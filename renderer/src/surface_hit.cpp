@@ -29,9 +29,10 @@ NeighbourRays neighbourRays(const PixelSample& sample, const InstanceTransforms&
           objectFromWorld * camera.directionThrough(sample.i, sample.j, o.x, o.y + 1.0)};
 }
 
-// What the material's textures and the vertex colour make of its albedo and emission at the
-// hit: computed once here, so that every shading variant gets the same albedo. Textures are
-// filtered over the pixel's footprint.
+// What the material's textures and the vertex colour make of its albedo and emission (and, for
+// metallic-roughness materials, of metallic, roughness and occlusion) at the hit: computed once
+// here, so that every shading variant gets the same inputs. Textures are filtered over the
+// pixel's footprint.
 void applyColors(const TriangleMesh& mesh, const Material& material, const Hit& hit,
                  const InstanceTransforms& m, const PixelSample& sample, SurfacePoint& point) {
   const glm::uvec3 tri = mesh.triangles[hit.primitive];
@@ -46,6 +47,14 @@ void applyColors(const TriangleMesh& mesh, const Material& material, const Hit& 
   };
   if (material.albedoTexture.texture) point.color *= lookup(material.albedoTexture);
   if (material.emissionTexture.texture) point.emissive = lookup(material.emissionTexture);
+  if (material.metallicRoughnessTexture.texture) {
+    const glm::vec3 texel = lookup(material.metallicRoughnessTexture);
+    point.metallic = texel.b;
+    point.roughness = texel.g;
+  }
+  if (material.occlusionTexture.texture)
+    point.occlusion = 1.f + static_cast<float>(material.occlusionStrength) *
+                                (lookup(material.occlusionTexture).r - 1.f);
 }
 
 // The hit's position and normals (smooth where the mesh has vertex normals), without colours:

@@ -41,7 +41,7 @@ bool supportedRequiredExtension(const std::string& name) {
 bool implementedExtension(const std::string& name) {
   return name == "EXT_mesh_gpu_instancing" || name == "KHR_lights_punctual" ||
          name == "KHR_mesh_quantization" || name == "KHR_materials_emissive_strength" ||
-         name == "KHR_texture_transform";
+         name == "KHR_materials_unlit" || name == "KHR_texture_transform";
 }
 
 std::vector<std::string> ignoredExtensionNotes(const Json& document, const std::string& file) {

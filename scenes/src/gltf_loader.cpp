@@ -446,8 +446,10 @@ class Importer {
     if (index < 0) return {};
     const tinygltf::Material& material = model_.materials[static_cast<std::size_t>(index)];
     std::vector<int> sets;
+    const tinygltf::TextureInfo occlusion = plainInfo(material.occlusionTexture);
     for (const tinygltf::TextureInfo* info :
-         {&material.pbrMetallicRoughness.baseColorTexture, &material.emissiveTexture}) {
+         {&material.pbrMetallicRoughness.baseColorTexture, &material.emissiveTexture,
+          &material.pbrMetallicRoughness.metallicRoughnessTexture, &occlusion}) {
       const int set = texCoordOf(*info);
       if (info->index >= 0 && set <= 1 && std::find(sets.begin(), sets.end(), set) == sets.end())
         sets.push_back(set);
@@ -541,8 +543,9 @@ class Importer {
     result_.camera = camera;
   }
 
-  // KHR_lights_punctual: directional lights shine down -Z of the node, point lights sit at its
-  // origin; spot lights are treated as point lights (no cone).
+  // KHR_lights_punctual: directional lights shine down -Z of the node, point and spot lights sit
+  // at its origin (spot lights shine down its -Z); intensities in lux and candela become
+  // Light::intensity by kLuxPerLightIntensity.
   void addLight(const tinygltf::Node& node, std::size_t n, const Affine& world) {
     const auto ext = node.extensions.find("KHR_lights_punctual");
     if (ext == node.extensions.end()) return;
@@ -553,16 +556,20 @@ class Importer {
     Light light;
     if (source.color.size() == 3)
       light.color = glm::dvec3(source.color[0], source.color[1], source.color[2]);
-    light.intensity = source.intensity;
-    if (source.type == "directional") {
-      light.type = LightType::kDirectional;
+    light.intensity = source.intensity / kLuxPerLightIntensity;
+    light.type = source.type == "directional" ? LightType::kDirectional
+                 : source.type == "spot"      ? LightType::kSpot
+                                              : LightType::kPoint;
+    light.position = world.t;
+    if (light.type != LightType::kPoint) {
       const glm::dvec3 direction = world.applyVector({0.0, 0.0, -1.0});
       if (!(glm::length(direction) > 0.0) || !std::isfinite(glm::length(direction)))
         fail(nodePointer(n), "the light's matrix is degenerate (no direction)");
       light.direction = glm::normalize(direction);
-    } else {
-      light.type = LightType::kPoint;
-      light.position = world.t;
+    }
+    if (light.type == LightType::kSpot) {
+      light.innerCone = source.spot.innerConeAngle;
+      light.outerCone = source.spot.outerConeAngle;
     }
     result_.lights.push_back(light);
   }

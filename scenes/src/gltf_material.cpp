@@ -65,7 +65,19 @@ glm::mat3 uvTransform(const tinygltf::Value& transform) {
   return t * r * sc;
 }
 
+bool hasExtension(const tinygltf::Material& material, const char* name) {
+  return material.extensions.find(name) != material.extensions.end();
+}
+
 }  // namespace
+
+tinygltf::TextureInfo plainInfo(const tinygltf::OcclusionTextureInfo& occlusion) {
+  tinygltf::TextureInfo info;
+  info.index = occlusion.index;
+  info.texCoord = occlusion.texCoord;
+  info.extensions = occlusion.extensions;
+  return info;
+}
 
 int texCoordOf(const tinygltf::TextureInfo& info) {
   const tinygltf::Value* transform = transformOf(info);
@@ -85,17 +97,35 @@ Material GltfMaterialReader::read(int index, std::vector<std::string>& warnings)
   const std::string here = "/materials/" + std::to_string(index);
   Material material;
   material.name = source.name.empty() ? "material " + std::to_string(index) : source.name;
-  const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
+  const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+  const std::vector<double>& factor = pbr.baseColorFactor;
   if (factor.size() >= 3) material.albedo = glm::dvec3(factor[0], factor[1], factor[2]);
   material.emission = emission(source);
-  material.albedoTexture = slot(source.pbrMetallicRoughness.baseColorTexture,
-                                here + "/pbrMetallicRoughness/baseColorTexture", warnings);
+  material.albedoTexture =
+      slot(pbr.baseColorTexture, here + "/pbrMetallicRoughness/baseColorTexture", warnings);
   material.emissionTexture = slot(source.emissiveTexture, here + "/emissiveTexture", warnings);
+  readMetallicRoughness(source, here, material, warnings);
   return material;
 }
 
+void GltfMaterialReader::readMetallicRoughness(const tinygltf::Material& source,
+                                               const std::string& here, Material& material,
+                                               std::vector<std::string>& warnings) {
+  const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+  material.type = MaterialType::kPbr;
+  material.metallic = pbr.metallicFactor;
+  material.roughness = pbr.roughnessFactor;
+  material.unlit = hasExtension(source, "KHR_materials_unlit");
+  material.metallicRoughnessTexture =
+      slot(pbr.metallicRoughnessTexture, here + "/pbrMetallicRoughness/metallicRoughnessTexture",
+           warnings, TexelEncoding::kLinear);
+  material.occlusionTexture = slot(plainInfo(source.occlusionTexture), here + "/occlusionTexture",
+                                   warnings, TexelEncoding::kLinear);
+  material.occlusionStrength = source.occlusionTexture.strength;
+}
+
 TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const std::string& pointer,
-                                     std::vector<std::string>& warnings) {
+                                     std::vector<std::string>& warnings, TexelEncoding encoding) {
   TextureSlot slot;
   if (info.index < 0) return slot;
   const tinygltf::Texture& texture = model_.textures[static_cast<std::size_t>(info.index)];
@@ -111,7 +141,7 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
                        " is not read (only 0 and 1); the material is rendered without the texture");
     return TextureSlot{};
   }
-  slot.texture = image(texture.source);
+  slot.texture = image(texture.source, encoding);
   if (texture.sampler >= 0) {
     const tinygltf::Sampler& sampler = model_.samplers[static_cast<std::size_t>(texture.sampler)];
     slot.wrapS = wrapOf(sampler.wrapS);
@@ -124,14 +154,14 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
   return slot;
 }
 
-std::shared_ptr<const Texture> GltfMaterialReader::image(int index) {
-  std::shared_ptr<const Texture>& decoded = images_[index];
+std::shared_ptr<const Texture> GltfMaterialReader::image(int index, TexelEncoding encoding) {
+  std::shared_ptr<const Texture>& decoded = images_[{index, encoding}];
   if (decoded) return decoded;
   const tinygltf::Image& source = model_.images[static_cast<std::size_t>(index)];
   const std::string location = file_ + ": /images/" + std::to_string(index);
   if (source.image.empty()) throw InputError(location, "the image's bytes could not be read");
   decoded = decodeColorTexture(std::string(source.image.begin(), source.image.end()),
-                               maxImagePixels_, location);
+                               maxImagePixels_, location, encoding);
   decodedBytes_ += decoded->memoryBytes();
   if (decodedBytes_ > memoryBudget_ / 4)
     throw ResourceError(location + ": the decoded textures need " + std::to_string(decodedBytes_) +

@@ -1,7 +1,9 @@
 #pragma once
 
-// glTF materials as the renderer shades them: baseColorFactor as the diffuse albedo times
-// baseColorTexture, emissiveFactor (times KHR_materials_emissive_strength) times
+// glTF materials as the renderer shades them: metallic-roughness (MaterialType::kPbr) with
+// baseColorFactor times baseColorTexture as the base colour, metallicFactor and roughnessFactor
+// times metallicRoughnessTexture's B and G, occlusionTexture with its strength,
+// KHR_materials_unlit, and emissiveFactor (times KHR_materials_emissive_strength) times
 // emissiveTexture. A texture slot carries its texture coordinate set, its sampler's wrap modes,
 // magnification and minification filters and the KHR_texture_transform matrix; images are decoded
 // on first use (texture_image.h) and shared between the materials that use them.
@@ -13,13 +15,19 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "texture_image.h"
 
 namespace covariant {
 
 // The texture coordinate set a texture reference samples (KHR_texture_transform's texCoord
 // overrides the reference's own).
 int texCoordOf(const tinygltf::TextureInfo& info);
+
+// The occlusion texture reference as a plain one (its strength is read apart).
+tinygltf::TextureInfo plainInfo(const tinygltf::OcclusionTextureInfo& occlusion);
 
 class GltfMaterialReader {
  public:
@@ -35,15 +43,19 @@ class GltfMaterialReader {
 
  private:
   TextureSlot slot(const tinygltf::TextureInfo& info, const std::string& pointer,
-                   std::vector<std::string>& warnings);
-  std::shared_ptr<const Texture> image(int index);
+                   std::vector<std::string>& warnings,
+                   TexelEncoding encoding = TexelEncoding::kSrgb);
+  std::shared_ptr<const Texture> image(int index, TexelEncoding encoding);
+  void readMetallicRoughness(const tinygltf::Material& source, const std::string& here,
+                             Material& material, std::vector<std::string>& warnings);
 
   const tinygltf::Model& model_;
   std::string file_;
   std::uint64_t maxImagePixels_;
   std::uint64_t memoryBudget_;
   std::uint64_t decodedBytes_ = 0;
-  std::map<int, std::shared_ptr<const Texture>> images_;  // decoded so far
+  // Decoded so far, by image and encoding (an image may serve as colour and as data).
+  std::map<std::pair<int, TexelEncoding>, std::shared_ptr<const Texture>> images_;
 };
 
 }  // namespace covariant

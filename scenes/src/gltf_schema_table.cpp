@@ -1,5 +1,6 @@
 // The glTF 2.0 JSON schema (github.com/KhronosGroup/glTF, specification/2.0/schema) and the
-// schemas of KHR_lights_punctual, KHR_texture_transform, KHR_materials_emissive_strength and
+// schemas of KHR_lights_punctual, KHR_texture_transform, KHR_materials_emissive_strength,
+// KHR_materials_unlit and
 // EXT_mesh_gpu_instancing, as one table. Only the constraints of the schema files are here;
 // what the specification says in prose (buffer view bounds, accessor sizes) is checked by
 // gltf_document_check.cpp.
@@ -242,6 +243,7 @@ std::vector<GltfObjectType> extensionTypes() {
                integer("texCoord").atLeast(0)},
               false)},
       {"KHR_materials_emissive_strength", common({number("emissiveStrength").atLeast(0)}, false)},
+      {"KHR_materials_unlit", common({}, false)},
       {"EXT_mesh_gpu_instancing",
        common({indexMap("attributes", "/accessors", "accessor").require()}, false)},
   };
@@ -260,6 +262,7 @@ GltfSchema buildSchema() {
   schema.extensions.push_back({"node", "EXT_mesh_gpu_instancing", "EXT_mesh_gpu_instancing"});
   schema.extensions.push_back(
       {"material", "KHR_materials_emissive_strength", "KHR_materials_emissive_strength"});
+  schema.extensions.push_back({"material", "KHR_materials_unlit", "KHR_materials_unlit"});
   return schema;
 }
 

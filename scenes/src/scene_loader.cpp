@@ -81,6 +81,21 @@ Camera parseCamera(const JsonNode& node) {
   return camera;
 }
 
+// A spot light's cone: half-angles in degrees, 0 <= inner < outer <= 90 (glTF's rule).
+void parseSpotCone(const JsonNode& node, Light& light) {
+  double inner = 0.0, outer = glm::degrees(light.outerCone);
+  std::optional<JsonNode> outerNode = node.find("outer_cone_deg");
+  if (auto n = node.find("inner_cone_deg")) inner = n->number(0.0, 90.0, "in [0, 90)");
+  if (outerNode) outer = outerNode->number(0.0, 90.0, "in (0, 90]");
+  if (!(outer > inner)) {
+    const std::string why = "outer_cone_deg must be larger than inner_cone_deg";
+    if (outerNode) outerNode->fail(why);
+    node.fail(why);
+  }
+  light.innerCone = glm::radians(inner);
+  light.outerCone = glm::radians(outer);
+}
+
 Light parseLight(const JsonNode& node) {
   node.requireTypeObject();
   Light light;
@@ -94,17 +109,54 @@ Light parseLight(const JsonNode& node) {
     node.expectObject({"type", "position", "color", "intensity", "shadows"});
     light.type = LightType::kPoint;
     light.position = node.at("position").point();
+  } else if (name == "spot") {
+    node.expectObject({"type", "position", "direction", "inner_cone_deg", "outer_cone_deg", "color",
+                       "intensity", "shadows"});
+    light.type = LightType::kSpot;
+    light.position = node.at("position").point();
+    light.direction = glm::normalize(node.at("direction").nonZeroVec3());
+    parseSpotCone(node, light);
   } else if (name == "ambient") {
     node.expectObject({"type", "color", "intensity"});
     light.type = LightType::kAmbient;
   } else {
-    type.fail("unknown light type " + inQuotes(name) + " (expected directional, point or ambient)");
+    type.fail("unknown light type " + inQuotes(name) +
+              " (expected directional, point, spot or ambient)");
   }
   if (auto color = node.find("color")) light.color = color->colour();
   if (auto intensity = node.find("intensity"))
     light.intensity = intensity->number(0.0, kMaxIntensity, "in 0..1e12");
   if (auto shadows = node.find("shadows")) light.shadows = shadows->boolean();
   return light;
+}
+
+// "type": "pbr", glTF's metallic-roughness: base colour, metallic, roughness, emission and
+// their textures. Defaults differ from glTF's (metallic 1, roughness 1) where a scene author
+// would be surprised: an unspecified pbr material is a rough-ish dielectric.
+void parsePbrMaterial(const JsonNode& node, SceneTextures& textures, Material& material) {
+  node.expectObject({"type", "base_color", "metallic", "roughness", "emissive", "emissive_strength",
+                     "base_color_texture", "metallic_roughness_texture", "occlusion_texture",
+                     "occlusion_strength", "emissive_texture", "unlit"});
+  material.type = MaterialType::kPbr;
+  material.metallic = 0.0;
+  material.roughness = 0.5;
+  if (auto n = node.find("base_color")) material.albedo = n->colour();
+  if (auto n = node.find("metallic")) material.metallic = n->number(0.0, 1.0, "in [0, 1]");
+  if (auto n = node.find("roughness")) material.roughness = n->number(0.0, 1.0, "in [0, 1]");
+  if (auto n = node.find("emissive")) material.emission = n->colour();
+  if (auto n = node.find("emissive_strength"))
+    material.emission *= n->number(0.0, kMaxIntensity, "in 0..1e12");
+  if (auto n = node.find("occlusion_strength"))
+    material.occlusionStrength = n->number(0.0, 1.0, "in [0, 1]");
+  if (auto n = node.find("unlit")) material.unlit = n->boolean();
+  if (auto n = node.find("base_color_texture"))
+    material.albedoTexture.texture = textures.albedo(*n);
+  if (auto n = node.find("emissive_texture"))
+    material.emissionTexture.texture = textures.albedo(*n);
+  if (auto n = node.find("metallic_roughness_texture"))
+    material.metallicRoughnessTexture.texture = textures.linearData(*n);
+  if (auto n = node.find("occlusion_texture"))
+    material.occlusionTexture.texture = textures.linearData(*n);
 }
 
 // "albedo_texture": an image file (PNG or JPEG, sRGB) relative to the scene's folder, sampled
@@ -116,8 +168,12 @@ Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextu
   std::string type = "diffuse";
   if (auto t = node.find("type")) {
     type = t->string();
-    if (type != "diffuse" && type != "phong")
-      t->fail("unknown material type " + inQuotes(type) + " (expected diffuse or phong)");
+    if (type != "diffuse" && type != "phong" && type != "pbr")
+      t->fail("unknown material type " + inQuotes(type) + " (expected diffuse, phong or pbr)");
+  }
+  if (type == "pbr") {
+    parsePbrMaterial(node, textures, material);
+    return material;
   }
   if (type == "diffuse") {
     node.expectObject({"type", "albedo", "albedo_texture"});

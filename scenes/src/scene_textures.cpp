@@ -21,12 +21,21 @@ std::filesystem::path resolved(const std::filesystem::path& path) {
 }  // namespace
 
 std::shared_ptr<const Texture> SceneTextures::albedo(const JsonNode& node) {
+  return decode(node, TexelEncoding::kSrgb);
+}
+
+std::shared_ptr<const Texture> SceneTextures::linearData(const JsonNode& node) {
+  return decode(node, TexelEncoding::kLinear);
+}
+
+std::shared_ptr<const Texture> SceneTextures::decode(const JsonNode& node, TexelEncoding encoding) {
   const std::string path = fileRelativeTo(node, folder_);
-  const std::filesystem::path key = resolved(path);
+  const auto key = std::make_pair(resolved(path), encoding);
   std::shared_ptr<const Texture>& texture = decoded_[key];
   if (texture) return texture;
   try {
-    texture = decodeColorTexture(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path);
+    texture =
+        decodeColorTexture(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path, encoding);
   } catch (const InputError& e) {
     decoded_.erase(key);
     node.fail(e.what());

@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "json_node.h"
 #include "load_estimates.h"
+#include "texture_image.h"
 
 namespace covariant {
 
@@ -24,12 +26,18 @@ class SceneTextures {
   // The texture named by the string `node` (a PNG or JPEG, sRGB). InputError at the node for a
   // missing, broken or oversized image, ResourceError there when the budget is exceeded.
   std::shared_ptr<const Texture> albedo(const JsonNode& node);
+  // The same for a texture of linear data (metallic-roughness, occlusion): not sRGB-decoded.
+  std::shared_ptr<const Texture> linearData(const JsonNode& node);
 
  private:
+  std::shared_ptr<const Texture> decode(const JsonNode& node, TexelEncoding encoding);
+
   std::filesystem::path folder_;
   std::uint64_t maxFileBytes_;
   LoadBudget& budget_;
-  std::map<std::filesystem::path, std::shared_ptr<const Texture>> decoded_;  // by resolved path
+  // By resolved path and encoding: one image may serve as colour and as data.
+  std::map<std::pair<std::filesystem::path, TexelEncoding>, std::shared_ptr<const Texture>>
+      decoded_;
 };
 
 }  // namespace covariant

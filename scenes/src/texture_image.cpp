@@ -38,12 +38,14 @@ void checkSpec(const OIIO::ImageSpec& spec, std::uint64_t maxPixels, const std::
 
 // Interleaved channels as decoded (0..1) into linear RGB texels.
 std::shared_ptr<Texture> linearTexture(const OIIO::ImageSpec& spec,
-                                       const std::vector<float>& values) {
+                                       const std::vector<float>& values, TexelEncoding encoding) {
   const auto channels = static_cast<std::size_t>(spec.nchannels);
   std::vector<glm::vec3> texels(values.size() / channels);
   for (std::size_t i = 0; i < texels.size(); ++i)
-    for (std::size_t c = 0; c < 3; ++c)
-      texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const float value = values[i * channels + (channels >= 3 ? c : 0)];
+      texels[i][int(c)] = encoding == TexelEncoding::kSrgb ? srgbDecode(value) : value;
+    }
   return std::make_shared<Texture>(spec.width, spec.height, std::move(texels));
 }
 
@@ -62,7 +64,8 @@ std::string decoderMessage(std::string message, const char* format) {
 }  // namespace
 
 std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std::uint64_t maxPixels,
-                                                  const std::string& location) {
+                                                  const std::string& location,
+                                                  TexelEncoding encoding) {
   const char* format = formatOf(bytes);
   if (!format) throw InputError(location, "the image is neither a PNG nor a JPEG file");
   if (format == std::string("texture.png"))
@@ -77,7 +80,7 @@ std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std:
                             std::size_t(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()))
     throw InputError(location, decoderMessage(input->geterror(), format));
-  return linearTexture(spec, values);
+  return linearTexture(spec, values, encoding);
 }
 
 }  // namespace covariant

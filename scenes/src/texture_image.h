@@ -10,12 +10,17 @@
 
 namespace covariant {
 
-// The image in `bytes` as linear RGB: the sRGB transfer function undone (glTF's base colour
-// and emissive textures are sRGB-encoded), grey replicated, alpha dropped. The header is read
+// How a texture's texels are encoded: sRGB (glTF's base colour and emissive textures) or linear
+// data (metallic-roughness, occlusion), which is kept as decoded.
+enum class TexelEncoding { kSrgb, kLinear };
+
+// The image in `bytes` as linear RGB: the sRGB transfer function undone for kSrgb, grey
+// replicated, alpha dropped. The header is read
 // first: more than `maxPixels` texels (a decompression bomb, or merely too large) is refused
 // before any pixel is decoded. Throws InputError at `location` for what is not a PNG or JPEG,
 // a broken or truncated image, and one beyond the limit.
 std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std::uint64_t maxPixels,
-                                                  const std::string& location);
+                                                  const std::string& location,
+                                                  TexelEncoding encoding = TexelEncoding::kSrgb);
 
 }  // namespace covariant

@@ -6,4 +6,5 @@ covariant_add_test(geometry_test
   backface_test.cpp
   shading_math_test.cpp
   shadow_terminator_test.cpp
+  brdf_test.cpp
   LIBS covariant_geometry)

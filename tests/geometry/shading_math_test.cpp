@@ -6,6 +6,7 @@
 // tangent-transformed normal do too for similarities, and do not otherwise.
 
 #include <covariant/geometry/affine.h>
+#include <covariant/geometry/brdf.h>
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/geometry/transform_class.h>
@@ -56,7 +57,17 @@ glm::dmat4 clipFromWorld() {
 template <typename T>
 struct Cosines {
   T nl = 0, nh = 0;
+  // The metallic-roughness BRDF's (brdf.h): n.v, and n.h and v.h from halfCosines.
+  T nv = 0, nhOfPair = 0, vh = 0;
 };
+
+// Every cosine a frame answers for the unit light vector l (in the frame's own norm).
+template <typename T, typename Frame>
+Cosines<T> cosinesOf(const Frame& frame, const Vec3T<T>& l) {
+  Cosines<T> c{frame.cosine(l), frame.halfCosine(l), frame.viewCosine()};
+  frame.halfCosines(l, c.nhOfPair, c.vh);
+  return c;
+}
 
 double phong(double cosNH) {
   return std::pow(std::max(cosNH, 0.0), kShininess);
@@ -65,7 +76,7 @@ double phong(double cosNH) {
 // The reference: eq. 14 with n_w = A^{-T} n_m, in double.
 Cosines<double> world(const Configuration& c) {
   const EuclideanFrame<double> frame(inverseTranspose(c.A) * c.nObject, c.toEye);
-  return {frame.cosine(c.lWorld), frame.halfCosine(c.lWorld)};
+  return cosinesOf(frame, c.lWorld);
 }
 
 // `model`: l and v into modeling space with A^{-1}, every norm from G (the variant's arithmetic:
@@ -79,7 +90,7 @@ Cosines<T> model(const Configuration& c) {
   const Mat3T<T> metric(G), inverseMetric(inverseA * glm::transpose(inverseA));
   const RiemannianFrame<T> frame(metric, inverseMetric, Vec3T<T>(c.nObject),
                                  Vec3T<T>(inverseA * c.toEye));
-  return {frame.cosine(Vec3T<T>(l)), frame.halfCosine(Vec3T<T>(l))};
+  return cosinesOf(frame, Vec3T<T>(l));
 }
 
 // `model-euclidean`: the same vectors, Euclidean norms.
@@ -88,15 +99,14 @@ Cosines<T> modelEuclidean(const Configuration& c) {
   const glm::dmat3 inverseA = glm::inverse(c.A);
   const Vec3T<T> l(glm::normalize(inverseA * c.lWorld));
   const EuclideanFrame<T> frame(Vec3T<T>(c.nObject), Vec3T<T>(inverseA * c.toEye));
-  return {frame.cosine(l), frame.halfCosine(l)};
+  return cosinesOf(frame, l);
 }
 
 // `tangent`: n_w = A n_m.
 template <typename T>
 Cosines<T> tangent(const Configuration& c) {
   const EuclideanFrame<T> frame(Mat3T<T>(c.A) * Vec3T<T>(c.nObject), Vec3T<T>(c.toEye));
-  const Vec3T<T> l(c.lWorld);
-  return {frame.cosine(l), frame.halfCosine(l)};
+  return cosinesOf(frame, Vec3T<T>(c.lWorld));
 }
 
 // `clip`: Q^{-T} (n, 0) . C V (l, 0), world norms.
@@ -108,8 +118,7 @@ Cosines<T> clip(const Configuration& c) {
   const Mat3x4T<T> clipDirections((Mat3x4T<double>(cv)));
   const ClipFrame<T> frame(normalClip, clipDirections, Vec3T<T>(c.nObject),
                            Vec3T<T>(inverseTranspose(c.A) * c.nObject), Vec3T<T>(c.toEye));
-  const Vec3T<T> l(c.lWorld);
-  return {frame.cosine(l), frame.halfCosine(l)};
+  return cosinesOf(frame, Vec3T<T>(c.lWorld));
 }
 
 Configuration randomConfiguration(std::mt19937_64& rng, const glm::dmat3& A) {
@@ -266,6 +275,34 @@ TEST(ShadingMath, TheMetricGivesWorldLengthsAndDistances) {
     const glm::dvec3 nWorld = inverseTranspose(c.A) * c.nObject;
     EXPECT_NEAR(metricLengthSquared(inverseG, c.nObject), glm::dot(nWorld, nWorld),
                 1e-12 * glm::dot(nWorld, nWorld));
+  });
+}
+
+// The metallic-roughness BRDF (brdf.h) at one configuration from a space's cosines: base colour,
+// metallic and roughness fixed, so that the lobe is sharp enough to magnify cosine errors.
+double brdfOf(const Cosines<double>& c) {
+  const MetallicRoughness<double> m = metallicRoughness(glm::dvec3(0.9, 0.6, 0.3), 0.5, 0.3);
+  return metallicRoughnessBrdf(m, c.nl, c.nv, c.nhOfPair, c.vh).y * std::max(c.nl, 0.0);
+}
+
+TEST(ShadingMath, ModelAndClipReproduceTheBrdfsCosinesInDouble) {
+  // n.v and v.h = |l + v| / 2 in each space's own norm, and the GGX BRDF times cos(n, l) they
+  // give; the BRDF's derivative in n.h is ~2 D / (alpha^2) times larger than phong's, hence its
+  // bound's factor.
+  forEveryConfiguration([](MatrixKind, const Configuration& c) {
+    const Cosines<double> reference = world(c);
+    const glm::dvec3 nWorld = glm::normalize(inverseTranspose(c.A) * c.nObject);
+    const glm::dvec3 v = glm::normalize(c.toEye);
+    EXPECT_NEAR(reference.nv, glm::dot(nWorld, v), 1e-12);
+    EXPECT_NEAR(reference.vh, glm::dot(v, glm::normalize(c.lWorld + v)), 1e-12);
+    EXPECT_NEAR(reference.nhOfPair, reference.nh, 1e-12);
+    for (const Cosines<double>& space : {model<double>(c), clip<double>(c)}) {
+      const double bound = std::max(modelBound<double>(c, true), clipBound(c, true));
+      EXPECT_NEAR(space.nv, reference.nv, bound);
+      EXPECT_NEAR(space.nhOfPair, reference.nh, bound);
+      EXPECT_NEAR(space.vh, reference.vh, bound);
+      EXPECT_NEAR(brdfOf(space), brdfOf(reference), 1e3 * bound * std::max(1.0, brdfOf(reference)));
+    }
   });
 }
 

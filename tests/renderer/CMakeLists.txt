@@ -23,6 +23,7 @@ covariant_add_test(renderer_test
   image_reduce_test.cpp
   report_images_test.cpp
   embree_xml_test.cpp
+  pbr_test.cpp
   LIBS covariant_renderer covariant_app)
 
 # "A variant is one file and one line", tried: the registry compiled again beside a copy of the

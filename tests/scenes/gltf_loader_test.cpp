@@ -342,7 +342,7 @@ TEST(GltfLoader, CameraAndPunctualLightsComeFromTheirNodes) {
   w.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
       {{"type", "directional"}, {"color", {1, 0.5, 0.25}}, {"intensity", 3}},
       {{"type", "point"}, {"intensity", 40}},
-      {{"type", "spot"}, {"spot", json::object()}}};
+      {{"type", "spot"}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.6}}}}};
   const glm::dquat look = axisAngle(-90, {0, 1, 0});  // turns -Z into +X
   w.addNode({{"camera", 0}, {"translation", {0, 1, 10}}});
   w.addNode({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"rotation", quat(look)}});
@@ -364,12 +364,17 @@ TEST(GltfLoader, CameraAndPunctualLightsComeFromTheirNodes) {
   EXPECT_NEAR(glm::length(scene.lights[0].direction - glm::mat3_cast(look) * glm::dvec3(0, 0, -1)),
               0.0, 1e-9);
   EXPECT_EQ(scene.lights[0].color, glm::dvec3(1, 0.5, 0.25));
-  EXPECT_EQ(scene.lights[0].intensity, 3.0);
+  // Lux and candela, in Light::intensity's unit of pi lux.
+  EXPECT_DOUBLE_EQ(scene.lights[0].intensity, 3.0 / glm::pi<double>());
   EXPECT_EQ(scene.lights[1].type, LightType::kPoint);
   EXPECT_EQ(scene.lights[1].position, glm::dvec3(1, 2, 3));
-  EXPECT_EQ(scene.lights[1].intensity, 40.0);
-  EXPECT_EQ(scene.lights[2].type, LightType::kPoint) << "spot lights are point lights";
+  EXPECT_DOUBLE_EQ(scene.lights[1].intensity, 40.0 / glm::pi<double>());
+  EXPECT_EQ(scene.lights[2].type, LightType::kSpot);
   EXPECT_EQ(scene.lights[2].position, glm::dvec3(-1, 5, 0));
+  EXPECT_NEAR(glm::length(scene.lights[2].direction - glm::dvec3(0, 0, -1)), 0.0, 1e-12)
+      << "down the node's -Z";
+  EXPECT_EQ(scene.lights[2].innerCone, 0.2);
+  EXPECT_EQ(scene.lights[2].outerCone, 0.6);
 }
 
 // Projects a world point with the documented camera; false behind the eye.

@@ -1,7 +1,7 @@
-// Textures from glTF files: baseColorTexture and emissiveTexture with their texture coordinate
-// set, sampler and KHR_texture_transform, images embedded (data URI, buffer view) or beside the
-// model, decoded from sRGB; the lookup's wrap and filter modes; and broken, huge and escaping
-// images refused at their pointer.
+// Textures from glTF files: baseColorTexture, emissiveTexture, metallicRoughnessTexture and
+// occlusionTexture with their texture coordinate set, sampler and KHR_texture_transform, images
+// embedded (data URI, buffer view) or beside the model, decoded from sRGB; the lookup's wrap and
+// filter modes; and broken, huge and escaping images refused at their pointer.
 
 #include <covariant/scenes/gltf_loader.h>
 #include <covariant/scenes/input_error.h>
@@ -152,6 +152,50 @@ TEST(GltfTextures, EmissiveTextureAndTextureTransform) {
   // Both textures share the one decoded image.
   EXPECT_EQ(slot.texture, imported.materials.at(0).albedoTexture.texture);
   EXPECT_TRUE(imported.notes.empty()) << imported.notes.at(0);
+}
+
+TEST(GltfTextures, MetallicRoughnessOcclusionAndUnlit) {
+  test::ScratchFolder dir("gltf_metallic_roughness");
+  GltfWriter w = texturedTriangle(dataUriImage());
+  json& material = w.doc["materials"][0];
+  material["pbrMetallicRoughness"]["metallicFactor"] = 0.25;
+  material["pbrMetallicRoughness"]["roughnessFactor"] = 0.75;
+  material["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0}};
+  material["occlusionTexture"] = {{"index", 0}, {"texCoord", 1}, {"strength", 0.4}};
+  material["extensions"]["KHR_materials_unlit"] = json::object();
+  w.doc["extensionsUsed"] = {"KHR_materials_unlit"};
+  const GltfImport imported = importGltf(dir.write("pbr.gltf", w.gltf()).string());
+  const Material& m = imported.materials.at(0);
+  EXPECT_EQ(m.type, MaterialType::kPbr);
+  EXPECT_EQ(m.albedo, glm::dvec3(1.0, 0.5, 1.0)) << "the base colour";
+  EXPECT_EQ(m.metallic, 0.25);
+  EXPECT_EQ(m.roughness, 0.75);
+  EXPECT_EQ(m.occlusionStrength, 0.4);
+  EXPECT_TRUE(m.unlit);
+  // The data textures are linear: 128/255 stays 0.50196, not sRGB's 0.21586; the base colour
+  // texture of the same image is sRGB-decoded, so the image is decoded twice.
+  for (const TextureSlot* slot : {&m.metallicRoughnessTexture, &m.occlusionTexture}) {
+    ASSERT_TRUE(slot->texture);
+    EXPECT_NEAR(slot->texture->at(1, 1).g, 128.f / 255.f, 1e-6f);
+    EXPECT_NE(slot->texture, m.albedoTexture.texture);
+  }
+  expectDecodedTexture(m.albedoTexture);
+  EXPECT_EQ(m.metallicRoughnessTexture.texture, m.occlusionTexture.texture) << "decoded once";
+  EXPECT_EQ(m.occlusionTexture.texCoord, 1);
+  EXPECT_TRUE(imported.prototypes.at(0).mesh.hasTexcoords(1)) << "the occlusion's set is kept";
+  EXPECT_TRUE(imported.notes.empty()) << imported.notes.at(0);
+}
+
+TEST(GltfTextures, MaterialsWithoutFactorsTakeGltfsDefaults) {
+  test::ScratchFolder dir("gltf_pbr_defaults");
+  GltfWriter w = texturedTriangle(dataUriImage());
+  const Material m = importGltf(dir.write("defaults.gltf", w.gltf()).string()).materials.at(0);
+  EXPECT_EQ(m.type, MaterialType::kPbr);
+  EXPECT_EQ(m.metallic, 1.0);
+  EXPECT_EQ(m.roughness, 1.0);
+  EXPECT_FALSE(m.unlit);
+  EXPECT_FALSE(m.metallicRoughnessTexture.texture);
+  EXPECT_FALSE(m.occlusionTexture.texture);
 }
 
 TEST(GltfTextures, BrokenHugeAndEscapingImagesAreRefusedAtTheirPointer) {

@@ -570,7 +570,15 @@ TEST(SceneLoaderLights, Rejections) {
   auto where = [](const std::string& light) {
     return errorOf(std::string("{") + kCamera + R"(, "lights": [)" + light + "]}").location();
   };
-  EXPECT_EQ(where(R"({"type": "spot"})"), "mem.json: /lights/0/type");
+  EXPECT_EQ(where(R"({"type": "sun"})"), "mem.json: /lights/0/type");
+  EXPECT_EQ(where(R"({"type": "spot", "direction": [0, -1, 0]})"), "mem.json: /lights/0");
+  const char* spot = R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], )";
+  EXPECT_EQ(where(spot + std::string(R"("inner_cone_deg": 30, "outer_cone_deg": 20})")),
+            "mem.json: /lights/0/outer_cone_deg");
+  EXPECT_EQ(where(spot + std::string(R"("inner_cone_deg": 50})")), "mem.json: /lights/0")
+      << "inner beyond the default outer cone of 45 degrees";
+  EXPECT_EQ(where(spot + std::string(R"("outer_cone_deg": 91})")),
+            "mem.json: /lights/0/outer_cone_deg");
   EXPECT_EQ(where(R"({"direction": [0, 1, 0]})"), "mem.json: /lights/0");
   EXPECT_EQ(where(R"({"type": "directional", "direction": [0, 0, 0]})"),
             "mem.json: /lights/0/direction");
@@ -584,6 +592,70 @@ TEST(SceneLoaderLights, Rejections) {
   EXPECT_EQ(where(R"({"type": "point", "position": [0, 0, 0], "direction": [0, 1, 0]})"),
             "mem.json: /lights/0/direction");
   EXPECT_EQ(where(R"({"type": "ambient", "shadows": true})"), "mem.json: /lights/0/shadows");
+}
+
+TEST(SceneLoaderLights, SpotLightsAndUnits) {
+  const Scene scene = load(std::string("{") + kCamera + R"(, "lights": [
+      {"type": "spot", "position": [0, 3, 0], "direction": [0, -2, 0], "inner_cone_deg": 10,
+       "outer_cone_deg": 30, "intensity": 4},
+      {"type": "spot", "position": [0, 3, 0], "direction": [1, 0, 0]}]})");
+  ASSERT_EQ(scene.lights.size(), 2u);
+  EXPECT_EQ(scene.lights[0].type, LightType::kSpot);
+  EXPECT_EQ(scene.lights[0].position, glm::dvec3(0, 3, 0));
+  EXPECT_NEAR(glm::length(scene.lights[0].direction - glm::dvec3(0, -1, 0)), 0.0, 1e-15);
+  EXPECT_NEAR(scene.lights[0].innerCone, glm::radians(10.0), 1e-15);
+  EXPECT_NEAR(scene.lights[0].outerCone, glm::radians(30.0), 1e-15);
+  // The scene file's unit, as written: intensity 4 is 4 pi candela.
+  EXPECT_EQ(scene.lights[0].intensity, 4.0);
+  EXPECT_EQ(scene.lights[1].innerCone, 0.0);
+  EXPECT_NEAR(scene.lights[1].outerCone, glm::radians(45.0), 1e-15) << "glTF's default";
+}
+
+TEST(SceneLoaderMaterials, MetallicRoughness) {
+  const TempDir dir;
+  fs::copy_file(fs::path(COVARIANT_SOURCE_DIR) / "scenes/examples/textures/checker.png",
+                dir.path() / "checker.png");
+  const Scene scene = loadScene(dir.write("pbr.json", std::string("{") + kCamera +
+                                                          R"(, "materials": {
+      "gold": {"type": "pbr", "base_color": [1, 0.8, 0.3], "metallic": 1, "roughness": 0.2,
+               "emissive": [0.5, 0.25, 0], "emissive_strength": 4, "unlit": true},
+      "tiles": {"type": "pbr", "base_color_texture": "checker.png",
+                "metallic_roughness_texture": "checker.png", "occlusion_texture": "checker.png",
+                "occlusion_strength": 0.5, "emissive_texture": "checker.png"},
+      "plain": {"type": "pbr"}}})"));
+  ASSERT_EQ(scene.materials.size(), 3u);
+  const Material& gold = scene.materials[0];
+  EXPECT_EQ(gold.type, MaterialType::kPbr);
+  EXPECT_EQ(gold.albedo, glm::dvec3(1, 0.8, 0.3));
+  EXPECT_EQ(gold.metallic, 1.0);
+  EXPECT_EQ(gold.roughness, 0.2);
+  EXPECT_EQ(gold.emission, glm::dvec3(2, 1, 0));
+  EXPECT_TRUE(gold.unlit);
+  const Material& tiles = scene.materials[1];
+  ASSERT_TRUE(tiles.albedoTexture.texture && tiles.metallicRoughnessTexture.texture);
+  EXPECT_EQ(tiles.albedoTexture.texture, tiles.emissionTexture.texture) << "sRGB, decoded once";
+  EXPECT_EQ(tiles.metallicRoughnessTexture.texture, tiles.occlusionTexture.texture)
+      << "linear, decoded once";
+  EXPECT_NE(tiles.albedoTexture.texture, tiles.occlusionTexture.texture);
+  EXPECT_EQ(tiles.occlusionStrength, 0.5);
+  const Material& plain = scene.materials[2];
+  EXPECT_EQ(plain.metallic, 0.0) << "a dielectric unless told";
+  EXPECT_EQ(plain.roughness, 0.5);
+  EXPECT_EQ(plain.albedo, glm::dvec3(0.8));
+  EXPECT_FALSE(plain.unlit);
+  auto where = [](const std::string& material) {
+    return errorOf(std::string("{") + kCamera + R"(, "materials": {"m": )" + material + "}}")
+        .location();
+  };
+  EXPECT_EQ(where(R"({"type": "pbr", "albedo": [1, 1, 1]})"), "mem.json: /materials/m/albedo");
+  EXPECT_EQ(where(R"({"type": "pbr", "metallic": 1.5})"), "mem.json: /materials/m/metallic");
+  EXPECT_EQ(where(R"({"type": "pbr", "roughness": -0.1})"), "mem.json: /materials/m/roughness");
+  EXPECT_EQ(where(R"({"type": "pbr", "occlusion_strength": 2})"),
+            "mem.json: /materials/m/occlusion_strength");
+  EXPECT_EQ(where(R"({"type": "pbr", "unlit": 1})"), "mem.json: /materials/m/unlit");
+  EXPECT_EQ(where(R"({"type": "pbr", "metallic_roughness_texture": "missing.png"})"),
+            "mem.json: /materials/m/metallic_roughness_texture");
+  EXPECT_EQ(where(R"({"type": "diffuse", "metallic": 0})"), "mem.json: /materials/m/metallic");
 }
 
 TEST(SceneLoaderMaterials, PhongAndDiffuse) {

@@ -12,8 +12,9 @@ namespace {
 // `model`, but normal, light, view and half vector normalised with the plain Euclidean norm of
 // modeling space (eq. 15 applied to vectors that are not unit in world space). The cosines are
 // right exactly when G = s^2 I (a similarity), where every vector's length is off by the same s.
-// The point-light falloff uses the world distance: a Euclidean modeling-space distance would be
-// off by s under any similarity too, and the error this variant exists to show is the cosine's.
+// The point-light falloff and the spot cone are world ones: a Euclidean modeling-space distance
+// would be off by s under any similarity too, and the error this variant exists to show is the
+// cosine's.
 class ModelEuclideanShading final : public ShadingVariant {
  public:
   explicit ModelEuclideanShading(const ShadingContext& context)
@@ -31,7 +32,7 @@ class ModelEuclideanShading final : public ShadingVariant {
         glm::dvec3 l(0.0);
         if (light.type == LightType::kDirectional)
           l = glm::normalize(objectFromWorld * glm::dvec3(light.toLight));
-        else if (light.type == LightType::kPoint)
+        else if (isPositional(light.type))
           l = objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(light.position));
         lights_[i * lightCount_ + k] = glm::vec3(l);
       }
@@ -42,16 +43,16 @@ class ModelEuclideanShading final : public ShadingVariant {
     const glm::vec3* lights = &lights_[point.instance * lightCount_];
     const EuclideanFrame<float> frame(point.nObject, eyes_[point.instance] - point.pObject);
     return shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                       [&](std::size_t k, glm::vec3& l, float& falloff) {
                          const PreparedLight& light = context_.lights[k];
-                         if (light.type != LightType::kPoint) {
+                         if (!isPositional(light.type)) {
                            l = lights[k];
-                           distanceSquared = 1.f;
+                           falloff = 1.f;
                            return;
                          }
+                         glm::vec3 lWorld;  // the falloff and the cone as `world` has them
+                         worldLightDirection(light, point.pWorld, lWorld, falloff);
                          l = glm::normalize(lights[k] - point.pObject);
-                         const glm::vec3 toLightWorld = light.position - point.pWorld;
-                         distanceSquared = glm::dot(toLightWorld, toLightWorld);
                        });
   }
 
@@ -59,8 +60,8 @@ class ModelEuclideanShading final : public ShadingVariant {
   const ShadingContext& context_;
   std::size_t lightCount_;
   std::vector<glm::vec3> eyes_;  // per instance, A^{-1}(eye - t)
-  // Per instance, per light: directional, A^{-1} l_w normalised in modeling space; point,
-  // A^{-1}(p - t); ambient, unused.
+  // Per instance, per light: directional, A^{-1} l_w normalised in modeling space; point and
+  // spot, A^{-1}(p - t); ambient, unused.
   std::vector<glm::vec3> lights_;
 };
 

@@ -5,8 +5,10 @@
 // from rounding). A "frame" is built once per surface point (normal and view vector) and then
 // answers, per light, the two cosines of lighting.h's reflectance(): cos(n, l) and cos(n, h) with
 // the Blinn half vector h. `l` is always the unit vector towards the light, unit in the frame's
-// own norm.
+// own norm. For the metallic-roughness BRDF (brdf.h) a frame also answers cos(n, v) and, in one
+// call, cos(n, h) and cos(v, h) = |l + v| / 2.
 
+#include <covariant/geometry/brdf.h>
 #include <covariant/geometry/normal_matrix.h>
 
 #include <cmath>
@@ -51,6 +53,13 @@ class EuclideanFrame {
 
   T cosine(const Vec3T<T>& l) const { return glm::dot(n_, l); }
   T halfCosine(const Vec3T<T>& l) const { return glm::dot(n_, glm::normalize(l + v_)); }
+  T viewCosine() const { return glm::dot(n_, v_); }
+  void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
+    const Vec3T<T> h = l + v_;
+    const T length = glm::length(h);
+    cosNH = glm::dot(n_, h) / length;
+    cosVH = halfVectorCosine(length);
+  }
 
  private:
   Vec3T<T> n_, v_;
@@ -78,6 +87,14 @@ class RiemannianFrame {
     const Vec3T<T> h = l + v_;
     return glm::dot(n_, h) / std::sqrt(lengthSquared(h));
   }
+  // n_m.v_m: a covector on a vector, the world cosine without a metric (eq. 15).
+  T viewCosine() const { return cosine(v_); }
+  void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
+    const Vec3T<T> h = l + v_;
+    const T length = std::sqrt(lengthSquared(h));  // |l + v|_G
+    cosNH = cosine(h) / length;
+    cosVH = halfVectorCosine(length);
+  }
 
  private:
   const Mat3T<T>& metric_;  // per-instance data, outlives the per-point frame
@@ -102,6 +119,14 @@ class ClipFrame {
 
   T cosine(const Vec3T<T>& l) const { return glm::dot(nClip_, clipFromWorld_ * l); }
   T halfCosine(const Vec3T<T>& l) const { return cosine(glm::normalize(l + v_)); }
+  T viewCosine() const { return cosine(v_); }
+  // The numerator n.h in clipping space, the world norm |l + v| for the rest.
+  void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
+    const Vec3T<T> h = l + v_;
+    const T length = glm::length(h);
+    cosNH = cosine(h) / length;
+    cosVH = halfVectorCosine(length);
+  }
 
  private:
   const Mat3x4T<T>& clipFromWorld_;  // outlives the per-point frame

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <covariant/geometry/brdf.h>
 #include <covariant/renderer/shading_variant.h>
 #include <glm/glm.hpp>
+#include <glm/gtc/constants.hpp>
 
 namespace covariant {
 
@@ -20,9 +22,25 @@ inline glm::vec3 reflectance(const PreparedMaterial& m, float cosNL, float cosNH
   return result * cosNL;
 }
 
-// Irradiance scale of a light at squared distance d2 (point lights fall off as 1/d^2).
-inline glm::vec3 incident(const PreparedLight& light, float distanceSquared) {
-  return light.type == LightType::kPoint ? light.radiance / distanceSquared : light.radiance;
+// What a light delivers to a surface facing it: its radiance times the falloff the variant
+// computed in its own space (1 for directional lights, 1/d^2 for point lights, times the cone's
+// attenuation for spot lights).
+inline glm::vec3 incident(const PreparedLight& light, float falloff) {
+  return light.radiance * falloff;
+}
+
+// The metallic-roughness material at a point: the base colour (albedo times vertex colour and
+// texture) and the factors times the metallic-roughness texture.
+inline MetallicRoughness<float> metallicRoughnessAt(const PreparedMaterial& m,
+                                                    const SurfacePoint& point) {
+  return metallicRoughness(m.albedo, m.metallic * point.metallic, m.roughness * point.roughness);
+}
+
+// The glTF BRDF times the cosine, in the unit of lighting.h's diffuse and phong: lights carry
+// irradiance in units of pi lux (scene.h, kLuxPerLightIntensity), so f cos(n, l) is scaled by pi.
+inline glm::vec3 metallicRoughnessReflectance(const MetallicRoughness<float>& m, float cosNL,
+                                              float cosNV, float cosNH, float cosVH) {
+  return metallicRoughnessBrdf(m, cosNL, cosNV, cosNH, cosVH) * (glm::pi<float>() * cosNL);
 }
 
 }  // namespace covariant

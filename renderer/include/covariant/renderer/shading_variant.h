@@ -17,9 +17,14 @@ namespace covariant {
 struct PreparedLight {
   LightType type = LightType::kDirectional;
   glm::vec3 toLight{0.f, 1.f, 0.f};  // directional: unit vector towards the light, -direction
-  glm::vec3 position{0.f};           // point
+  glm::vec3 position{0.f};           // point, spot
   glm::vec3 radiance{1.f};
   bool shadows = true;
+  // Spot only: the unit world direction the light travels, and the cone's scale and offset
+  // (punctual_light.h's spotCone).
+  glm::vec3 spotAxis{0.f, -1.f, 0.f};
+  float coneScale = 1.f;
+  float coneOffset = 0.f;
 };
 
 struct PreparedMaterial {
@@ -28,6 +33,10 @@ struct PreparedMaterial {
   glm::vec3 specular{0.f};
   float shininess = 1.f;
   glm::vec3 emission{0.f};
+  // --- pbr (brdf.h): albedo is the base colour; the point's texture values multiply these.
+  float metallic = 1.f;
+  float roughness = 1.f;
+  bool unlit = false;
 };
 
 // Per render, shared by every variant: the traced scene with its per-instance transforms.
@@ -56,6 +65,11 @@ struct SurfacePoint {
   // material's times this, the same for every variant.
   glm::vec3 color{1.f};
   glm::vec3 emissive{1.f};  // the emission texture at the hit: it multiplies the emission
+  // --- pbr: the metallic-roughness texture's B and G at the hit (1 without it), and the ambient
+  // occlusion 1 + strength (R - 1) of the occlusion texture (1 without it).
+  float metallic = 1.f;
+  float roughness = 1.f;
+  float occlusion = 1.f;
 };
 
 // Whether light `k` reaches the surface point. Answered once per point from a world-space

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <glm/gtc/constants.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,18 +29,34 @@ struct CameraFrame {
 };
 CameraFrame cameraFrame(const Camera& camera);
 
-enum class LightType { kDirectional, kPoint, kAmbient };
+enum class LightType { kDirectional, kPoint, kAmbient, kSpot };
+
+// Point and spot lights have a position and fall off with the squared distance.
+inline bool isPositional(LightType type) {
+  return type == LightType::kPoint || type == LightType::kSpot;
+}
+
+// The unit of Light::intensity, in lux (directional) and candela (point, spot): intensity 1 is
+// pi lux, so that a white diffuse surface facing a directional light of intensity 1 reflects
+// radiance 1, the image's white (diffuse and phong shade without the BRDF's 1/pi, which this unit
+// absorbs). glTF's KHR_lights_punctual intensities, in lux and candela, are divided by it.
+// Ambient intensities are radiances (the environment's, uniform): no conversion.
+inline constexpr double kLuxPerLightIntensity = glm::pi<double>();
 
 struct Light {
   LightType type = LightType::kDirectional;
-  glm::dvec3 direction{0.0, -1.0, 0.0};  // directional: the way the light travels
-  glm::dvec3 position{0.0};              // point
+  glm::dvec3 direction{0.0, -1.0, 0.0};  // directional, spot: the way the light travels
+  glm::dvec3 position{0.0};              // point, spot
   glm::dvec3 color{1.0};
-  double intensity = 1.0;
-  bool shadows = true;  // ambient lights ignore it
+  double intensity = 1.0;  // in kLuxPerLightIntensity (directional, point, spot)
+  bool shadows = true;     // ambient lights ignore it
+  // Spot only: the cone's half-angles in radians, 0 <= inner < outer <= pi/2 (glTF's
+  // innerConeAngle, outerConeAngle); full intensity inside `inner`, none outside `outer`.
+  double innerCone = 0.0;
+  double outerCone = glm::quarter_pi<double>();  // KHR_lights_punctual's default
 };
 
-enum class MaterialType { kDiffuse, kPhong };
+enum class MaterialType { kDiffuse, kPhong, kPbr };
 
 struct Material {
   std::string name;
@@ -52,6 +69,15 @@ struct Material {
   // the emission by emissionTexture.
   TextureSlot albedoTexture;
   TextureSlot emissionTexture;
+
+  // --- "pbr": glTF 2.0 metallic-roughness (geometry/brdf.h). `albedo` is the base colour and
+  // `albedoTexture` the base colour texture; the textures below hold linear data, not sRGB.
+  double metallic = 1.0;   // glTF's metallicFactor default
+  double roughness = 1.0;  // perceptual roughness; the GGX alpha is its square
+  double occlusionStrength = 1.0;
+  bool unlit = false;                    // KHR_materials_unlit: the base colour, no lighting
+  TextureSlot metallicRoughnessTexture;  // B: metallic, G: roughness (factors multiply them)
+  TextureSlot occlusionTexture;          // R: ambient occlusion, applied to ambient light only
 };
 
 enum class PrototypeKind {
