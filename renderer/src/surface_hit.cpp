@@ -5,6 +5,7 @@
 #include <covariant/scenes/texture.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "uv_footprint.h"
@@ -71,6 +72,30 @@ SurfacePoint surfaceGeometry(const Scene& scene, const std::vector<InstanceTrans
 }
 
 }  // namespace
+
+Hit refinedHit(const Scene& scene, const Ray& ray, const Hit& hit) {
+  const Instance& instance = scene.instances[hit.instance];
+  const Prototype& prototype = scene.prototypes[instance.prototype];
+  if (prototype.kind != PrototypeKind::kTriangles) return hit;
+  const glm::uvec3 tri = prototype.mesh.triangles[hit.primitive];
+  const Affine& m = instance.worldFromObject;
+  const glm::dvec3 p0 = m.applyPoint(glm::dvec3(prototype.mesh.positions[tri.x]));
+  const glm::dvec3 e1 = m.applyPoint(glm::dvec3(prototype.mesh.positions[tri.y])) - p0;
+  const glm::dvec3 e2 = m.applyPoint(glm::dvec3(prototype.mesh.positions[tri.z])) - p0;
+  // Moller-Trumbore in double.
+  const glm::dvec3 d(ray.direction), s = glm::dvec3(ray.origin) - p0;
+  const glm::dvec3 pv = glm::cross(d, e2), qv = glm::cross(s, e1);
+  const double det = glm::dot(e1, pv);
+  if (!(std::abs(det) > 0.0)) return hit;
+  const double u = glm::dot(s, pv) / det, v = glm::dot(d, qv) / det, t = glm::dot(e2, qv) / det;
+  constexpr double kSlack = 1e-4;  // barycentric slack for hits on an edge
+  if (!(u >= -kSlack && v >= -kSlack && u + v <= 1.0 + kSlack && t > 0.0)) return hit;
+  Hit refined = hit;
+  refined.u = static_cast<float>(u);
+  refined.v = static_cast<float>(v);
+  refined.t = static_cast<float>(t);
+  return refined;
+}
 
 SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransforms>& transforms,
                           const Ray& ray, const Hit& hit, const PixelSample& sample) {

@@ -21,6 +21,15 @@ struct PixelSample {
   glm::dvec2 offset{0.5};
 };
 
+// `hit` on a triangle with its barycentrics and distance computed again in double, from the world
+// ray and the world triangle A v_i + t. Embree intersects an instance in object space with the
+// ray mapped by its float inverse of A, which puts the hit up to eps cond(A) |eye - t| away from
+// where the world ray meets the world triangle; on a smooth mesh under an ill-conditioned A the
+// interpolated normal turns fast enough across a triangle for that to show (docs/design.md,
+// "Shading spaces"). The triangle Embree found is kept; a hit whose double intersection falls
+// outside it (a grazing or edge hit) is returned unchanged.
+Hit refinedHit(const Scene& scene, const Ray& ray, const Hit& hit);
+
 // The surface point of `hit`: world and object-space position, normals (smooth where the mesh
 // has vertex normals), and the albedo and emission its textures and vertex colour give, the
 // textures filtered over the footprint of `sample`'s pixel.

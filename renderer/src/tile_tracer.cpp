@@ -74,7 +74,7 @@ void TileTracer::shadeSample(const Block& block, int s) {
 
 void TileTracer::shadeHit(int k, std::size_t sample, const PixelSample& pixel) {
   ++covered_[k];
-  const Hit& hit = hits_[k];
+  const Hit hit = refinedHit(job_.scene, rays_[k], hits_[k]);
   SurfacePoint point = surfacePoint(job_.scene, job_.transforms, rays_[k], hit, pixel);
   const glm::vec3 ngWorld = normalWorldFromObject(job_.transforms[hit.instance], point.ngObject);
   const float facing =

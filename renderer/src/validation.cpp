@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -38,6 +39,16 @@ double peakOf(const Image& image) {
   return peak;
 }
 
+// The highest phong shininess of the materials the instances use; 0 without phong.
+double highestShininess(const Scene& scene) {
+  double highest = 0.0;
+  for (const Instance& instance : scene.instances) {
+    const Material& material = scene.materials[instance.material];
+    if (material.type == MaterialType::kPhong) highest = std::max(highest, material.shininess);
+  }
+  return highest;
+}
+
 std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string formatted(const char* format, ...) {
   char text[512];
@@ -46,6 +57,17 @@ std::string formatted(const char* format, ...) {
   std::vsnprintf(text, sizeof text, format, arguments);
   va_end(arguments);
   return text;
+}
+
+// %.3g without the exponent's sign and zeros: 1e+07 as 1e7, 0.0001 as 1e-4.
+std::string compact(double x) {
+  std::string text = formatted(x != 0.0 && std::abs(x) < 1e-3 ? "%.2g" : "%.3g", x);
+  const std::size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  std::string exponent = text.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent.erase(0, exponent.find_first_not_of("+-0"));
+  return text.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
 }
 
 // The status of a compared variant and the sentence that says why.
@@ -79,6 +101,18 @@ void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo
 }
 
 }  // namespace
+
+double defaultTolerance(double brightest, double shininess, double condition, std::string& basis) {
+  constexpr double eps = std::numeric_limits<float>::epsilon();
+  const double rounding =
+      eps * (kToleranceShininessFactor * (shininess + 1.0) +
+             kToleranceConditionFactor * std::min(condition, kToleranceConditionCap));
+  basis = "max(1, B " + compact(brightest) + ") x (" + compact(kDefaultRelativeTolerance) +
+          " + eps (" + compact(kToleranceShininessFactor) + " (s " + compact(shininess) +
+          " + 1) + " + compact(kToleranceConditionFactor) + " min(cond " + compact(condition) +
+          ", " + compact(kToleranceConditionCap) + ")))";
+  return std::max(1.0, brightest) * (kDefaultRelativeTolerance + rounding);
+}
 
 const char* toString(VariantStatus status) {
   switch (status) {
@@ -209,9 +243,14 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
       std::find(renders.variants.begin(), renders.variants.end(), &reference) -
       renders.variants.begin());
   const Image& world = report.images[ref];
-  report.tolerance = settings.tolerance > 0.0
-                         ? settings.tolerance
-                         : kDefaultRelativeTolerance * std::max(1.0, peakOf(world));
+  if (settings.tolerance > 0.0) {
+    report.tolerance = settings.tolerance;
+    report.toleranceBasis = "given (--tolerance)";
+  } else {
+    report.tolerance =
+        defaultTolerance(peakOf(world), highestShininess(scene),
+                         report.transforms.worstConditionNumber, report.toleranceBasis);
+  }
   const bool allSimilarity = report.transforms.allSimilarity();
   for (std::size_t v = 0; v < renders.variants.size(); ++v) {
     if (v == ref) continue;
@@ -243,6 +282,7 @@ std::string validationJson(const ValidationReport& report) {
   j["reference"] = report.reference;
   if (!report.sceneSha256.empty()) j["scene_sha256"] = report.sceneSha256;
   j["tolerance"] = report.tolerance;
+  j["tolerance_basis"] = report.toleranceBasis;
   j["pass"] = report.pass;
   j["resolution"] = {report.width, report.height};
   j["spp"] = report.spp;
@@ -286,6 +326,7 @@ std::string validationTable(const ValidationReport& report) {
                 report.transforms.similarity, report.transforms.anisotropic,
                 report.transforms.mirror);
   text += line;
+  text += "tolerance " + formatted("%.3g", report.tolerance) + " = " + report.toleranceBasis + "\n";
   std::snprintf(line, sizeof line, "%-16s %-10s %13s %11s %9s %10s %6s  %s\n", "variant",
                 "expected", "max abs err", "rmse", "psnr dB", "over tol", "ties", "status");
   text += line;

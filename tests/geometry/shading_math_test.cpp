@@ -68,16 +68,17 @@ Cosines<double> world(const Configuration& c) {
   return {frame.cosine(c.lWorld), frame.halfCosine(c.lWorld)};
 }
 
-// `model`: l and v into modeling space with A^{-1}, every norm from G (the variant's arithmetic:
-// G, G^{-1} and the unit-in-G directional light precomputed in double, then rounded to T).
+// `model`: l and v into modeling space with A^{-1}, every norm from G through its factor R (the
+// variant's arithmetic: R, R^{-T} and the unit-in-G directional light precomputed in double, then
+// rounded to T).
 template <typename T>
 Cosines<T> model(const Configuration& c) {
   const glm::dmat3 inverseA = glm::inverse(c.A);
-  const glm::dmat3 G = firstFundamentalMatrix(c.A);
+  const glm::dmat3 R = metricFactor(c.A);
   glm::dvec3 l = inverseA * c.lWorld;
-  l /= std::sqrt(metricLengthSquared(G, l));
-  const Mat3T<T> metric(G), inverseMetric(inverseA * glm::transpose(inverseA));
-  const RiemannianFrame<T> frame(metric, inverseMetric, Vec3T<T>(c.nObject),
+  l /= glm::length(R * l);
+  const Mat3T<T> factor(R), inverseFactorT(glm::transpose(glm::inverse(R)));
+  const RiemannianFrame<T> frame(factor, inverseFactorT, Vec3T<T>(c.nObject),
                                  Vec3T<T>(inverseA * c.toEye));
   return {frame.cosine(Vec3T<T>(l)), frame.halfCosine(Vec3T<T>(l))};
 }
@@ -147,7 +148,8 @@ void forEveryConfiguration(Body body) {
 // Rounding bounds, from the conditioning of each form (cond: the 2-norm condition number of A;
 // h: |l + v| of the unit world vectors, which the half vector divides by):
 //  - world: ~eps cond (A^{-T} n);
-//  - model: ~eps cond^2, because the metric G = A^T A squares the condition number;
+//  - model: ~eps cond, lengths through the factor R of G = R^T R (G itself, formed in the
+//    precision T, squared the condition number: eps cond^2);
 //  - clip: ~eps cond d / (2 z_near): under the perspective the 4-component dot product cancels
 //    two terms ~d / (2 z_near) = 10 / 0.02 = 500 times larger than the result (which is why the
 //    clip variant computes in double).
@@ -156,7 +158,7 @@ void forEveryConfiguration(Body body) {
 template <typename T>
 double modelBound(const Configuration& c, bool half) {
   const double eps = std::numeric_limits<T>::epsilon(), k = conditionNumber(c.A);
-  return 16.0 * eps * k * k / (half ? glm::length(c.lWorld + glm::normalize(c.toEye)) : 1.0);
+  return 16.0 * eps * k / (half ? glm::length(c.lWorld + glm::normalize(c.toEye)) : 1.0);
 }
 double clipBound(const Configuration& c, bool half) {
   const double eps = std::numeric_limits<double>::epsilon(), k = conditionNumber(c.A);
@@ -186,6 +188,44 @@ TEST(ShadingMath, ModelReproducesTheWorldCosineInFloat) {
     EXPECT_NEAR(double(m.nh), reference.nh, modelBound<float>(c, true));
     EXPECT_NEAR(phong(double(m.nh)), phong(reference.nh), kShininess * modelBound<float>(c, true));
   });
+}
+
+TEST(ShadingMath, TheMetricFactorIsTheCholeskyFactorOfTheMetric) {
+  forEveryConfiguration([](MatrixKind, const Configuration& c) {
+    const glm::dmat3 R = metricFactor(c.A), G = firstFundamentalMatrix(c.A);
+    EXPECT_EQ(R[0][1], 0.0);  // upper triangular (column-major: R[column][row])
+    EXPECT_EQ(R[0][2], 0.0);
+    EXPECT_EQ(R[1][2], 0.0);
+    for (int i = 0; i < 3; ++i) EXPECT_GT(R[i][i], 0.0);
+    const glm::dmat3 RtR = glm::transpose(R) * R;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(RtR[i][j], G[i][j], 1e-12 * (G[i][i] + G[j][j]));
+  });
+}
+
+// Up to the loader's limit (cond 1e8) the factor keeps a length to ~eps cond: an object-space
+// vector along A's thin direction (where v^T G v cancels most) gets its world length to 1e-7 in
+// double, where G = A^T A, formed in double, is off by eps cond^2 ~ 1.
+TEST(ShadingMath, TheMetricFactorKeepsLengthsUpToTheLoadersConditionNumber) {
+  for (const double c : {1e2, 1e4, 1e6, 1e8}) {
+    SCOPED_TRACE(c);
+    const glm::dmat3 turn = rotation({0.3, 1.0, -0.2}, 37.0).A;
+    const glm::dmat3 A = glm::transpose(turn) *
+                         glm::dmat3(glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 1.0 / c, 0.0),
+                                    glm::dvec3(0.0, 0.0, 0.5)) *
+                         rotation({-0.7, 0.2, 1.0}, 61.0).A;
+    const glm::dvec3 world = glm::normalize(glm::dvec3(0.2, 1.0, 0.4));  // unit, mostly thin
+    const glm::dvec3 v = glm::inverse(A) * world;
+    const glm::dmat3 R = metricFactor(A);
+    EXPECT_NEAR(glm::length(R * v), 1.0, 16.0 * std::numeric_limits<double>::epsilon() * c);
+    const glm::dvec3 n = glm::transpose(A) * world;  // a covector whose world length is 1
+    EXPECT_NEAR(glm::length(glm::transpose(glm::inverse(R)) * n), 1.0,
+                16.0 * std::numeric_limits<double>::epsilon() * c);
+    if (c >= 1e8) {  // the metric itself has lost every digit there
+      const double squared = metricLengthSquared(firstFundamentalMatrix(A), v);
+      EXPECT_FALSE(std::abs(squared - 1.0) < 1e-3) << squared;
+    }
+  }
 }
 
 TEST(ShadingMath, WellConditionedMatricesMeetTheFixedBounds) {

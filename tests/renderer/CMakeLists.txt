@@ -40,3 +40,10 @@ covariant_add_test(extra_variant_test
   extra_variant/world_halved.cpp
   ${extra_variant_dir}/shading_registry.cpp
   LIBS covariant_renderer)
+
+# The family of ill-conditioned scenes `validate` must judge right (its own binary: it renders
+# ~60 scenes with every variant; fewer pixels under the sanitizers).
+covariant_add_test(validation_family_test validation_family_test.cpp LIBS covariant_renderer)
+if(COVARIANT_SANITIZE)
+  target_compile_definitions(validation_family_test PRIVATE COVARIANT_SANITIZE=1)
+endif()

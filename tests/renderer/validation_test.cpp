@@ -163,14 +163,21 @@ TEST(Validation, DefaultToleranceFollowsTheImageRange) {
   Scene scene = similaritiesOnly();
   for (Light& light : scene.lights) light.intensity *= 0.25;  // every pixel below 1
   ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
-  EXPECT_DOUBLE_EQ(report.tolerance, kDefaultRelativeTolerance);
+  std::string basis;
+  // Brightest channel below 1, phong shininess 40, similarities (condition number 1).
+  EXPECT_DOUBLE_EQ(report.tolerance, defaultTolerance(0.5, 40.0, 1.0, basis));
+  EXPECT_NE(report.toleranceBasis.find("(s 40 + 1) + 4 min(cond 1, 1e3)"), std::string::npos)
+      << report.toleranceBasis;
+  EXPECT_LT(report.tolerance, 2.0 * kDefaultRelativeTolerance);
   for (Light& light : scene.lights) light.intensity *= 32.0;
   report = validateShading(scene, ShadingRegistry::builtIn(), {});
   EXPECT_GT(report.tolerance, 2.0 * kDefaultRelativeTolerance);
   EXPECT_TRUE(report.pass);
   ValidationSettings settings;
   settings.tolerance = 0.25;
-  EXPECT_DOUBLE_EQ(validateShading(scene, ShadingRegistry::builtIn(), settings).tolerance, 0.25);
+  report = validateShading(scene, ShadingRegistry::builtIn(), settings);
+  EXPECT_DOUBLE_EQ(report.tolerance, 0.25);
+  EXPECT_EQ(report.toleranceBasis, "given (--tolerance)");
 }
 
 Image constant(int w, int h, float value) {
@@ -221,8 +228,9 @@ TEST(ValidationJson, HasTheSpecFields) {
   const ValidationReport report =
       validateShading(similaritiesOnly(), ShadingRegistry::builtIn(), {});
   const nlohmann::json j = nlohmann::json::parse(validationJson(report));
-  for (const char* key : {"scene", "reference", "tolerance", "pass", "resolution", "spp", "seed",
-                          "threads", "versions", "transforms", "variants"})
+  for (const char* key :
+       {"scene", "reference", "tolerance", "tolerance_basis", "pass", "resolution", "spp", "seed",
+        "threads", "versions", "transforms", "variants"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["resolution"], nlohmann::json::array({64, 48}));
   EXPECT_EQ(j["spp"], 1);

@@ -6,12 +6,20 @@
 
 namespace covariant {
 
+template <>
+struct FrameVector<RiemannianFrame<double>> {
+  using type = glm::dvec3;
+};
+
 namespace {
 
 // Shading in modeling space with the Riemannian metric G = A^T A: the lights and the eye are
 // moved into modeling space with A^{-1} once per render, the surface point is p_m, and every
 // length (normal, light, view, half vector, point-light distance) is measured with G or G^{-1},
-// which makes the result the world result (eq. 16-19).
+// which makes the result the world result (eq. 16-19). The metric is held as its factor R
+// (G = R^T R, from A): |v|_G = |R v|, |n|_{G^-1} = |R^{-T} n|, which keeps the error at
+// eps cond(A) where G itself gave eps cond(A)^2; and in double, because any float object-space
+// vector carries eps cond(A) of world error (docs/design.md, "Shading spaces").
 class ModelShading final : public ShadingVariant {
  public:
   explicit ModelShading(const ShadingContext& context)
@@ -21,58 +29,64 @@ class ModelShading final : public ShadingVariant {
     lights_.resize(instances.size() * lightCount_);
     for (std::size_t i = 0; i < instances.size(); ++i) {
       const Affine& worldFromObject = instances[i].worldFromObject;
-      const glm::dmat3 objectFromWorld = glm::inverse(worldFromObject.A);
-      const glm::dmat3 metric = firstFundamentalMatrix(worldFromObject.A);
       PerInstance& m = perInstance_[i];
-      m.metric = glm::mat3(metric);
-      m.inverseMetric = glm::mat3(inverseFirstFundamentalMatrix(objectFromWorld));
-      m.eye = glm::vec3(
-          objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(context.eye)));
+      m.objectFromWorld = glm::inverse(worldFromObject.A);
+      m.translation = worldFromObject.t;
+      m.factor = metricFactor(worldFromObject.A);
+      m.inverseFactorT = glm::transpose(glm::inverse(m.factor));
+      m.eye = objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(context.eye));
       for (std::size_t k = 0; k < lightCount_; ++k) {
         const PreparedLight& light = context.lights[k];
-        glm::dvec3 l(0.0);
+        glm::dvec3& l = lights_[i * lightCount_ + k];
         if (light.type == LightType::kDirectional) {
           // The unit vector towards the light, unit in G: A^{-1} l_w / |A^{-1} l_w|_G.
-          l = objectFromWorld * glm::dvec3(light.toLight);
-          l /= std::sqrt(metricLengthSquared(metric, l));
+          l = m.objectFromWorld * glm::dvec3(light.toLight);
+          l /= glm::length(m.factor * l);
         } else if (light.type == LightType::kPoint) {
-          l = objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(light.position));
+          l = objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(light.position));
         }
-        lights_[i * lightCount_ + k] = glm::vec3(l);
       }
     }
   }
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const PerInstance& m = perInstance_[point.instance];
-    const glm::vec3* lights = &lights_[point.instance * lightCount_];
-    const RiemannianFrame<float> frame(m.metric, m.inverseMetric, point.nObject,
-                                       m.eye - point.pObject);
+    const glm::dvec3* lights = &lights_[point.instance * lightCount_];
+    // p_m = A^{-1}(p_w - t) again, in double: the float point.pObject carries eps cond(A) of
+    // world error, as would any float object-space vector (docs/design.md).
+    const glm::dvec3 p =
+        objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(point.pWorld));
+    const RiemannianFrame<double> frame(m.factor, m.inverseFactorT, glm::dvec3(point.nObject),
+                                        m.eye - p);
     return shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
+                       [&](std::size_t k, glm::dvec3& l, float& distanceSquared) {
                          if (context_.lights[k].type != LightType::kPoint) {
                            l = lights[k];
                            distanceSquared = 1.f;
                            return;
                          }
-                         const glm::vec3 d = lights[k] - point.pObject;
-                         distanceSquared = frame.lengthSquared(d);  // d_m^T G d_m = |d_w|^2
-                         l = d / std::sqrt(distanceSquared);
+                         const glm::dvec3 d = lights[k] - p;
+                         const double lengthSquared = frame.lengthSquared(d);  // |d_w|^2
+                         l = d / std::sqrt(lengthSquared);
+                         distanceSquared = static_cast<float>(lengthSquared);
                        });
   }
 
  private:
+  // Double precision: float storage of any of these costs eps cond(A) (docs/design.md).
   struct PerInstance {
-    glm::mat3 metric;         // G = A^T A
-    glm::mat3 inverseMetric;  // G^{-1} = A^{-1} A^{-T}
-    glm::vec3 eye;            // A^{-1}(eye - t)
+    glm::dmat3 factor;           // R, G = A^T A = R^T R
+    glm::dmat3 inverseFactorT;   // R^{-T}, G^{-1} = R^{-1} R^{-T}
+    glm::dmat3 objectFromWorld;  // A^{-1}
+    glm::dvec3 translation;      // t
+    glm::dvec3 eye;              // A^{-1}(eye - t)
   };
   const ShadingContext& context_;
   std::size_t lightCount_;
   std::vector<PerInstance> perInstance_;
   // Per instance, per light: directional, the unit (in G) vector towards it; point, its position
   // A^{-1}(p - t); ambient, unused.
-  std::vector<glm::vec3> lights_;
+  std::vector<glm::dvec3> lights_;
 };
 
 }  // namespace
@@ -80,7 +94,8 @@ class ModelShading final : public ShadingVariant {
 ShadingVariantInfo modelShading() {
   return makeShadingVariantInfo<ModelShading>(
       "model",
-      "lights and view moved into modeling space with A^{-1}; norms from the metric G = A^T A",
+      "lights and view moved into modeling space with A^{-1}; norms from the metric G = A^T A = "
+      "R^T R",
       {15, 16, 17, 18, 19}, Agreement::kAlways);
 }
 

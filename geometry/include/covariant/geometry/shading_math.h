@@ -56,23 +56,53 @@ class EuclideanFrame {
   Vec3T<T> n_, v_;
 };
 
+// eq. 18 factored: the upper-triangular R with positive diagonal and R^T R = G = A^T A (the
+// Cholesky factor of the metric), computed from A itself as the R of A = QR, by Gram-Schmidt
+// with a second orthogonalisation pass. Forming G first would square cond(A) before the
+// factorisation starts; from A, R is as accurate as A (docs/design.md, "Shading spaces"). R
+// depends on G alone: |R v| = |A v| = sqrt(v^T G v) is the world length of an object-space vector,
+// with no world vector formed.
+template <typename T>
+Mat3T<T> metricFactor(const Mat3T<T>& A) {
+  Mat3T<T> R(T(0));
+  Vec3T<T> q[3];
+  for (int j = 0; j < 3; ++j) {
+    Vec3T<T> v = A[j];
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < j; ++i) {
+        const T r = glm::dot(q[i], v);
+        v -= r * q[i];
+        R[j][i] += r;
+      }
+    R[j][j] = glm::length(v);
+    q[j] = v / R[j][j];
+  }
+  return R;
+}
+
 // eq. 16 and 19: the world cosine computed in modeling space. n_w.l_w = n_m.l_m (eq. 15), and the
-// norms come from the metric: |n_w|^2 = n_m^T G^{-1} n_m, |l_w|^2 = l_m^T G l_m. The half vector
-// is l/|l|_G + v/|v|_G, normalised with G too.
+// norms come from the metric through its factor R (G = R^T R): |l_w| = |R l_m|, |n_w| =
+// |R^{-T} n_m|. The half vector is l/|l|_G + v/|v|_G, normalised with G too. Through R rather than
+// G, a length costs float eps cond(A) instead of eps cond(A)^2.
 template <typename T>
 class RiemannianFrame {
  public:
-  // nModel: the object-space normal (covector); toEyeModel: A^{-1}(eye - p_w), any length.
-  RiemannianFrame(const Mat3T<T>& metric, const Mat3T<T>& inverseMetric, const Vec3T<T>& nModel,
+  // factor: R of metricFactor; inverseFactorT: R^{-T}; nModel: the object-space normal
+  // (covector); toEyeModel: A^{-1}(eye - p_w), any length.
+  RiemannianFrame(const Mat3T<T>& factor, const Mat3T<T>& inverseFactorT, const Vec3T<T>& nModel,
                   const Vec3T<T>& toEyeModel)
-      : metric_(metric),
-        n_(nModel / std::sqrt(metricLengthSquared(inverseMetric, nModel))),
-        v_(toEyeModel / std::sqrt(metricLengthSquared(metric, toEyeModel))) {}
-  // Keeps a reference to the metric: copying it into every per-point frame made `model` 60%
-  // slower (GCC 12). The metric must outlive the frame.
+      : factor_(factor),
+        n_(nModel / glm::length(inverseFactorT * nModel)),
+        v_(toEyeModel / glm::length(factor * toEyeModel)) {}
+  // Keeps a reference to the factor: copying it into every per-point frame made `model` 60%
+  // slower (GCC 12). The factor must outlive the frame.
   RiemannianFrame(const Mat3T<T>&&, const Mat3T<T>&, const Vec3T<T>&, const Vec3T<T>&) = delete;
 
-  T lengthSquared(const Vec3T<T>& d) const { return metricLengthSquared(metric_, d); }
+  // d^T G d = |R d|^2: the squared world length of the object-space vector d.
+  T lengthSquared(const Vec3T<T>& d) const {
+    const Vec3T<T> r = factor_ * d;
+    return glm::dot(r, r);
+  }
   T cosine(const Vec3T<T>& l) const { return glm::dot(n_, l); }
   T halfCosine(const Vec3T<T>& l) const {
     const Vec3T<T> h = l + v_;
@@ -80,7 +110,7 @@ class RiemannianFrame {
   }
 
  private:
-  const Mat3T<T>& metric_;  // per-instance data, outlives the per-point frame
+  const Mat3T<T>& factor_;  // R, per-instance data, outlives the per-point frame
   Vec3T<T> n_, v_;          // n_ has unit G^{-1} length, v_ unit G length
 };
 

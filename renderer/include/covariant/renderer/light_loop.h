@@ -16,6 +16,12 @@ namespace covariant {
 // world distance that a point light's falloff divides by (1 for directional lights). Out parameters
 // rather than a returned struct: GCC spilled the struct through the stack, which cost a third of
 // the shading time.
+// The type of the light vector a frame takes: float unless a variant computes in double.
+template <typename Frame>
+struct FrameVector {
+  using type = glm::vec3;
+};
+
 template <typename Frame, typename ToLight>
 glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, const Frame& frame,
                       LightVisibility& visibility, const ToLight& toLight) {
@@ -29,7 +35,7 @@ glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, 
       color += material.albedo * light.radiance;
       continue;
     }
-    glm::vec3 l;
+    typename FrameVector<Frame>::type l;
     float distanceSquared;
     toLight(k, l, distanceSquared);
     const float cosNL = static_cast<float>(frame.cosine(l));

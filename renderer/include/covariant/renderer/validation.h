@@ -17,25 +17,36 @@
 
 namespace covariant {
 
-// The default tolerance, relative to the image range: a variant agrees with `world` when no
-// channel of any pixel differs by more than kDefaultRelativeTolerance * max(1, brightest channel
-// value of the world image). Why 1e-4:
-//  - float noise sits well below it. Shading is ~50 float operations, each off by up to 2^-24
-//    (6e-8) relative; a phong exponent s multiplies a cosine's relative error by s (40 in the
-//    scenes), and the modeling-space metric by up to cond(A)^2 (G = A^T A). On every scene in
-//    scenes/, at 80x60 to 1024x768 and 1 to 9 spp, the worst difference of a variant that
-//    agrees is 1e-5 of the range for the variants sharing world's trace and 2.1e-5 for
-//    `flattened` outside its geometric ties: a margin of 5 or more.
-//  - it sits below anything visible: one code value of an 8-bit sRGB output is at least
-//    1/(255 * 12.92) = 3.0e-4 in linear light (the steepest, darkest part of the curve), so a
-//    variant that passes cannot change a single pixel of a PNG by more than one step.
-//  - the range factor keeps it relative to what float can resolve: float's spacing grows with
-//    the value, so scenes brighter than 1 get a proportionally larger absolute tolerance.
-inline constexpr double kDefaultRelativeTolerance = 1e-4;
+// The default tolerance, derived per scene (defaultTolerance): a variant agrees with `world`
+// when no channel of any pixel differs by more than
+//   max(1, B) * (kDefaultRelativeTolerance + eps (8 (s + 1) + 4 min(cond, 1e3)))
+// with B the brightest channel of the world image, eps float's 2^-23, s the highest phong
+// shininess of the scene's materials (0 without phong) and cond the worst condition number of
+// its instances. A first-order bound on float rounding (docs/design.md, "Shading spaces"):
+//  - the floor 1e-4: ~50 float operations per shade sit well below it, and it is below one
+//    8-bit sRGB step anywhere (>= 1/(255 * 12.92) = 3.0e-4 linear);
+//  - 8 eps (s + 1): a cosine rounded by a few eps is raised to the power s, which multiplies
+//    its relative error by s (and the diffuse term adds one);
+//  - 4 eps min(cond, 1e3): a normal mapped in float turns by eps kappa, kappa <= cond the
+//    conditioning of the map at that normal; kappa near cond only on a rim band covering ~1/kappa^2
+//    of a smooth surface's image, so that among a render's samples kappa stays below ~1e3;
+//  - max(1, B): float's spacing grows with the value.
+// On the 54-scene family of tests/renderer/validation_family_test.cpp (cond 10 to 1e7, shininess
+// 10 to 500) the worst agreeing variant stays below 0.5 of it, and model-euclidean at least
+// ~900 times over it.
+inline constexpr double kDefaultRelativeTolerance = 1e-4;  // the floor of the default
+inline constexpr double kToleranceShininessFactor = 8.0;
+inline constexpr double kToleranceConditionFactor = 4.0;
+inline constexpr double kToleranceConditionCap = 1e3;
+
+// The default tolerance of a scene whose world image's brightest channel is `brightest`, whose
+// highest phong shininess is `shininess` and worst condition number `condition`; `basis` gets
+// the one-line why ("max(1, B 1.59) x (1e-4 + eps (8 (s 500 + 1) + 4 min(cond 1e7, 1e3)))").
+double defaultTolerance(double brightest, double shininess, double condition, std::string& basis);
 
 struct ValidationSettings {
   RenderSettings render;   // resolution, spp, threads, seed, progress (AOVs are ignored)
-  double tolerance = 0.0;  // absolute, on linear RGB; 0: the default above
+  double tolerance = 0.0;  // absolute, on linear RGB; 0: the default above (defaultTolerance)
   std::string reference = "world";
 };
 
@@ -65,7 +76,8 @@ struct ValidationReport {
   std::string scene;
   std::string reference;
   double tolerance = 0.0;
-  bool pass = true;  // the verdict: no variant has status kFail
+  std::string toleranceBasis;  // why that tolerance, one line: the bound and its inputs
+  bool pass = true;            // the verdict: no variant has status kFail
   int width = 0, height = 0, spp = 0;
   std::uint64_t seed = 0;
   int threads = 0;          // worker threads used (the setting resolved: never 0)
