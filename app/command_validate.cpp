@@ -56,8 +56,9 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
                       "world (NAME-diff.png) into this folder");
   command
       ->add_option("--tolerance", v.tolerance,
-                   "Largest absolute difference per channel that counts as equal (0: 1e-4 "
-                   "times the brightest value of the world image, at least 1e-4)")
+                   "Largest absolute difference per channel that counts as equal (0: derived "
+                   "from the scene's brightest value, shininess and condition number; the table "
+                   "prints how)")
       ->capture_default_str();
   addSppOption(*command, v.spp);
   addThreadsOption(*command, v.threads);

@@ -15,7 +15,7 @@ struct ValidateOptions {
   std::string json;        // empty: no JSON report
   std::string outDir;      // empty: no images
   std::string report;      // empty: no HTML report
-  double tolerance = 0.0;  // 0: kDefaultRelativeTolerance times the image range
+  double tolerance = 0.0;  // 0: derived per scene (defaultTolerance, validation.h)
   int spp = 1;
   int threads = 0;
   int width = 0, height = 0;  // 0: the camera's resolution

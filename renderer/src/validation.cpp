@@ -59,15 +59,19 @@ std::string formatted(const char* format, ...) {
   return text;
 }
 
-// %.3g without the exponent's sign and zeros: 1e+07 as 1e7, 0.0001 as 1e-4.
+// %.3g, with exponents short (1e7, not 1e+07) and small values as powers (1e-4, not 0.0001).
 std::string compact(double x) {
-  std::string text = formatted(x != 0.0 && std::abs(x) < 1e-3 ? "%.2g" : "%.3g", x);
+  std::string text = formatted(x != 0.0 && std::abs(x) < 1e-3 ? "%.2e" : "%.3g", x);
   const std::size_t e = text.find('e');
   if (e == std::string::npos) return text;
-  std::string exponent = text.substr(e + 1);
+  std::string mantissa = text.substr(0, e), exponent = text.substr(e + 1);
+  if (mantissa.find('.') != std::string::npos) {
+    mantissa.erase(mantissa.find_last_not_of('0') + 1);
+    if (mantissa.back() == '.') mantissa.pop_back();
+  }
   const bool negative = exponent[0] == '-';
   exponent.erase(0, exponent.find_first_not_of("+-0"));
-  return text.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
+  return mantissa + "e" + (negative ? "-" : "") + exponent;
 }
 
 // The status of a compared variant and the sentence that says why.

@@ -22,7 +22,8 @@ namespace covariant {
 //   max(1, B) * (kDefaultRelativeTolerance + eps (8 (s + 1) + 4 min(cond, 1e3)))
 // with B the brightest channel of the world image, eps float's 2^-23, s the highest phong
 // shininess of the scene's materials (0 without phong) and cond the worst condition number of
-// its instances. A first-order bound on float rounding (docs/design.md, "Shading spaces"):
+// its instances. A first-order bound on float rounding (docs/design.md, "Float error of the shading
+// spaces"):
 //  - the floor 1e-4: ~50 float operations per shade sit well below it, and it is below one
 //    8-bit sRGB step anywhere (>= 1/(255 * 12.92) = 3.0e-4 linear);
 //  - 8 eps (s + 1): a cosine rounded by a few eps is raised to the power s, which multiplies
@@ -31,9 +32,9 @@ namespace covariant {
 //    conditioning of the map at that normal; kappa near cond only on a rim band covering ~1/kappa^2
 //    of a smooth surface's image, so that among a render's samples kappa stays below ~1e3;
 //  - max(1, B): float's spacing grows with the value.
-// On the 54-scene family of tests/renderer/validation_family_test.cpp (cond 10 to 1e7, shininess
-// 10 to 500) the worst agreeing variant stays below 0.5 of it, and model-euclidean at least
-// ~900 times over it.
+// On the 60-scene family of tests/renderer/validation_family_test.cpp (cond 10 to 1e7, shininess
+// 10 to 500) the worst agreeing variant stays below 0.41 of it, and model-euclidean at least 544
+// times over it.
 inline constexpr double kDefaultRelativeTolerance = 1e-4;  // the floor of the default
 inline constexpr double kToleranceShininessFactor = 8.0;
 inline constexpr double kToleranceConditionFactor = 4.0;
