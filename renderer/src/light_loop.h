@@ -7,6 +7,12 @@
 
 namespace covariant {
 
+// The type of the light vector a frame takes: float unless a variant computes in double.
+template <typename Frame>
+struct FrameVector {
+  using type = glm::vec3;
+};
+
 // The light loop of a metallic-roughness material (brdf.h): cos(n, v) once per point, then per
 // light cos(n, l), cos(n, h) and cos(v, h), all from the frame in the variant's own space. Unlit
 // materials (KHR_materials_unlit) are their base colour. Ambient light is weighted by the
@@ -25,7 +31,7 @@ glm::vec3 shadeMetallicRoughness(const ShadingContext& context, const SurfacePoi
       color += metallicRoughnessAmbient(brdf) * (light.radiance * point.occlusion);
       continue;
     }
-    glm::vec3 l;
+    typename FrameVector<Frame>::type l;
     float falloff;
     toLight(k, l, falloff);
     const float cosNL = static_cast<float>(frame.cosine(l));
@@ -65,7 +71,7 @@ glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, 
       color += material.albedo * light.radiance;
       continue;
     }
-    glm::vec3 l;
+    typename FrameVector<Frame>::type l;
     float falloff;
     toLight(k, l, falloff);
     const float cosNL = static_cast<float>(frame.cosine(l));

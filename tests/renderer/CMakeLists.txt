@@ -45,3 +45,10 @@ covariant_add_test(extra_variant_test
   ${extra_variant_dir}/shading_registry.cpp
   LIBS covariant_renderer)
 target_include_directories(extra_variant_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
+
+# The family of ill-conditioned scenes `validate` must judge right (its own binary: it renders
+# ~60 scenes with every variant; fewer pixels under the sanitizers).
+covariant_add_test(validation_family_test validation_family_test.cpp LIBS covariant_renderer)
+if(COVARIANT_SANITIZE)
+  target_compile_definitions(validation_family_test PRIVATE COVARIANT_SANITIZE=1)
+endif()
