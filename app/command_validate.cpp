@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <utility>
 
 #include "cluster.h"
 #include "commands.h"
@@ -39,11 +40,12 @@ int runValidate(ValidateCliOptions& options) {
 
 }  // namespace
 
-void addValidateCommand(CLI::App& app, CommandAction& run) {
+void addValidateCommand(CLI::App& app, CommandAction& run, std::string commandLine) {
   auto* command = app.add_subcommand(
       "validate", "Render with every shading variant over the same rays and compare each to world");
   auto options = std::make_shared<ValidateCliOptions>();
   ValidateOptions& v = options->validate;
+  v.commandLine = std::move(commandLine);
   addSceneArgument(*command, v.scene);
   addGltfSceneOption(*command, v.gltfScene);
   command->add_option("--json", v.json,

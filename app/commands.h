@@ -11,7 +11,8 @@ using CommandAction = std::function<int()>;
 
 void addRenderCommand(CLI::App& app, CommandAction& run);
 void addInfoCommand(CLI::App& app, CommandAction& run);
-void addValidateCommand(CLI::App& app, CommandAction& run);
+// `commandLine` is shown in validate's HTML report (shellCommandLine of main's arguments).
+void addValidateCommand(CLI::App& app, CommandAction& run, std::string commandLine);
 void addCullCommand(CLI::App& app, CommandAction& run);
 void addBenchCommand(CLI::App& app, CommandAction& run);
 

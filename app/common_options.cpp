@@ -36,4 +36,19 @@ void addSceneArgument(CLI::App& command, std::string& scene) {
   command.add_option("SCENE", scene, "Scene file (JSON, or glTF .gltf/.glb)")->required();
 }
 
+std::string shellCommandLine(int argc, const char* const* argv) {
+  std::string line;
+  for (int k = 0; k < argc; ++k) {
+    const std::string argument = argv[k];
+    const bool plain =
+        !argument.empty() && argument.find_first_not_of(
+                                 "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                 "0123456789-_./:=,+@%") == std::string::npos;
+    std::string quoted = "'";
+    for (const char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += (k ? " " : "") + (plain ? argument : quoted + "'");
+  }
+  return line;
+}
+
 }  // namespace covariant

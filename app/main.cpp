@@ -14,6 +14,7 @@
 
 #include "cluster.h"
 #include "commands.h"
+#include "common_options.h"
 #include "failure.h"
 #include "usage_error.h"
 
@@ -35,7 +36,7 @@ int runCommand(int argc, char** argv, bool root) {
   covariant::CommandAction run;
   covariant::addRenderCommand(app, run);
   covariant::addInfoCommand(app, run);
-  covariant::addValidateCommand(app, run);
+  covariant::addValidateCommand(app, run, covariant::shellCommandLine(argc, argv));
   covariant::addCullCommand(app, run);
   covariant::addBenchCommand(app, run);
   try {

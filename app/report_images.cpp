@@ -69,6 +69,39 @@ DifferenceBlocks differenceBlocks(const Image& reference, const Image& variant,
   return blocks;
 }
 
+// The pixels of `mask` (one byte per pixel of a `width`-wide image) inside `r`; empty stays empty.
+std::vector<std::uint8_t> maskRegion(const std::vector<std::uint8_t>& mask, int width,
+                                     const PixelRegion& r) {
+  std::vector<std::uint8_t> out;
+  if (mask.empty()) return out;
+  for (int y = r.y; y < r.y + r.height; ++y)
+    out.insert(out.end(), mask.begin() + std::ptrdiff_t(y) * width + r.x,
+               mask.begin() + std::ptrdiff_t(y) * width + r.x + r.width);
+  return out;
+}
+
+RegionCrop regionCrop(const Image& reference, const Image& variant, const VariantComparison& c,
+                      double tolerance) {
+  RegionCrop crop;
+  const PixelRegion& r = c.worstRegion;
+  crop.region = r;
+  crop.zoom = std::max(1, kCropDisplaySide / std::max(r.width, r.height));
+  crop.width = r.width * crop.zoom;
+  crop.height = r.height * crop.zoom;
+  auto zoom = [&](const Image& image, int factor) {
+    return zoomedRegion(image, r.x, r.y, r.width, r.height, factor);
+  };
+  const Image referenceCut = zoom(reference, 1), variantCut = zoom(variant, 1);
+  const Image display = displayImage(referenceCut);
+  const Image heat = heatMapOverReference(dimmedBackdrop(display), referenceCut, variantCut,
+                                          tolerance, maskRegion(c.ties, reference.width, r), 1);
+  crop.reference =
+      dataUri(encodePng(zoomedRegion(display, 0, 0, r.width, r.height, crop.zoom), false));
+  crop.variant = dataUri(encodePng(zoom(variant, crop.zoom), true));
+  crop.heatMap = dataUri(encodePng(zoomedRegion(heat, 0, 0, r.width, r.height, crop.zoom), false));
+  return crop;
+}
+
 }  // namespace
 
 Image dimmedBackdrop(const Image& display) {
@@ -113,6 +146,7 @@ ReportImages encodeReportImages(const ValidationReport& report) {
   const std::size_t n = report.variants.size();
   images.variants.resize(n);
   images.heatMaps.resize(n);
+  images.crops.resize(n);
   // One job per picture: the pictures are independent.
   std::vector<std::function<void()>> jobs;
   jobs.emplace_back([&] { images.reference = dataUri(encodePng(referenceDisplay, false)); });
@@ -132,6 +166,10 @@ ReportImages encodeReportImages(const ValidationReport& report) {
           heatMapOverReference(backdrop, reference, *image, report.tolerance, c->ties, factor);
       images.heatMaps[v] = dataUri(encodePng(heat, false));
     });
+    if (c->status == VariantStatus::kFail && !c->worstRegion.empty())
+      jobs.emplace_back([&, v, c, image] {
+        images.crops[v] = regionCrop(reference, *image, *c, report.tolerance);
+      });
   }
   tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t k) { jobs[k](); });
   return images;

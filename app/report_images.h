@@ -15,19 +15,33 @@ namespace covariant {
 inline constexpr unsigned char kTieColour[3] = {0, 230, 255};
 inline constexpr float kDimmedReference = 0.3f;
 
+// The worst region of a failing variant (VariantComparison::worstRegion), zoomed: the reference,
+// the variant and the heat map of their difference, each zoom x zoom display pixels per pixel.
+struct RegionCrop {
+  PixelRegion region;  // in image pixels; empty: no crop (the variant does not fail)
+  int zoom = 1;
+  int width = 0, height = 0;  // of each picture
+  std::string reference, variant, heatMap;
+};
+
 struct ReportImages {
   int width = 0, height = 0;          // of every image but the colour bar (page size)
   std::string reference;              // the reference's image
   std::vector<std::string> variants;  // report.variants order: each variant's image
   std::vector<std::string> heatMaps;  // report.variants order: its heat map over the reference
+  std::vector<RegionCrop> crops;      // report.variants order: for failing variants
   std::string colourBar;
   int colourBarWidth = 0, colourBarHeight = 0;
 };
 
+// Crops are shown about this many display pixels on a side.
+inline constexpr int kCropDisplaySide = 256;
+
 // Encodes every picture of the report, in parallel. The page shows pictures at most 720 pixels on
 // a side: larger renders are reduced by a whole factor, colour images by averaging (OIIO's box
 // filter) and heat maps by the largest difference in each block, so that a single differing pixel
-// still shows. Full-size images are what --out-dir writes.
+// still shows. Full-size images are what --out-dir writes. Each failing variant's worst region
+// is cut from the full-size images and zoomed by nearest neighbour (RegionCrop).
 ReportImages encodeReportImages(const ValidationReport& report);
 
 // The reference's display values (displayImage) at the page's size, at kDimmedReference

@@ -94,7 +94,7 @@ void writeHtmlReport(const ValidateOptions& options, const ValidationReport& rep
   // of the time).
   const CullReport culling =
       classifyBackFaces(scene, cullCameraOf(scene.camera), CullTiming{3, 0.001});
-  const ValidationPage page{&report, &scene, &registry, &culling, utcNow()};
+  const ValidationPage page{&report, &scene, &registry, &culling, utcNow(), options.commandLine};
   writeFileAtomically(options.report, validationPageHtml(page));
 }
 

@@ -20,6 +20,7 @@ struct ValidateOptions {
   int threads = 0;
   int width = 0, height = 0;  // 0: the camera's resolution
   bool quiet = false;         // results only: the table, no summary line
+  std::string commandLine;    // as typed, for the HTML report; empty: called as a library
   std::function<void(double fractionDone)> progress;
   // Polled while rendering; once true, RenderCancelled is thrown and nothing is written.
   const std::atomic<bool>* cancel = nullptr;

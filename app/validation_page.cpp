@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "report_images.h"
 
@@ -17,8 +19,8 @@ namespace {
 
 // Instances listed in the per-instance table; a larger scene lists the first ones and says so.
 constexpr std::size_t kMaxInstanceRows = 2000;
-// Instances named in a may-differ variant's "why".
-constexpr std::size_t kMaxNamedInstances = 8;
+// Instances listed in a failing variant's section.
+constexpr std::size_t kMaxFailingRows = 20;
 
 const char* const kStyle = R"(<style>
 body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1200px;color:#222;line-height:1.4}
@@ -28,11 +30,14 @@ th{background:#f0f0f0}td.n{text-align:right;white-space:nowrap;font-variant-nume
 .pass{color:#116611;font-weight:bold}.fail{color:#aa1111;font-weight:bold}.measured{color:#885500;font-weight:bold}
 .verdict{font-size:1.2em;padding:.6em 1em;border-radius:4px;margin:1em 0}
 .verdict.pass{background:#e3f5e3}.verdict.fail{background:#fbe3e3}
-tr.differs td{background:#fff2cc}
+tr.differs td{background:#fff2cc}tr.fails td{background:#fbd5d5}
+p.lead{font-size:1.05em;max-width:60em}dl.terms dt{font-weight:bold;margin-top:.4em}dl.terms dd{margin-left:1.5em;max-width:60em}
+#variants{font-size:.9em}td.what{min-width:18em}div.eq{font-size:.9em;color:#444;margin-top:.3em}
+.scale{margin-left:2.5em}
+figure img.crop{width:auto;image-rendering:pixelated}
 .row{display:flex;gap:1em;flex-wrap:wrap;align-items:flex-start}
-figure{margin:0}figure img,figure .reference-copy{width:360px;height:auto;max-width:100%;display:block;border:1px solid #999}
+figure{margin:0}figure img{width:360px;height:auto;max-width:100%;display:block;border:1px solid #999}
 figcaption{font-size:.9em;color:#444;max-width:360px}
-.reference-copy{background-size:100% 100%}
 .bar{position:relative;width:512px;height:2.4em;font-size:.8em}
 .bar span{position:absolute;transform:translateX(-50%);white-space:nowrap}
 .swatch{display:inline-block;width:1em;height:1em;border:1px solid #999;vertical-align:middle}
@@ -92,33 +97,92 @@ std::string instanceName(const Scene& scene, std::size_t index) {
   return scene.describeInstance(index) + " (" + scene.prototypes[instance.prototype].name + ")";
 }
 
-std::vector<std::size_t> anisotropicInstances(const Scene& scene) {
-  std::vector<std::size_t> found;
-  for (std::size_t i = 0; i < scene.instances.size(); ++i)
-    if (!classify(scene.instances[i].worldFromObject.A).isSimilarity()) found.push_back(i);
-  return found;
-}
-
 bool anyMeasured(const ValidationReport& report) {
   for (const VariantComparison& c : report.variants)
     if (c.status == VariantStatus::kMeasured) return true;
   return false;
 }
 
-std::string header(const ValidationPage& page) {
+std::string code(const std::string& text) {
+  return "<code>" + escaped(text) + "</code>";
+}
+
+// The registry's variants that are exact only for similarities, as a list of names.
+std::string naiveNames(const ShadingRegistry& registry) {
+  std::string names;
+  for (const ShadingVariantInfo& info : registry.all())
+    if (info.agreement == Agreement::kSimilarityOnly)
+      names += (names.empty() ? "" : ", ") + code(info.name);
+  return names;
+}
+
+// What is proven and why it matters, for a reader who has never heard of the project.
+std::string opening(const ValidationPage& page) {
+  const ValidationReport& r = *page.report;
+  return "<p class=\"lead\">This page records one test of <b>covariant</b>, a ray tracer that "
+         "draws "
+         "every object as an <i>instance</i>: one mesh, shared, placed in the world by an affine "
+         "map <code>x &#8614; A x + t</code>. Surface normals do not move with a surface the way "
+         "its points do: they transform by the inverse transpose <code>A&#8315;&#7488;</code>. "
+         "A renderer that gets this wrong still draws rotated and uniformly scaled objects "
+         "correctly, and lights stretched or sheared ones wrongly, which is how the mistake "
+         "survives in real programs. The test renders the scene " +
+         code(sceneName(r)) +
+         " several ways from the very same rays and samples, each computing the lighting in "
+         "another space, and compares each picture with the world-space one, pixel by pixel. "
+         "Where the mathematics is right they agree to within float rounding (the tolerance "
+         "below), whatever the instances' transforms; the table of transform classes says which "
+         "kinds this scene has, so a PASS here is evidence for exactly those.</p>\n";
+}
+
+std::string terms(const ValidationPage& page) {
+  const ValidationReport& r = *page.report;
+  const std::string naive = naiveNames(*page.registry);
+  std::string html = "<dl class=\"terms\">\n<dt>" + code(r.reference) +
+                     " (the reference)</dt><dd>shading in world space: each normal is mapped by "
+                     "<code>A&#8315;&#7488;</code> and normalised, lights and eye are world "
+                     "vectors. The textbook method; every other picture is compared with "
+                     "it.</dd>\n<dt>variant</dt><dd>another way of computing the same lighting "
+                     "(one row of the variant table), shaded from the same hits and shadow tests "
+                     "as " +
+                     code(r.reference) +
+                     ", so that only its arithmetic differs. A variant <i>expected equal</i> must "
+                     "agree with the reference on every pixel to within the tolerance, or the run "
+                     "fails.</dd>\n";
+  if (!naive.empty())
+    html += "<dt>naive variant</dt><dd>" + naive +
+            ": a common mistake, kept on purpose. It is exact only when every instance is a "
+            "similarity (rigid motion, uniform scale, mirror); where some instance is stretched "
+            "or sheared it is <i>measured</i>, never failed, and its pictures show what the "
+            "mistake looks like.</dd>\n";
+  html +=
+      "<dt>tolerance</dt><dd>the largest absolute difference per linear RGB channel that "
+      "counts as equal: " +
+      number(r.tolerance) + " here.</dd>\n</dl>\n";
+  return html;
+}
+
+std::string runTable(const ValidationPage& page) {
   const ValidationReport& r = *page.report;
   const LibraryVersions versions = libraryVersions();
-  std::string html = "<h1>covariant validation: " + escaped(sceneName(r)) + "</h1>\n<table>\n";
+  std::string html = "<h2>The run</h2>\n<table>\n";
   auto row = [&](const char* name, const std::string& value) {
     html += std::string("<tr><th>") + name + "</th><td>" + value + "</td></tr>\n";
   };
-  row("scene", "<code>" + escaped(r.scene) + "</code>");
-  row("SHA-256", r.sceneSha256.empty() ? "not computed" : "<code>" + r.sceneSha256 + "</code>");
+  row("command", page.commandLine.empty() ? std::string("not recorded (called as a library)")
+                                          : code(page.commandLine));
+  std::string path = r.scene.empty() ? std::string("(built in code)") : code(r.scene);
+  std::error_code ec;
+  const std::string absolute =
+      r.scene.empty() ? std::string() : std::filesystem::absolute(r.scene, ec).string();
+  if (!ec && !absolute.empty() && absolute != r.scene) path += " (" + code(absolute) + ")";
+  row("scene", path);
+  row("SHA-256", r.sceneSha256.empty() ? "not computed" : code(r.sceneSha256));
   row("resolution", std::to_string(r.width) + " &times; " + std::to_string(r.height));
   row("samples per pixel", std::to_string(r.spp));
   row("seed", std::to_string(r.seed));
   row("tolerance", number(r.tolerance) + " (largest absolute difference per linear RGB channel)");
-  row("reference", "<code>" + escaped(r.reference) + "</code>");
+  row("reference", code(r.reference));
   row("versions", "covariant " + escaped(versions.covariant) + ", Embree " +
                       escaped(versions.embree) + ", OpenImageIO " + escaped(versions.openImageIO));
   row("date", escaped(page.date));
@@ -126,22 +190,32 @@ std::string header(const ValidationPage& page) {
   return html + "</table>\n";
 }
 
-// "a (12 pixels, largest difference 0.3), b (...)": the variants of `status` with their figures.
+// "12 pixels over, largest difference 0.3" of a variant; NaN and infinity by name.
+std::string figuresOf(const VariantComparison& c) {
+  std::string text = std::to_string(c.pixelsOverTolerance) + " pixels over, ";
+  if (c.nonFinitePixels)
+    return text + std::to_string(c.nonFinitePixels) + " of them with a NaN or infinite difference";
+  return text + "largest difference " + number(c.maxAbsError);
+}
+
+// "a (12 pixels over, largest difference 0.3), b (...)": the variants of `status`.
 std::string listOf(const ValidationReport& report, VariantStatus status) {
   std::string names;
   for (const VariantComparison& c : report.variants)
     if (c.status == status)
-      names += (names.empty() ? "" : ", ") + ("<code>" + escaped(c.name) + "</code>") + " (" +
-               std::to_string(c.pixelsOverTolerance) + " pixels over, largest difference " +
-               number(c.maxAbsError) + ")";
+      names += (names.empty() ? "" : ", ") + code(c.name) + " (" + figuresOf(c) + ")";
   return names;
 }
 
-// The measured variants' part of the verdict: which differ, and the instances that explain it.
+// The measured variants' part of the verdict.
 std::string measuredSentence(const ValidationReport& report) {
   const std::size_t anisotropic = report.transforms.anisotropic;
-  return " The naive variants " + listOf(report, VariantStatus::kMeasured) +
-         " are exact only for similarity transforms; " + std::to_string(anisotropic) + " of the " +
+  std::size_t measured = 0;
+  for (const VariantComparison& c : report.variants)
+    measured += c.status == VariantStatus::kMeasured;
+  return std::string(measured == 1 ? " The naive variant " : " The naive variants ") +
+         listOf(report, VariantStatus::kMeasured) + (measured == 1 ? " is" : " are") +
+         " exact only for similarity transforms; " + std::to_string(anisotropic) + " of the " +
          std::to_string(report.transforms.rigid + report.transforms.similarity + anisotropic) +
          " instances are anisotropic, so they may differ and were measured, not judged.";
 }
@@ -149,13 +223,14 @@ std::string measuredSentence(const ValidationReport& report) {
 std::string verdict(const ValidationReport& report) {
   std::size_t equal = 0;
   for (const VariantComparison& c : report.variants) equal += c.expectedEqual;
-  const std::string ref = "<code>" + escaped(report.reference) + "</code>";
+  const std::string ref = code(report.reference);
   std::string text =
       report.pass
           ? "PASS: all " + std::to_string(equal) + " variants expected to equal " + ref +
                 " agree with it to within the tolerance " + number(report.tolerance) + "."
           : "FAIL: expected to equal " + ref + " but differing by more than the tolerance " +
-                number(report.tolerance) + ": " + listOf(report, VariantStatus::kFail) + ".";
+                number(report.tolerance) + ": " + listOf(report, VariantStatus::kFail) +
+                ". The sections &ldquo;Where &hellip; fails&rdquo; below name the instances.";
   if (anyMeasured(report)) text += measuredSentence(report);
   return "<p class=\"verdict " + std::string(report.pass ? "pass" : "fail") + "\">" + text +
          "</p>\n";
@@ -169,26 +244,21 @@ std::string transformClasses(const ValidationPage& page) {
           cell(std::to_string(t.anisotropic), true) + cell(std::to_string(t.mirror), true) +
           "</tr>\n</table>\n";
   if (!page.scene->instances.empty())
-    html += "<p>Worst condition number " + number(t.worstConditionNumber) + ", instance <code>" +
-            escaped(instanceName(*page.scene, t.worstConditionInstance)) + "</code>.</p>\n";
+    html += "<p>Worst condition number (&sigma;<sub>max</sub>/&sigma;<sub>min</sub> of A) " +
+            number(t.worstConditionNumber) + ", instance " +
+            code(instanceName(*page.scene, t.worstConditionInstance)) + ".</p>\n";
   return html;
 }
 
-// Why a variant is expected to equal the reference, or may differ (and because of which
-// instances).
+// Why a variant is expected to equal the reference, or may differ: a line or two; the instances
+// it differs on are in the instance table.
 std::string why(const ValidationPage& page, const ShadingVariantInfo& info,
                 const VariantComparison& c) {
   if (info.agreement == Agreement::kAlways) return "exact for every affine transform";
   if (c.expectedEqual) return "exact for similarities, and every instance here is one";
-  const std::vector<std::size_t> culprits = anisotropicInstances(*page.scene);
-  std::string names;
-  for (std::size_t k = 0; k < culprits.size() && k < kMaxNamedInstances; ++k)
-    names +=
-        (k ? ", " : "") + ("<code>" + escaped(instanceName(*page.scene, culprits[k])) + "</code>");
-  if (culprits.size() > kMaxNamedInstances)
-    names += " and " + std::to_string(culprits.size() - kMaxNamedInstances) + " more";
-  return "exact only for similarities; differs on the " + std::to_string(culprits.size()) +
-         " anisotropic instance" + (culprits.size() == 1 ? "" : "s") + ": " + names;
+  const SceneInfo& t = page.report->transforms;
+  return "exact only for similarities; " + std::to_string(t.anisotropic) + " of the " +
+         std::to_string(page.scene->instances.size()) + " instances are anisotropic";
 }
 
 const VariantComparison* comparisonOf(const ValidationReport& report, const std::string& name) {
@@ -197,18 +267,45 @@ const VariantComparison* comparisonOf(const ValidationReport& report, const std:
   return nullptr;
 }
 
+// Each equation of the variant written out, one per line; equations stated together (1, 2)
+// share a line.
+std::string equations(const ShadingVariantInfo& info) {
+  std::vector<std::pair<std::string_view, std::string>> lines;  // text, "eq. 1, 2"
+  for (const int n : info.equations) {
+    const std::string_view text = equationFormula(n);
+    auto same = std::find_if(lines.begin(), lines.end(),
+                             [&](const auto& line) { return !text.empty() && line.first == text; });
+    if (same != lines.end())
+      same->second += ", " + std::to_string(n);
+    else
+      lines.emplace_back(text, "eq. " + std::to_string(n));
+  }
+  std::string html;
+  for (const auto& [text, numbers] : lines)
+    html += (html.empty() ? "" : "<br>") + numbers +
+            (text.empty() ? std::string() : ": " + escaped(std::string(text)));
+  return html;
+}
+
+std::string largestCell(const VariantComparison& c) {
+  if (c.nonFinitePixels)
+    return "NaN or &infin; in " + std::to_string(c.nonFinitePixels) + " pixels";
+  return number(c.maxAbsError);
+}
+
 std::string variantRow(const ValidationPage& page, const ShadingVariantInfo& info) {
   const std::string name = "<td><code>" + escaped(info.name) + "</code></td>";
-  const std::string about = cell(escaped(info.description)) + cell(escaped(equationList(info)));
+  const std::string about = "<td class=\"what\">" + escaped(info.description) +
+                            "<div class=\"eq\">" + equations(info) + "</div></td>";
   const VariantComparison* c = comparisonOf(*page.report, info.name);
   if (!c)
     return "<tr>" + name + about + cell("reference") + cell("&mdash;") + cell("<b>reference</b>") +
-           "<td colspan=\"6\"></td></tr>\n";
+           "<td colspan=\"5\"></td></tr>\n";
   const char* status = toString(c->status);
   return "<tr>" + name + about + cell(c->expectedEqual ? "equal" : "may differ") +
-         cell(why(page, info, *c)) + "<td class=\"" + status + "\">" + status + "</td>" +
-         cell(number(c->maxAbsError), true) + cell(number(c->rmse), true) +
-         cell(number(c->psnrDb, "%.1f"), true) +
+         "<td class=\"why\">" + why(page, info, *c) + "</td><td class=\"" + status + "\">" +
+         status + "</td>" + cell(largestCell(*c), true) + cell(number(c->rmse), true) +
+         cell(escaped(psnrText(c->psnrDb)), true) +
          cell(std::to_string(c->pixelsOverTolerance), true) +
          cell(std::to_string(c->geometricTies), true) + "</tr>\n";
 }
@@ -216,16 +313,17 @@ std::string variantRow(const ValidationPage& page, const ShadingVariantInfo& inf
 std::string variantTable(const ValidationPage& page) {
   std::string html =
       "<h2>Variants</h2>\n<table id=\"variants\">\n<thead>" +
-      headerRow({"variant", "what it computes", "equations", "expected", "why", "status",
-                 "max abs error", "RMSE", "PSNR dB", "pixels over tolerance", "geometric ties"}) +
+      headerRow({"variant", "what it computes, and the equations", "expected", "why", "status",
+                 "max abs error", "RMSE", "PSNR dB", "pixels over tol.", "geometric ties"}) +
       "</thead>\n<tbody>\n";
   for (const ShadingVariantInfo& info : page.registry->all()) html += variantRow(page, info);
-  return html + "</tbody>\n</table>\n<p>Geometric ties are pixels left out of the comparison: " +
-         "a sample saw another instance, triangle or set of lights in the baked scene than in " +
-         "the instanced one, or grazed a surface, so float rounding of the geometry, not the " +
-         "shading, decides it.</p>\n";
+  return html + "</tbody>\n</table>\n<p>Subscript m is the instance's own (modeling) space, w " +
+         "world space; A, t the instance's matrix and translation, C V the camera's " +
+         "projection and view. PSNR is 20 log<sub>10</sub>(1/RMSE). Geometric ties are pixels " +
+         "left out of the comparison: a sample saw another instance, triangle or set of lights " +
+         "in the baked scene than in the instanced one, or grazed a surface, so float rounding " +
+         "of the geometry, not the shading, decides it.</p>\n";
 }
-
 std::string colourBar(const ReportImages& images, double tolerance) {
   std::string ticks;
   const double decades = kHeatMapDecadesBelow + kHeatMapDecadesAbove;
@@ -240,11 +338,11 @@ std::string colourBar(const ReportImages& images, double tolerance) {
          "scale, over the reference at " +
          number(100.0 * double(kDimmedReference), "%.0f") +
          " % brightness (differences below the scale show the reference).</p>\n"
-         "<img src=\"" +
+         "<div class=\"scale\"><img src=\"" +
          images.colourBar + "\" width=\"" + std::to_string(images.colourBarWidth) + "\" height=\"" +
          std::to_string(images.colourBarHeight) + "\" alt=\"colour bar\">\n<div class=\"bar\">" +
          ticks +
-         "</div>\n<p>absolute error (linear RGB) &nbsp; <span class=\"swatch\" "
+         "</div></div>\n<p>absolute error (linear RGB) &nbsp; <span class=\"swatch\" "
          "style=\"background:" +
          tie + "\"></span> geometric tie (left out of the comparison)</p>\n";
 }
@@ -258,9 +356,6 @@ std::string figure(const std::string& uri, int width, int height, const std::str
 std::string pictures(const ValidationPage& page, const ReportImages& images) {
   const ValidationReport& r = *page.report;
   std::string html = "<h2>Images</h2>\n" + colourBar(images, r.tolerance);
-  html += "<style>.reference-copy{background-image:url(" + images.reference +
-          ");aspect-ratio:" + std::to_string(images.width) + "/" + std::to_string(images.height) +
-          "}</style>\n";
   html += "<div class=\"row\">" +
           figure(images.reference, images.width, images.height, r.reference + " (reference)") +
           "</div>\n";
@@ -269,15 +364,85 @@ std::string pictures(const ValidationPage& page, const ReportImages& images) {
     html += "<h3><code>" + escaped(c.name) + "</code> &mdash; <span class=\"" + toString(c.status) +
             "\">" + toString(c.status) + "</span></h3>\n<p>" + escaped(c.reason) +
             ".</p>\n<div class=\"row\">";
-    html +=
-        "<figure><div class=\"reference-copy\" role=\"img\" aria-label=\"reference\"></div>"
-        "<figcaption>" +
-        escaped(r.reference) + " (reference)</figcaption></figure>";
     html += figure(images.variants[v], images.width, images.height, c.name);
     html += figure(images.heatMaps[v], images.width, images.height,
                    c.name + ": difference to " + r.reference);
     html += "</div>\n";
   }
+  return html;
+}
+
+std::string cropFigure(const std::string& uri, const RegionCrop& crop, const std::string& caption) {
+  return "<figure><img class=\"crop\" src=\"" + uri + "\" width=\"" + std::to_string(crop.width) +
+         "\" height=\"" + std::to_string(crop.height) + "\" alt=\"" + escaped(caption) +
+         "\"><figcaption>" + escaped(caption) + "</figcaption></figure>";
+}
+
+std::string failingInstanceRows(const Scene& scene, const VariantComparison& c) {
+  std::string html;
+  for (std::size_t k = 0; k < c.instancesOverTolerance.size() && k < kMaxFailingRows; ++k) {
+    const InstanceDifference& d = c.instancesOverTolerance[k];
+    const Instance& instance = scene.instances[d.instance];
+    const std::string where = d.pointer.empty() ? "#" + std::to_string(d.instance) : d.pointer;
+    html += "<tr>" + cell(code(where)) + cell(escaped(d.name)) +
+            cell(escaped(scene.prototypes[instance.prototype].name)) +
+            cell(std::string(toString(classify(instance.worldFromObject.A).metric))) +
+            cell(number(d.conditionNumber, "%.4g"), true) + cell(std::to_string(d.pixels), true) +
+            cell(number(d.maxAbsError), true) + "</tr>\n";
+  }
+  return html;
+}
+
+// Where a failing variant fails: its instances, most pixels first, and its worst region zoomed.
+std::string failureSection(const ValidationPage& page, const VariantComparison& c,
+                           const RegionCrop& crop) {
+  const std::size_t n = c.instancesOverTolerance.size();
+  std::string html = "<h2>Where <code>" + escaped(c.name) + "</code> fails</h2>\n<p>" +
+                     std::to_string(c.pixelsOverTolerance) + " pixels differ from " +
+                     code(page.report->reference) + " by more than the tolerance";
+  if (c.nonFinitePixels)
+    html += ", " + std::to_string(c.nonFinitePixels) +
+            " of them by NaN or infinity (a NaN or "
+            "infinite value in one image where the other has none)";
+  html += "; they show " + std::to_string(n) + " instance" + (n == 1 ? "" : "s") +
+          ", listed by their pixels over the tolerance. A pixel counts for every instance its "
+          "samples hit in the reference's trace, so a pixel on an edge counts for both sides.";
+  if (c.backgroundPixelsOverTolerance)
+    html += " " + std::to_string(c.backgroundPixelsOverTolerance) +
+            " of the pixels show no instance (every sample missed).";
+  html += "</p>\n";
+  if (n) {
+    html += "<table class=\"failing\">\n" +
+            headerRow({"instance", "name", "mesh", "class", "condition number",
+                       "pixels over tolerance", "largest difference"}) +
+            failingInstanceRows(*page.scene, c) + "</table>\n";
+    if (n > kMaxFailingRows)
+      html += "<p>The first " + std::to_string(kMaxFailingRows) + " of " + std::to_string(n) +
+              "; <code>validate --json</code> lists " + std::to_string(kJsonInstancesListed) +
+              ".</p>\n";
+  }
+  if (crop.reference.empty()) return html;
+  const PixelRegion& r = crop.region;
+  html += "<p>The worst region: pixels " + std::to_string(r.x) + "&ndash;" +
+          std::to_string(r.x + r.width - 1) + " across, " + std::to_string(r.y) + "&ndash;" +
+          std::to_string(r.y + r.height - 1) + " down (the " + std::to_string(r.width) +
+          " &times; " + std::to_string(r.height) +
+          " window with the most pixels over the tolerance), each pixel shown " +
+          std::to_string(crop.zoom) + " &times; " + std::to_string(crop.zoom) + ".</p>\n" +
+          "<div class=\"row\" id=\"crop-" + escaped(c.name) + "\">" +
+          cropFigure(crop.reference, crop, page.report->reference + " (reference)") +
+          cropFigure(crop.variant, crop, c.name) +
+          cropFigure(crop.heatMap, crop, c.name + ": difference (colour bar under Images)") +
+          "</div>\n";
+  return html;
+}
+
+std::string failures(const ValidationPage& page, const ReportImages& images) {
+  std::string html;
+  const ValidationReport& r = *page.report;
+  for (std::size_t v = 0; v < r.variants.size(); ++v)
+    if (r.variants[v].status == VariantStatus::kFail)
+      html += failureSection(page, r.variants[v], images.crops[v]);
   return html;
 }
 
@@ -301,29 +466,56 @@ std::string culling(const ValidationPage& page) {
   return html;
 }
 
-std::string instanceRow(const Scene& scene, std::size_t i, bool highlight) {
+// Per instance, the variants whose pixels over the tolerance show it, with their counts.
+struct InstanceMarks {
+  std::unordered_map<std::uint32_t, std::string> counts;  // "tangent 120, model-euclidean 80"
+  std::unordered_set<std::uint32_t> failing;              // on a failing variant's pixels
+  std::unordered_set<std::uint32_t> measured;             // on a measured variant's pixels
+};
+
+InstanceMarks marksOf(const ValidationReport& report) {
+  InstanceMarks marks;
+  for (const VariantComparison& c : report.variants)
+    for (const InstanceDifference& d : c.instancesOverTolerance) {
+      std::string& text = marks.counts[d.instance];
+      text += (text.empty() ? "" : ", ") + c.name + " " + std::to_string(d.pixels);
+      (c.status == VariantStatus::kFail ? marks.failing : marks.measured).insert(d.instance);
+    }
+  return marks;
+}
+
+std::string instanceRow(const Scene& scene, std::size_t i, const InstanceMarks& marks,
+                        bool markMeasured) {
   const Instance& instance = scene.instances[i];
   const TransformClass c = classify(instance.worldFromObject.A);
-  return std::string(highlight ? "<tr class=\"differs\">" : "<tr>") +
-         cell(escaped(scene.describeInstance(i))) +
+  const auto index = static_cast<std::uint32_t>(i);
+  const char* row = marks.failing.count(index)                    ? "<tr class=\"fails\">"
+                    : markMeasured && marks.measured.count(index) ? "<tr class=\"differs\">"
+                                                                  : "<tr>";
+  const auto counts = marks.counts.find(index);
+  return std::string(row) + cell(escaped(scene.describeInstance(i))) +
          cell(escaped(scene.prototypes[instance.prototype].name)) +
          cell(std::string(toString(c.metric))) + cell(c.mirror ? "yes" : "no") +
-         cell(number(conditionNumber(instance.worldFromObject.A), "%.4g"), true) + "</tr>\n";
+         cell(number(conditionNumber(instance.worldFromObject.A), "%.4g"), true) +
+         cell(counts == marks.counts.end() ? std::string() : escaped(counts->second)) + "</tr>\n";
 }
 
 std::string instanceTable(const ValidationPage& page) {
   const Scene& scene = *page.scene;
-  const bool mark = anyMeasured(*page.report);
-  std::string html = "<h2>Instances</h2>\n";
-  if (mark)
-    html +=
-        "<p>Highlighted: the anisotropic instances, where the variants that are exact only "
-        "for similarities differ.</p>\n";
-  html += "<table id=\"instances\">\n" +
-          headerRow({"instance", "mesh", "class", "mirror", "condition number"});
+  const InstanceMarks marks = marksOf(*page.report);
+  // Marking the instances a naive variant differs on tells something only when some are not.
+  const bool markMeasured =
+      !marks.measured.empty() && marks.measured.size() < scene.instances.size();
+  std::string html =
+      "<h2>Instances</h2>\n<p>The last column counts, per variant, the pixels over "
+      "the tolerance that show the instance.";
+  if (!marks.failing.empty()) html += " Red: instances where a variant expected equal fails.";
+  if (markMeasured) html += " Yellow: instances where a naive variant differs.";
+  html +=
+      "</p>\n<table id=\"instances\">\n" + headerRow({"instance", "mesh", "class", "mirror",
+                                                      "condition number", "pixels over tolerance"});
   for (std::size_t i = 0; i < scene.instances.size() && i < kMaxInstanceRows; ++i)
-    html += instanceRow(scene, i,
-                        mark && !classify(scene.instances[i].worldFromObject.A).isSimilarity());
+    html += instanceRow(scene, i, marks, markMeasured);
   html += "</table>\n";
   if (scene.instances.size() > kMaxInstanceRows)
     html += "<p>The first " + std::to_string(kMaxInstanceRows) + " of " +
@@ -339,9 +531,11 @@ std::string validationPageHtml(const ValidationPage& page) {
   const ReportImages images = encodeReportImages(*page.report);
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
          "covariant validation: " +
-         escaped(sceneName(*page.report)) + "</title>\n" + kStyle + "</head>\n<body>\n" +
-         header(page) + verdict(*page.report) + transformClasses(page) + variantTable(page) +
-         pictures(page, images) + culling(page) + instanceTable(page) + "</body>\n</html>\n";
+         escaped(sceneName(*page.report)) + "</title>\n" + kStyle + "</head>\n<body>\n<h1>" +
+         "covariant validation: " + escaped(sceneName(*page.report)) + "</h1>\n" + opening(page) +
+         verdict(*page.report) + terms(page) + runTable(page) + transformClasses(page) +
+         variantTable(page) + failures(page, images) + pictures(page, images) + culling(page) +
+         instanceTable(page) + "</body>\n</html>\n";
 }
 
 }  // namespace covariant

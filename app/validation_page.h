@@ -20,6 +20,7 @@ struct ValidationPage {
   const ShadingRegistry* registry = nullptr;  // what each variant computes
   const CullReport* culling = nullptr;        // back faces of the same view
   std::string date;                           // when the report was made, as printed
+  std::string commandLine;                    // that made it; empty: called as a library
 };
 
 std::string validationPageHtml(const ValidationPage& page);

@@ -8,6 +8,7 @@ covariant_add_library(covariant_renderer renderer
   src/shading_context.cpp
   src/shading_registry.cpp
   src/validation.cpp
+  src/difference_locations.cpp
   src/hit_records.cpp
   src/difference_heat_map.cpp
   src/image_reduce.cpp

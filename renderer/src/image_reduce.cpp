@@ -1,7 +1,10 @@
 #include <covariant/renderer/image_reduce.h>
 
+#include <OpenImageIO/imagebufalgo.h>
 #include <algorithm>
 #include <stdexcept>
+
+#include "image_buf.h"
 
 namespace covariant {
 
@@ -35,6 +38,23 @@ Image boxReduced(const Image& image, int factor) {
       float* mean = out.at(bx, by);
       for (std::size_t c = 0; c < channels; ++c) mean[c] /= float(count);
     }
+  return out;
+}
+
+Image zoomedRegion(const Image& image, int x, int y, int width, int height, int zoom) {
+  if (zoom < 1 || width < 1 || height < 1 || x < 0 || y < 0 || x + width > image.width ||
+      y + height > image.height)
+    throw std::invalid_argument("zoomed region outside the image");
+  // cut moves the region's origin to (0, 0); resample without interpolation takes the nearest
+  // pixel, so each one becomes a zoom x zoom block.
+  const OIIO::ImageBuf region =
+      OIIO::ImageBufAlgo::cut(wrapImage(image), OIIO::ROI(x, x + width, y, y + height));
+  Image out(width * zoom, height * zoom, image.channels);
+  OIIO::ImageBuf zoomed(OIIO::ImageSpec(out.width, out.height, static_cast<int>(out.channelCount()),
+                                        OIIO::TypeDesc::FLOAT),
+                        out.pixels.data());
+  if (!OIIO::ImageBufAlgo::resample(zoomed, region, false))
+    throw std::runtime_error("zooming a region failed: " + zoomed.geterror());
   return out;
 }
 

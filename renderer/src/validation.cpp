@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "difference_locations.h"
 #include "image_buf.h"
 
 namespace covariant {
@@ -93,7 +94,8 @@ const char* toString(VariantStatus status) {
 }
 
 VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
-                                const std::vector<std::uint8_t>& ties) {
+                                const std::vector<std::uint8_t>& ties,
+                                std::vector<std::uint8_t>* overToleranceMask) {
   const std::size_t pixelCount = static_cast<std::size_t>(reference.width) * reference.height;
   if (reference.width != variant.width || reference.height != variant.height ||
       reference.channelCount() < 3 || variant.channelCount() != reference.channelCount() ||
@@ -125,7 +127,6 @@ VariantComparison compareImages(const Image& reference, const Image& variant, do
     if (!message.empty()) throw std::runtime_error("image comparison failed: " + message);
   }
   result.maxAbsError = stats.maxerror;
-  result.pixelsOverTolerance = stats.nfail;
   result.rmse = stats.rms_error;
   result.psnrDb = stats.PSNR;
   const double pixels = double(reference.width) * reference.height;
@@ -136,20 +137,15 @@ VariantComparison compareImages(const Image& reference, const Image& variant, do
     result.psnrDb = result.rmse > 0 ? 20.0 * std::log10(1.0 / result.rmse)
                                     : std::numeric_limits<double>::infinity();
   }
-  // A NaN difference exceeds no threshold: count non-finite pixels of the variant that the
-  // reference does not share as failures, so that a variant producing NaN cannot pass.
-  const OIIO::ImageBufAlgo::PixelStats ours = OIIO::ImageBufAlgo::computePixelStats(b, rgbOf(b));
-  const OIIO::ImageBufAlgo::PixelStats theirs = OIIO::ImageBufAlgo::computePixelStats(a, rgbOf(a));
-  std::uint64_t nonFinite = 0;
-  for (int c = 0; c < 3; ++c) {
-    const std::uint64_t mine = ours.nancount[c] + ours.infcount[c];
-    const std::uint64_t shared = theirs.nancount[c] + theirs.infcount[c];
-    if (mine > shared) nonFinite = std::max(nonFinite, mine - shared);
-  }
-  if (nonFinite > 0) {
-    result.pixelsOverTolerance += nonFinite;
-    result.maxAbsError = std::numeric_limits<double>::infinity();
-  }
+  // The failing pixels are counted here rather than taken from compare's nfail: they are located
+  // from this mask, and a NaN difference exceeds no threshold in compare, so that a variant
+  // producing NaN could pass.
+  OverTolerance over = overTolerance(reference, variant, threshold, ties);
+  result.pixelsOverTolerance = over.pixels;
+  result.nonFinitePixels = over.nonFinite;
+  if (over.nonFinite > 0) result.maxAbsError = std::numeric_limits<double>::infinity();
+  result.worstRegion = worstRegionOf(over.mask, reference.width, reference.height);
+  if (overToleranceMask) *overToleranceMask = std::move(over.mask);
   return result;
 }
 
@@ -163,16 +159,12 @@ VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registr
   if (!(settings.tolerance >= 0.0) || !std::isfinite(settings.tolerance))
     throw InputError("ValidationSettings::tolerance", "tolerance must be a finite number >= 0");
   for (const ShadingVariantInfo& info : registry.all()) renders.variants.push_back(&info);
-  // Hit records only when some variant traces other geometry than the reference: the tie rule
-  // compares the two traces sample by sample.
-  const bool twoTraces = std::any_of(
-      renders.variants.begin(), renders.variants.end(), [&](const ShadingVariantInfo* v) {
-        return v->tracesFlattenedScene != renders.reference->tracesFlattenedScene;
-      });
+  // Every trace records its samples' hits: the tie rule compares two traces sample by sample,
+  // and the reference's records say which instances a failing pixel shows.
   RenderSettings render = settings.render;
   render.aovs = 0;
   Renderer renderer(scene, render);
-  renders.images = renderer.render(renders.variants, twoTraces ? &renders.records : nullptr);
+  renders.images = renderer.render(renders.variants, &renders.records);
   renders.stats = renderer.stats();
   renders.threads = render.threads > 0 ? render.threads : tbb::this_task_arena::max_concurrency();
   return renders;
@@ -221,7 +213,11 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
     if (info.tracesFlattenedScene != reference.tracesFlattenedScene)
       ties = geometricTies(renders.records.of(reference.tracesFlattenedScene),
                            renders.records.of(info.tracesFlattenedScene));
-    VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties);
+    std::vector<std::uint8_t> over;
+    VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties, &over);
+    if (c.pixelsOverTolerance > 0)
+      locateDifferences(c, scene, renders.records.of(reference.tracesFlattenedScene), world,
+                        report.images[v], over);
     c.ties = std::move(ties);
     c.name = info.name;
     c.expectedEqual = info.agreement == Agreement::kAlways || allSimilarity;
@@ -236,6 +232,34 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
                                  const ValidationSettings& settings) {
   return compareVariants(scene, settings, renderVariants(scene, registry, settings));
 }
+
+namespace {
+
+// Where a variant's pixels over the tolerance are (VariantComparison).
+void placesJson(nlohmann::ordered_json& v, const VariantComparison& c) {
+  nlohmann::ordered_json instances = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < c.instancesOverTolerance.size() && k < kJsonInstancesListed; ++k) {
+    const InstanceDifference& d = c.instancesOverTolerance[k];
+    instances.push_back(
+        {{"instance", d.instance},
+         {"pointer", d.pointer},
+         {"name", d.name},
+         {"condition_number", d.conditionNumber},
+         {"pixels", d.pixels},
+         {"max_abs_error",
+          std::isfinite(d.maxAbsError) ? nlohmann::ordered_json(d.maxAbsError) : nullptr}});
+  }
+  v["instances_over_tolerance"] = std::move(instances);
+  v["instances_over_tolerance_total"] = c.instancesOverTolerance.size();
+  v["background_pixels_over_tolerance"] = c.backgroundPixelsOverTolerance;
+  const PixelRegion& r = c.worstRegion;
+  v["worst_region"] = r.empty()
+                          ? nlohmann::ordered_json(nullptr)
+                          : nlohmann::ordered_json{
+                                {"x", r.x}, {"y", r.y}, {"width", r.width}, {"height", r.height}};
+}
+
+}  // namespace
 
 std::string validationJson(const ValidationReport& report) {
   nlohmann::ordered_json j;
@@ -267,14 +291,60 @@ std::string validationJson(const ValidationReport& report) {
     v["rmse"] = c.rmse;
     v["psnr_db"] = std::isfinite(c.psnrDb) ? nlohmann::ordered_json(c.psnrDb) : nullptr;
     v["pixels_over_tolerance"] = c.pixelsOverTolerance;
+    v["non_finite_pixels"] = c.nonFinitePixels;
     v["geometric_ties"] = c.geometricTies;
     v["status"] = toString(c.status);
     v["reason"] = c.reason;
+    placesJson(v, c);
     variants.push_back(std::move(v));
   }
   j["variants"] = std::move(variants);
   return j.dump(2) + "\n";
 }
+
+std::string psnrText(double psnrDb) {
+  if (std::isinf(psnrDb) && psnrDb > 0) return "identical";
+  return std::isnan(psnrDb) ? "NaN" : formatted("%.1f", psnrDb);
+}
+
+namespace {
+
+// "/instances/2 "shelf board"": an instance as the table and the page name it.
+std::string instanceLabel(const InstanceDifference& d) {
+  const std::string where = d.pointer.empty() ? "#" + std::to_string(d.instance) : d.pointer;
+  return d.name.empty() ? where : where + " \"" + d.name + "\"";
+}
+
+// Under the table: where a failing variant fails.
+std::string failurePlaces(const VariantComparison& c) {
+  const std::size_t n = c.instancesOverTolerance.size();
+  std::string text = formatted("%s fails on %llu pixels", c.name.c_str(),
+                               static_cast<unsigned long long>(c.pixelsOverTolerance));
+  text += n ? formatted(
+                  ", showing %zu instance%s (most pixels first; an edge pixel counts for "
+                  "each instance its samples hit):\n",
+                  n, n == 1 ? "" : "s")
+            : ":\n";
+  for (std::size_t k = 0; k < n && k < kTableInstancesListed; ++k) {
+    const InstanceDifference& d = c.instancesOverTolerance[k];
+    text += formatted(
+        "  %-40s condition number %-9.3g %8llu pixels, largest difference %s\n",
+        instanceLabel(d).c_str(), d.conditionNumber, static_cast<unsigned long long>(d.pixels),
+        std::isfinite(d.maxAbsError) ? formatted("%.3g", d.maxAbsError).c_str() : "non-finite");
+  }
+  if (n > kTableInstancesListed)
+    text += formatted("  and %zu more instances (--json lists %zu)\n", n - kTableInstancesListed,
+                      kJsonInstancesListed);
+  if (c.backgroundPixelsOverTolerance)
+    text += formatted("  %llu pixels on the background (no sample hit an instance)\n",
+                      static_cast<unsigned long long>(c.backgroundPixelsOverTolerance));
+  if (c.nonFinitePixels)
+    text += formatted("  %llu pixels with a NaN or infinite difference\n",
+                      static_cast<unsigned long long>(c.nonFinitePixels));
+  return text;
+}
+
+}  // namespace
 
 std::string validationTable(const ValidationReport& report) {
   std::string text;
@@ -286,21 +356,23 @@ std::string validationTable(const ValidationReport& report) {
                 report.transforms.similarity, report.transforms.anisotropic,
                 report.transforms.mirror);
   text += line;
-  std::snprintf(line, sizeof line, "%-16s %-10s %13s %11s %9s %10s %6s  %s\n", "variant",
+  std::snprintf(line, sizeof line, "%-16s %-10s %13s %11s %10s %10s %6s  %s\n", "variant",
                 "expected", "max abs err", "rmse", "psnr dB", "over tol", "ties", "status");
   text += line;
   for (const VariantComparison& c : report.variants) {
-    char psnr[32];
-    if (std::isfinite(c.psnrDb))
-      std::snprintf(psnr, sizeof psnr, "%.1f", c.psnrDb);
-    else
-      std::snprintf(psnr, sizeof psnr, "inf");
-    std::snprintf(line, sizeof line, "%-16s %-10s %13.3e %11.3e %9s %10llu %6llu  %s\n",
-                  c.name.c_str(), c.expectedEqual ? "equal" : "may-differ", c.maxAbsError, c.rmse,
-                  psnr, static_cast<unsigned long long>(c.pixelsOverTolerance),
+    // A NaN or infinite difference has no size: its figures are named, not printed as inf.
+    const bool finite = c.nonFinitePixels == 0;
+    const std::string largest = finite ? formatted("%.3e", c.maxAbsError) : "non-finite";
+    const std::string rmse = finite ? formatted("%.3e", c.rmse) : "non-finite";
+    std::snprintf(line, sizeof line, "%-16s %-10s %13s %11s %10s %10llu %6llu  %s\n",
+                  c.name.c_str(), c.expectedEqual ? "equal" : "may-differ", largest.c_str(),
+                  rmse.c_str(), finite ? psnrText(c.psnrDb).c_str() : "non-finite",
+                  static_cast<unsigned long long>(c.pixelsOverTolerance),
                   static_cast<unsigned long long>(c.geometricTies), toString(c.status));
     text += line;
   }
+  for (const VariantComparison& c : report.variants)
+    if (c.status == VariantStatus::kFail) text += failurePlaces(c);
   text += report.pass ? "PASS: every variant expected equal agrees with " + report.reference + "\n"
                       : "FAIL: a variant expected equal differs from " + report.reference + "\n";
   return text;

@@ -1,9 +1,12 @@
 // `covariant validate --report`, opened in headless Chromium as a reader would: every image
 // decodes at the size the page gives it, the variant table has one row per registered variant,
-// the page is not blank, and it has no script and references nothing outside itself.
+// the page is not blank, and it has no script and references nothing outside itself. And the
+// failure view: with `model-euclidean` forced to claim agreement, the page names the instances it
+// fails on and shows the zoomed crop of the worst region.
 
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/shading_registry.h>
+#include "validate_command.h"
 
 #include <gtest/gtest.h>
 
@@ -75,6 +78,19 @@ std::vector<std::string> firstCells(const std::string& dom, const std::string& i
   return names;
 }
 
+// The distinct colours of a screenshot's pixels.
+std::size_t colourCount(const Image& screenshot) {
+  std::set<std::uint32_t> colours;
+  const std::size_t channels = screenshot.channelCount();
+  for (std::size_t p = 0; p < screenshot.pixels.size() / channels; ++p) {
+    std::uint32_t key = 0;
+    for (std::size_t c = 0; c < 3; ++c)
+      key = key * 256 + static_cast<std::uint32_t>(screenshot.pixels[p * channels + c] * 255.f);
+    colours.insert(key);
+  }
+  return colours.size();
+}
+
 TEST(ReportInBrowser, ImagesDecodeTableIsCompleteAndPageIsSelfContained) {
   if (!chromiumInstalled()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps)";
   ScratchFolder scratch("report_browser");
@@ -99,8 +115,9 @@ TEST(ReportInBrowser, ImagesDecodeTableIsCompleteAndPageIsSelfContained) {
   }
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const std::size_t variants = registry.all().size();
-  // The reference, each other variant's image and heat map, the colour bar, the backdrop.
-  EXPECT_EQ(references, 1 + 2 * (variants - 1) + 1 + 1);
+  // The reference (once), each other variant's image and heat map, the colour bar; no crop, as
+  // nothing fails.
+  EXPECT_EQ(references, 1 + 2 * (variants - 1) + 1);
 
   const fs::path dom = scratch.path / "dom.html";
   ASSERT_EQ(chromium(scratch, "--virtual-time-budget=10000 --dump-dom",
@@ -129,15 +146,92 @@ TEST(ReportInBrowser, ImagesDecodeTableIsCompleteAndPageIsSelfContained) {
             0);
   const Image screenshot = readImage(shot.string());
   ASSERT_EQ(screenshot.width, 1200);
-  std::set<std::uint32_t> colours;
-  const std::size_t channels = screenshot.channelCount();
-  for (std::size_t p = 0; p < screenshot.pixels.size() / channels; ++p) {
-    std::uint32_t key = 0;
-    for (std::size_t c = 0; c < 3; ++c)
-      key = key * 256 + static_cast<std::uint32_t>(screenshot.pixels[p * channels + c] * 255.f);
-    colours.insert(key);
-  }
-  EXPECT_GT(colours.size(), 200u);  // text, tables and images
+  EXPECT_GT(colourCount(screenshot), 200u);  // text, tables and images
+}
+
+// A shelf board (condition number 40) and a squashed ball, named, over a floor (a similarity).
+const char* const kFailingScene = R"({
+  "camera": {"eye": [0, 3, -7], "look_at": [0, 0.6, 0], "fov_y_deg": 40, "resolution": [160, 120]},
+  "lights": [{"type": "directional", "direction": [1, -0.6, 0.5]},
+             {"type": "point", "position": [-2, 4, -3], "intensity": 10},
+             {"type": "ambient", "intensity": 0.05}],
+  "materials": {"glaze": {"type": "phong", "albedo": [0.15, 0.3, 0.8],
+                          "specular": [0.5, 0.5, 0.5], "shininess": 40}},
+  "meshes": {"floor": {"shape": "plane"}, "box": {"shape": "cube"}, "ball": {"shape": "sphere"}},
+  "instances": [
+    {"mesh": "floor", "name": "floor", "transform": {"scale": 6}},
+    {"mesh": "box", "name": "shelf board", "material": "glaze",
+     "transform": [{"translate": [1.2, 1, 0]}, {"rotate": {"axis": [0, 0, 1], "degrees": 30}},
+                   {"scale": [1.2, 0.03, 0.4]}, {"rotate": {"axis": [1, 1, 0], "degrees": 40}}]},
+    {"mesh": "ball", "name": "squashed ball", "material": "glaze",
+     "transform": [{"translate": [-1.4, 0.6, 0]}, {"scale": [1, 0.5, 1]}]}
+  ]})";
+
+// The part of `dom` from the element with `id` to the end of its section (the next <h2>).
+std::string sectionFrom(const std::string& dom, const std::string& marker) {
+  const std::size_t start = dom.find(marker);
+  if (start == std::string::npos) return {};
+  return dom.substr(start, dom.find("<h2>", start + 1) - start);
+}
+
+TEST(ReportInBrowser, AFailureNamesItsInstancesAndShowsTheWorstRegion) {
+  if (!chromiumInstalled()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps)";
+  ScratchFolder scratch("report_browser_failure");
+  // The naive variant claiming to agree for every transform: wrong on both anisotropic instances.
+  ShadingRegistry registry = ShadingRegistry::builtIn();
+  ShadingVariantInfo naive = registry.get("model-euclidean");
+  naive.agreement = Agreement::kAlways;
+  registry.add(naive);
+  ValidateOptions options;
+  options.scene = scratch.write("shelf.json", kFailingScene).string();
+  options.report = (scratch.path / "report.html").string();
+  options.quiet = true;
+  options.commandLine = "covariant validate shelf.json --report report.html";
+  std::FILE* out = std::tmpfile();
+  ASSERT_EQ(runValidateCommand(options, registry, out), 1);
+  std::fclose(out);
+
+  const fs::path dom = scratch.path / "dom.html";
+  const std::string html = test::slurp(options.report);
+  ASSERT_EQ(chromium(scratch, "--virtual-time-budget=10000 --dump-dom",
+                     withDecodeProbe(scratch, html), dom),
+            0);
+  const std::string loaded = test::slurp(dom);
+  const std::string failure = sectionFrom(loaded, "<h2>Where <code>model-euclidean</code> fails");
+  ASSERT_FALSE(failure.empty()) << loaded.substr(0, 400);
+  // Both anisotropic instances by pointer and name, with the board's condition number; the floor,
+  // a similarity, is not among them.
+  EXPECT_NE(failure.find("<code>/instances/1</code></td><td>shelf board</td>"), std::string::npos)
+      << failure.substr(0, 2000);
+  EXPECT_NE(failure.find("<code>/instances/2</code></td><td>squashed ball</td>"),
+            std::string::npos);
+  EXPECT_NE(failure.find(">40<"), std::string::npos);  // condition number, 4 digits
+  EXPECT_EQ(failure.find("floor"), std::string::npos);
+  // The crop: reference, variant and heat map, each decoded at the zoomed size.
+  const std::size_t crop = failure.find("id=\"crop-model-euclidean\"");
+  ASSERT_NE(crop, std::string::npos);
+  const std::string crops = failure.substr(crop);
+  const std::regex cropImage(
+      "<img class=\"crop\" src=\"data:image/png;base64,[^\"]+\" "
+      "width=\"256\" height=\"256\"");
+  EXPECT_EQ(std::distance(std::sregex_iterator(crops.begin(), crops.end(), cropImage),
+                          std::sregex_iterator()),
+            3);
+  for (const std::string& image : decodedImages(loaded)) EXPECT_EQ(image.rfind("ok ", 0), 0u);
+  EXPECT_NE(loaded.find("covariant validate shelf.json --report report.html"), std::string::npos);
+  // The failing instance's row is marked in the instance table, the floor's is not.
+  const std::string instances = loaded.substr(loaded.find("<table id=\"instances\""));
+  EXPECT_NE(instances.find("<tr class=\"fails\"><td>/instances/1 \"shelf board\""),
+            std::string::npos);
+  EXPECT_NE(instances.find("<tr><td>/instances/0 \"floor\""), std::string::npos);
+
+  const fs::path shot = scratch.path / "shot.png";
+  ASSERT_EQ(
+      chromium(scratch,
+               "--window-size=1200,2400 --hide-scrollbars --screenshot='" + shot.string() + "'",
+               options.report, scratch.path / "screenshot.log"),
+      0);
+  EXPECT_GT(colourCount(readImage(shot.string())), 200u);
 }
 
 }  // namespace

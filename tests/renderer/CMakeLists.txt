@@ -14,6 +14,7 @@ covariant_add_test(renderer_test
   vertex_color_test.cpp
   texture_test.cpp
   validation_test.cpp
+  validation_failure_test.cpp
   hit_records_test.cpp
   surface_points_test.cpp
   render_settings_test.cpp

@@ -104,6 +104,11 @@ ShadingVariantInfo makeShadingVariantInfo(std::string name, std::string descript
 // "eq. 9, 14": the equations of `info`, for messages and reports.
 std::string equationList(const ShadingVariantInfo& info);
 
+// What equation `number` of the derivation states, written out ("normals map by the inverse
+// transpose: n_w = A⁻ᵀ n_m", UTF-8), as the table of docs/design.md states it; empty for a
+// number the table does not have.
+std::string_view equationFormula(int number);
+
 // "always" or "similarities only".
 std::string_view toString(Agreement agreement);
 

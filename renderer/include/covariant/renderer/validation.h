@@ -33,10 +33,32 @@ namespace covariant {
 //    the value, so scenes brighter than 1 get a proportionally larger absolute tolerance.
 inline constexpr double kDefaultRelativeTolerance = 1e-4;
 
+// The side of VariantComparison::worstRegion, in pixels: large enough to show an instance's
+// edge and its neighbourhood, small enough to see single pixels when zoomed.
+inline constexpr int kWorstRegionSide = 32;
+
 struct ValidationSettings {
   RenderSettings render;   // resolution, spp, threads, seed, progress (AOVs are ignored)
   double tolerance = 0.0;  // absolute, on linear RGB; 0: the default above
   std::string reference = "world";
+};
+
+// An instance on which a variant's pixels differ from the reference by more than the tolerance.
+// A pixel counts for every instance that some of its samples hit in the reference's trace (its
+// hit records): on an edge between two instances it counts for both.
+struct InstanceDifference {
+  std::uint32_t instance = 0;  // index into Scene::instances
+  std::string pointer;         // Scene::pointerOf: its JSON pointer or glTF node; empty in code
+  std::string name;            // Scene::nameOf: its names, "car > wheel"; empty without
+  double conditionNumber = 1.0;
+  std::uint64_t pixels = 0;  // its pixels over the tolerance
+  double maxAbsError = 0.0;  // the largest difference among them; infinite for NaN or infinity
+};
+
+// A rectangle of image pixels, [x, x + width) x [y, y + height); empty: width 0.
+struct PixelRegion {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
 };
 
 // What a variant's comparison concludes: kPass and kFail for a variant expected equal to the
@@ -57,6 +79,16 @@ struct VariantComparison {
   // decided by float rounding in the two traces, not a shading error.
   std::uint64_t geometricTies = 0;
   std::vector<std::uint8_t> ties;  // per pixel, 1 for a tie; empty when it shares the trace
+  // Pixels (outside ties) where some channel's difference is NaN or infinite (one image has a
+  // NaN or an infinity the other does not): counted in pixelsOverTolerance too.
+  std::uint64_t nonFinitePixels = 0;
+  // Where the pixels over the tolerance are: the instances they show, most pixels first (ties
+  // broken by index), and those where every sample missed (the background).
+  std::vector<InstanceDifference> instancesOverTolerance;
+  std::uint64_t backgroundPixelsOverTolerance = 0;
+  // The square window (kWorstRegionSide pixels, less in a smaller image) holding the most
+  // pixels over the tolerance; empty when none is.
+  PixelRegion worstRegion;
   VariantStatus status = VariantStatus::kPass;
   std::string reason;  // one sentence: why the status, in the scene's terms
 };
@@ -78,9 +110,20 @@ struct ValidationReport {
 };
 
 // Compares the RGB channels of `variant` to `reference` with ImageBufAlgo::compare, leaving out
-// the pixels flagged in `ties` (geometricTies of hit_records.h; empty: none).
+// the pixels flagged in `ties` (geometricTies of hit_records.h; empty: none). A pixel is over the
+// tolerance when some channel differs by more, or by NaN or infinity; with `overTolerance`, it is
+// 1 there per pixel (0 elsewhere). Fills every field but the name, the status and the instances.
 VariantComparison compareImages(const Image& reference, const Image& variant, double tolerance,
-                                const std::vector<std::uint8_t>& ties = {});
+                                const std::vector<std::uint8_t>& ties = {},
+                                std::vector<std::uint8_t>* overTolerance = nullptr);
+
+// The instances the pixels flagged in `overTolerance` show in `records` (the reference's trace),
+// with the largest difference of `reference` and `variant` among each one's pixels: fills
+// c.instancesOverTolerance (every such instance, most pixels first) and
+// c.backgroundPixelsOverTolerance.
+void locateDifferences(VariantComparison& c, const Scene& scene, const HitRecords& records,
+                       const Image& reference, const Image& variant,
+                       const std::vector<std::uint8_t>& overTolerance);
 
 // Every variant's image and the sample records, before any comparison: the first half of
 // validateShading. Under mpirun every rank renders its tiles, and only the rank that gathers the
@@ -110,11 +153,21 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
 ValidationReport validateShading(const Scene& scene, const ShadingRegistry& registry,
                                  const ValidationSettings& settings);
 
+// Instances of a variant's instancesOverTolerance the JSON lists (it gives the total too), and
+// the table.
+inline constexpr std::size_t kJsonInstancesListed = 100;
+inline constexpr std::size_t kTableInstancesListed = 5;
+
 // The `validate --json` report (README). psnr_db is null where the images are identical (infinite
 // PSNR).
 std::string validationJson(const ValidationReport& report);
 
-// The table `covariant validate` prints.
+// The table `covariant validate` prints, and under it, for each failing variant, where it fails:
+// the instances with the most pixels over the tolerance, and the pixels with a NaN or infinite
+// difference.
 std::string validationTable(const ValidationReport& report);
+
+// "identical" for identical images (infinite PSNR), else the PSNR in dB with one decimal.
+std::string psnrText(double psnrDb);
 
 }  // namespace covariant
