@@ -49,6 +49,12 @@ std::string formatted(const char* format, ...) {
   return text;
 }
 
+// "/instances/2 "shelf board"": an instance as the table and the page name it.
+std::string instanceLabel(const InstanceDifference& d) {
+  const std::string where = d.pointer.empty() ? "#" + std::to_string(d.instance) : d.pointer;
+  return d.name.empty() ? where : where + " \"" + d.name + "\"";
+}
+
 // The status of a compared variant and the sentence that says why.
 void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo& transforms,
            const std::string& reference) {
@@ -222,6 +228,8 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
     c.name = info.name;
     c.expectedEqual = info.agreement == Agreement::kAlways || allSimilarity;
     judge(c, info, report.transforms, reference.name);
+    if (c.status == VariantStatus::kFail && !c.instancesOverTolerance.empty())
+      c.reason += "; most of them show " + instanceLabel(c.instancesOverTolerance.front());
     report.pass = report.pass && c.status != VariantStatus::kFail;
     report.variants.push_back(std::move(c));
   }
@@ -308,12 +316,6 @@ std::string psnrText(double psnrDb) {
 }
 
 namespace {
-
-// "/instances/2 "shelf board"": an instance as the table and the page name it.
-std::string instanceLabel(const InstanceDifference& d) {
-  const std::string where = d.pointer.empty() ? "#" + std::to_string(d.instance) : d.pointer;
-  return d.name.empty() ? where : where + " \"" + d.name + "\"";
-}
 
 // Under the table: where a failing variant fails.
 std::string failurePlaces(const VariantComparison& c) {

@@ -91,6 +91,10 @@ TEST(ValidationFailure, NamesTheInstancesWithTheirPointersAndConditionNumbers) {
   EXPECT_EQ(c.worstRegion.width, kWorstRegionSide);
   EXPECT_FALSE(c.worstRegion.empty());
   EXPECT_TRUE(find(report, "adjoint").instancesOverTolerance.empty());
+  const InstanceDifference& most = c.instancesOverTolerance.front();
+  EXPECT_NE(c.reason.find("most of them show " + most.pointer + " \"" + most.name + "\""),
+            std::string::npos)
+      << c.reason;
 
   const std::string table = validationTable(report);
   EXPECT_NE(
