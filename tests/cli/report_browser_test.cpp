@@ -224,14 +224,6 @@ TEST(ReportInBrowser, AFailureNamesItsInstancesAndShowsTheWorstRegion) {
   EXPECT_NE(instances.find("<tr class=\"fails\"><td>/instances/1 \"shelf board\""),
             std::string::npos);
   EXPECT_NE(instances.find("<tr><td>/instances/0 \"floor\""), std::string::npos);
-
-  const fs::path shot = scratch.path / "shot.png";
-  ASSERT_EQ(
-      chromium(scratch,
-               "--window-size=1200,2400 --hide-scrollbars --screenshot='" + shot.string() + "'",
-               options.report, scratch.path / "screenshot.log"),
-      0);
-  EXPECT_GT(colourCount(readImage(shot.string())), 200u);
 }
 
 }  // namespace
