@@ -15,6 +15,7 @@
 #include <covariant/cluster/cluster.h>
 #include <covariant/cluster/failure.h>
 #include "commands.h"
+#include "common_options.h"
 #include "interrupt.h"
 #include "usage_error.h"
 
@@ -36,7 +37,7 @@ int runCommand(int argc, char** argv, covariant::Cluster& cluster) {
   covariant::CommandAction run;
   covariant::addRenderCommand(app, run);
   covariant::addInfoCommand(app, run);
-  covariant::addValidateCommand(app, run);
+  covariant::addValidateCommand(app, run, covariant::shellCommandLine(argc, argv));
   covariant::addCullCommand(app, run);
   covariant::addBenchCommand(app, run);
   try {
