@@ -158,7 +158,9 @@ std::string terms(const ValidationPage& page) {
   html +=
       "<dt>tolerance</dt><dd>the largest absolute difference per linear RGB channel that "
       "counts as equal: " +
-      number(r.tolerance) + " here.</dd>\n</dl>\n";
+      number(r.tolerance) + " here (" + escaped(r.toleranceBasis) +
+      "; unless given, it is the float rounding this scene's brightness, shininess and condition "
+      "numbers can cause).</dd>\n</dl>\n";
   return html;
 }
 
@@ -181,7 +183,9 @@ std::string runTable(const ValidationPage& page) {
   row("resolution", std::to_string(r.width) + " &times; " + std::to_string(r.height));
   row("samples per pixel", std::to_string(r.spp));
   row("seed", std::to_string(r.seed));
-  row("tolerance", number(r.tolerance) + " (largest absolute difference per linear RGB channel)");
+  row("tolerance",
+      number(r.tolerance) +
+          " (largest absolute difference per linear RGB channel) = " + escaped(r.toleranceBasis));
   row("reference", code(r.reference));
   row("versions", "covariant " + escaped(versions.covariant) + ", Embree " +
                       escaped(versions.embree) + ", OpenImageIO " + escaped(versions.openImageIO));

@@ -86,8 +86,8 @@ class ModelShading final : public ShadingVariant {
     l = d / std::sqrt(distanceSquared);
     falloff = inverseSquareFalloff(static_cast<float>(distanceSquared));
     if (light.type == LightType::kSpot)  // cos(axis, -l): covector A^T a_w on the unit l_m
-      falloff *= spotAttenuation(static_cast<float>(-glm::dot(spotAxes_[slot], l)),
-                                 light.coneScale, light.coneOffset);
+      falloff *= spotAttenuation(static_cast<float>(-glm::dot(spotAxes_[slot], l)), light.coneScale,
+                                 light.coneOffset);
   }
 
   // Double precision: float storage of any of these costs eps cond(A) (docs/design.md).
