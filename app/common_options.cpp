@@ -1,6 +1,6 @@
 #include "common_options.h"
 
-#include <covariant/renderer/renderer.h>  // kMaxThreads, kMaxImageSide, kMaxSamplesPerPixel
+#include <covariant/renderer/limits.h>
 
 namespace covariant {
 

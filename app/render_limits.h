@@ -4,7 +4,7 @@
 // TBB and Embree are never asked for 100,000 threads (Embree crashes), nor a pixel for more
 // samples than its sums keep exact.
 
-#include <covariant/renderer/renderer.h>  // kMaxSamplesPerPixel, kMaxThreads
+#include <covariant/renderer/limits.h>
 
 namespace covariant {
 

@@ -14,6 +14,9 @@ covariant_add_library(covariant_renderer renderer
   src/spread.cpp
   src/surface_points.cpp
   src/renderer.cpp
+  src/aov.cpp
+  src/render_stats.cpp
+  src/sample_offset.cpp
   src/surface_hit.cpp
   src/tile_tracer.cpp
   src/uv_footprint.cpp

@@ -1,4 +1,5 @@
 #include <covariant/cluster/cluster.h>
+#include <covariant/renderer/render_cancelled.h>
 
 #include <covariant/renderer/renderer.h>
 #include <covariant/scenes/scene_file.h>

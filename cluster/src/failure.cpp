@@ -1,4 +1,5 @@
 #include <covariant/cluster/failure.h>
+#include <covariant/renderer/render_cancelled.h>
 
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>

@@ -1,4 +1,5 @@
 #include <covariant/cluster/tile_exchange.h>
+#include <covariant/renderer/render_cancelled.h>
 
 #include <tbb/info.h>
 #include <algorithm>

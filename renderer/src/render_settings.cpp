@@ -1,4 +1,5 @@
 #include <covariant/renderer/renderer.h>
+#include <covariant/renderer/setting_error.h>
 
 #include <string>
 

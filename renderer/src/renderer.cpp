@@ -2,8 +2,8 @@
 
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
+#include <covariant/renderer/render_cancelled.h>
 #include <covariant/util/input_error.h>
-#include <covariant/util/nearest_name.h>
 
 #include "tile_loop.h"
 #include "tile_tracer.h"
@@ -13,94 +13,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 namespace covariant {
-
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-double unitFromBits(std::uint64_t bits) {
-  return double(bits >> 11) * 0x1.0p-53;
-}
-
-struct AovName {
-  const char* name;
-  Aov bit;
-};
-constexpr AovName kAovNames[] = {{"normal", kAovNormal},
-                                 {"geometric-normal", kAovGeometricNormal},
-                                 {"depth", kAovDepth},
-                                 {"position", kAovPosition},
-                                 {"instance", kAovInstance}};
-
-}  // namespace
-
-std::vector<std::string> aovNames() {
-  std::vector<std::string> names;
-  for (const AovName& aov : kAovNames) names.push_back(aov.name);
-  return names;
-}
-
-namespace {
-
-unsigned parseAov(const std::string& name) {
-  if (name == "all") return kAllAovs;
-  for (const AovName& aov : kAovNames)
-    if (name == aov.name) return aov.bit;
-  std::vector<std::string> known = aovNames();
-  known.push_back("all");
-  throw InputError("", "unknown AOV '" + name + "' " + nameHint(name, known));
-}
-
-}  // namespace
-
-unsigned parseAovList(const std::string& list) {
-  unsigned aovs = 0;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto first = item.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    aovs |= parseAov(item.substr(first, item.find_last_not_of(" \t") + 1 - first));
-  }
-  return aovs;
-}
-
-std::vector<std::string> aovNames(unsigned aovs) {
-  std::vector<std::string> names;
-  for (const AovName& aov : kAovNames)
-    if (aovs & aov.bit) names.push_back(aov.name);
-  return names;
-}
-
-std::vector<std::string> aovChannelNames(unsigned aovs) {
-  std::vector<std::string> names;
-  if (aovs & kAovNormal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
-  if (aovs & kAovGeometricNormal) names.insert(names.end(), {"Ng.X", "Ng.Y", "Ng.Z"});
-  if (aovs & kAovDepth) names.push_back("Z");
-  if (aovs & kAovPosition) names.insert(names.end(), {"P.X", "P.Y", "P.Z"});
-  if (aovs & kAovInstance) names.push_back("instance");
-  return names;
-}
-
-glm::dvec2 sampleOffset(std::uint64_t seed, int i, int j, int width, int sample, int spp) {
-  if (spp == 1) return {0.5, 0.5};
-  const int nx = static_cast<int>(std::ceil(std::sqrt(double(spp))));
-  const int ny = (spp + nx - 1) / nx;
-  const std::uint64_t pixel = static_cast<std::uint64_t>(j) * static_cast<std::uint64_t>(width) + i;
-  const std::uint64_t key = splitmix64(
-      splitmix64(seed) ^ (pixel * 0x100000001B3ull + static_cast<std::uint64_t>(sample)));
-  const double jx = unitFromBits(splitmix64(key));
-  const double jy = unitFromBits(splitmix64(key ^ 0xD1B54A32D192ED03ull));
-  return {((sample % nx) + jx) / nx, ((sample / nx) % ny + jy) / ny};
-}
 
 struct Renderer::Traced {
   Scene flattenedScene;  // owned only in flattened mode
@@ -112,15 +26,6 @@ struct Renderer::Traced {
 TileGrid::Rect TileGrid::rect(int index) const {
   const int x0 = (index % columns()) * tile, y0 = (index / columns()) * tile;
   return {x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height)};
-}
-
-double RenderStats::parallelEfficiency() const {
-  double busy = 0.0, threads = 0.0;
-  for (const RankStats& rank : ranks) {
-    busy += rank.busySeconds;
-    threads += rank.threads;
-  }
-  return threads > 0 && renderSeconds > 0 ? busy / (threads * renderSeconds) : 0.0;
 }
 
 Renderer::Renderer(const Scene& scene, RenderSettings settings)

@@ -1,6 +1,7 @@
 #include "tile_tracer.h"
 
 #include <covariant/geometry/shading_math.h>
+#include <covariant/renderer/sample_offset.h>
 
 #include "surface_hit.h"
 

@@ -1,5 +1,6 @@
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/renderer.h>
+#include <covariant/renderer/sample_offset.h>
 
 #include <gtest/gtest.h>
 #include <cmath>

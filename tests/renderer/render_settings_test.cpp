@@ -1,5 +1,6 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/renderer.h>
+#include <covariant/renderer/setting_error.h>
 #include <covariant/renderer/shading_registry.h>
 
 #include <gtest/gtest.h>

@@ -1,0 +1,34 @@
+#pragma once
+
+// The image channels a render writes: R, G, B, A, then the AOVs asked for.
+
+#include <string>
+#include <vector>
+
+namespace covariant {
+
+// Every rendered image starts with R, G, B and A: the mean over the pixel's samples of the shaded
+// colour (the scene's background colour where a sample hits nothing, else 0) and the fraction of
+// samples that hit a surface. With no background colour R, G, B are premultiplied by A.
+constexpr int kColourChannels = 4;
+
+// Extra output channels (--aov), after R, G, B, A, point-sampled at each pixel centre.
+enum Aov : unsigned {
+  kAovNormal = 1u << 0,           // N.X N.Y N.Z: world shading normal, unit
+  kAovGeometricNormal = 1u << 1,  // Ng.X Ng.Y Ng.Z: world geometric normal, unit, outward
+  kAovDepth = 1u << 2,            // Z: ray distance t
+  kAovPosition = 1u << 3,         // P.X P.Y P.Z: world hit point
+  kAovInstance = 1u << 4,         // instance: leaf instance index, -1 where nothing was hit
+};
+constexpr unsigned kAllAovs = (1u << 5) - 1;
+
+// The AOV names in channel order: normal, geometric-normal, depth, position, instance.
+std::vector<std::string> aovNames();
+
+// Parses "normal, depth,..." (blanks around the names allowed; "all" is every AOV); throws
+// InputError naming the bad entry and the nearest known name.
+unsigned parseAovList(const std::string& list);
+std::vector<std::string> aovChannelNames(unsigned aovs);
+std::vector<std::string> aovNames(unsigned aovs);  // "normal", "depth" ..., in channel order
+
+}  // namespace covariant

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <covariant/renderer/rank_stats.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace covariant {
+
+// What a render did and what it cost.
+struct RenderStats {
+  int width = 0, height = 0, spp = 0;
+  std::uint64_t raysPrimary = 0;
+  std::uint64_t raysShadow = 0;
+  double buildSeconds = 0.0;
+  double renderSeconds = 0.0;
+  std::size_t instances = 0, prototypes = 0;
+  std::size_t trianglesUnique = 0, trianglesInstanced = 0;
+  std::int64_t embreeBytes = 0;
+  std::vector<RankStats> ranks;  // empty unless distributed; rays above are then every rank's
+  double mraysPerSecond() const {
+    return renderSeconds > 0 ? double(raysPrimary + raysShadow) / renderSeconds / 1e6 : 0.0;
+  }
+  // Busy thread time over the thread time the ranks had while rank 0 rendered: 1 when no thread
+  // ever waited for a tile or for the network.
+  double parallelEfficiency() const;
+};
+
+}  // namespace covariant
