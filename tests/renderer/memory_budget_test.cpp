@@ -2,6 +2,7 @@
 
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/util/format_bytes.h>
 #include <covariant/util/input_error.h>
 
 #include <gtest/gtest.h>

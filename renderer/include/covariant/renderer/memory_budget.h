@@ -5,7 +5,7 @@
 // build (Linux overcommits: a failing allocation usually means the OOM killer, not bad_alloc).
 
 #include <covariant/scenes/scene_loader.h>
-#include <covariant/util/format_bytes.h>
+#include <covariant/util/available_memory.h>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -13,11 +13,6 @@
 namespace covariant {
 
 struct Scene;
-
-// Bytes this process can still allocate: the smallest of the memory the kernel calls available
-// (MemAvailable in /proc/meminfo, else sysconf(_SC_AVPHYS_PAGES)), the headroom under RLIMIT_AS,
-// and the headroom under the cgroup memory limit (containers).
-std::uint64_t availableMemoryBytes();
 
 // Per-instance transforms, Embree geometry objects and BVHs of one traced scene. `flattened`
 // estimates the baked scene instead: a copy of the prototype mesh per instance and an Embree
@@ -31,11 +26,6 @@ std::uint64_t estimateInstanceTraceBytes(std::size_t instances);
 // Framebuffers of `images` renders with `channels` float channels each, plus the conversion
 // buffer of the image writer. Samples are summed per pixel, so spp does not add memory.
 std::uint64_t estimateImageBytes(int width, int height, std::size_t channels, std::size_t images);
-
-// Throws ResourceError "<what> needs about 4.1 GiB, more than the 3.2 GiB available" when
-// `bytes` exceeds `available`.
-void requireMemory(std::uint64_t bytes, const std::string& what, std::uint64_t available);
-void requireMemory(std::uint64_t bytes, const std::string& what);  // against availableMemoryBytes()
 
 // LoadLimits{} whose maxBytes is what this machine has available right now.
 LoadLimits loadLimitsForAvailableMemory();
