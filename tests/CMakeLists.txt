@@ -30,7 +30,7 @@ add_subdirectory(gltf_validator)
 add_test(NAME consumer.find_package COMMAND ${CMAKE_COMMAND}
   -DCOVARIANT_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DSCENE=${PROJECT_SOURCE_DIR}/scenes/examples/showcase.json
-  -DREADME=${PROJECT_SOURCE_DIR}/README.md
+  -DREADME=${PROJECT_SOURCE_DIR}/README.md -DSOURCE=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 900)
 
