@@ -9,6 +9,7 @@
 #include "common_options.h"
 #include "interrupt.h"
 #include "progress_bar.h"
+#include "render_limits.h"
 #include "report_output.h"
 #include "resolution_option.h"
 
@@ -22,6 +23,8 @@ struct ValidateCliOptions {
 };
 
 int runValidate(ValidateCliOptions& options, Cluster& cluster) {
+  checkSamplesPerPixel(options.validate.spp);  // under the option names, before any work
+  checkThreadCount(options.validate.threads);
   if (!options.resolution.empty())
     parseResolution(options.resolution, options.validate.width, options.validate.height);
   ProgressBar progress("validating", !options.validate.quiet);

@@ -14,7 +14,6 @@
 #include <covariant/util/input_error.h>
 #include <covariant/util/output_file.h>
 #include "file_sha256.h"
-#include "render_limits.h"
 #include "report_output.h"
 
 #include <cmath>
@@ -116,8 +115,6 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
                        Cluster& cluster, std::FILE* out) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance))
     throw InputError("--tolerance", "tolerance must be a finite number >= 0 (0: the default)");
-  checkSamplesPerPixel(options.spp);
-  checkThreadCount(options.threads);
 
   // Under mpirun every rank loads the scene from rank 0's bytes and renders the tiles it is
   // handed; rank 0 alone holds the complete images, compares them and writes (distributed.md).
