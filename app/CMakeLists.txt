@@ -5,8 +5,6 @@ add_library(covariant_app STATIC
   progress_bar.cpp
   interrupt.cpp
   render_limits.cpp
-  validate_command.cpp
-  file_sha256.cpp
   command_render.cpp
   command_info.cpp
   resolution_option.cpp
@@ -14,13 +12,11 @@ add_library(covariant_app STATIC
   command_cull.cpp
   command_bench.cpp
   usage_error.cpp
-  common_options.cpp
-  report_output.cpp)
+  common_options.cpp)
 target_include_directories(covariant_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the scene in validate's reports
 target_link_libraries(covariant_app
   PUBLIC covariant_cluster covariant_report covariant_bench CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenSSL::Crypto covariant_warnings)
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb covariant_warnings)
 
 add_executable(covariant_cli main.cpp)
 set_target_properties(covariant_cli PROPERTIES OUTPUT_NAME covariant RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -19,9 +19,9 @@
 #include <covariant/bench/harness.h>
 #include <covariant/bench/plot.h>
 #include <covariant/bench/sections.h>
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
-#include "report_output.h"
 
 namespace covariant {
 

@@ -8,9 +8,9 @@
 #include <iostream>
 #include <memory>
 
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
-#include "report_output.h"
 
 namespace covariant {
 

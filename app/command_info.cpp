@@ -8,9 +8,9 @@
 #include <memory>
 
 #include <covariant/report/info_report.h>
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
-#include "report_output.h"
 
 namespace covariant {
 

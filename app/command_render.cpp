@@ -25,12 +25,12 @@
 
 #include <covariant/cluster/cluster.h>
 #include <covariant/cluster/tile_exchange.h>
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"
 #include "option_value.h"
 #include "progress_bar.h"
-#include "report_output.h"
 #include "resolution_option.h"
 
 namespace covariant {

@@ -1,16 +1,16 @@
 #include <covariant/renderer/shading_registry.h>
-#include "validate_command.h"
+#include <covariant/report/validate_run.h>
 
 #include <cstdio>
 #include <memory>
 
 #include <covariant/cluster/cluster.h>
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"
 #include "progress_bar.h"
 #include "render_limits.h"
-#include "report_output.h"
 #include "resolution_option.h"
 
 namespace covariant {

@@ -7,4 +7,5 @@ covariant_add_library(covariant_util util
   src/file_source.cpp
   src/format_bytes.cpp
   src/output_file.cpp
+  src/report_output.cpp
   src/available_memory.cpp)

@@ -4,8 +4,8 @@
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/validation.h>
+#include <covariant/report/validate_run.h>
 #include <covariant/util/input_error.h>
-#include "validate_command.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -13,6 +13,7 @@
 #include <covariant/util/input_file.h>
 #include <covariant/util/nearest_name.h>
 #include <covariant/util/output_file.h>
+#include <covariant/util/report_output.h>
 
 #include <covariant/geometry/affine.h>
 #include <covariant/geometry/backface.h>
@@ -63,6 +64,7 @@
 #include <covariant/report/info_report.h>
 #include <covariant/report/report_images.h>
 #include <covariant/report/run_stats.h>
+#include <covariant/report/validate_run.h>
 #include <covariant/report/validation_page.h>
 
 #include <covariant/bench/embree_xml.h>

@@ -1,4 +1,4 @@
-#include "validate_command.h"
+#include <covariant/report/validate_run.h>
 
 #include <covariant/cluster/cluster.h>
 #include <covariant/cluster/tile_exchange.h>
@@ -13,8 +13,8 @@
 #include <covariant/scenes/scene_loader.h>
 #include <covariant/util/input_error.h>
 #include <covariant/util/output_file.h>
+#include <covariant/util/report_output.h>
 #include "file_sha256.h"
-#include "report_output.h"
 
 #include <cmath>
 #include <ctime>

@@ -1,4 +1,4 @@
-#include "report_output.h"
+#include <covariant/util/report_output.h>
 
 #include <covariant/util/output_file.h>
 
