@@ -4,6 +4,7 @@
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 #include <covariant/util/format_bytes.h>
+#include <covariant/util/input_error.h>
 #include <covariant/util/nearest_name.h>
 #include <covariant/util/output_file.h>
 #include "render_limits.h"
@@ -18,9 +19,9 @@
 #include <covariant/bench/harness.h>
 #include <covariant/bench/plot.h>
 #include <covariant/bench/sections.h>
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
-#include "report_output.h"
 
 namespace covariant {
 
