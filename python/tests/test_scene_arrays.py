@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import covariant
-from conftest import CAMERA, MATRICES, OCTAHEDRON, arrays_scene, read_obj
+from conftest import CAMERA, EXAMPLES, MATRICES, OCTAHEDRON, arrays_scene, read_obj
 
 ALL_AOVS = ("normal", "geometric_normal", "depth", "position", "instance")
 
@@ -95,3 +95,28 @@ def test_a_million_instances_from_one_array():
     assert scene.add_instances("octahedron", matrices=matrices) == (0, count)
     assert scene.instance_count == count
     assert covariant.info(scene)["instances"] == count
+
+
+def test_textures_and_vertex_colours_from_arrays(tmp_path, monkeypatch):
+    # A quad with texture coordinates under the checker texture, then the same quad tinted red
+    # by its vertex colours: the texture varies the image, the colours remove green and blue.
+    vertices = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], np.float32)
+    indices = np.array([[0, 2, 1], [0, 3, 2]], np.int32)  # facing -z, towards the camera
+    uvs = np.array([[0, 0], [4, 0], [4, 4], [0, 4]], np.float32)
+    monkeypatch.chdir(EXAMPLES)  # relative texture paths resolve against the current folder
+    scene = covariant.Scene()
+    scene.add_mesh("quad", vertices=vertices, indices=indices, uvs=uvs)
+    scene.add_material("checker", {"albedo": [1, 1, 1], "albedo_texture": "textures/checker.png"})
+    scene.add_light({"type": "ambient", "intensity": 1})
+    scene.camera = {"eye": [0, 0, -3], "look_at": [0, 0, 0], "resolution": [32, 32]}
+    scene.add_instances("quad", matrices=np.eye(3, 4)[None], material="checker")
+    textured = covariant.render(scene, spp=1)["color"]
+    assert textured[12:20, 12:20].std() > 0.1
+    tinted = covariant.Scene()
+    tinted.add_mesh("red", vertices=vertices, indices=indices,
+                    colors=np.tile([1.0, 0.0, 0.0], (4, 1)))
+    tinted.add_light({"type": "ambient", "intensity": 1})
+    tinted.camera = scene.camera
+    tinted.add_instances("red", matrices=np.eye(3, 4)[None])
+    red = covariant.render(tinted, spp=1)["color"][16, 16]
+    assert red[0] > 0.5 and red[1] == 0 and red[2] == 0
