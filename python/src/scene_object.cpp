@@ -229,36 +229,10 @@ py::tuple SceneObject::addInstances(const py::handle& mesh, const py::handle& ma
   return py::make_tuple(first, first + count);
 }
 
-void bindScene(py::module_& m) {
-  py::class_<SceneObject>(
-      m, "Scene",
-      "A scene: loaded by covariant.load(path) or built here from numpy arrays\n"
-      "and dicts with the keys of the scene format (docs/scene-format.md).")
-      .def(py::init<>(), "An empty scene with the scene format's default camera.")
-      .def("add_mesh", &SceneObject::addMesh, py::arg("name"), py::kw_only(), py::arg("vertices"),
-           py::arg("indices"), py::arg("normals") = py::none(), py::arg("uvs") = py::none(),
-           py::arg("colors") = py::none(),
-           "Adds a triangle mesh and returns its index. vertices: (V, 3) float32 or float64;\n"
-           "indices: (T, 3) int32, int64, uint32 or uint64, counter-clockwise seen from\n"
-           "outside; normals: None (flat) or (V, 3) per-vertex normals; uvs: None or (V, 2)\n"
-           "texture coordinates; colors: None or (V, 3) linear RGB that multiply the albedo.\n"
-           "Zero-area triangles are dropped. Arrays must be C-contiguous.")
-      .def("add_material", &SceneObject::addMaterial, py::arg("name"), py::arg("material"),
-           "Adds a material from a dict with the keys of a scene file's \"materials\" entry\n"
-           "({'type': 'diffuse', 'albedo': [r, g, b]}, phong's 'specular' and 'shininess',\n"
-           "'albedo_texture' relative to the current folder) and returns its index. Errors\n"
-           "are InputError at /materials/NAME/KEY.")
-      .def("add_light", &SceneObject::addLight, py::arg("light"),
-           "Adds a light from a dict with the keys of a scene file's \"lights\" entry\n"
-           "(directional, point or ambient) and returns its index.")
-      .def("add_instances", &SceneObject::addInstances, py::arg("mesh"), py::kw_only(),
-           py::arg("matrices"), py::arg("material") = py::none(), py::arg("names") = py::none(),
-           "Adds one instance of the mesh (a name or an index) per matrix and returns the\n"
-           "indices as (first, end). matrices: an (N, 3, 4) or (N, 4, 4) float64 C-contiguous\n"
-           "array of row-major world_from_object maps [A t], checked as a scene file's\n"
-           "(finite, not singular or nearly so); material: a name (None: 'default'), an index,\n"
-           "or an (N,) integer array of indices; names: None or N strings, the instances'\n"
-           "names in messages and reports.")
+namespace {
+
+void bindSceneProperties(py::class_<SceneObject>& scene) {
+  scene
       .def_property("camera", &SceneObject::camera, &SceneObject::setCamera,
                     "The camera as a dict with the keys of a scene file's \"camera\": eye,\n"
                     "look_at, up, fov_y_deg, resolution. Assigning checks it as the loader does.")
@@ -290,6 +264,41 @@ void bindScene(py::module_& m) {
         return "<covariant.Scene " + std::to_string(s.scene().prototypes.size()) + " meshes, " +
                std::to_string(s.scene().instances.size()) + " instances>";
       });
+}
+
+}  // namespace
+
+void bindScene(py::module_& m) {
+  py::class_<SceneObject> scene(
+      m, "Scene",
+      "A scene: loaded by covariant.load(path) or built here from numpy arrays\n"
+      "and dicts with the keys of the scene format (docs/scene-format.md).");
+  scene.def(py::init<>(), "An empty scene with the scene format's default camera.")
+      .def("add_mesh", &SceneObject::addMesh, py::arg("name"), py::kw_only(), py::arg("vertices"),
+           py::arg("indices"), py::arg("normals") = py::none(), py::arg("uvs") = py::none(),
+           py::arg("colors") = py::none(),
+           "Adds a triangle mesh and returns its index. vertices: (V, 3) float32 or float64;\n"
+           "indices: (T, 3) int32, int64, uint32 or uint64, counter-clockwise seen from\n"
+           "outside; normals: None (flat) or (V, 3) per-vertex normals; uvs: None or (V, 2)\n"
+           "texture coordinates; colors: None or (V, 3) linear RGB that multiply the albedo.\n"
+           "Zero-area triangles are dropped. Arrays must be C-contiguous.")
+      .def("add_material", &SceneObject::addMaterial, py::arg("name"), py::arg("material"),
+           "Adds a material from a dict with the keys of a scene file's \"materials\" entry\n"
+           "({'type': 'diffuse', 'albedo': [r, g, b]}, phong's 'specular' and 'shininess',\n"
+           "'albedo_texture' relative to the current folder) and returns its index. Errors\n"
+           "are InputError at /materials/NAME/KEY.")
+      .def("add_light", &SceneObject::addLight, py::arg("light"),
+           "Adds a light from a dict with the keys of a scene file's \"lights\" entry\n"
+           "(directional, point or ambient) and returns its index.")
+      .def("add_instances", &SceneObject::addInstances, py::arg("mesh"), py::kw_only(),
+           py::arg("matrices"), py::arg("material") = py::none(), py::arg("names") = py::none(),
+           "Adds one instance of the mesh (a name or an index) per matrix and returns the\n"
+           "indices as (first, end). matrices: an (N, 3, 4) or (N, 4, 4) float64 C-contiguous\n"
+           "array of row-major world_from_object maps [A t], checked as a scene file's\n"
+           "(finite, not singular or nearly so); material: a name (None: 'default'), an index,\n"
+           "or an (N,) integer array of indices; names: None or N strings, the instances'\n"
+           "names in messages and reports.");
+  bindSceneProperties(scene);
 }
 
 }  // namespace covariant::python
