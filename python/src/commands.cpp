@@ -41,9 +41,20 @@ void checkSettings(const RenderSettings& settings) {
   }
 }
 
+// `value` as T, or an InputError at `argument` saying what was expected.
+template <class T>
+T castArgument(const py::object& value, const char* argument, const char* expected) {
+  try {
+    return py::cast<T>(value);
+  } catch (const py::cast_error&) {
+    throw InputError(argument,
+                     std::string("expected ") + expected + ", got " + std::string(py::repr(value)));
+  }
+}
+
 void setResolution(const py::object& resolution, RenderSettings& settings) {
   if (resolution.is_none()) return;
-  const auto size = py::cast<std::vector<int>>(resolution);
+  const auto size = castArgument<std::vector<int>>(resolution, "resolution", "(width, height)");
   if (size.size() != 2) throw InputError("resolution", "expected (width, height)");
   settings.width = size[0];
   settings.height = size[1];
@@ -62,9 +73,10 @@ std::string pythonAovName(std::string name) {
 }
 
 unsigned aovsOf(const py::object& aovs) {
-  std::vector<std::string> names = py::isinstance<py::str>(aovs)
-                                       ? std::vector<std::string>{aovs.cast<std::string>()}
-                                       : py::cast<std::vector<std::string>>(aovs);
+  std::vector<std::string> names =
+      py::isinstance<py::str>(aovs)
+          ? std::vector<std::string>{aovs.cast<std::string>()}
+          : castArgument<std::vector<std::string>>(aovs, "aovs", "a list of AOV names or a string");
   std::string list;
   for (const std::string& name : names) list += libraryAovName(name) + ",";
   try {

@@ -95,6 +95,8 @@ def test_a_render_larger_than_memory_is_a_resource_error():
     ({"resolution": (10, 10, 10)}, "resolution"),
     ({"shading": "wrld"}, "shading"),
     ({"aovs": ["normals"]}, "aovs"),
+    ({"aovs": 5}, "aovs"),
+    ({"resolution": (1.5, 2)}, "resolution"),
     ({"cull": "sideways"}, "cull"),
 ])
 def test_bad_render_arguments_name_the_argument(arguments, location):
