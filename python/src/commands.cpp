@@ -1,10 +1,13 @@
 #include "commands.h"
 
+#include <covariant/renderer/aov.h>
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/memory_budget.h>
+#include <covariant/renderer/render_settings.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/scene_info.h>
+#include <covariant/renderer/setting_error.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/report/info_report.h>

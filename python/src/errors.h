@@ -3,7 +3,6 @@
 // The Python exceptions of the module and the translation of the library's errors into them:
 // InputError (exit 2 of the command) carries where, ResourceError stands for exit 3.
 
-#include <covariant/renderer/renderer.h>
 #include <covariant/util/input_error.h>
 #include <pybind11/pybind11.h>
 

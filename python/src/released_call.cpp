@@ -1,5 +1,7 @@
 #include "released_call.h"
 
+#include <covariant/renderer/render_cancelled.h>
+
 #include <chrono>
 #include <exception>
 #include <future>

@@ -2,6 +2,7 @@
 
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/scenes/scene_entries.h>
+#include <covariant/util/available_memory.h>
 #include <covariant/util/input_error.h>
 #include <covariant/util/nearest_name.h>
 
