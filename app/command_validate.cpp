@@ -1,15 +1,16 @@
 #include <covariant/renderer/shading_registry.h>
-#include "validate_command.h"
+#include <covariant/report/validate_run.h>
 
 #include <cstdio>
 #include <memory>
 
 #include <covariant/cluster/cluster.h>
+#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"
 #include "progress_bar.h"
-#include "report_output.h"
+#include "render_limits.h"
 #include "resolution_option.h"
 
 namespace covariant {
@@ -22,6 +23,8 @@ struct ValidateCliOptions {
 };
 
 int runValidate(ValidateCliOptions& options, Cluster& cluster) {
+  checkSamplesPerPixel(options.validate.spp);  // under the option names, before any work
+  checkThreadCount(options.validate.threads);
   if (!options.resolution.empty())
     parseResolution(options.resolution, options.validate.width, options.validate.height);
   ProgressBar progress("validating", !options.validate.quiet);
