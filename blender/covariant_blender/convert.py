@@ -112,9 +112,8 @@ class _Builder:
     def material(self, blender_material):
         name = blender_material.name if blender_material is not None else "covariant-default"
         if name not in self.material_ids:
-            pbr = materials.principled(blender_material, self.images)
-            self.material_ids[name] = self.scene.add_material(
-                name, materials.to_module(pbr, self.capabilities.accepts_pbr))
+            self.material_ids[name] = self.scene.add_material(name, materials.convert(
+                blender_material, self.images, self.capabilities.accepts_pbr))
         return self.material_ids[name]
 
     def group(self, group, warn):

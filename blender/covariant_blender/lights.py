@@ -60,9 +60,11 @@ def spot(light, matrix):
 
 
 def area(light, matrix):
-    """A point light at the area's centre with the area's intensity along its normal (its size,
-    shape, one-sidedness and cosine falloff are not converted)."""
-    return {"type": "point", "position": _position(matrix), "color": _colour(light),
+    """A spot light at the area's centre shining down its normal over the half space in front
+    of it, with the area's intensity along the normal: covariant's falloff from the normal is
+    cos^2 where a Lambertian emitter's is cos (its size and shape are not converted)."""
+    return {"type": "spot", "position": _position(matrix), "direction": _direction(matrix),
+            "inner_cone_deg": 0.0, "outer_cone_deg": 90.0, "color": _colour(light),
             "intensity": light.energy / (4.0 * math.pi)}
 
 
@@ -70,8 +72,8 @@ CONVERTERS = {"POINT": point, "SUN": sun, "SPOT": spot, "AREA": area}
 
 
 def convert(light, matrix, light_types, warn):
-    """A covariant light dict for a Blender light; a spot becomes a point light (cone dropped)
-    when the module has no spot lights (light_types: the types it takes)."""
+    """A covariant light dict for a Blender light; a spot (or area) light becomes a point light
+    (cone dropped) when the module has no spot lights (light_types: the types it takes)."""
     out = CONVERTERS[light.type](light, matrix)
     if out["type"] not in light_types:
         warn(f"light '{light.name}': covariant has no {out['type']} light, it is a point light")

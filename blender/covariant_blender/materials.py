@@ -1,13 +1,16 @@
 """Blender materials as covariant materials.
 
-`principled` reads what is converted of a material (its Principled BSDF) into the keys of the
-scene format's "pbr" material; `to_module` is the one place that decides what the module is
-given: the "pbr" material when the module accepts it, else the "diffuse" material it had before.
+The node on a material's output decides: a Principled BSDF is read into the keys of the scene
+format's "pbr" material, and `to_module` is the one place that decides what the module is given
+for it (the "pbr" material when the module accepts it, else the "diffuse" material it had
+before); a Diffuse BSDF is covariant's Lambertian "diffuse" material; anything else is a
+diffuse material of the viewport colour, with a warning.
 """
 import os
 
 MATERIAL_OUTPUT = "ShaderNodeOutputMaterial"
 PRINCIPLED = "ShaderNodeBsdfPrincipled"
+DIFFUSE = "ShaderNodeBsdfDiffuse"
 IMAGE_TEXTURE = "ShaderNodeTexImage"
 # The image files covariant's texture reader takes, by Blender's file_format name.
 IMAGE_SUFFIXES = {"PNG": ".png", "JPEG": ".jpg"}
@@ -23,14 +26,12 @@ def _linked_node(socket):
     return socket.links[0].from_node if socket.is_linked else None
 
 
-def _principled_node(material):
-    if not material.use_nodes or material.node_tree is None:
+def _surface_node(material):
+    """The node linked into the active material output's Surface, or None."""
+    if material is None or not material.use_nodes or material.node_tree is None:
         return None
     output = _output_node(material.node_tree)
-    if output is None:
-        return None
-    node = _linked_node(output.inputs["Surface"])
-    return node if node is not None and node.bl_idname == PRINCIPLED else None
+    return None if output is None else _linked_node(output.inputs["Surface"])
 
 
 class ImageFiles:
@@ -62,27 +63,20 @@ class ImageFiles:
         return path
 
 
-def _base_color(node, images):
-    socket = node.inputs["Base Color"]
+def _colour(node, name, images):
+    """An input colour: its value, or white and the file of an Image Texture linked into it."""
+    socket = node.inputs[name]
     texture = _linked_node(socket)
     if texture is not None and texture.bl_idname == IMAGE_TEXTURE and texture.image is not None:
         return [1.0, 1.0, 1.0], images.path(texture.image)
     if texture is not None:
-        images.warn(f"'{node.id_data.name}': a {texture.bl_idname} into Base Color is not converted")
+        images.warn(f"'{node.id_data.name}': a {texture.bl_idname} into {name} is not converted")
     return list(socket.default_value)[:3], None
 
 
-def principled(material, images):
-    """The pbr keys of a Blender material: its Principled BSDF's unlinked values and base colour
-    image; a material without one gives its viewport colour."""
-    if material is None:
-        return {"base_color": [0.8, 0.8, 0.8], "metallic": 0.0, "roughness": 0.5}
-    node = _principled_node(material)
-    if node is None:
-        images.warn(f"material '{material.name}': no Principled BSDF on its output, its viewport colour is used")
-        return {"base_color": list(material.diffuse_color)[:3], "metallic": material.metallic,
-                "roughness": material.roughness}
-    base_color, texture = _base_color(node, images)
+def principled(node, images):
+    """The pbr keys of a Principled BSDF: its unlinked values and base colour image."""
+    base_color, texture = _colour(node, "Base Color", images)
     out = {"base_color": base_color, "metallic": node.inputs["Metallic"].default_value,
            "roughness": node.inputs["Roughness"].default_value,
            "emissive": list(node.inputs["Emission"].default_value)[:3],
@@ -93,11 +87,30 @@ def principled(material, images):
 
 
 def to_module(pbr, accepts_pbr):
-    """The material dict handed to covariant: "pbr" as it is when the module takes it, else the
-    "diffuse" material (base colour and its image; metal, roughness and emission dropped)."""
+    """The material dict handed to covariant for a Principled BSDF: "pbr" as it is when the
+    module takes it, else the "diffuse" material (base colour and its image; metal, roughness and
+    emission dropped)."""
     if accepts_pbr:
         return {"type": "pbr", **pbr}
-    out = {"type": "diffuse", "albedo": pbr["base_color"]}
-    if "base_color_texture" in pbr:
-        out["albedo_texture"] = pbr["base_color_texture"]
+    return diffuse(pbr["base_color"], pbr.get("base_color_texture"))
+
+
+def diffuse(albedo, texture=None):
+    out = {"type": "diffuse", "albedo": albedo}
+    if texture is not None:
+        out["albedo_texture"] = texture
     return out
+
+
+def convert(material, images, accepts_pbr):
+    """The covariant material dict for a Blender material (None: Blender's default grey)."""
+    if material is None:
+        return diffuse([0.8, 0.8, 0.8])
+    node = _surface_node(material)
+    kind = node.bl_idname if node is not None else None
+    if kind == PRINCIPLED:
+        return to_module(principled(node, images), accepts_pbr)
+    if kind == DIFFUSE:  # Lambertian: its roughness (Oren-Nayar) is not converted
+        return diffuse(*_colour(node, "Color", images))
+    images.warn(f"material '{material.name}': no Principled or Diffuse BSDF on its output, its viewport colour is used")
+    return diffuse(list(material.diffuse_color)[:3])

@@ -92,9 +92,15 @@ def check_lights():
     expect(abs(outer - 30.0) < 1e-5 and abs(inner - expected) < 1e-5, f"spot cones {inner:.4f}, {outer:.4f}")
     area = bpy.data.lights.new("area", "AREA")
     area.energy = 100.0
-    point = lights.area(area, Matrix.Translation(Vector((1, 2, 3))))
-    expect(point["position"] == [1.0, 2.0, 3.0] and abs(point["intensity"] - 100 / (4 * math.pi)) < 1e-9,
-           f"area light as a point light: {point}")
+    facing_down = Matrix.Translation(Vector((1, 2, 3)))  # an area light shines down its -z
+    spot_dict = lights.area(area, facing_down)
+    expect(spot_dict["position"] == [1.0, 2.0, 3.0] and spot_dict["direction"] == [0.0, 0.0, -1.0]
+           and spot_dict["outer_cone_deg"] == 90.0
+           and abs(spot_dict["intensity"] - 100 / (4 * math.pi)) < 1e-9,
+           f"area light as a half-space spot light: {spot_dict}")
+    point = lights.convert(area, facing_down, {"directional", "point", "ambient"}, print)
+    expect(point["type"] == "point" and point["intensity"] == spot_dict["intensity"],
+           f"without spot lights, a point light: {point}")
 
 
 def main():

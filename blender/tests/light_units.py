@@ -2,7 +2,7 @@
 
   blender -b --factory-startup --python-exit-code 1 --addons covariant_blender --python blender/tests/light_units.py -- --out FOLDER
 
-A grey Lambertian plane (a Diffuse BSDF, whose viewport colour the add-on takes) seen from above,
+A grey Lambertian plane (a Diffuse BSDF: covariant's diffuse material) seen from above,
 lit by one light at a time: a point light of radius 0 and a sun of angle 0, so that Cycles'
 direct light (no bounces) is exact at one sample. Where the plane is, covariant's Combined pass
 must equal Cycles' within 1% per pixel: the point light's P / (4 pi^2) and the sun's S / pi
@@ -50,7 +50,6 @@ def plane_scene():
     diffuse = nodes.new("ShaderNodeBsdfDiffuse")
     diffuse.inputs["Color"].default_value = (ALBEDO, ALBEDO, ALBEDO, 1.0)
     material.node_tree.links.new(diffuse.outputs["BSDF"], nodes["Material Output"].inputs["Surface"])
-    material.diffuse_color = (ALBEDO, ALBEDO, ALBEDO, 1.0)
     plane.data.materials.append(material)
     camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
     scene.collection.objects.link(camera)
