@@ -2,7 +2,7 @@
 # Preferences > Add-ons > Install (bpy.ops.preferences.addon_install), enables, and lists the
 # "covariant" engine. Run in a scratch user folder: -DSCRIPT -DBLENDER -DWORK.
 file(REMOVE_RECURSE ${WORK})
-file(MAKE_DIRECTORY ${WORK})
+file(MAKE_DIRECTORY ${WORK}/config)  # Blender ignores a BLENDER_USER_CONFIG that does not exist
 execute_process(COMMAND ${SCRIPT} --zip ${WORK}/covariant_blender.zip RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "install-blender-addon --zip failed (${code})")
