@@ -49,7 +49,8 @@ if(NOT COVARIANT_BUILD_TESTS)
 endif()
 # One ctest per test file, run by Debian's pytest against the build tree's package.
 set(python_environment PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
-  COVARIANT_SOURCE_DIR=${PROJECT_SOURCE_DIR} COVARIANT_CLI=$<TARGET_FILE:covariant_cli>)
+  COVARIANT_SOURCE_DIR=${PROJECT_SOURCE_DIR} COVARIANT_CLI=$<TARGET_FILE:covariant_cli>
+  COVARIANT_BUILD_DIR=${PROJECT_BINARY_DIR} COVARIANT_CMAKE=${CMAKE_COMMAND})
 if(COVARIANT_SANITIZE)
   # python3 itself is not instrumented: the sanitizer runtimes must be loaded first, and
   # CPython's interned objects, alive until exit, are no leaks.
@@ -60,6 +61,9 @@ if(COVARIANT_SANITIZE)
   list(APPEND python_environment "LD_PRELOAD=${libasan} ${libubsan}"
     ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
 endif()
+# How tests/docs runs the documentation's ```python examples: this python3 with this package.
+list(JOIN python_environment "' '" quoted)
+set_property(GLOBAL PROPERTY COVARIANT_PYTHON_COMMAND "env '${quoted}' ${Python3_EXECUTABLE}")
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
 foreach(test ${python_tests})
   get_filename_component(name ${test} NAME_WE)

@@ -14,6 +14,9 @@ covariant_add_library(covariant_renderer renderer
   src/spread.cpp
   src/surface_points.cpp
   src/renderer.cpp
+  src/aov.cpp
+  src/render_stats.cpp
+  src/sample_offset.cpp
   src/surface_hit.cpp
   src/tile_tracer.cpp
   src/uv_footprint.cpp
@@ -28,6 +31,8 @@ covariant_add_library(covariant_renderer renderer
   src/primary_rays.cpp
   src/versions.cpp
   src/render_settings.cpp)
+# The headers in src/ are the renderer's own: a variant's light loop, the tile tracer's helpers.
+target_include_directories(covariant_renderer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_source_files_properties(src/versions.cpp PROPERTIES COMPILE_DEFINITIONS COVARIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(covariant_renderer
   PUBLIC covariant_scenes glm::glm
