@@ -56,6 +56,14 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   for (const ShadingVariantInfo& info : registry.all()) registered.push_back(info.name);
   EXPECT_EQ(spaces, registered) << "one row per registered variant, in registry order";
+  std::vector<std::string> ggxSpaces;
+  for (const auto& row : j.at("shading_ggx")) {
+    ggxSpaces.push_back(row.at("space"));
+    EXPECT_GT(row.at("ns_per_sample").get<double>(), 0.0);
+    EXPECT_GE(row.at("spread").at("repetitions").get<int>(), 3);
+  }
+  EXPECT_EQ(ggxSpaces, registered) << "the GGX rows beside Blinn-Phong's, one per variant";
+  EXPECT_NE(r.err.find("shading_ggx ("), std::string::npos);
 
   std::vector<std::string> cullSpaces;
   for (const auto& row : j.at("culling")) {

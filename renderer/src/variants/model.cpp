@@ -3,6 +3,7 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace covariant {
@@ -21,7 +22,10 @@ class ModelShading final : public ShadingVariant {
     const std::vector<Instance>& instances = context.scene->instances;
     perInstance_.resize(instances.size());
     lights_.resize(instances.size() * lightCount_);
-    spotAxes_.resize(instances.size() * lightCount_);
+    const bool spots =
+        std::any_of(context.lights.begin(), context.lights.end(),
+                    [](const PreparedLight& l) { return l.type == LightType::kSpot; });
+    spotAxes_.resize(spots ? instances.size() * lightCount_ : 0);
     for (std::size_t i = 0; i < instances.size(); ++i) {
       const Affine& worldFromObject = instances[i].worldFromObject;
       const glm::dmat3 objectFromWorld = glm::inverse(worldFromObject.A);
@@ -44,8 +48,9 @@ class ModelShading final : public ShadingVariant {
         lights_[i * lightCount_ + k] = glm::vec3(l);
         // The spot axis as a covector, A^T a_w: unit in G^{-1}, and its plain dot product with a
         // modeling-space vector is the world one (eq. 15).
-        spotAxes_[i * lightCount_ + k] =
-            glm::vec3(glm::transpose(worldFromObject.A) * glm::dvec3(light.spotAxis));
+        if (spots)
+          spotAxes_[i * lightCount_ + k] =
+              glm::vec3(glm::transpose(worldFromObject.A) * glm::dvec3(light.spotAxis));
       }
     }
   }
@@ -89,7 +94,8 @@ class ModelShading final : public ShadingVariant {
   // Per instance, per light: directional, the unit (in G) vector towards it; point and spot, its
   // position A^{-1}(p - t); ambient, unused.
   std::vector<glm::vec3> lights_;
-  std::vector<glm::vec3> spotAxes_;  // per instance, per light: A^T a_w (spot lights only)
+  // Per instance, per light: A^T a_w; empty in a scene without spot lights.
+  std::vector<glm::vec3> spotAxes_;
 };
 
 }  // namespace
