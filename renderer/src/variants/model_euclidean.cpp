@@ -1,3 +1,4 @@
+#include <covariant/geometry/punctual_light.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
@@ -42,18 +43,23 @@ class ModelEuclideanShading final : public ShadingVariant {
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const glm::vec3* lights = &lights_[point.instance * lightCount_];
     const EuclideanFrame<float> frame(point.nObject, eyes_[point.instance] - point.pObject);
-    return shadeLights(context_, point, frame, visibility,
-                       [&](std::size_t k, glm::vec3& l, float& falloff) {
-                         const PreparedLight& light = context_.lights[k];
-                         if (!isPositional(light.type)) {
-                           l = lights[k];
-                           falloff = 1.f;
-                           return;
-                         }
-                         glm::vec3 lWorld;  // the falloff and the cone as `world` has them
-                         worldLightDirection(light, point.pWorld, lWorld, falloff);
-                         l = glm::normalize(lights[k] - point.pObject);
-                       });
+    return shadeLights(
+        context_, point, frame, visibility, [&](std::size_t k, glm::vec3& l, float& falloff) {
+          const PreparedLight& light = context_.lights[k];
+          if (!isPositional(light.type)) {
+            l = lights[k];
+            falloff = 1.f;
+            return;
+          }
+          l = glm::normalize(lights[k] - point.pObject);
+          // The falloff and the cone as `world` has them.
+          const glm::vec3 d = light.position - point.pWorld;
+          const float distanceSquared = glm::dot(d, d);
+          falloff = inverseSquareFalloff(distanceSquared);
+          if (light.type == LightType::kSpot)
+            falloff *= spotAttenuation(-glm::dot(d, light.spotAxis) / std::sqrt(distanceSquared),
+                                       light.coneScale, light.coneOffset);
+        });
   }
 
  private:

@@ -10,11 +10,14 @@ namespace covariant {
 // The light loop of a metallic-roughness material (brdf.h): cos(n, v) once per point, then per
 // light cos(n, l), cos(n, h) and cos(v, h), all from the frame in the variant's own space. Unlit
 // materials (KHR_materials_unlit) are their base colour. Ambient light is weighted by the
-// occlusion texture, direct light is not (glTF's occlusionTexture is for indirect light).
+// occlusion texture, direct light is not (glTF's occlusionTexture is for indirect light). Kept out
+// of line, so that the diffuse and phong loop of every variant stays as compact as it was.
 template <typename Frame, typename ToLight>
-glm::vec3 shadeMetallicRoughness(const ShadingContext& context, const SurfacePoint& point,
-                                 const PreparedMaterial& material, const Frame& frame,
-                                 LightVisibility& visibility, const ToLight& toLight) {
+[[gnu::noinline]] glm::vec3 shadeMetallicRoughness(const ShadingContext& context,
+                                                   const SurfacePoint& point,
+                                                   const PreparedMaterial& material,
+                                                   const Frame& frame, LightVisibility& visibility,
+                                                   const ToLight& toLight) {
   if (material.unlit) return material.albedo;
   const MetallicRoughness<float> brdf = metallicRoughnessAt(material, point);
   const float cosNV = static_cast<float>(frame.viewCosine());
