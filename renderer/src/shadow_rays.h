@@ -48,7 +48,7 @@ class ShadowRays final : public LightVisibility {
       }
       Ray ray;
       ray.direction = light.toLight;
-      if (isPositional(light.type)) {
+      if (light.type != LightType::kDirectional) {  // ambient lights are not tested
         const glm::vec3 d = light.position - start_;
         const float distance = glm::length(d);
         ray.direction = d / distance;

@@ -70,7 +70,7 @@ class ModelShading final : public ShadingVariant {
   // The unit (in G) vector towards the light and its falloff, every length through the metric.
   void toLight(const RiemannianFrame<float>& frame, const SurfacePoint& point, std::size_t slot,
                const PreparedLight& light, glm::vec3& l, float& falloff) const {
-    if (!isPositional(light.type)) {
+    if (light.type == LightType::kDirectional) {  // ambient lights never get here
       l = lights_[slot];
       falloff = 1.f;
       return;

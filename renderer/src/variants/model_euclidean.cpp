@@ -46,7 +46,7 @@ class ModelEuclideanShading final : public ShadingVariant {
     return shadeLights(
         context_, point, frame, visibility, [&](std::size_t k, glm::vec3& l, float& falloff) {
           const PreparedLight& light = context_.lights[k];
-          if (!isPositional(light.type)) {
+          if (light.type == LightType::kDirectional) {  // ambient lights never get here
             l = lights[k];
             falloff = 1.f;
             return;

@@ -83,7 +83,7 @@ glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, 
 // reference's arithmetic).
 inline void worldLightDirection(const PreparedLight& light, const glm::vec3& pWorld, glm::vec3& l,
                                 float& falloff) {
-  if (!isPositional(light.type)) {
+  if (light.type == LightType::kDirectional) {  // ambient lights never get here
     l = light.toLight;
     falloff = 1.f;
     return;
