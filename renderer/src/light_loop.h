@@ -16,11 +16,14 @@ struct FrameVector {
 // The light loop of a metallic-roughness material (brdf.h): cos(n, v) once per point, then per
 // light cos(n, l), cos(n, h) and cos(v, h), all from the frame in the variant's own space. Unlit
 // materials (KHR_materials_unlit) are their base colour. Ambient light is weighted by the
-// occlusion texture, direct light is not (glTF's occlusionTexture is for indirect light).
+// occlusion texture, direct light is not (glTF's occlusionTexture is for indirect light). Kept out
+// of line, so that the diffuse and phong loop of every variant stays as compact as it was.
 template <typename Frame, typename ToLight>
-glm::vec3 shadeMetallicRoughness(const ShadingContext& context, const SurfacePoint& point,
-                                 const PreparedMaterial& material, const Frame& frame,
-                                 LightVisibility& visibility, const ToLight& toLight) {
+[[gnu::noinline]] glm::vec3 shadeMetallicRoughness(const ShadingContext& context,
+                                                   const SurfacePoint& point,
+                                                   const PreparedMaterial& material,
+                                                   const Frame& frame, LightVisibility& visibility,
+                                                   const ToLight& toLight) {
   if (material.unlit) return material.albedo;
   const MetallicRoughness<float> brdf = metallicRoughnessAt(material, point);
   const float cosNV = static_cast<float>(frame.viewCosine());
@@ -86,7 +89,7 @@ glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, 
 // reference's arithmetic).
 inline void worldLightDirection(const PreparedLight& light, const glm::vec3& pWorld, glm::vec3& l,
                                 float& falloff) {
-  if (!isPositional(light.type)) {
+  if (light.type == LightType::kDirectional) {  // ambient lights never get here
     l = light.toLight;
     falloff = 1.f;
     return;

@@ -3,6 +3,7 @@
 #include <covariant/renderer/shading_variant.h>
 #include "light_loop.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace covariant {
@@ -30,7 +31,10 @@ class ModelShading final : public ShadingVariant {
     const std::vector<Instance>& instances = context.scene->instances;
     perInstance_.resize(instances.size());
     lights_.resize(instances.size() * lightCount_);
-    spotAxes_.resize(instances.size() * lightCount_);
+    const bool spots =
+        std::any_of(context.lights.begin(), context.lights.end(),
+                    [](const PreparedLight& l) { return l.type == LightType::kSpot; });
+    spotAxes_.resize(spots ? instances.size() * lightCount_ : 0);
     for (std::size_t i = 0; i < instances.size(); ++i) {
       const Affine& worldFromObject = instances[i].worldFromObject;
       PerInstance& m = perInstance_[i];
@@ -51,8 +55,9 @@ class ModelShading final : public ShadingVariant {
         }
         // The spot axis as a covector, A^T a_w: unit in G^{-1}, and its plain dot product with a
         // modeling-space vector is the world one (eq. 15).
-        spotAxes_[i * lightCount_ + k] =
-            glm::transpose(worldFromObject.A) * glm::dvec3(light.spotAxis);
+        if (spots)
+          spotAxes_[i * lightCount_ + k] =
+              glm::transpose(worldFromObject.A) * glm::dvec3(light.spotAxis);
       }
     }
   }
@@ -76,7 +81,7 @@ class ModelShading final : public ShadingVariant {
   // The unit (in G) vector towards the light and its falloff, every length through the metric.
   void toLight(const RiemannianFrame<double>& frame, const glm::dvec3& p, std::size_t slot,
                const PreparedLight& light, glm::dvec3& l, float& falloff) const {
-    if (!isPositional(light.type)) {
+    if (light.type == LightType::kDirectional) {  // ambient lights never get here
       l = lights_[slot];
       falloff = 1.f;
       return;
@@ -104,7 +109,8 @@ class ModelShading final : public ShadingVariant {
   // Per instance, per light: directional, the unit (in G) vector towards it; point and spot, its
   // position A^{-1}(p - t); ambient, unused.
   std::vector<glm::dvec3> lights_;
-  std::vector<glm::dvec3> spotAxes_;  // per instance, per light: A^T a_w (spot lights only)
+  // Per instance, per light: A^T a_w; empty in a scene without spot lights.
+  std::vector<glm::dvec3> spotAxes_;
 };
 
 }  // namespace
