@@ -59,6 +59,7 @@ nlohmann::ordered_json benchTraversal(const Scene& scene, const BenchOptions& op
   Scene primaryOnly = scene;
   primaryOnly.lights.clear();
   RenderSettings settings;
+  settings.spp = 1;  // primary rays through pixel centres, as every figure of the section
   settings.threads = options.threads;
   if (options.quick) {
     settings.width = 256;
@@ -119,6 +120,7 @@ nlohmann::ordered_json benchThreads(const Scene& scene, const BenchOptions& opti
   const ShadingVariantInfo world = ShadingRegistry::builtIn().get("world");
   auto makeSettings = [&](int threads) {
     RenderSettings s;
+    s.spp = 1;
     s.threads = threads;
     s.width = options.quick ? 192 : 512;
     s.height = options.quick ? 192 : 512;

@@ -107,6 +107,7 @@ nlohmann::ordered_json benchEmbreeViewer(const BenchOptions& options) {
     writeEmbreeXml(scene, file);
   }
   RenderSettings settings;
+  settings.spp = 1;  // embree_viewer's primary rays: one per pixel
   settings.threads = options.threads;
   Renderer renderer(scene, settings);
   rendererMrays(renderer, 1);  // builds, and warms up

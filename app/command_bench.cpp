@@ -190,7 +190,8 @@ void addBenchCommand(CLI::App& app, CommandAction& run) {
       ->add_option("--scaling-counts", options->scalingCounts,
                    "The scaling section's instance counts, comma-separated (default: 1,100,10000,"
                    "1000000,10000000; 1,100,10000 with --quick)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(wholeNumberProblem<std::size_t>, "");
   addThreadsOption(*command, options->threads);
   command->callback([&run, options] { run = [options] { return runBench(*options); }; });
 }

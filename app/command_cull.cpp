@@ -1,6 +1,7 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/scenes/format_bytes.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
 
@@ -20,17 +21,13 @@ struct CullOptions {
   std::string scene;
   int gltfScene = -1;
   std::string json;
+  bool quiet = false;
 };
 
-int runCull(const CullOptions& options) {
-  const Scene scene =
-      loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
-  checkReportTarget(options.json);
-  const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
-  std::FILE* out = textStream(options.json);
-
-  std::fprintf(out, "scene          %s\n", options.scene.c_str());
-  std::fprintf(out, "triangles      %zu in %zu instances\n", report.triangles, report.instances);
+void printCullTable(std::FILE* out, const std::string& scene, const CullReport& report) {
+  std::fprintf(out, "scene          %s\n", scene.c_str());
+  std::fprintf(out, "triangles      %s in %s\n", formatCount(report.triangles, "triangle").c_str(),
+               formatCount(report.instances, "instance").c_str());
   if (report.skippedInstances)
     std::fprintf(out,
                  "skipped        %zu analytic-sphere instances (no triangles, not classified)\n",
@@ -43,6 +40,14 @@ int runCull(const CullOptions& options) {
   std::fprintf(out, "disagreements  %zu\n", report.disagreements);
   std::fprintf(out, "ties           %zu (eye on the plane: |pi.e| <= %g of its terms)\n",
                report.ties, kTieEpsilon);
+}
+
+int runCull(const CullOptions& options) {
+  const Scene scene =
+      loadAnyScene(options.scene, loadLimitsForAvailableMemory(), {options.gltfScene, &std::cerr});
+  checkReportTarget(options.json);
+  const CullReport report = classifyBackFaces(scene, cullCameraOf(scene.camera));
+  if (!options.quiet) printCullTable(textStream(options.json), options.scene, report);
   writeReport(options.json, cullReportJson(report));
   // Like validate: a disagreement between spaces is a failed check (exit 1).
   return report.disagreements ? 1 : 0;
@@ -59,6 +64,9 @@ void addCullCommand(CLI::App& app, CommandAction& run) {
   addGltfSceneOption(*command, options->gltfScene);
   command->add_option("--json", options->json,
                       "Write the classification and timings as JSON to this file (- for stdout)");
+  command->add_flag("--quiet", options->quiet,
+                    "Print nothing: the exit code says whether the spaces agree (and --json "
+                    "still writes)");
   command->callback([&run, options] { run = [options] { return runCull(*options); }; });
 }
 

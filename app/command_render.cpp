@@ -41,7 +41,7 @@ struct RenderOptions {
   std::string scene;
   int gltfScene = -1;
   std::string output;
-  int spp = 16;  // antialiased by default; AOVs stay point-sampled at the pixel centre
+  int spp = kDefaultSamplesPerPixel;
   int threads = 0;
   std::string resolution;
   std::string shading = "world";
@@ -146,10 +146,8 @@ void checkRenderOutputs(const RenderOptions& options, const std::string& output,
   checkReportTarget(options.stats);
 }
 
-void writeRenderOutputs(const RenderOptions& options, DisplayMapping mapping, const Scene& scene,
+void writeRenderOutputs(const RenderOptions& options, const DisplayMapping& mapping,
                         const Image& image, const std::string& output, unsigned aovs) {
-  // A background colour is meant to be seen: an 8-bit picture of it is opaque.
-  mapping.keepAlpha = !(scene.background && isDisplayFormat(output));
   if (isDisplayFormat(output) && aovs) {
     writeImage(colourOnly(image), output, mapping);
     writeAovPictures(image, output, options.quiet);
@@ -191,14 +189,15 @@ int runRender(const RenderOptions& options) {
   progress.finish();
   stats = exchange.combine(std::move(stats));
   if (!cluster.root()) return 0;
-  writeRenderOutputs(options, mapping, scene, image, output, settings.aovs);
+  writeRenderOutputs(options, mapping, image, output, settings.aovs);
   if (!options.stats.empty()) writeReport(options.stats, renderStatsJson(stats));
   if (!options.quiet)
-    std::fprintf(textStream(options.stats),
-                 "%s: %dx%d, %d spp, %zu instances, build %.3f s, render %.3f s, %.2f Mrays/s%s\n",
-                 output.c_str(), stats.width, stats.height, stats.spp, stats.instances,
-                 stats.buildSeconds, stats.renderSeconds, stats.mraysPerSecond(),
-                 distributedSummary(stats).c_str());
+    std::fprintf(
+        textStream(options.stats), "%s: %dx%d, %d spp, %s, build %s, render %s, %.2f Mrays/s%s\n",
+        output.c_str(), stats.width, stats.height, stats.spp,
+        formatCount(stats.instances, "instance").c_str(), formatSeconds(stats.buildSeconds).c_str(),
+        formatSeconds(stats.renderSeconds).c_str(), stats.mraysPerSecond(),
+        distributedSummary(stats).c_str());
   return 0;
 }
 
@@ -230,7 +229,8 @@ void addDisplayOptions(CLI::App& command, RenderOptions& options) {
   command
       .add_option("--exposure", options.exposure,
                   "Exposure in stops: R, G, B scaled by 2^EV before the tone map")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(numberProblem, "");
   command.add_option("--tonemap", options.toneMap,
                      "Tone map: " + toneMapNames() +
                          " (default: pbr-neutral for 8-bit outputs, none "

@@ -58,7 +58,8 @@ void addValidateCommand(CLI::App& app, CommandAction& run) {
       ->add_option("--tolerance", v.tolerance,
                    "Largest absolute difference per channel that counts as equal (0: 1e-4 "
                    "times the brightest value of the world image, at least 1e-4)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(numberProblem, "");
   addSppOption(*command, v.spp);
   addThreadsOption(*command, v.threads);
   addResolutionOption(*command, options->resolution);

@@ -2,26 +2,68 @@
 
 #include <covariant/renderer/renderer.h>  // kMaxThreads, kMaxImageSide, kMaxSamplesPerPixel
 
+#include <charconv>
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
 namespace covariant {
+
+namespace {
+
+template <class Number>
+std::string parseProblem(const std::string& text, const char* what) {
+  Number value{};
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error == std::errc::result_out_of_range)
+    return "'" + text + "' is out of range (" +
+           (text[0] == '-' ? "at least " + std::to_string(std::numeric_limits<Number>::lowest())
+                           : "at most " + std::to_string(std::numeric_limits<Number>::max())) +
+           ")";
+  if (text.empty() || error != std::errc() || stop != end) return "'" + text + "' is not " + what;
+  return {};
+}
+
+}  // namespace
+
+template <class Integer>
+std::string wholeNumberProblem(const std::string& text) {
+  return parseProblem<Integer>(
+      text, std::is_signed_v<Integer> ? "a whole number" : "a whole number of 0 or more");
+}
+template std::string wholeNumberProblem<int>(const std::string&);
+template std::string wholeNumberProblem<std::size_t>(const std::string&);
+
+std::string numberProblem(const std::string& text) {
+  return parseProblem<double>(text, "a number");
+}
 
 void addThreadsOption(CLI::App& command, int& threads) {
   command
       .add_option("--threads", threads,
                   "Worker threads, 0.." + std::to_string(kMaxThreads) + " (0 = all cores)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(wholeNumberProblem<int>, "");
 }
 
 void addResolutionOption(CLI::App& command, std::string& resolution) {
-  command.add_option(
-      "--resolution", resolution,
-      "WxH, each side 1.." + std::to_string(kMaxImageSide) + " (default: the camera's resolution)");
+  command.add_option("--resolution", resolution,
+                     "WxH, each side 1.." + std::to_string(kMaxImageSide) +
+                         ", at most 2^26 pixels (default: the camera's resolution)");
 }
 
 void addGltfSceneOption(CLI::App& command, int& gltfScene) {
   command
       .add_option("--gltf-scene", gltfScene,
                   "glTF: use the file's scene N instead of its default scene")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumberProblem<int>, "")
+      ->check(
+          [](const std::string& text) {
+            return text[0] == '-' ? "'" + text + "' is not a scene index (0 or more)"
+                                  : std::string();
+          },
+          "");
 }
 
 void addSppOption(CLI::App& command, int& spp) {
@@ -29,7 +71,8 @@ void addSppOption(CLI::App& command, int& spp) {
       .add_option("--spp", spp,
                   "Samples per pixel, 1.." + std::to_string(kMaxSamplesPerPixel) +
                       ", stratified and deterministic (1 = the pixel centre)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(wholeNumberProblem<int>, "");
 }
 
 void addSceneArgument(CLI::App& command, std::string& scene) {

@@ -7,6 +7,13 @@
 
 namespace covariant {
 
+// Checks of an option's text, run by CLI11 before it converts, so that a bad number is said in
+// the command's words ("render: --spp: 'abc' is not a whole number") rather than CLI11's
+// ("Could not convert: --spp = abc"). Empty when the text is fine.
+template <class Integer>
+std::string wholeNumberProblem(const std::string& text);  // int, std::size_t
+std::string numberProblem(const std::string& text);       // double
+
 void addThreadsOption(CLI::App& command, int& threads);
 void addResolutionOption(CLI::App& command, std::string& resolution);
 void addGltfSceneOption(CLI::App& command, int& gltfScene);

@@ -22,20 +22,26 @@ std::string clock(double seconds) {
   return text;
 }
 
-// The remaining time at the rate so far; unknown until some work is done.
-std::string eta(double fraction, double elapsed) {
-  if (fraction <= 0.0 || elapsed <= 0.0) return "ETA --:--";
-  return "ETA " + clock(elapsed * (1.0 - fraction) / fraction);
-}
+// A rate from less than this much time or work swings by minutes between redraws.
+constexpr double kMinRateSeconds = 1.0;
+constexpr double kMinRateFraction = 0.02;
 
 }  // namespace
 
+std::optional<double> remainingSeconds(double fraction, double fractionAtStart,
+                                       double secondsSinceStart) {
+  const double done = fraction - fractionAtStart;
+  if (!(secondsSinceStart >= kMinRateSeconds && done >= kMinRateFraction)) return std::nullopt;
+  return secondsSinceStart * (1.0 - fraction) / done;
+}
+
 std::string progressLine(const std::string& label, double fraction, double elapsedSeconds,
-                         int columns) {
+                         std::optional<double> remaining, int columns) {
   fraction = std::clamp(fraction, 0.0, 1.0);
   char percent[8];
   std::snprintf(percent, sizeof percent, "%3d%%", static_cast<int>(fraction * 100.0));
-  const std::string times = clock(elapsedSeconds) + " elapsed, " + eta(fraction, elapsedSeconds);
+  const std::string times = clock(elapsedSeconds) + " elapsed, ETA " +
+                            (remaining ? clock(*remaining) : std::string("--:--"));
   const std::string tail = std::string(percent) + "  " + times;
   const int room = columns - 1 - static_cast<int>(label.size() + tail.size()) - 4;  // " [] "
   const int bar = std::min(40, room);
@@ -74,10 +80,16 @@ void ProgressBar::update(double fraction) {
   const auto now = std::chrono::steady_clock::now();
   if (finished_ || (now - last_ < std::chrono::milliseconds(100) && fraction < 1.0)) return;
   last_ = now;
+  if (!workStarted_) {  // the rate counts from here: loading and building came before
+    workStarted_ = now;
+    fractionAtStart_ = fraction;
+  }
   const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const std::optional<double> remaining = remainingSeconds(
+      fraction, fractionAtStart_, std::chrono::duration<double>(now - *workStarted_).count());
   // \033[K clears what a longer line, drawn before the terminal narrowed, left behind.
   std::fprintf(stderr, "\r%s\033[K",
-               progressLine(label_, fraction, elapsed, terminalColumns()).c_str());
+               progressLine(label_, fraction, elapsed, remaining, terminalColumns()).c_str());
   std::fflush(stderr);
 }
 

@@ -3,15 +3,23 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace covariant {
 
+// The time left at the rate since the work started (the first progress report, at
+// `fractionAtStart`), once that rate means something: at least a second and 2% of the work
+// since. Before, nullopt: an ETA from the first tile or two reads minutes that the next one
+// takes back.
+std::optional<double> remainingSeconds(double fraction, double fractionAtStart,
+                                       double secondsSinceStart);
+
 // One progress line, at most `columns - 1` characters so that the terminal never wraps it:
-// "rendering [#####     ]  42%  0:12 elapsed, ETA 0:16". The bar shrinks first, then goes; what
-// still does not fit is cut off.
+// "rendering [#####     ]  42%  0:12 elapsed, ETA 0:16" ("ETA --:--" without `remaining`). The
+// bar shrinks first, then goes; what still does not fit is cut off.
 std::string progressLine(const std::string& label, double fraction, double elapsedSeconds,
-                         int columns);
+                         std::optional<double> remaining, int columns);
 
 // The width of the terminal on stderr (TIOCGWINSZ), else $COLUMNS, else 80.
 int terminalColumns();
@@ -34,6 +42,8 @@ class ProgressBar {
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_{};
+  std::optional<std::chrono::steady_clock::time_point> workStarted_;  // the first update
+  double fractionAtStart_ = 0.0;
 };
 
 }  // namespace covariant

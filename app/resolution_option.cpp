@@ -1,5 +1,6 @@
 #include "resolution_option.h"
 
+#include <covariant/scenes/image_size.h>
 #include <covariant/scenes/input_error.h>
 
 #include <regex>
@@ -13,8 +14,8 @@ void parseResolution(const std::string& text, int& width, int& height) {
     throw InputError("--resolution", "expected WxH, e.g. 640x480, got '" + text + "'");
   width = std::stoi(m[1]);
   height = std::stoi(m[2]);
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw InputError("--resolution", "each side must be between 1 and 16384, got '" + text + "'");
+  const std::string problem = imageSizeProblem(width, height);
+  if (!problem.empty()) throw InputError("--resolution", problem);
 }
 
 }  // namespace covariant

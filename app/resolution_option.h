@@ -4,7 +4,8 @@
 
 namespace covariant {
 
-// Parses the --resolution option "WxH" (each side 1..16384); throws InputError naming the option.
+// Parses the --resolution option "WxH" (imageSizeProblem: each side 1..16384, 2^26 pixels); throws
+// InputError naming the option.
 void parseResolution(const std::string& text, int& width, int& height);
 
 }  // namespace covariant

@@ -1,10 +1,22 @@
 #include "run_stats.h"
 
 #include <sys/resource.h>
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 namespace covariant {
+
+std::string formatSeconds(double seconds) {
+  char text[32];
+  if (seconds >= 100.0)
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds >= 0.01)
+    std::snprintf(text, sizeof text, "%.3g s", seconds);
+  else
+    std::snprintf(text, sizeof text, "%.3g ms", std::max(seconds, 0.0) * 1e3);
+  return text;
+}
 
 std::int64_t peakRssBytes() {
   rusage usage{};

@@ -6,6 +6,10 @@
 
 namespace covariant {
 
+// A duration with the digits that mean something: "13.9 s", "0.61 s", "0.41 ms", "0 ms" (below
+// 10 ms in milliseconds, so that a fast build never reads "0.000 s"); 3 significant digits.
+std::string formatSeconds(double seconds);
+
 // Peak resident set size of this process so far.
 std::int64_t peakRssBytes();
 

@@ -58,6 +58,8 @@ std::string usageErrorMessage(const CLI::App& app, const CLI::ParseError& error)
   if (&command == &app && app.get_subcommands().empty())
     return "a command is required: " + listNames(commandNames(app)) + " (see " + helpCommand(app) +
            ")";
+  // The options' own checks (common_options.h) name the option and the value: enough alone.
+  if (dynamic_cast<const CLI::ValidationError*>(&error)) return place(command) + error.what();
   return place(command) + error.what() + " (see " + helpCommand(command) + ")";
 }
 

@@ -17,6 +17,7 @@
 #include "tile_exchange.h"
 #include "validation_page.h"
 
+#include <cctype>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -46,10 +47,24 @@ bool inNewOutDir(const ValidateOptions& options, const std::string& file) {
   return !ec && folder == parent;
 }
 
+// The report is an HTML page: a name that says otherwise (r.txt, r.json) is a mistake to catch
+// before the render, not a file that opens in the wrong program.
+void checkHtmlExtension(const std::string& report) {
+  if (report.empty()) return;
+  std::string extension = fs::path(report).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".html" && extension != ".htm")
+    throw InputError("--report", "'" + report +
+                                     "' does not end in .html or .htm, and the report is an "
+                                     "HTML page; name it e.g. " +
+                                     fs::path(report).replace_extension(".html").string());
+}
+
 // Every file the command will write, checked before any rendering. The output folder may be
 // new (it is created after rendering), but then its parent must be a writable folder.
 void checkTargets(const ValidateOptions& options, const ShadingRegistry& registry) {
   if (!inNewOutDir(options, options.json)) checkReportTarget(options.json);
+  checkHtmlExtension(options.report);
   if (!options.report.empty() && !inNewOutDir(options, options.report))
     checkWritableTarget(options.report, true);
   if (options.outDir.empty()) return;
@@ -139,9 +154,11 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   report.sceneSha256 = sceneSha256;
 
   if (!options.quiet)
-    std::fprintf(out, "%s: %dx%d, %d spp, %zu variants, build %.3f s, render %.3f s%s\n",
-                 options.scene.c_str(), report.stats.width, report.stats.height, report.stats.spp,
-                 report.images.size(), report.stats.buildSeconds, report.stats.renderSeconds,
+    std::fprintf(out, "%s: %dx%d, %d spp, %s, build %s, render %s%s\n", options.scene.c_str(),
+                 report.stats.width, report.stats.height, report.stats.spp,
+                 formatCount(report.images.size(), "variant").c_str(),
+                 formatSeconds(report.stats.buildSeconds).c_str(),
+                 formatSeconds(report.stats.renderSeconds).c_str(),
                  distributedSummary(report.stats).c_str());
   std::fputs(validationTable(report).c_str(), out);
   std::fflush(out);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/validation.h>
 
 #include <atomic>
 #include <cstdio>
@@ -16,7 +17,7 @@ struct ValidateOptions {
   std::string outDir;      // empty: no images
   std::string report;      // empty: no HTML report
   double tolerance = 0.0;  // 0: kDefaultRelativeTolerance times the image range
-  int spp = 1;
+  int spp = kValidationSamplesPerPixel;
   int threads = 0;
   int width = 0, height = 0;  // 0: the camera's resolution
   bool quiet = false;         // results only: the table, no summary line

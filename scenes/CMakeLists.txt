@@ -1,5 +1,6 @@
 covariant_add_library(covariant_scenes scenes
   src/scene.cpp
+  src/image_size.cpp
   src/file_source.cpp
   src/input_file.cpp
   src/obj_reader.cpp

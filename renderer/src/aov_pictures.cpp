@@ -132,6 +132,7 @@ Image colourOnly(const Image& rendered) {
   for (std::size_t p = 0, n = std::size_t(rendered.width) * rendered.height; p < n; ++p)
     std::copy_n(&rendered.pixels[p * rendered.channelCount()], channels,
                 &colour.pixels[p * channels]);
+  colour.opaqueBackground = rendered.opaqueBackground;
   return colour;
 }
 

@@ -100,7 +100,7 @@ void writeImage(const Image& image, const std::string& path, const DisplayMappin
   const std::size_t colourChannels = hasAlpha ? 4 : 3;
   checkOutputPath(path, image.channelCount() > colourChannels);
   const bool display = isDisplayFormat(path);
-  const bool alpha = hasAlpha && mapping.keepAlpha && holdsAlpha(path);
+  const bool alpha = hasAlpha && !(display && image.opaqueBackground) && holdsAlpha(path);
   const int channels = image.channelCount() > colourChannels
                            ? static_cast<int>(image.channelCount())
                            : (alpha ? 4 : 3);

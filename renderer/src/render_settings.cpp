@@ -25,6 +25,8 @@ void checkRenderSettings(const RenderSettings& settings) {
   if (settings.width != 0) {
     checkRange("width", settings.width, 1, kMaxImageSide, "the width");
     checkRange("height", settings.height, 1, kMaxImageSide, "the height");
+    const std::string problem = imageSizeProblem(settings.width, settings.height);
+    if (!problem.empty()) throw SettingError("width", "the image size " + problem);
   }
 }
 

@@ -140,14 +140,15 @@ void Renderer::prepare() {
   const Scene& scene = scene_;
   width_ = settings_.width > 0 ? settings_.width : scene.camera.width;
   height_ = settings_.height > 0 ? settings_.height : scene.camera.height;
-  if (width_ <= 0 || height_ <= 0)
+  // A Scene built in code is not checked by a loader.
+  const std::string sizeProblem = imageSizeProblem(width_, height_);
+  if (!sizeProblem.empty())
     throw InputError(scene.path.empty() ? std::string("scene") : scene.path,
-                     "the camera's resolution must be positive");
+                     "the camera's resolution: " + sizeProblem);
   // Checked before any per-instance allocation: too large a scene is exit 3, not the OOM killer.
   requireMemory(estimateTracedSceneBytes(scene, false),
                 (scene.path.empty() ? std::string("scene") : scene.path) +
-                    ": the Embree scene of " + std::to_string(scene.instances.size()) +
-                    " instances");
+                    ": the Embree scene of " + formatCount(scene.instances.size(), "instance"));
   device_ = std::make_unique<EmbreeDevice>(settings_.threads);
   device_->setMemoryLimit(
       static_cast<std::int64_t>(std::min<std::uint64_t>(availableMemoryBytes(), INT64_MAX)));
@@ -195,13 +196,16 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
   std::vector<std::string> channels = {"R", "G", "B", "A"};
   for (std::string& name : aovChannelNames(settings_.aovs)) channels.push_back(std::move(name));
   requireMemory(estimateImageBytes(width_, height_, channels.size(), variants.size()),
-                std::to_string(variants.size()) + " image(s) of " + std::to_string(width_) + "x" +
-                    std::to_string(height_) + " pixels and " + std::to_string(channels.size()) +
-                    " channels");
+                formatCount(variants.size(), "image") + " of " + std::to_string(width_) + "x" +
+                    std::to_string(height_) + " pixels and " +
+                    formatCount(channels.size(), "channel"));
   // Each image made in place: copies of one would write every pixel twice per render.
   std::vector<Image> images;
   images.reserve(variants.size());
-  for (std::size_t v = 0; v < variants.size(); ++v) images.emplace_back(width_, height_, channels);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    images.emplace_back(width_, height_, channels);
+    images.back().opaqueBackground = scene_.background.has_value();
+  }
 
   double renderSeconds = 0.0;
   const int groups = (std::any_of(variants.begin(), variants.end(),

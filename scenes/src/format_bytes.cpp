@@ -22,4 +22,12 @@ std::string formatBytes(std::uint64_t bytes) {
   return text;
 }
 
+std::string formatCount(std::uint64_t count, const std::string& singular,
+                        const std::string& plural) {
+  return std::to_string(count) + " " +
+         (count == 1       ? singular
+          : plural.empty() ? singular + "s"
+                           : plural);
+}
+
 }  // namespace covariant

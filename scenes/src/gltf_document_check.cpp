@@ -3,6 +3,7 @@
 #include <covariant/scenes/file_source.h>
 #include <covariant/scenes/input_error.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -26,7 +27,8 @@ constexpr std::uint64_t kMaxDataUriChars = std::numeric_limits<int>::max() - 1;
 
 const char* const kBufferDataUriPrefixes[] = {"data:application/octet-stream;base64,",
                                               "data:application/gltf-buffer;base64,"};
-const char* const kImageDataUriPrefixes[] = {"data:image/png;base64,", "data:image/jpeg;base64,"};
+const char* const kImageDataUriPrefixes[] = {"data:image/png;base64,", "data:image/jpeg;base64,",
+                                             "data:image/ktx2;base64,"};
 
 // Required extensions that either are implemented or only change what this renderer ignores
 // anyway (textures, PBR parameters). Anything else, e.g. mesh compression, changes geometry.
@@ -74,6 +76,7 @@ class DocumentCheck {
     checkRequiredExtensions();
     checkBuffers();
     checkBufferViews();
+    checkAccessors();
     checkImages();
     checkCameras();
     checkLights();
@@ -256,8 +259,20 @@ class DocumentCheck {
       if (!uri == !view) fail(pointer, "an image has either \"uri\" or \"bufferView\", not both");
       if (view && !member(image, "mimeType"))
         fail(pointer, "missing \"mimeType\" (required with \"bufferView\")");
+      if (const Json* mime = member(image, "mimeType"); mime && *mime == "image/ktx2")
+        checkKtx2Allowed(pointer + "/mimeType");
       if (uri) checkImageUri(uri->get_ref<const std::string&>(), pointer + "/uri");
     }
+  }
+
+  // KTX2 images belong to KHR_texture_basisu (never decoded: its textures are rendered
+  // without them); without the extension, image/ktx2 is not a glTF 2.0 mimeType.
+  void checkKtx2Allowed(const std::string& pointer) const {
+    const Json* used = member(doc_, "extensionsUsed");
+    if (!used || std::find(used->begin(), used->end(), "KHR_texture_basisu") == used->end())
+      fail(pointer,
+           "value \"image/ktx2\" is not one of \"image/jpeg\", \"image/png\" (image/ktx2 "
+           "comes with KHR_texture_basisu, which extensionsUsed does not list)");
   }
 
   void checkImageUri(const std::string& uri, const std::string& pointer) const {
@@ -274,7 +289,8 @@ class DocumentCheck {
         return;
       }
     fail(pointer,
-         "unsupported data URI (expected data:image/png;base64, or data:image/jpeg;base64,)");
+         "unsupported data URI (expected data:image/png;base64, or data:image/jpeg;base64,, or "
+         "data:image/ktx2;base64, with KHR_texture_basisu)");
   }
 
   void checkBufferViews() const {
@@ -292,12 +308,30 @@ class DocumentCheck {
     }
   }
 
+  // What the specification asks of a projection beyond the schema, as the glTF-Validator checks
+  // it (CAMERA_XMAG_YMAG_ZERO, CAMERA_ZFAR_LEQUAL_ZNEAR), on orthographic cameras too although
+  // they are ignored: a file the validator calls broken is refused.
+  void checkProjection(const Json& projection, const std::string& here, bool orthographic) const {
+    if (orthographic)
+      for (const char* key : {"xmag", "ymag"})
+        if (projection.at(key).get<double>() == 0.0)
+          fail(here + "/" + key, std::string(key) + " must not be 0 (a zero-sized view)");
+    const Json* zfar = member(projection, "zfar");
+    if (zfar && !(zfar->get<double>() > projection.at("znear").get<double>()))
+      fail(here, "zfar must be greater than znear");
+  }
+
   // Beyond the schema: the field of view a pinhole camera can have.
   void checkCameras() const {
     const Json* cameras = member(doc_, "cameras");
     if (!cameras) return;
     for (std::size_t i = 0; i < cameras->size(); ++i) {
-      if ((*cameras)[i].at("type") != "perspective") continue;  // orthographic: ignored
+      const bool orthographic = (*cameras)[i].at("type") == "orthographic";
+      const std::string camera = "/cameras/" + std::to_string(i);
+      const char* type = orthographic ? "orthographic" : "perspective";
+      if (const Json* projection = member((*cameras)[i], type))
+        checkProjection(*projection, camera + "/" + type, orthographic);
+      if (orthographic) continue;  // otherwise ignored
       const std::string here = "/cameras/" + std::to_string(i) + "/perspective";
       const Json* perspective = member((*cameras)[i], "perspective");
       if (!perspective)
@@ -307,6 +341,22 @@ class DocumentCheck {
       if (const Json* aspect = member(*perspective, "aspectRatio"))
         if (!(aspect->get<double>() < 1e4))
           fail(here + "/aspectRatio", "aspectRatio must be less than 10000");
+    }
+  }
+
+  // Only byte and short integers map to [0, 1] or [-1, 1]; the validator's
+  // ACCESSOR_NORMALIZED_INVALID, which tinygltf would pass on and the reader ignore.
+  void checkAccessors() const {
+    const Json* accessors = member(doc_, "accessors");
+    if (!accessors) return;
+    for (std::size_t i = 0; i < accessors->size(); ++i) {
+      const Json& accessor = (*accessors)[i];
+      const Json* normalized = member(accessor, "normalized");
+      const std::uint64_t type = integer(accessor, "componentType");
+      if (normalized && normalized->get<bool>() && (type == 5125 || type == 5126))
+        fail("/accessors/" + std::to_string(i) + "/normalized",
+             std::string("a ") + (type == 5126 ? "FLOAT" : "UNSIGNED_INT") +
+                 " accessor cannot be normalized (only bytes and shorts can)");
     }
   }
 

@@ -1,6 +1,7 @@
 #include <covariant/scenes/gltf_loader.h>
 
 #include <covariant/geometry/triangle_mesh.h>
+#include <covariant/scenes/image_size.h>
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/input_file.h>
 
@@ -170,6 +171,7 @@ class Importer {
     struct Frame {
       std::size_t node;
       Affine worldFromParent;
+      bool closesName = false;  // below the node's children: its name's range ends here
     };
     std::vector<Frame> stack;
     for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, Affine{}});
@@ -177,6 +179,10 @@ class Importer {
     while (!stack.empty()) {
       const Frame frame = std::move(stack.back());
       stack.pop_back();
+      if (frame.closesName) {
+        closeName();
+        continue;
+      }
       const std::size_t n = frame.node;
       // checkHierarchy makes the nodes a forest; this keeps the walk finite regardless.
       if (visited[n])
@@ -186,12 +192,36 @@ class Importer {
       const std::optional<Affine> local = localTransform(node, n);
       if (!local) continue;  // hidden by a zero scale, with its subtree
       const Affine world = frame.worldFromParent * *local;
+      const std::size_t first = result_.instances.size();
       if (node.mesh >= 0) addMeshInstances(node, n, world);
       if (node.camera >= 0) addCamera(node, n, world);
       addLight(node, n, world);
+      if (!node.name.empty()) {
+        openName(node.name, first);
+        stack.push_back({n, world, true});
+      }
       for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
         stack.push_back({static_cast<std::size_t>(*it), world});
     }
+  }
+
+  // A named node names its own instances and its subtree's (Scene::instanceNames), inside the
+  // nearest named ancestor; `first` is its first own instance.
+  void openName(const std::string& name, std::size_t first) {
+    std::vector<InstanceName>& names = result_.instanceNames;
+    names.push_back({static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(first),
+                     openNames_.empty() ? InstanceName::kNoParent : openNames_.back(), name});
+    openNames_.push_back(static_cast<std::uint32_t>(names.size() - 1));
+  }
+
+  // Ends the innermost open name; one over no instance (a camera's, a light's) is dropped, with
+  // the names inside it, which are empty too.
+  void closeName() {
+    std::vector<InstanceName>& names = result_.instanceNames;
+    const std::uint32_t k = openNames_.back();
+    openNames_.pop_back();
+    names[k].end = static_cast<std::uint32_t>(result_.instances.size());
+    if (names[k].end == names[k].first) names.resize(k);
   }
 
   glm::dvec4 unitQuaternion(const glm::dvec4& q, const std::string& pointer) const {
@@ -536,7 +566,7 @@ class Importer {
     if (source.perspective.aspectRatio > 0.0) {
       camera.height = 480;
       camera.width = static_cast<int>(
-          std::clamp(std::lround(480.0 * source.perspective.aspectRatio), 1L, 16384L));
+          std::clamp(std::lround(480.0 * source.perspective.aspectRatio), 1L, long{kMaxImageSide}));
     }
     result_.camera = camera;
   }
@@ -577,6 +607,7 @@ class Importer {
   std::map<std::pair<int, std::size_t>, std::uint32_t> prototypeIndex_;
   std::vector<std::uint32_t> materialIndex_;
   std::uint32_t defaultMaterial_ = kNone;
+  std::vector<std::uint32_t> openNames_;  // named nodes being walked, into instanceNames
   GltfImport result_;
 };
 
@@ -639,6 +670,7 @@ Scene loadGltfScene(const std::string& path, const LoadLimits& limits, const Glt
   scene.materials = std::move(imported.materials);
   scene.instances = std::move(imported.instances);
   scene.instanceSources = std::move(imported.instanceSources);
+  scene.instanceNames = std::move(imported.instanceNames);
   scene.camera = imported.camera ? *imported.camera : framingCamera(scene);
   scene.lights = imported.lights.empty() ? defaultLights(scene.camera) : std::move(imported.lights);
   scene.warnings = std::move(imported.warnings);

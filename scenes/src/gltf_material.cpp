@@ -104,6 +104,13 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
                        " has no PNG or JPEG source; the material is rendered without it");
     return slot;
   }
+  if (model_.images[static_cast<std::size_t>(texture.source)].mimeType ==
+      "image/ktx2") {  // KHR_texture_basisu's: not decoded here
+    warnings.push_back(file_ + ": " + pointer + ": texture " + std::to_string(info.index) +
+                       " is a KTX2 image (KHR_texture_basisu), which is not decoded; the "
+                       "material is rendered without it");
+    return slot;
+  }
   slot.texCoord = texCoordOf(info);
   if (slot.texCoord > 1) {
     warnings.push_back(file_ + ": " + pointer + ": texture coordinate set " +

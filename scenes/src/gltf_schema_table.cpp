@@ -165,8 +165,10 @@ std::vector<GltfObjectType> coreTypes() {
        common({number("aspectRatio").above(0), number("yfov").require().above(0),
                number("zfar").above(0), number("znear").require().above(0)},
               false)},
-      {"image", common({string("uri"), string("mimeType").among({"image/jpeg", "image/png"}),
-                        index("bufferView", "/bufferViews", "buffer view")})},
+      // image/ktx2 is KHR_texture_basisu's addition (checked in gltf_document_check.cpp).
+      {"image",
+       common({string("uri"), string("mimeType").among({"image/jpeg", "image/png", "image/ktx2"}),
+               index("bufferView", "/bufferViews", "buffer view")})},
       {"material", common({object("pbrMetallicRoughness", "material.pbrMetallicRoughness"),
                            object("normalTexture", "material.normalTextureInfo"),
                            object("occlusionTexture", "material.occlusionTextureInfo"),

@@ -81,8 +81,12 @@ class DomBuilder {
     const bool overflow = e.id == 406 && lastToken.size() <= position;
     errorOffset = overflow ? position - lastToken.size() : (position > 0 ? position - 1 : 0);
     errorMessage = parseErrorMessage(e.what());
+    // A number that overflows is a meaning error at a place the document has: name it.
+    if (overflow && !open_.empty()) errorPointer = pointerOfValue();
     return false;
   }
+
+  std::optional<std::string> errorPointer;  // the overflowing number's JSON pointer
 
  private:
   struct Open {
@@ -148,6 +152,14 @@ class DomBuilder {
     return out;
   }
 
+  // The pointer of the value being read inside the open container: the object's member, or the
+  // array's next element.
+  std::string pointerOfValue() const {
+    const Json& c = *open_.back().container;
+    return pointerOfOpen() + "/" +
+           (c.is_object() ? escapePointerToken(open_.back().key) : std::to_string(c.size()));
+  }
+
   std::vector<Open> open_;
   Json* slot_ = nullptr;
 };
@@ -202,7 +214,8 @@ Json parseDocument(const std::string& text, const std::string& file, const std::
       throw InputError(textLocation(file, text, openingQuote(text, builder.duplicateEnd)) + ": " +
                            *builder.duplicatePointer,
                        context + builder.errorMessage);
-    throw InputError(textLocation(file, text, builder.errorOffset.value_or(text.size())),
+    const std::string place = textLocation(file, text, builder.errorOffset.value_or(text.size()));
+    throw InputError(builder.errorPointer ? place + ": " + *builder.errorPointer : place,
                      context + builder.errorMessage);
   }
   return std::move(builder.root);

@@ -1,11 +1,13 @@
 #include "json_node.h"
 
 #include <covariant/scenes/input_error.h>
+#include <covariant/scenes/nearest_name.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <vector>
 
 #include "json_document.h"
 #include "pointer_error.h"
@@ -74,10 +76,14 @@ JsonNode JsonNode::at(std::string_view key) const {
 void JsonNode::expectObject(std::initializer_list<std::string_view> allowed) const {
   requireType(value_->is_object(), "an object");
   for (const auto& item : value_->items()) {
-    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
+    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
+      const auto nearest =
+          nearestName(item.key(), std::vector<std::string>(allowed.begin(), allowed.end()));
       child(item.key(), item.value())
-          .fail("unknown key " + inQuotes(item.key()) + " (expected one of: " + joinKeys(allowed) +
-                ")");
+          .fail("unknown key " + inQuotes(item.key()) + " (" +
+                (nearest ? "did you mean " + inQuotes(*nearest) + "? " : std::string()) +
+                "expected one of: " + joinKeys(allowed) + ")");
+    }
   }
 }
 

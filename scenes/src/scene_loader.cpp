@@ -7,6 +7,7 @@
 
 #include <covariant/scenes/file_source.h>
 #include <covariant/scenes/gltf_loader.h>
+#include <covariant/scenes/image_size.h>
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/input_file.h>
 #include <covariant/scenes/nearest_name.h>
@@ -38,8 +39,6 @@ namespace covariant {
 
 namespace {
 
-constexpr int kMaxResolution = 16384;
-constexpr long long kMaxPixels = 1LL << 26;
 // Leaf pointers of pathologically deep trees could need depth x leaves bytes.
 constexpr std::size_t kMaxPointerBytes = std::size_t{1} << 30;
 constexpr double kMaxIntensity = 1e12;
@@ -54,10 +53,10 @@ void parseCameraLens(Camera& camera, const JsonNode& node) {
   }
   if (auto resolution = node.find("resolution")) {
     resolution->arraySize(2);
-    camera.width = resolution->at(0).integer(1, kMaxResolution);
-    camera.height = resolution->at(1).integer(1, kMaxResolution);
-    if (static_cast<long long>(camera.width) * camera.height > kMaxPixels)
-      resolution->fail("resolution has more than 2^26 pixels");
+    camera.width = resolution->at(0).integer(1, kMaxImageSide);
+    camera.height = resolution->at(1).integer(1, kMaxImageSide);
+    const std::string problem = imageSizeProblem(camera.width, camera.height);
+    if (!problem.empty()) resolution->fail("resolution " + problem);
   }
 }
 
@@ -262,7 +261,20 @@ class Loader {
       flattenInstances();
     }
     buildPrototypes();
+    warnIfUnlit(root);
     return std::move(scene_);
+  }
+
+  // Without lights and emissive materials the image is black: said, not left to be guessed.
+  void warnIfUnlit(const JsonNode& root) {
+    if (!scene_.lights.empty()) return;
+    for (const Material& material : scene_.materials)
+      if (material.emission != glm::dvec3(0.0)) return;
+    const std::string where =
+        root.find("lights") ? pointerLocation(file_, text_, "/lights") : file_;
+    scene_.warnings.push_back(where +
+                              ": the scene has no lights, so it renders black; add one to "
+                              "\"lights\" (docs/scene-format.md, Lights)");
   }
 
   // For an error inside an instance entry: the names of the entries on the way to it, which the
@@ -326,8 +338,13 @@ class Loader {
       return enterGroup(node, worldFromGroup, depth, inner);
     }
     const auto first = static_cast<std::uint32_t>(scene_.instances.size());
+    std::optional<std::string> name = entryName(node);
+    if (name) {  // open while a glTF mesh's named nodes are added inside it
+      addName(first, std::move(*name));
+      openNames_.emplace_back(depth, static_cast<std::uint32_t>(scene_.instanceNames.size() - 1));
+    }
     addLeaf(node, worldFromGroup, depth > 0);
-    if (auto name = entryName(node)) addName(first, std::move(*name));
+    if (name) closeNamedGroups(depth);
     return nullptr;
   }
 
@@ -426,6 +443,7 @@ class Loader {
     for (const InstanceSource& part : imported.instanceSources)
       scene_.instanceSources.push_back(
           {pointer + " (glTF " + part.prefix, part.glue, part.suffix + ")"});
+    addGltfNames(imported.instanceNames);
     for (const Instance& part : imported.instances) {
       Instance instance;
       instance.prototype = mesh;
@@ -440,6 +458,18 @@ class Loader {
       scene_.instances.push_back(std::move(instance));
       localPrototype_.push_back(part.prototype);
     }
+  }
+
+  // The glTF file's node names, over the instances about to be added, inside the entry's names.
+  void addGltfNames(const std::vector<InstanceName>& names) {
+    const auto base = static_cast<std::uint32_t>(scene_.instances.size());
+    const auto nameBase = static_cast<std::uint32_t>(scene_.instanceNames.size());
+    const std::uint32_t outer =
+        openNames_.empty() ? InstanceName::kNoParent : openNames_.back().second;
+    for (const InstanceName& name : names)
+      scene_.instanceNames.push_back(
+          {base + name.first, base + name.end,
+           name.parent == InstanceName::kNoParent ? outer : nameBase + name.parent, name.name});
   }
 
   const GltfImport& gltfImport(std::uint32_t mesh) {

@@ -35,7 +35,15 @@ std::string transformProblem(const Affine& m, const LoadLimits& limits, const st
   const double det = glm::determinant(m.A);
   if (!std::isfinite(det)) return what + " is too large: its determinant overflows";
   const double condition = conditionNumber(m.A);
-  if (det == 0.0 || !std::isfinite(condition)) return what + " is singular (determinant 0)";
+  if (det == 0.0) return what + " is singular (determinant 0)";
+  if (!std::isfinite(condition)) {
+    // A determinant of 1e-20 is not 0, but the smallest singular value is lost in rounding.
+    const glm::dvec3 sv = singularValues(m.A);
+    return what + " is singular to double precision: its smallest singular value " +
+           formatNumber(sv.z) + " is within rounding error of 0 beside its largest, " +
+           formatNumber(sv.x) + " (the condition number may be at most " +
+           formatNumber(limits.maxConditionNumber) + ")";
+  }
   if (!(condition <= limits.maxConditionNumber))
     return what + " is nearly singular: condition number " + formatNumber(condition) + " exceeds " +
            formatNumber(limits.maxConditionNumber);

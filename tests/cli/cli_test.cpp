@@ -130,8 +130,8 @@ TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
       << "the exposure reaches the image";
 }
 
-// A plane seen from below: two-sided shading lights it only from the viewer's side, --one-sided
-// shades its underside with the outward (upward) normal, as before.
+// A plane seen from below (docs/scene-format.md, Meshes): drawn, and with two-sided shading lit
+// only from the viewer's side; --one-sided shades its underside with the outward (upward) normal.
 TEST(Cli, PlaneSeenFromBelowIsLitOnlyFromBelow) {
   ScratchFolder scratch("cli_two_sided");
   auto centre = [&](const std::string& lightDirection, const std::string& args) {
@@ -150,6 +150,7 @@ TEST(Cli, PlaneSeenFromBelowIsLitOnlyFromBelow) {
     EXPECT_EQ(r.code, 0) << r.err;
     const Image image = readImage(out.string());
     EXPECT_NEAR(image.at(8, 8)[image.channelIndex("N.Y")], 1.f, 1e-6f) << "AOVs never flip";
+    EXPECT_EQ(image.at(8, 8)[3], 1.f) << "the plane is drawn from below, even where it is dark";
     return image.at(8, 8)[0];
   };
   const std::string fromAbove = "[0, -1, 0]", fromBelow = "[0, 1, 0]";

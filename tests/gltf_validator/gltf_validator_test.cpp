@@ -45,13 +45,22 @@ const std::set<std::string> kRefused = {"TYPE_MISMATCH",
                                         "ACCESSOR_TOO_LONG",
                                         "BUFFER_VIEW_TOO_LONG",
                                         "ACCESSOR_INDEX_OOB",
-                                        "ACCESSOR_SPARSE_INDEX_OOB"};
+                                        "ACCESSOR_SPARSE_INDEX_OOB",
+                                        "ACCESSOR_NORMALIZED_INVALID",
+                                        "CAMERA_XMAG_YMAG_ZERO",
+                                        "CAMERA_ZFAR_LEQUAL_ZNEAR"};
 
 // Enum values outside the schema's list are a warning to the validator (the schema leaves room
 // for extensions to add values) and an error to the importer.
 bool isError(const Json& issue) {
   return issue.at("severity") == 0 || issue.at("code") == "VALUE_NOT_IN_LIST";
 }
+
+// Files with an error the importer accepts, each for a reason the validator does not know.
+const std::map<std::string, std::string> kAcceptedBeyondValidator = {
+    {"gltf_texture_basisu.gltf",
+     "image/ktx2 is the mimeType KHR_texture_basisu adds; this glTF-Validator does not know the "
+     "extension (UNSUPPORTED_EXTENSION) and calls the value not in the list"}};
 
 // Error-free files the importer refuses anyway, each for a reason beyond the schema.
 const std::map<std::string, std::string> kRefusedBeyondSchema = {
@@ -150,6 +159,14 @@ const std::vector<std::pair<std::string, std::function<void(Json&)>>>& brokenCub
       {"view_stride_odd", [](Json& d) { d["bufferViews"][0]["byteStride"] = 14; }},
       {"camera_type_unknown", [](Json& d) { d["cameras"][0]["type"] = "fisheye"; }},
       {"camera_znear_zero", [](Json& d) { d["cameras"][0]["perspective"]["znear"] = 0; }},
+      {"camera_zfar_before_znear", [](Json& d) { d["cameras"][0]["perspective"]["zfar"] = 0.05; }},
+      {"camera_orthographic_xmag_zero",
+       [](Json& d) {
+         d["cameras"].push_back(
+             {{"type", "orthographic"},
+              {"orthographic", {{"xmag", 0}, {"ymag", 1}, {"zfar", 10}, {"znear", 0.1}}}});
+       }},
+      {"accessor_normalized_float", [](Json& d) { d["accessors"][0]["normalized"] = true; }},
       {"asset_version_number", [](Json& d) { d["asset"]["version"] = 2; }},
       {"extensions_used_number", [](Json& d) { d["extensionsUsed"] = {5}; }},
       {"texture_transform_offset_short",
@@ -262,6 +279,7 @@ class ValidatorOracle : public ::testing::Test {
   }
 
   static bool mustRefuse(const fs::path& file) {
+    if (kAcceptedBeyondValidator.count(file.filename().string())) return false;
     for (const Json& issue : issuesOf(file))
       if (isError(issue) && kRefused.count(issue.at("code").get<std::string>())) return true;
     return false;

@@ -27,6 +27,7 @@ template <typename Expected>
 std::vector<HitComparison> compareAtHits(const Scene& scene, const Affine& m,
                                          const Expected& expected) {
   RenderSettings settings;
+  settings.spp = 1;  // the colour of the pixel centre, where the AOVs are
   settings.aovs = kAovPosition | kAovInstance;
   Renderer renderer(scene, settings);
   const Affine objectFromWorld = inverse(m);

@@ -181,6 +181,7 @@ TEST(Culling, ReportJsonHasTheSpecKeys) {
 
 Image renderWith(const Scene& scene, const char* shading, std::optional<CullSpace> cull) {
   RenderSettings settings;
+  settings.spp = 1;
   settings.aovs = kAovInstance | kAovNormal | kAovDepth | kAovPosition;
   if (cull) settings.primaryFilter = backFaceCullingFilter(*cull);
   Renderer renderer(scene, settings);

@@ -56,6 +56,7 @@ void expectGradientNormals(const glm::dmat3& A) {
   const Affine m{A, {0.2, -0.1, 0.3}};
   test::addInstance(scene, egg, m, 1);
   RenderSettings settings;
+  settings.spp = 1;
   settings.aovs = kAovNormal | kAovGeometricNormal | kAovPosition | kAovInstance;
   Renderer renderer(scene, settings);
   const Image image = renderer.render(*ShadingRegistry::builtIn().find("world"));

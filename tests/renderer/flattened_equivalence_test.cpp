@@ -30,6 +30,7 @@ TEST(FlattenedEquivalence, InstancedRenderEqualsBakedRender) {
   const Scene baked = flattenScene(scene);
   ASSERT_EQ(baked.instances.size(), scene.instances.size());
   RenderSettings settings;
+  settings.spp = 1;
   settings.aovs = kAovInstance;
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   Renderer instanced(scene, settings);

@@ -125,6 +125,7 @@ TEST(HitRecords, InstancesKAndKPlus1024OnTheSameTriangleAreTiesThatTheOldCodeMis
 TEST(HitRecords, RecordWhatThePixelCentreHit) {
   const Scene scene = cubesKAndKPlus1024(false);
   RenderSettings settings;
+  settings.spp = 1;
   settings.aovs = kAovInstance;
   Renderer renderer(scene, settings);
   const ShadingVariantInfo world = ShadingRegistry::builtIn().get("world");

@@ -1,5 +1,7 @@
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/output_file.h>
+#include <covariant/renderer/renderer.h>
+#include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/tone_mapping.h>
 #include <covariant/scenes/input_error.h>
 
@@ -8,6 +10,7 @@
 #include <fstream>
 
 #include "scratch_folder.h"
+#include "test_scenes.h"
 
 namespace covariant {
 namespace {
@@ -104,6 +107,31 @@ TEST_F(ImageOutputTest, PngDefaultsToPbrNeutralAndFloatOutputsStayLinear) {
   EXPECT_EQ(brighter.at(0, 0)[3], 7.f) << "AOV channels are not colours";
   writeImage(image, exr, {0.0, ToneMap::kPbrNeutral});
   EXPECT_NEAR(readImage(exr).at(0, 0)[1], 0.5340905f, 1e-6f) << "a tone map when asked";
+}
+
+// The library writes what `covariant render` writes: a scene's background colour is meant to be
+// seen, so an 8-bit picture of it is opaque; without one, A marks the background.
+TEST_F(ImageOutputTest, ASceneBackgroundIsOpaqueInAnEightBitOutput) {
+  auto rendered = [](std::optional<glm::dvec3> background) {
+    Scene scene = test::emptyScene(24, 16);
+    scene.background = background;
+    test::addInstance(scene, test::addPrototype(scene, "box", makeCube()), Affine{});
+    RenderSettings settings;
+    settings.spp = 1;
+    return Renderer(std::move(scene), settings).render(*ShadingRegistry::builtIn().find("world"));
+  };
+  const std::string png = (folder / "a.png").string(), exr = (folder / "a.exr").string();
+  const Image blue = rendered(glm::dvec3(0.2, 0.4, 0.6));
+  writeImage(blue, png);
+  const Image opaque = readImage(png);
+  ASSERT_EQ(opaque.channelCount(), 3u) << "no A: the background colour shows";
+  EXPECT_GT(opaque.at(0, 0)[2], opaque.at(0, 0)[0]) << "blue in the corner";
+  writeImage(blue, exr);
+  EXPECT_EQ(readImage(exr).channelCount(), 4u) << "an EXR keeps A, the coverage";
+  writeImage(rendered(std::nullopt), png);
+  const Image transparent = readImage(png);
+  ASSERT_EQ(transparent.channelCount(), 4u);
+  EXPECT_EQ(transparent.at(0, 0)[3], 0.f) << "no background: transparent";
 }
 
 TEST_F(ImageOutputTest, BadTargetsAreInputErrorsAndTouchNothing) {

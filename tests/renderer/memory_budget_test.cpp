@@ -31,6 +31,13 @@ TEST(MemoryBudget, FormatBytes) {
   EXPECT_EQ(formatBytes(std::uint64_t{5} << 40), "5.0 TiB");
 }
 
+TEST(MemoryBudget, FormatCountSaysOneInTheSingular) {
+  EXPECT_EQ(formatCount(1, "instance"), "1 instance");
+  EXPECT_EQ(formatCount(0, "instance"), "0 instances");
+  EXPECT_EQ(formatCount(219, "instance"), "219 instances");
+  EXPECT_EQ(formatCount(2, "vertex", "vertices"), "2 vertices");
+}
+
 TEST(MemoryBudget, ImagesCountChannelsAndTheWriterBuffer) {
   EXPECT_EQ(estimateImageBytes(100, 50, 3, 2), 100u * 50u * 3u * 4u * 3u);
   // 16384^2 pixels with 14 channels (every AOV) for 7 variants: far more than 32 bits.

@@ -55,6 +55,7 @@ void expectAnalyticNormals(const glm::dmat3& A) {
   const Affine m{A, {0.0, 0.0, 0.0}};
   test::addInstance(scene, cube, m);
   RenderSettings settings;
+  settings.spp = 1;
   settings.aovs = kAovNormal | kAovGeometricNormal | kAovPosition | kAovInstance;
   Renderer renderer(scene, settings);
   const ShadingRegistry registry = ShadingRegistry::builtIn();
@@ -91,6 +92,7 @@ TEST(NormalAov, MissesAreMarked) {
   test::addInstance(scene, test::addPrototype(scene, "cube", makeCube()),
                     translation({50.0, 0.0, 0.0}));
   RenderSettings settings;
+  settings.spp = 1;
   settings.aovs = kAovInstance | kAovDepth;
   Renderer renderer(scene, settings);
   const Image image = renderer.render(*ShadingRegistry::builtIn().find("world"));

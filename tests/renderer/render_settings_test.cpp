@@ -72,6 +72,23 @@ TEST(RenderSettingsCheck, RefusesEveryOutOfRangeMember) {
   EXPECT_EQ(with([](RenderSettings& s) { s.width = -4, s.height = 4; }), "width");
 }
 
+// One limit for the scene file, a glTF camera, --resolution and the settings: 2^26 pixels.
+TEST(RenderSettingsCheck, RefusesMorePixelsThanTheSceneFileAllows) {
+  RenderSettings settings;
+  settings.width = kMaxImageSide;
+  settings.height = kMaxImageSide;
+  const SettingError error = settingErrorOf(settings);
+  EXPECT_EQ(error.setting(), "width");
+  EXPECT_NE(std::string(error.what()).find("16384x16384 is 268435456 pixels, more than 2^26"),
+            std::string::npos)
+      << error.what();
+  settings.height = static_cast<int>(kMaxImagePixels / kMaxImageSide);
+  EXPECT_NO_THROW(checkRenderSettings(settings)) << "exactly 2^26 pixels";
+  Scene scene = smallScene();
+  scene.camera.width = scene.camera.height = kMaxImageSide;  // built in code: no loader checked it
+  EXPECT_THROW(Renderer(std::move(scene), RenderSettings{}), InputError);
+}
+
 TEST(RenderSettingsCheck, AWidthWithoutAHeightIsAnError) {
   RenderSettings settings;
   settings.width = 64;

@@ -32,6 +32,7 @@ std::string sphereScene(const std::string& segments, const std::string& rotation
 
 Image render(const std::string& json, bool smoothShadowStart, unsigned aovs = 0) {
   RenderSettings settings;
+  settings.spp = 1;
   settings.smoothShadowStart = smoothShadowStart;
   settings.aovs = aovs;
   Renderer renderer(loadSceneFromString(json, "terminator.json"), settings);

@@ -439,6 +439,40 @@ TEST(GltfLoader, WithoutScenesEveryParentlessNodeIsARoot) {
   EXPECT_EQ(instancePointer(imported.instanceSources, imported.instances[1]), "/nodes/2");
 }
 
+// Node names name instances as a scene file's "name" does: a node's name covers its subtree,
+// nested names read outermost first, and names over no instance (a camera's) are dropped.
+TEST(GltfLoader, NodeNamesNameTheirSubtreesInstances) {
+  TempFolder dir;
+  GltfWriter w = cubeWriter();
+  const int wheel = w.addNode({{"mesh", 0}, {"name", "wheel"}});
+  const int plain = w.addNode({{"mesh", 0}});
+  w.doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
+  const int eye = w.addNode({{"camera", 0}, {"name", "eye"}});
+  const int car = w.addNode({{"mesh", 0}, {"name", "car"}, {"children", {wheel, plain, eye}}});
+  const int loose = w.addNode({{"mesh", 0}});
+  w.setScene({car, loose});
+  const Scene scene = loadGltfScene(dir.write("car.gltf", w.gltf()));
+  ASSERT_EQ(scene.instances.size(), 4u);
+  EXPECT_EQ(scene.describeInstance(0), "/nodes/3 \"car\"");
+  EXPECT_EQ(scene.describeInstance(1), "/nodes/0 \"car > wheel\"");
+  EXPECT_EQ(scene.describeInstance(2), "/nodes/1 \"car\"");
+  EXPECT_EQ(scene.describeInstance(3), "/nodes/4") << "outside every named node";
+  EXPECT_EQ(scene.instanceNames.size(), 2u) << "the camera's name names no instance";
+
+  // Drawn by a scene file, the file's names nest inside the entry's own.
+  const std::string scenePath = dir.write("garage.json", R"({
+    "camera": {"eye": [0, 2, -9], "look_at": [0, 0, 0]},
+    "lights": [{"type": "directional", "direction": [0, -1, 1]}],
+    "meshes": {"car": {"file": "car.gltf"}},
+    "instances": [{"group": [{"mesh": "car", "name": "red"}], "name": "garage"}, {"mesh": "car"}]})");
+  const Scene garage = loadScene(scenePath);
+  ASSERT_EQ(garage.instances.size(), 8u);
+  EXPECT_EQ(garage.nameOf(1), "garage > red > car > wheel");
+  EXPECT_EQ(garage.nameOf(3), "garage > red");
+  EXPECT_EQ(garage.nameOf(5), "car > wheel") << "the second entry has no name of its own";
+  EXPECT_EQ(garage.nameOf(7), "");
+}
+
 TEST(GltfLoader, LoadAnySceneDispatchesOnTheExtension) {
   TempFolder dir;
   GltfWriter w = cubeWriter();
@@ -598,7 +632,7 @@ std::vector<Corrupt> corpus() {
        [](const TempFolder& dir) {
          return dir.write("bad.gltf", "{\"asset\": {\"version\": \"2.0\"},\n \"scene\": 1e999}");
        },
-       ":2:11", "number overflow"},
+       ":2:11: /scene", "number overflow"},
       {"not glTF 2", gltfJson([](json& d) { d["asset"]["version"] = "1.0"; }), ": /asset/version",
        "not supported"},
       {"unsupported required extension",

@@ -669,11 +669,14 @@ TEST(SceneLoaderErrors, WrongTypes) {
 }
 
 TEST(SceneLoaderErrors, NonFiniteNumbersRejected) {
-  // nlohmann rejects overflowing numbers while parsing: a syntax error at the number.
-  const InputError e = errorOf(R"({"camera": {"eye": [0, 1e999, 0], "look_at": [0, 0, 0]}})");
-  EXPECT_EQ(e.location(), "mem.json:1:24");
+  // nlohmann rejects overflowing numbers while parsing, at the number: its line and column and
+  // the pointer of the value it would have been.
+  const std::string eye = R"({"camera": {"eye": [0, 1e999, 0], "look_at": [0, 0, 0]}})";
+  EXPECT_EQ(inputErrorOf([&] { load(eye); }).location(), "mem.json:1:24: /camera/eye/1");
+  const InputError e = errorOf(eye);
   EXPECT_NE(std::string(e.what()).find("1e999"), std::string::npos) << e.what();
-  EXPECT_EQ(errorOf("{\n  \"x\": -1e999}").location(), "mem.json:2:8");
+  EXPECT_EQ(inputErrorOf([] { load("{\n  \"x\": -1e999}"); }).location(), "mem.json:2:8: /x");
+  EXPECT_EQ(inputErrorOf([] { load("1e999"); }).location(), "mem.json:1:1") << "no pointer to name";
   // Finite but overflowing products are caught on the composed matrix.
   EXPECT_EQ(errorOf(withInstances(
                         R"([{"mesh": "box", "transform": [{"scale": 1e200}, {"scale": 1e200}]}])"))

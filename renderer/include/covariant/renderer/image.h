@@ -12,6 +12,10 @@ struct Image {
   int height = 0;
   std::vector<std::string> channels;  // "R", "G", "B", then AOV channels
   std::vector<float> pixels;
+  // R, G, B hold the scene's background colour where A is 0 (Scene::background was set): meant
+  // to be seen, so writeImage stores an 8-bit output of it opaque. False: premultiplied colour
+  // over nothing, and A alone marks the background.
+  bool opaqueBackground = false;
 
   Image() = default;
   Image(int w, int h, std::vector<std::string> names)

@@ -12,9 +12,6 @@ namespace covariant {
 struct DisplayMapping {
   double exposure = 0.0;  // EV: R, G, B scaled by 2^exposure
   std::optional<ToneMap> toneMap;
-  // An image's A channel goes into formats that hold alpha (EXR, PNG, TIFF, TGA); false leaves it
-  // out, for an opaque picture (a scene background colour shown in an 8-bit output).
-  bool keepAlpha = true;
   // R, G, B are display values already (false-colour AOV pictures): no exposure, no tone map, no
   // sRGB encoding.
   bool displayReferred = false;
@@ -32,7 +29,9 @@ bool isDisplayFormat(const std::string& path);
 
 // Writes to a temporary file in the target folder and renames it into place, so that a failure
 // never leaves a partial file nor touches an existing one. Throws InputError / std::runtime_error.
-// `mapping` applies to R, G, B only; AOV channels are written as they are.
+// `mapping` applies to R, G, B only; AOV channels are written as they are. An image's A channel
+// goes into formats that hold alpha (EXR, PNG, TIFF, TGA), except into an 8-bit output of an
+// image with an opaque background (Image::opaqueBackground), which is written opaque.
 void writeImage(const Image& image, const std::string& path, const DisplayMapping& mapping = {});
 
 // R, G, B of a linear image as display values, what writeImage stores in an 8-bit output such as

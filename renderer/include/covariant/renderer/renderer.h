@@ -6,6 +6,7 @@
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_variant.h>
 #include <covariant/renderer/tile_schedule.h>
+#include <covariant/scenes/image_size.h>  // kMaxImageSide, kMaxImagePixels
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene.h>
 #include <atomic>
@@ -51,16 +52,18 @@ class RenderCancelled : public std::runtime_error {
 // What the renderer accepts: Embree crashes when asked for 100,000 threads, and a pixel's sums
 // stay exact up to 65,536 samples.
 constexpr int kMaxSamplesPerPixel = 65536;
+// Antialiased by default, for the library and `covariant render` alike; AOVs stay point-sampled.
+constexpr int kDefaultSamplesPerPixel = 16;
 constexpr int kMaxThreads = 1024;
-constexpr int kMaxImageSide = 16384;
 
 // Checked by the Renderer (checkRenderSettings): a value out of range is a SettingError naming
 // the member.
 struct RenderSettings {
-  int width = 0;  // 0 with height 0: the camera's resolution; else both 1..kMaxImageSide
+  // 0 with height 0: the camera's resolution; else a size imageSizeProblem accepts.
+  int width = 0;
   int height = 0;
-  int spp = 1;      // 1..kMaxSamplesPerPixel
-  int threads = 0;  // 0: every core; at most kMaxThreads
+  int spp = kDefaultSamplesPerPixel;  // 1..kMaxSamplesPerPixel; 1: the pixel centre
+  int threads = 0;                    // 0: every core; at most kMaxThreads
   std::uint64_t seed = 0;
   unsigned aovs = 0;
   // A surface seen from behind is shaded as if it faced the viewer, so it is lit only by lights on

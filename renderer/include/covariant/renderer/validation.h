@@ -33,8 +33,16 @@ namespace covariant {
 //    the value, so scenes brighter than 1 get a proportionally larger absolute tolerance.
 inline constexpr double kDefaultRelativeTolerance = 1e-4;
 
+// validate's default: one sample at each pixel centre (RenderSettings' default antialiases).
+inline constexpr int kValidationSamplesPerPixel = 1;
+
 struct ValidationSettings {
-  RenderSettings render;   // resolution, spp, threads, seed, progress (AOVs are ignored)
+  // resolution, spp, threads, seed, progress (AOVs are ignored)
+  RenderSettings render = [] {
+    RenderSettings settings;
+    settings.spp = kValidationSamplesPerPixel;
+    return settings;
+  }();
   double tolerance = 0.0;  // absolute, on linear RGB; 0: the default above
   std::string reference = "world";
 };

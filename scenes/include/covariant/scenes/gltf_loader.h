@@ -61,6 +61,7 @@ struct GltfImport {
   std::vector<Material> materials;
   std::vector<Instance> instances;  // depth-first; their source names the node, e.g. "/nodes/3"
   std::vector<InstanceSource> instanceSources;  // one per node that draws a mesh
+  std::vector<InstanceName> instanceNames;      // the nodes' names, over their subtrees' instances
   std::optional<Camera> camera;                 // the first perspective camera, depth-first
   std::vector<Light> lights;          // KHR_lights_punctual; spot lights become point lights
   std::vector<std::string> warnings;  // "FILE: /pointer: ..." for what is not rendered as written
