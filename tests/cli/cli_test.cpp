@@ -1,6 +1,7 @@
 // End to end: the command renders the example scenes, and bad input gives exit 2 and no file.
 
 #include <covariant/renderer/image_output.h>
+#include <covariant/renderer/renderer.h>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -103,6 +104,23 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
 
 // The showcase is lit for display: at the default tone map nothing clips, and even clamped only
 // the specular peaks would (well under 1% of the pixels).
+// The command's defaults are the library's (RenderSettings), and its summary line counts in the
+// singular for one and gives a fast build in milliseconds rather than "0.000 s".
+TEST(Cli, DefaultsAreTheLibrarysAndTheSummaryReadsWell) {
+  ScratchFolder scratch("cli_defaults");
+  const fs::path scene = scratch.path / "one.json", out = scratch.path / "one.png";
+  std::ofstream(scene) << kMinimalScene;
+  const auto r =
+      runCli("render '" + scene.string() + "' -o '" + out.string() + "' --stats -", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats.at("spp"), RenderSettings{}.spp);
+  EXPECT_NE(r.err.find(", 1 instance, build "), std::string::npos) << r.err;
+  EXPECT_TRUE(
+      std::regex_search(r.err, std::regex(R"(build [0-9.]+ (ms|s), render [0-9.]+ (ms|s))")))
+      << r.err;
+}
+
 TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
   ScratchFolder scratch("cli_showcase_clip");
   const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json";

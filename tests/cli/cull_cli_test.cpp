@@ -3,6 +3,7 @@
 #include <covariant/renderer/image_output.h>
 
 #include <gtest/gtest.h>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
@@ -56,6 +57,22 @@ TEST(CullCli, ShowcaseWritesTheSpecJson) {
     EXPECT_GT(space["ns_per_triangle"].get<double>(), 0.0);
     EXPECT_LE(std::abs(space["back_facing"].get<long>() - back), ties);
   }
+}
+
+// --quiet prints no table: the exit code says whether the spaces agree, --json still writes.
+TEST(CullCli, QuietPrintsNothingAndStillWritesTheJson) {
+  ScratchFolder scratch("cull_quiet");
+  const fs::path scene = scratch.path / "closed.json", json = scratch.path / "cull.json";
+  std::ofstream(scene) << kClosedScene;
+  const auto loud = runCli("cull '" + scene.string() + "'", scratch.path);
+  ASSERT_EQ(loud.code, 0) << loud.err;
+  EXPECT_NE(loud.out.find("in 2 instances"), std::string::npos) << loud.out;
+  const auto r =
+      runCli("cull '" + scene.string() + "' --quiet --json '" + json.string() + "'", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(json)).at("disagreements"), 0);
 }
 
 TEST(CullCli, AnalyticSpheresAreSkippedAndSaidSo) {
