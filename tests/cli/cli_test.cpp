@@ -121,6 +121,24 @@ TEST(Cli, DefaultsAreTheLibrarysAndTheSummaryReadsWell) {
       << r.err;
 }
 
+// The largest image --resolution allows (2^26 pixels) is checked against the memory there is
+// before anything is traced: exit 3 with the figure, no file.
+TEST(Cli, AnImageBeyondTheMemoryAvailableIsExitThreeWithTheFigure) {
+  if (test::kAddressSanitizer) GTEST_SKIP() << "ulimit -v and AddressSanitizer exclude each other";
+  ScratchFolder scratch("cli_image_memory");
+  const fs::path scene = scratch.path / "one.json";
+  std::ofstream(scene) << kMinimalScene;
+  const auto r = runCli("render '" + scene.string() + "' -o big.png --resolution 8192x8192",
+                        scratch.path, "cd '" + scratch.path.string() + "' && ulimit -v 1500000 &&");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(std::regex_search(
+      r.err,
+      std::regex(R"(^error: 1 image of 8192x8192 pixels and 4 channels needs about 2\.0 GiB, )"
+                 R"(more than the .* available\n$)")))
+      << r.err;
+  EXPECT_FALSE(fs::exists(scratch.path / "big.png"));
+}
+
 TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
   ScratchFolder scratch("cli_showcase_clip");
   const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json";
