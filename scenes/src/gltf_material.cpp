@@ -94,6 +94,18 @@ Material GltfMaterialReader::read(int index, std::vector<std::string>& warnings)
   return material;
 }
 
+namespace {
+
+// tinygltf keeps the mimeType of images in buffer views only; a URI says it by its own prefix or
+// extension.
+bool isKtx2(const tinygltf::Image& image) {
+  const std::string& uri = image.uri;
+  return image.mimeType == "image/ktx2" || uri.rfind("data:image/ktx2;", 0) == 0 ||
+         (uri.size() >= 5 && uri.compare(uri.size() - 5, 5, ".ktx2") == 0);
+}
+
+}  // namespace
+
 TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const std::string& pointer,
                                      std::vector<std::string>& warnings) {
   TextureSlot slot;
@@ -104,8 +116,8 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
                        " has no PNG or JPEG source; the material is rendered without it");
     return slot;
   }
-  if (model_.images[static_cast<std::size_t>(texture.source)].mimeType ==
-      "image/ktx2") {  // KHR_texture_basisu's: not decoded here
+  // KHR_texture_basisu's images are not decoded here.
+  if (isKtx2(model_.images[static_cast<std::size_t>(texture.source)])) {
     warnings.push_back(file_ + ": " + pointer + ": texture " + std::to_string(info.index) +
                        " is a KTX2 image (KHR_texture_basisu), which is not decoded; the "
                        "material is rendered without it");

@@ -127,6 +127,30 @@ TEST(GltfTextures, ImagesInABufferViewOrAFileBesideTheModel) {
   }
 }
 
+// KHR_texture_basisu: the KTX2 image is not decoded, whether the texture names it in the
+// extension (the PNG fallback, here the texture's own source, is then used) or, against the
+// extension's rules, as its own source (rendered without it, with a warning).
+TEST(GltfTextures, Ktx2ImagesLoadWithoutBeingDecoded) {
+  test::ScratchFolder dir("gltf_texture_ktx2");
+  const json ktx2 = {{"uri", "data:image/ktx2;base64," + test::base64(std::string(80, 'k'))},
+                     {"mimeType", "image/ktx2"}};
+  GltfWriter w = texturedTriangle(dataUriImage());
+  w.doc["extensionsUsed"] = {"KHR_texture_basisu"};
+  w.doc["images"].push_back(ktx2);
+  w.doc["textures"][0]["extensions"] = {{"KHR_texture_basisu", {{"source", 1}}}};
+  const GltfImport fallback = importGltf(dir.write("fallback.gltf", w.gltf()).string());
+  expectDecodedTexture(fallback.materials.at(0).albedoTexture);
+
+  w.doc["textures"][0]["source"] = 1;
+  const GltfImport without = importGltf(dir.write("ktx2.gltf", w.gltf()).string());
+  EXPECT_FALSE(without.materials.at(0).albedoTexture.texture);
+  ASSERT_EQ(without.warnings.size(), 1u);
+  EXPECT_NE(without.warnings[0].find("texture 0 is a KTX2 image (KHR_texture_basisu), which is "
+                                     "not decoded; the material is rendered without it"),
+            std::string::npos)
+      << without.warnings[0];
+}
+
 TEST(GltfTextures, EmissiveTextureAndTextureTransform) {
   test::ScratchFolder dir("gltf_texture_transform");
   GltfWriter w = texturedTriangle(dataUriImage());
