@@ -64,7 +64,8 @@ void addValidateCommand(CLI::App& app, CommandAction& run, std::string commandLi
                    "Largest absolute difference per channel that counts as equal (0: derived "
                    "from the scene's brightest value, shininess and condition number; the table "
                    "prints how)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(numberProblem, "");
   addSppOption(*command, v.spp);
   addThreadsOption(*command, v.threads);
   addResolutionOption(*command, options->resolution);

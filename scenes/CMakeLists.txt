@@ -1,5 +1,6 @@
 covariant_add_library(covariant_scenes scenes
   src/scene.cpp
+  src/image_size.cpp
   src/obj_reader.cpp
   src/json_document.cpp
   src/json_pointer_offset.cpp

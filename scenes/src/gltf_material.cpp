@@ -124,6 +124,18 @@ void GltfMaterialReader::readMetallicRoughness(const tinygltf::Material& source,
   material.occlusionStrength = source.occlusionTexture.strength;
 }
 
+namespace {
+
+// tinygltf keeps the mimeType of images in buffer views only; a URI says it by its own prefix or
+// extension.
+bool isKtx2(const tinygltf::Image& image) {
+  const std::string& uri = image.uri;
+  return image.mimeType == "image/ktx2" || uri.rfind("data:image/ktx2;", 0) == 0 ||
+         (uri.size() >= 5 && uri.compare(uri.size() - 5, 5, ".ktx2") == 0);
+}
+
+}  // namespace
+
 TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const std::string& pointer,
                                      std::vector<std::string>& warnings, TexelEncoding encoding) {
   TextureSlot slot;
@@ -132,6 +144,13 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
   if (texture.source < 0) {
     warnings.push_back(file_ + ": " + pointer + ": texture " + std::to_string(info.index) +
                        " has no PNG or JPEG source; the material is rendered without it");
+    return slot;
+  }
+  // KHR_texture_basisu's images are not decoded here.
+  if (isKtx2(model_.images[static_cast<std::size_t>(texture.source)])) {
+    warnings.push_back(file_ + ": " + pointer + ": texture " + std::to_string(info.index) +
+                       " is a KTX2 image (KHR_texture_basisu), which is not decoded; the "
+                       "material is rendered without it");
     return slot;
   }
   slot.texCoord = texCoordOf(info);

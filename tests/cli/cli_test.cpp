@@ -1,6 +1,7 @@
 // End to end: the command renders the example scenes, and bad input gives exit 2 and no file.
 
 #include <covariant/renderer/image_output.h>
+#include <covariant/renderer/renderer.h>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -103,6 +104,41 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
 
 // The showcase is lit for display: at the default tone map nothing clips, and even clamped only
 // the specular peaks would (well under 1% of the pixels).
+// The command's defaults are the library's (RenderSettings), and its summary line counts in the
+// singular for one and gives a fast build in milliseconds rather than "0.000 s".
+TEST(Cli, DefaultsAreTheLibrarysAndTheSummaryReadsWell) {
+  ScratchFolder scratch("cli_defaults");
+  const fs::path scene = scratch.path / "one.json", out = scratch.path / "one.png";
+  std::ofstream(scene) << kMinimalScene;
+  const auto r =
+      runCli("render '" + scene.string() + "' -o '" + out.string() + "' --stats -", scratch.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats.at("spp"), RenderSettings{}.spp);
+  EXPECT_NE(r.err.find(", 1 instance, build "), std::string::npos) << r.err;
+  EXPECT_TRUE(
+      std::regex_search(r.err, std::regex(R"(build [0-9.]+ (ms|s), render [0-9.]+ (ms|s))")))
+      << r.err;
+}
+
+// The largest image --resolution allows (2^26 pixels) is checked against the memory there is
+// before anything is traced: exit 3 with the figure, no file.
+TEST(Cli, AnImageBeyondTheMemoryAvailableIsExitThreeWithTheFigure) {
+  if (test::kAddressSanitizer) GTEST_SKIP() << "ulimit -v and AddressSanitizer exclude each other";
+  ScratchFolder scratch("cli_image_memory");
+  const fs::path scene = scratch.path / "one.json";
+  std::ofstream(scene) << kMinimalScene;
+  const auto r = runCli("render '" + scene.string() + "' -o big.png --resolution 8192x8192",
+                        scratch.path, "cd '" + scratch.path.string() + "' && ulimit -v 1500000 &&");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(std::regex_search(
+      r.err,
+      std::regex(R"(^error: 1 image of 8192x8192 pixels and 4 channels needs about 2\.0 GiB, )"
+                 R"(more than the .* available\n$)")))
+      << r.err;
+  EXPECT_FALSE(fs::exists(scratch.path / "big.png"));
+}
+
 TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
   ScratchFolder scratch("cli_showcase_clip");
   const fs::path scene = fs::path(COVARIANT_SOURCE_DIR) / "scenes" / "examples" / "showcase.json";
@@ -130,8 +166,8 @@ TEST(Cli, ShowcaseAtDefaultsClipsNoChannel) {
       << "the exposure reaches the image";
 }
 
-// A plane seen from below: two-sided shading lights it only from the viewer's side, --one-sided
-// shades its underside with the outward (upward) normal, as before.
+// A plane seen from below (docs/scene-format.md, Meshes): drawn, and with two-sided shading lit
+// only from the viewer's side; --one-sided shades its underside with the outward (upward) normal.
 TEST(Cli, PlaneSeenFromBelowIsLitOnlyFromBelow) {
   ScratchFolder scratch("cli_two_sided");
   auto centre = [&](const std::string& lightDirection, const std::string& args) {
@@ -150,6 +186,7 @@ TEST(Cli, PlaneSeenFromBelowIsLitOnlyFromBelow) {
     EXPECT_EQ(r.code, 0) << r.err;
     const Image image = readImage(out.string());
     EXPECT_NEAR(image.at(8, 8)[image.channelIndex("N.Y")], 1.f, 1e-6f) << "AOVs never flip";
+    EXPECT_EQ(image.at(8, 8)[3], 1.f) << "the plane is drawn from below, even where it is dark";
     return image.at(8, 8)[0];
   };
   const std::string fromAbove = "[0, -1, 0]", fromBelow = "[0, 1, 0]";

@@ -1,11 +1,14 @@
 #pragma once
 
+#include <covariant/scenes/image_size.h>  // kMaxImageSide, kMaxImagePixels
+
 namespace covariant {
 
 // What the renderer accepts: Embree crashes when asked for 100,000 threads, and a pixel's sums
 // stay exact up to 65,536 samples.
 constexpr int kMaxSamplesPerPixel = 65536;
+// Antialiased by default, for the library and `covariant render` alike; AOVs stay point-sampled.
+constexpr int kDefaultSamplesPerPixel = 16;
 constexpr int kMaxThreads = 1024;
-constexpr int kMaxImageSide = 16384;
 
 }  // namespace covariant

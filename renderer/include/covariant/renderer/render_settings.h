@@ -18,9 +18,10 @@
 namespace covariant {
 
 struct RenderSettings {
-  int width = 0;  // 0 with height 0: the camera's resolution; else both 1..kMaxImageSide
+  // 0 with height 0: the camera's resolution; else a size imageSizeProblem accepts.
+  int width = 0;
   int height = 0;
-  int spp = 1;      // 1..kMaxSamplesPerPixel
+  int spp = kDefaultSamplesPerPixel;  // 1..kMaxSamplesPerPixel; 1: the pixel centre
   int threads = 0;  // 0: every core; at most kMaxThreads
   std::uint64_t seed = 0;
   unsigned aovs = 0;  // Aov flags

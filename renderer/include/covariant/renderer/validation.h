@@ -49,8 +49,16 @@ double defaultTolerance(double brightest, double shininess, double condition, st
 // edge and its neighbourhood, small enough to see single pixels when zoomed.
 inline constexpr int kWorstRegionSide = 32;
 
+// validate's default: one sample at each pixel centre (RenderSettings' default antialiases).
+inline constexpr int kValidationSamplesPerPixel = 1;
+
 struct ValidationSettings {
-  RenderSettings render;   // resolution, spp, threads, seed, progress (AOVs are ignored)
+  // resolution, spp, threads, seed, progress (AOVs are ignored)
+  RenderSettings render = [] {
+    RenderSettings settings;
+    settings.spp = kValidationSamplesPerPixel;
+    return settings;
+  }();
   double tolerance = 0.0;  // absolute, on linear RGB; 0: the default above (defaultTolerance)
   std::string reference = "world";
 };
