@@ -23,4 +23,4 @@ target_compile_definitions(distributed_test PRIVATE
   COVARIANT_MPIEXEC="${MPIEXEC_EXECUTABLE}" COVARIANT_VERSION="${PROJECT_VERSION}")
 add_dependencies(distributed_test covariant_mpi)
 # validate --report opened in headless Chromium (skipped when chromium is missing).
-covariant_add_cli_test(report_browser_test report_browser_test.cpp LIBS covariant_renderer covariant_app)
+covariant_add_cli_test(report_browser_test report_browser_test.cpp LIBS covariant_report)

@@ -6,7 +6,8 @@
 
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/shading_registry.h>
-#include "validate_command.h"
+#include <covariant/cluster/cluster.h>
+#include <covariant/report/validate_run.h>
 
 #include <gtest/gtest.h>
 
@@ -188,7 +189,8 @@ TEST(ReportInBrowser, AFailureNamesItsInstancesAndShowsTheWorstRegion) {
   options.quiet = true;
   options.commandLine = "covariant validate shelf.json --report report.html";
   std::FILE* out = std::tmpfile();
-  ASSERT_EQ(runValidateCommand(options, registry, out), 1);
+  Cluster single;
+  ASSERT_EQ(runValidateCommand(options, registry, single, out), 1);
   std::fclose(out);
 
   const fs::path dom = scratch.path / "dom.html";

@@ -2,7 +2,7 @@
 // narrow terminal does not wrap it into lines that the next redraw cannot clear.
 
 #include "progress_bar.h"
-#include "run_stats.h"
+#include <covariant/report/run_stats.h>
 
 #include <gtest/gtest.h>
 
