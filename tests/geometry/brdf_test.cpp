@@ -211,8 +211,9 @@ TEST(MetallicRoughnessBrdf, WhiteFurnaceOfTheWholeMaterial) {
       const double alpha = ggxAlpha(roughness);
       const double dielectric =
           diffuseAlbedo(cosNV, kSteps) + dielectricSpecularAlbedo(alpha, cosNV, kSteps);
-      if (cosNV >= 0.9)
+      if (cosNV >= 0.9) {
         EXPECT_LE(dielectric, 1.0) << "roughness " << roughness << ", n.v " << cosNV;
+      }
       EXPECT_LT(dielectric, 1.9) << "roughness " << roughness << ", n.v " << cosNV;
       worst = std::max(worst, dielectric);
     }
