@@ -7,6 +7,7 @@
 #include <covariant/report/run_stats.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/format_bytes.h>
 #include <covariant/util/input_error.h>
 #include <covariant/util/nearest_name.h>
 #include <covariant/util/output_file.h>
