@@ -2,6 +2,7 @@ covariant_add_library(covariant_geometry geometry
   src/affine.cpp
   src/transform_class.cpp
   src/triangle_mesh.cpp
+  src/tangents.cpp
   src/shapes.cpp
   src/plane.cpp
   src/backface.cpp)

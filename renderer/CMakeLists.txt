@@ -26,6 +26,7 @@ covariant_add_library(covariant_renderer renderer
   src/memory_budget.cpp
   src/culling.cpp
   src/cull_filter.cpp
+  src/coverage_filter.cpp
   src/primary_rays.cpp
   src/versions.cpp
   src/render_settings.cpp)

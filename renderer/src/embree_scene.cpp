@@ -173,27 +173,32 @@ Hit hitOf(RTCRayN* ray, RTCHitN* hit, unsigned N, unsigned i) {
 }
 
 // An intersect context that carries the caller's filter; Embree hands it back to the callback.
+// `rays` are the caller's, indexed by the Embree ray's id (its lane in the packet).
 struct FilterContext {
   RTCIntersectContext context;  // must stay first: Embree sees a pointer to it
   const HitFilter* filter = nullptr;
+  const Ray* rays = nullptr;
 };
 
 void runFilter(const RTCFilterFunctionNArguments* args) {
   const auto* context = reinterpret_cast<const FilterContext*>(args->context);
   if (!context->filter) return;
-  for (unsigned i = 0; i < args->N; ++i)
-    if (args->valid[i] == -1 &&
-        !(*context->filter)(rayOf(args->ray, args->N, i), hitOf(args->ray, args->hit, args->N, i)))
-      args->valid[i] = 0;
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    Ray ray = rayOf(args->ray, args->N, i);
+    ray.key = context->rays[RTCRayN_id(args->ray, args->N, i)].key;
+    if (!(*context->filter)(ray, hitOf(args->ray, args->hit, args->N, i))) args->valid[i] = 0;
+  }
 }
 
-FilterContext makeContext(const HitFilter* filter, bool coherent) {
+FilterContext makeContext(const HitFilter* filter, const Ray* rays, bool coherent) {
   FilterContext context;
   rtcInitIntersectContext(&context.context);
   if (coherent) context.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   if (filter && *filter) {
     context.context.filter = runFilter;
     context.filter = filter;
+    context.rays = rays;
   }
   return context;
 }
@@ -215,6 +220,7 @@ void objectRay(const InstanceRecord& m, RTCRayN* world, unsigned N, unsigned i, 
   ray.tfar = RTCRayN_tfar(world, N, i);
   fillRay(ray, reinterpret_cast<RTCRayN*>(&out), 1, 0);
   out.mask = RTCRayN_mask(world, N, i);
+  out.id = RTCRayN_id(world, N, i);  // the lane, by which the filter finds the caller's ray
 }
 
 void arrayBounds(const RTCBoundsFunctionArguments* args) {
@@ -480,7 +486,7 @@ Hit EmbreeScene::intersect(const Ray& ray) const {
 }
 
 Hit EmbreeScene::intersect(const Ray& ray, const HitFilter& filter) const {
-  FilterContext context = makeContext(&filter, false);
+  FilterContext context = makeContext(&filter, &ray, false);
   RTCRayHit rayhit;
   fillRay(ray, reinterpret_cast<RTCRayN*>(&rayhit.ray), 1, 0);
   clearHit(reinterpret_cast<RTCHitN*>(&rayhit.hit), 1, 0);
@@ -495,7 +501,7 @@ namespace {
 template <unsigned N, typename RayHitN, typename Intersect>
 void tracePacket(RTCScene scene, const Ray* rays, Hit* hits, int count, const HitFilter* filter,
                  Intersect intersect) {
-  FilterContext context = makeContext(filter, true);
+  FilterContext context = makeContext(filter, rays, true);
   alignas(4 * N) int valid[N];
   alignas(4 * N) RayHitN packet;
   auto* packetRays = reinterpret_cast<RTCRayN*>(&packet.ray);
@@ -527,11 +533,14 @@ void EmbreeScene::intersectPacket(const Ray* rays, Hit* hits, int count,
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  return occluded(ray, HitFilter());
+}
+
+bool EmbreeScene::occluded(const Ray& ray, const HitFilter& filter) const {
+  FilterContext context = makeContext(&filter, &ray, false);
   RTCRay embreeRay;
   fillRay(ray, reinterpret_cast<RTCRayN*>(&embreeRay), 1, 0);
-  rtcOccluded1(top_.get(), &context, &embreeRay);
+  rtcOccluded1(top_.get(), &context.context, &embreeRay);
   return embreeRay.tfar < 0.f;  // Embree sets tfar to -inf on a hit
 }
 

@@ -1,10 +1,12 @@
 #include <covariant/renderer/renderer.h>
 
 #include <covariant/renderer/camera.h>
+#include <covariant/renderer/coverage_filter.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/scenes/input_error.h>
 #include <covariant/scenes/nearest_name.h>
 
+#include "sample_hash.h"
 #include "tile_loop.h"
 #include "tile_tracer.h"
 
@@ -18,17 +20,6 @@
 namespace covariant {
 
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-double unitFromBits(std::uint64_t bits) {
-  return double(bits >> 11) * 0x1.0p-53;
-}
 
 struct AovName {
   const char* name;
@@ -95,8 +86,7 @@ glm::dvec2 sampleOffset(std::uint64_t seed, int i, int j, int width, int sample,
   const int nx = static_cast<int>(std::ceil(std::sqrt(double(spp))));
   const int ny = (spp + nx - 1) / nx;
   const std::uint64_t pixel = static_cast<std::uint64_t>(j) * static_cast<std::uint64_t>(width) + i;
-  const std::uint64_t key = splitmix64(
-      splitmix64(seed) ^ (pixel * 0x100000001B3ull + static_cast<std::uint64_t>(sample)));
+  const std::uint64_t key = sampleKey(seed, pixel, sample);
   const double jx = unitFromBits(splitmix64(key));
   const double jy = unitFromBits(splitmix64(key ^ 0xD1B54A32D192ED03ull));
   return {((sample % nx) + jx) / nx, ((sample / nx) % ny + jy) / ny};
@@ -274,8 +264,10 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()), clipFromWorld);
   std::vector<std::unique_ptr<ShadingVariant>> shaders;
   for (const ShadingVariantInfo* info : variants) shaders.push_back(info->create(context));
-  const HitFilter filter =
-      settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter();
+  const HitFilter filter = bothFilters(
+      settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter(),
+      coverageFilter(*t.scene, *t.transforms, RayKind::kCamera));
+  const HitFilter shadowFilter = coverageFilter(*t.scene, *t.transforms, RayKind::kShadow);
   const TraceJob job{*t.scene,
                      *t.transforms,
                      *t.embree,
@@ -284,6 +276,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      shaders,
                      settings_,
                      filter ? &filter : nullptr,
+                     shadowFilter ? &shadowFilter : nullptr,
                      glm::vec3(scene_.background.value_or(glm::dvec3(0.0))),
                      images,
                      records};

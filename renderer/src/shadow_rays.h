@@ -6,6 +6,8 @@
 #include <covariant/renderer/shading_variant.h>
 #include <covariant/renderer/shadow_start.h>
 
+#include "sample_hash.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -15,17 +17,22 @@ namespace covariant {
 // Shadow rays from one surface point, traced on first use and remembered for the other variants.
 class ShadowRays final : public LightVisibility {
  public:
+  // `filter` (null: none) decides which hits occlude: alpha (coverage_filter.h).
   ShadowRays(const EmbreeScene& scene, const ShadingContext& context,
-             std::vector<signed char>& cache, std::uint64_t& counter, bool smoothStart)
+             std::vector<signed char>& cache, std::uint64_t& counter, bool smoothStart,
+             const HitFilter* filter)
       : scene_(scene),
         context_(context),
         cache_(cache),
         counter_(counter),
-        smoothStart_(smoothStart) {}
+        smoothStart_(smoothStart),
+        filter_(filter) {}
 
-  void reset(const SurfacePoint& point, const glm::vec2& uv, const glm::vec3& ngWorld,
-             float facing) {
+  // `sample`: the key of the point's sample, from which each shadow ray's key is drawn.
+  void reset(const SurfacePoint& point, const glm::vec2& uv, const glm::vec3& ngWorld, float facing,
+             std::uint64_t sample) {
     point_ = &point;
+    sample_ = sample;
     uv_ = uv;
     facing_ = facing;
     ng_ = ngWorld;
@@ -57,8 +64,9 @@ class ShadowRays final : public LightVisibility {
       // Step off the surface on the light's side so the ray cannot hit its own triangle.
       const float side = glm::dot(ng_, ray.direction) >= 0.f ? 1.f : -1.f;
       ray.origin = start_ + ng_ * (side * epsilon_);
+      ray.key = rayKey(sample_, 1 + k);
       ++counter_;
-      result = !scene_.occluded(ray);
+      result = !(filter_ ? scene_.occluded(ray, *filter_) : scene_.occluded(ray));
     }
     cache_[k] = result ? 1 : 0;
     return result;
@@ -70,7 +78,9 @@ class ShadowRays final : public LightVisibility {
   std::vector<signed char>& cache_;
   std::uint64_t& counter_;
   const bool smoothStart_;
+  const HitFilter* filter_;
   const SurfacePoint* point_ = nullptr;
+  std::uint64_t sample_ = 0;
   glm::vec2 uv_{0.f};
   float facing_ = 1.f;
   glm::vec3 ng_{0.f}, start_{0.f};

@@ -1,5 +1,6 @@
 #include "surface_hit.h"
 
+#include <covariant/geometry/normal_map.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/scenes/texture.h>
@@ -29,23 +30,42 @@ NeighbourRays neighbourRays(const PixelSample& sample, const InstanceTransforms&
           objectFromWorld * camera.directionThrough(sample.i, sample.j, o.x, o.y + 1.0)};
 }
 
+// The slot at the hit, filtered over the footprint of `sample`'s pixel (a point without a camera);
+// at (0, 0) where the mesh lacks the slot's texture coordinates.
+glm::vec3 lookupAtHit(const TriangleMesh& mesh, const TextureSlot& slot, const Hit& hit,
+                      const InstanceTransforms& m, const PixelSample& sample,
+                      const SurfacePoint& point) {
+  if (!mesh.hasTexcoords(slot.texCoord)) return sampleTexture(slot, glm::vec2(0.f));
+  const glm::vec2 uv =
+      interpolate(mesh.texcoords[slot.texCoord], mesh.triangles[hit.primitive], hit);
+  if (!sample.camera) return sampleTexture(slot, uv);
+  return sampleTexture(slot, uv,
+                       uvFootprint(mesh, hit.primitive, slot.texCoord, glm::dvec3(point.pObject),
+                                   neighbourRays(sample, m)));
+}
+
 // What the material's textures and the vertex colour make of its albedo and emission at the
-// hit: computed once here, so that every shading variant gets the same albedo. Textures are
-// filtered over the pixel's footprint.
+// hit: computed once here, so that every shading variant gets the same albedo.
 void applyColors(const TriangleMesh& mesh, const Material& material, const Hit& hit,
                  const InstanceTransforms& m, const PixelSample& sample, SurfacePoint& point) {
-  const glm::uvec3 tri = mesh.triangles[hit.primitive];
-  if (mesh.hasVertexColors()) point.color = interpolate(mesh.colors, tri, hit);
-  auto lookup = [&](const TextureSlot& slot) {
-    if (!mesh.hasTexcoords(slot.texCoord)) return sampleTexture(slot, glm::vec2(0.f));
-    const glm::vec2 uv = interpolate(mesh.texcoords[slot.texCoord], tri, hit);
-    if (!sample.camera) return sampleTexture(slot, uv);
-    return sampleTexture(slot, uv,
-                         uvFootprint(mesh, hit.primitive, slot.texCoord, glm::dvec3(point.pObject),
-                                     neighbourRays(sample, m)));
-  };
-  if (material.albedoTexture.texture) point.color *= lookup(material.albedoTexture);
-  if (material.emissionTexture.texture) point.emissive = lookup(material.emissionTexture);
+  if (mesh.hasVertexColors())
+    point.color = interpolate(mesh.colors, mesh.triangles[hit.primitive], hit);
+  if (material.albedoTexture.texture)
+    point.color *= lookupAtHit(mesh, material.albedoTexture, hit, m, sample, point);
+  if (material.emissionTexture.texture)
+    point.emissive = lookupAtHit(mesh, material.emissionTexture, hit, m, sample, point);
+}
+
+// The interpolated tangent and the normal texture's tangent-space normal, once for every
+// variant; nothing where the material has no normal map or the mesh no tangents.
+void applyNormalMap(const TriangleMesh& mesh, const Material& material, const Hit& hit,
+                    const InstanceTransforms& m, const PixelSample& sample, SurfacePoint& point) {
+  if (!material.normalTexture.texture || !mesh.hasTangents()) return;
+  const glm::vec4 t = interpolate(mesh.tangents, mesh.triangles[hit.primitive], hit);
+  point.tObject = glm::vec4(glm::vec3(t), t.w < 0.f ? -1.f : 1.f);
+  point.mapNormal =
+      tangentSpaceNormal(lookupAtHit(mesh, material.normalTexture, hit, m, sample, point),
+                         float(material.normalScale));
 }
 
 // The hit's position and normals (smooth where the mesh has vertex normals), without colours:
@@ -77,9 +97,11 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
   SurfacePoint point = surfaceGeometry(scene, transforms, ray, hit);
   const Instance& instance = scene.instances[hit.instance];
   const Prototype& prototype = scene.prototypes[instance.prototype];
-  if (prototype.kind == PrototypeKind::kTriangles)
-    applyColors(prototype.mesh, scene.materials[instance.material], hit, transforms[hit.instance],
-                sample, point);
+  if (prototype.kind == PrototypeKind::kTriangles) {
+    const Material& material = scene.materials[instance.material];
+    applyColors(prototype.mesh, material, hit, transforms[hit.instance], sample, point);
+    applyNormalMap(prototype.mesh, material, hit, transforms[hit.instance], sample, point);
+  }
   return point;
 }
 
@@ -87,6 +109,7 @@ float faceTheViewer(SurfacePoint& point, const glm::vec3& ngWorld, const glm::ve
   if (!(glm::dot(ngWorld, direction) > 0.f)) return 1.f;
   point.nObject = -point.nObject;
   point.ngObject = -point.ngObject;
+  point.tObject = -point.tObject;  // with N: n' = x T + y w (N x T) + z N turns round whole
   return -1.f;
 }
 

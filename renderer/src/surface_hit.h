@@ -29,7 +29,8 @@ SurfacePoint surfacePoint(const Scene& scene, const std::vector<InstanceTransfor
 
 // Two-sided shading: a hit on the back of a surface is shaded as the front of a surface facing
 // the other way. Decided once here, from the world geometric normal, and passed to every variant
-// as object-space normals of the opposite sign, which every normal map (linear) keeps opposite.
+// as object-space normals and tangent (xyz and w) of the opposite sign, which every normal map
+// (linear in them) keeps opposite.
 // Returns -1 where it turned the normals round, else 1.
 float faceTheViewer(SurfacePoint& point, const glm::vec3& ngWorld, const glm::vec3& direction);
 

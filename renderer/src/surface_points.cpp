@@ -40,6 +40,13 @@ std::vector<SurfacePoint> sampleSurfacePoints(const Scene& scene,
       point.nObject = mesh.hasVertexNormals() ? w * mesh.normals[tri.x] + u * mesh.normals[tri.y] +
                                                     v * mesh.normals[tri.z]
                                               : point.ngObject;
+      // Normal-mapped materials: the tangent frame's arithmetic with a flat normal map.
+      if (mesh.hasTangents() &&
+          scene.materials[scene.instances[point.instance].material].normalTexture.texture) {
+        const glm::vec4 t =
+            w * mesh.tangents[tri.x] + u * mesh.tangents[tri.y] + v * mesh.tangents[tri.z];
+        point.tObject = glm::vec4(glm::vec3(t), t.w < 0.f ? -1.f : 1.f);
+      }
     }
     const InstanceTransforms& m = transforms[point.instance];
     point.pWorld =

@@ -2,6 +2,7 @@
 
 #include <covariant/geometry/shading_math.h>
 
+#include "sample_hash.h"
 #include "surface_hit.h"
 
 #include <algorithm>
@@ -11,7 +12,8 @@ namespace covariant {
 TileTracer::TileTracer(const TraceJob& job)
     : job_(job),
       cache_(job.context.lights.size()),
-      shadows_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart),
+      shadows_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
+               job.shadowFilter),
       sum_(job.shaders.size() * kPacket),
       litWords_(litWordsFor(job.context.lights.size())),
       sampleHits_(job.records ? std::size_t(kPacket) * job.settings.spp : 0),
@@ -55,6 +57,8 @@ void TileTracer::shadeSample(const Block& block, int s) {
     const int i = block.i(k), j = block.j(k);
     offsets_[k] = sampleOffset(job_.settings.seed, i, j, job_.camera.width(), s, spp);
     rays_[k] = job_.camera.generateRay(i, j, offsets_[k].x, offsets_[k].y);
+    sampleKeys_[k] = sampleKey(job_.settings.seed, pixelIndex(i, j), s);
+    rays_[k].key = rayKey(sampleKeys_[k], 0);
   }
   traceRays(rays_, hits_, block.n);
   for (int k = 0; k < block.n; ++k) {
@@ -79,7 +83,7 @@ void TileTracer::shadeHit(int k, std::size_t sample, const PixelSample& pixel) {
   const glm::vec3 ngWorld = normalWorldFromObject(job_.transforms[hit.instance], point.ngObject);
   const float facing =
       job_.settings.twoSided ? faceTheViewer(point, ngWorld, rays_[k].direction) : 1.f;
-  shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing);
+  shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing, sampleKeys_[k]);
   for (std::size_t v = 0; v < job_.shaders.size(); ++v)
     sum_[v * kPacket + k] += job_.shaders[v]->shade(point, shadows_);
   if (job_.records)
@@ -93,8 +97,13 @@ void TileTracer::traceCentres(const Block& block) {
     std::copy_n(hits_, block.n, centreHits_);
     return;
   }
-  for (int k = 0; k < block.n; ++k)
+  for (int k = 0; k < block.n; ++k) {
     centreRays_[k] = job_.camera.generateRay(block.i(k), block.j(k), 0.5, 0.5);
+    // A sample of its own, one past the shaded ones, for its coverage decisions.
+    const int sample = job_.settings.spp;
+    centreRays_[k].key =
+        rayKey(sampleKey(job_.settings.seed, pixelIndex(block.i(k), block.j(k)), sample), 0);
+  }
   traceRays(centreRays_, centreHits_, block.n);
 }
 

@@ -27,7 +27,8 @@ struct TraceJob {
   const ShadingContext& context;
   const std::vector<std::unique_ptr<ShadingVariant>>& shaders;
   const RenderSettings& settings;  // spp, seed, aovs, packets, twoSided, cancel
-  const HitFilter* filter;         // null: none
+  const HitFilter* filter;         // camera rays; null: none
+  const HitFilter* shadowFilter;   // shadow rays; null: none
   glm::vec3 background;
   std::vector<Image*>& images;  // one per shader
   HitRecords* records;          // null: not recorded
@@ -52,6 +53,9 @@ class TileTracer {
     int i(int k) const { return i0 + k % width; }
     int j(int k) const { return j0 + k / width; }
   };
+  std::uint64_t pixelIndex(int i, int j) const {
+    return std::uint64_t(j) * std::uint64_t(job_.camera.width()) + std::uint64_t(i);
+  }
   void renderBlock(const Block& block);
   void traceRays(const Ray* rays, Hit* hits, int n);
   void shadeSample(const Block& block, int s);
@@ -70,7 +74,8 @@ class TileTracer {
   std::vector<SampleHit> sampleHits_;
   std::vector<std::uint64_t> sampleLit_;
   Ray rays_[kPacket], centreRays_[kPacket];
-  glm::dvec2 offsets_[kPacket];  // of rays_ in their pixels
+  glm::dvec2 offsets_[kPacket];        // of rays_ in their pixels
+  std::uint64_t sampleKeys_[kPacket];  // of rays_' samples (sample_hash.h)
   Hit hits_[kPacket], centreHits_[kPacket];
 };
 

@@ -39,7 +39,7 @@ class AccessorReader {
   std::vector<glm::vec2> texcoords(int accessor, bool quantized, const std::string& use) const;
   // COLOR_n: VEC3 or VEC4 (alpha dropped), FLOAT or normalized UNSIGNED_BYTE/SHORT.
   std::vector<glm::vec3> colors(int accessor, const std::string& use) const;
-  // Quaternions (x, y, z, w) as stored: FLOAT, or normalized BYTE or SHORT.
+  // Quaternions and tangents (x, y, z, w) as stored: FLOAT, or normalized BYTE or SHORT.
   std::vector<glm::vec4> quaternions(int accessor, const std::string& use) const;
   // SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT.
   std::vector<std::uint32_t> indices(int accessor, const std::string& use) const;

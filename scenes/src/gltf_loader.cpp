@@ -418,6 +418,7 @@ class Importer {
                                                std::to_string(vertices));
     }
     readTexcoords(primitive, here, quantized, mesh);
+    readTangents(primitive, here, mesh);
     mesh.triangles = assembleTriangles(
         primitive.mode, vertexSequence(primitive, vertices, here),
         here + (primitive.indices >= 0 ? "/indices" : "/attributes/POSITION"), warnings);
@@ -441,17 +442,37 @@ class Importer {
     }
   }
 
+  // TANGENT (xyz and the handedness w), read when the primitive's material has a normal texture;
+  // where it is missing, generateMissingTangents makes them. A w that is not +-1 is taken by its
+  // sign, as the specification's B = w (N x T) uses it.
+  void readTangents(const tinygltf::Primitive& primitive, const std::string& here,
+                    TriangleMesh& mesh) const {
+    if (primitive.material < 0 ||
+        model_.materials[std::size_t(primitive.material)].normalTexture.index < 0)
+      return;
+    const auto found = primitive.attributes.find("TANGENT");
+    if (found == primitive.attributes.end()) return;
+    mesh.tangents = reader_.quaternions(found->second, "TANGENT of " + here);
+    if (mesh.tangents.size() != mesh.positions.size())
+      fail(here + "/attributes/TANGENT", "TANGENT has " + std::to_string(mesh.tangents.size()) +
+                                             " entries but POSITION has " +
+                                             std::to_string(mesh.positions.size()));
+    for (glm::vec4& t : mesh.tangents) t.w = t.w < 0.f ? -1.f : 1.f;
+  }
+
   // The texture coordinate sets (0 or 1) that material `index`'s textures sample.
   std::vector<int> sampledSets(int index) const {
     if (index < 0) return {};
     const tinygltf::Material& material = model_.materials[static_cast<std::size_t>(index)];
     std::vector<int> sets;
-    for (const tinygltf::TextureInfo* info :
-         {&material.pbrMetallicRoughness.baseColorTexture, &material.emissiveTexture}) {
-      const int set = texCoordOf(*info);
-      if (info->index >= 0 && set <= 1 && std::find(sets.begin(), sets.end(), set) == sets.end())
+    auto add = [&sets](int texture, int set) {
+      if (texture >= 0 && set <= 1 && std::find(sets.begin(), sets.end(), set) == sets.end())
         sets.push_back(set);
-    }
+    };
+    for (const tinygltf::TextureInfo* info :
+         {&material.pbrMetallicRoughness.baseColorTexture, &material.emissiveTexture})
+      add(info->index, texCoordOf(*info));
+    add(material.normalTexture.index, texCoordOf(material.normalTexture));
     return sets;
   }
 
@@ -643,6 +664,7 @@ Scene loadGltfScene(const std::string& path, const LoadLimits& limits, const Glt
   scene.lights = imported.lights.empty() ? defaultLights(scene.camera) : std::move(imported.lights);
   scene.warnings = std::move(imported.warnings);
   scene.notes = std::move(imported.notes);
+  generateMissingTangents(scene);
   return scene;
 }
 

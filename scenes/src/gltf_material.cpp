@@ -41,7 +41,8 @@ void applyMinFilter(int mode, TextureSlot& slot) {
       mode == kNearest || mode == kNearestMipmapNearest || mode == kNearestMipmapLinear;
 }
 
-const tinygltf::Value* transformOf(const tinygltf::TextureInfo& info) {
+template <typename Info>
+const tinygltf::Value* transformOf(const Info& info) {
   const auto it = info.extensions.find("KHR_texture_transform");
   return it == info.extensions.end() ? nullptr : &it->second;
 }
@@ -67,11 +68,14 @@ glm::mat3 uvTransform(const tinygltf::Value& transform) {
 
 }  // namespace
 
-int texCoordOf(const tinygltf::TextureInfo& info) {
+template <typename Info>
+int texCoordOf(const Info& info) {
   const tinygltf::Value* transform = transformOf(info);
   if (transform && transform->Has("texCoord")) return transform->Get("texCoord").GetNumberAsInt();
   return info.texCoord;
 }
+template int texCoordOf(const tinygltf::TextureInfo&);
+template int texCoordOf(const tinygltf::NormalTextureInfo&);
 
 GltfMaterialReader::GltfMaterialReader(const tinygltf::Model& model, std::string file,
                                        std::uint64_t maxImagePixels, std::uint64_t memoryBudget)
@@ -91,11 +95,33 @@ Material GltfMaterialReader::read(int index, std::vector<std::string>& warnings)
   material.albedoTexture = slot(source.pbrMetallicRoughness.baseColorTexture,
                                 here + "/pbrMetallicRoughness/baseColorTexture", warnings);
   material.emissionTexture = slot(source.emissiveTexture, here + "/emissiveTexture", warnings);
+  readSurface(source, here, material, warnings);
   return material;
 }
 
-TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const std::string& pointer,
-                                     std::vector<std::string>& warnings) {
+void GltfMaterialReader::readSurface(const tinygltf::Material& source, const std::string& here,
+                                     Material& material, std::vector<std::string>& warnings) {
+  const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
+  if (factor.size() >= 4) material.alpha = factor[3];
+  const tinygltf::TextureInfo& base = source.pbrMetallicRoughness.baseColorTexture;
+  if (material.albedoTexture.texture) {
+    material.alphaTexture = material.albedoTexture;
+    material.alphaTexture.texture =
+        image(model_.textures[std::size_t(base.index)].source, TexelEncoding::kSrgb).alpha;
+  }
+  // glTF's default is OPAQUE; tinygltf leaves the string as written.
+  if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::kMask;
+  if (source.alphaMode == "BLEND") material.alphaMode = AlphaMode::kBlend;
+  material.alphaCutoff = source.alphaCutoff;
+  material.doubleSided = source.doubleSided;
+  material.normalTexture =
+      slot(source.normalTexture, here + "/normalTexture", warnings, TexelEncoding::kLinear);
+  material.normalScale = source.normalTexture.scale;
+}
+
+template <typename Info>
+TextureSlot GltfMaterialReader::slot(const Info& info, const std::string& pointer,
+                                     std::vector<std::string>& warnings, TexelEncoding encoding) {
   TextureSlot slot;
   if (info.index < 0) return slot;
   const tinygltf::Texture& texture = model_.textures[static_cast<std::size_t>(info.index)];
@@ -111,7 +137,7 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
                        " is not read (only 0 and 1); the material is rendered without the texture");
     return TextureSlot{};
   }
-  slot.texture = image(texture.source);
+  slot.texture = image(texture.source, encoding).color;
   if (texture.sampler >= 0) {
     const tinygltf::Sampler& sampler = model_.samplers[static_cast<std::size_t>(texture.sampler)];
     slot.wrapS = wrapOf(sampler.wrapS);
@@ -124,15 +150,15 @@ TextureSlot GltfMaterialReader::slot(const tinygltf::TextureInfo& info, const st
   return slot;
 }
 
-std::shared_ptr<const Texture> GltfMaterialReader::image(int index) {
-  std::shared_ptr<const Texture>& decoded = images_[index];
-  if (decoded) return decoded;
+const DecodedImage& GltfMaterialReader::image(int index, TexelEncoding encoding) {
+  DecodedImage& decoded = images_[{index, encoding}];
+  if (decoded.color) return decoded;
   const tinygltf::Image& source = model_.images[static_cast<std::size_t>(index)];
   const std::string location = file_ + ": /images/" + std::to_string(index);
   if (source.image.empty()) throw InputError(location, "the image's bytes could not be read");
-  decoded = decodeColorTexture(std::string(source.image.begin(), source.image.end()),
-                               maxImagePixels_, location);
-  decodedBytes_ += decoded->memoryBytes();
+  decoded = decodeImage(std::string(source.image.begin(), source.image.end()), maxImagePixels_,
+                        location, encoding);
+  decodedBytes_ += decoded.memoryBytes();
   if (decodedBytes_ > memoryBudget_ / 4)
     throw ResourceError(location + ": the decoded textures need " + std::to_string(decodedBytes_) +
                         " bytes, more than a quarter of the memory budget (" +

@@ -2,9 +2,10 @@
 
 // glTF materials as the renderer shades them: baseColorFactor as the diffuse albedo times
 // baseColorTexture, emissiveFactor (times KHR_materials_emissive_strength) times
-// emissiveTexture. A texture slot carries its texture coordinate set, its sampler's wrap modes,
-// magnification and minification filters and the KHR_texture_transform matrix; images are decoded
-// on first use (texture_image.h) and shared between the materials that use them.
+// emissiveTexture; normalTexture, alphaMode, alphaCutoff and doubleSided. A texture slot carries
+// its texture coordinate set, its sampler's wrap modes, magnification and minification filters and
+// the KHR_texture_transform matrix; images are decoded on first use (texture_image.h) and shared
+// between the materials that use them.
 
 #include <covariant/scenes/scene.h>
 
@@ -13,13 +14,17 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "texture_image.h"
 
 namespace covariant {
 
 // The texture coordinate set a texture reference samples (KHR_texture_transform's texCoord
-// overrides the reference's own).
-int texCoordOf(const tinygltf::TextureInfo& info);
+// overrides the reference's own): TextureInfo or NormalTextureInfo.
+template <typename Info>
+int texCoordOf(const Info& info);
 
 class GltfMaterialReader {
  public:
@@ -34,16 +39,21 @@ class GltfMaterialReader {
   Material read(int index, std::vector<std::string>& warnings);
 
  private:
-  TextureSlot slot(const tinygltf::TextureInfo& info, const std::string& pointer,
+  template <typename Info>
+  TextureSlot slot(const Info& info, const std::string& pointer, std::vector<std::string>& warnings,
+                   TexelEncoding encoding = TexelEncoding::kSrgb);
+  // Normal maps, alpha and sidedness: normalTexture (linear) with its scale, baseColorFactor's
+  // alpha and the base colour texture's alpha channel, alphaMode, alphaCutoff, doubleSided.
+  void readSurface(const tinygltf::Material& source, const std::string& here, Material& material,
                    std::vector<std::string>& warnings);
-  std::shared_ptr<const Texture> image(int index);
+  const DecodedImage& image(int index, TexelEncoding encoding);
 
   const tinygltf::Model& model_;
   std::string file_;
   std::uint64_t maxImagePixels_;
   std::uint64_t memoryBudget_;
   std::uint64_t decodedBytes_ = 0;
-  std::map<int, std::shared_ptr<const Texture>> images_;  // decoded so far
+  std::map<std::pair<int, TexelEncoding>, DecodedImage> images_;  // decoded so far
 };
 
 }  // namespace covariant

@@ -96,6 +96,12 @@ TriangleMesh bake(const TriangleMesh& mesh, const Affine& m) {
   out.normals.reserve(mesh.normals.size());
   for (const glm::vec3& n : mesh.normals) out.normals.emplace_back(normalMatrix * glm::dvec3(n));
   out.colors = mesh.colors;
+  // Tangents are vectors: A T. The bitangent w (N x T) of the baked mesh is computed from the
+  // baked normal and tangent, whose cross product det A turns round: w takes sign(det A).
+  const float handedness = glm::determinant(m.A) < 0.0 ? -1.f : 1.f;
+  out.tangents.reserve(mesh.tangents.size());
+  for (const glm::vec4& t : mesh.tangents)
+    out.tangents.emplace_back(glm::vec3(m.A * glm::dvec3(glm::vec3(t))), handedness * t.w);
   for (int set = 0; set < 2; ++set) out.texcoords[set] = mesh.texcoords[set];
   out.triangles = mesh.triangles;
   // A mirror flips the winding; swapping two corners makes world winding outward again.
@@ -147,6 +153,19 @@ Scene flattenScene(const Scene& scene) {
                         " triangles)");
   }
   return flat;
+}
+
+void generateMissingTangents(Scene& scene) {
+  std::vector<int> set(scene.prototypes.size(), -1);
+  for (const Instance& instance : scene.instances) {
+    const TextureSlot& slot = scene.materials[instance.material].normalTexture;
+    if (slot.texture) set[instance.prototype] = slot.texCoord;
+  }
+  for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
+    TriangleMesh& mesh = scene.prototypes[p].mesh;
+    if (set[p] >= 0 && scene.prototypes[p].kind == PrototypeKind::kTriangles && !mesh.hasTangents())
+      generateTangents(mesh, set[p]);
+  }
 }
 
 }  // namespace covariant

@@ -44,6 +44,7 @@ constexpr long long kMaxPixels = 1LL << 26;
 constexpr std::size_t kMaxPointerBytes = std::size_t{1} << 30;
 constexpr double kMaxIntensity = 1e12;
 constexpr double kMaxShininess = 1e6;
+constexpr double kMaxNormalScale = 1e6;
 
 void parseCameraLens(Camera& camera, const JsonNode& node) {
   if (auto fov = node.find("fov_y_deg")) {
@@ -107,6 +108,31 @@ Light parseLight(const JsonNode& node) {
   return light;
 }
 
+// The keys of normal maps, alpha and sidedness, the same for every material type: "normal_texture"
+// (a linear PNG or JPEG) with "normal_scale", "alpha" (times the albedo texture's alpha channel),
+// "alpha_mode" (opaque, mask, blend), "alpha_cutoff", "double_sided".
+void parseSurface(const JsonNode& node, Material& material, SceneTextures& textures) {
+  if (auto texture = node.find("normal_texture"))
+    material.normalTexture.texture = textures.image(*texture, TexelEncoding::kLinear).color;
+  if (auto scale = node.find("normal_scale"))
+    material.normalScale = scale->number(-kMaxNormalScale, kMaxNormalScale, "in -1e6..1e6");
+  if (auto alpha = node.find("alpha")) material.alpha = alpha->number(0.0, 1.0, "in 0..1");
+  if (auto mode = node.find("alpha_mode")) {
+    const std::string& name = mode->string();
+    if (name == "opaque")
+      material.alphaMode = AlphaMode::kOpaque;
+    else if (name == "mask")
+      material.alphaMode = AlphaMode::kMask;
+    else if (name == "blend")
+      material.alphaMode = AlphaMode::kBlend;
+    else
+      mode->fail("unknown alpha mode " + inQuotes(name) + " (expected opaque, mask or blend)");
+  }
+  if (auto cutoff = node.find("alpha_cutoff"))
+    material.alphaCutoff = cutoff->number(0.0, 1.0, "in 0..1");
+  if (auto sided = node.find("double_sided")) material.doubleSided = sided->boolean();
+}
+
 // "albedo_texture": an image file (PNG or JPEG, sRGB) relative to the scene's folder, sampled
 // with texture coordinate set 0, repeating, bilinear, MIP levels blended.
 Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextures& textures) {
@@ -120,9 +146,12 @@ Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextu
       t->fail("unknown material type " + inQuotes(type) + " (expected diffuse or phong)");
   }
   if (type == "diffuse") {
-    node.expectObject({"type", "albedo", "albedo_texture"});
+    node.expectObject({"type", "albedo", "albedo_texture", "alpha", "normal_texture",
+                       "normal_scale", "alpha_mode", "alpha_cutoff", "double_sided"});
   } else {
-    node.expectObject({"type", "albedo", "albedo_texture", "specular", "shininess"});
+    node.expectObject({"type", "albedo", "albedo_texture", "specular", "shininess", "alpha",
+                       "normal_texture", "normal_scale", "alpha_mode", "alpha_cutoff",
+                       "double_sided"});
     material.type = MaterialType::kPhong;
     if (auto s = node.find("specular")) material.specular = s->colour();
     if (auto s = node.find("shininess")) {
@@ -132,8 +161,12 @@ Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextu
     }
   }
   if (auto albedo = node.find("albedo")) material.albedo = albedo->colour();
-  if (auto texture = node.find("albedo_texture"))
-    material.albedoTexture.texture = textures.albedo(*texture);
+  if (auto texture = node.find("albedo_texture")) {
+    const DecodedImage image = textures.image(*texture, TexelEncoding::kSrgb);
+    material.albedoTexture.texture = image.color;
+    material.alphaTexture.texture = image.alpha;
+  }
+  parseSurface(node, material, textures);
   return material;
 }
 
@@ -262,6 +295,7 @@ class Loader {
       flattenInstances();
     }
     buildPrototypes();
+    generateMissingTangents(scene_);
     return std::move(scene_);
   }
 

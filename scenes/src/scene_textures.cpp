@@ -5,8 +5,6 @@
 
 #include <system_error>
 
-#include "texture_image.h"
-
 namespace covariant {
 
 namespace {
@@ -20,21 +18,22 @@ std::filesystem::path resolved(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::shared_ptr<const Texture> SceneTextures::albedo(const JsonNode& node) {
+DecodedImage SceneTextures::image(const JsonNode& node, TexelEncoding encoding) {
   const std::string path = fileRelativeTo(node, folder_);
-  const std::filesystem::path key = resolved(path);
-  std::shared_ptr<const Texture>& texture = decoded_[key];
-  if (texture) return texture;
+  const auto key = std::make_pair(resolved(path), encoding);
+  DecodedImage& image = decoded_[key];
+  if (image.color) return image;
   try {
-    texture = decodeColorTexture(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path);
+    image = decodeImage(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path, encoding);
   } catch (const InputError& e) {
     decoded_.erase(key);
     node.fail(e.what());
   } catch (const ResourceError& e) {
+    decoded_.erase(key);
     throw ResourceError(node.location() + ": " + e.what());
   }
-  budget_.commit(texture->memoryBytes(), node.pointer(), "decoding the texture " + path);
-  return texture;
+  budget_.commit(image.memoryBytes(), node.pointer(), "decoding the texture " + path);
+  return image;
 }
 
 }  // namespace covariant

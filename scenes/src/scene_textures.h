@@ -1,7 +1,8 @@
 #pragma once
 
-// The textures a scene file's materials name ("albedo_texture"): each image file decoded once,
-// however many materials use it, and charged to the load's memory budget.
+// The textures a scene file's materials name ("albedo_texture", "normal_texture"): each image
+// file decoded once per encoding, however many materials use it, and charged to the load's memory
+// budget.
 
 #include <covariant/scenes/texture.h>
 
@@ -9,9 +10,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "json_node.h"
 #include "load_estimates.h"
+#include "texture_image.h"
 
 namespace covariant {
 
@@ -21,15 +24,15 @@ class SceneTextures {
   SceneTextures(std::filesystem::path folder, std::uint64_t maxFileBytes, LoadBudget& budget)
       : folder_(std::move(folder)), maxFileBytes_(maxFileBytes), budget_(budget) {}
 
-  // The texture named by the string `node` (a PNG or JPEG, sRGB). InputError at the node for a
-  // missing, broken or oversized image, ResourceError there when the budget is exceeded.
-  std::shared_ptr<const Texture> albedo(const JsonNode& node);
+  // The image named by the string `node` (a PNG or JPEG). InputError at the node for a missing,
+  // broken or oversized image, ResourceError there when the budget is exceeded.
+  DecodedImage image(const JsonNode& node, TexelEncoding encoding);
 
  private:
   std::filesystem::path folder_;
   std::uint64_t maxFileBytes_;
   LoadBudget& budget_;
-  std::map<std::filesystem::path, std::shared_ptr<const Texture>> decoded_;  // by resolved path
+  std::map<std::pair<std::filesystem::path, TexelEncoding>, DecodedImage> decoded_;  // by path
 };
 
 }  // namespace covariant

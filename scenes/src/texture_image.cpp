@@ -38,12 +38,30 @@ void checkSpec(const OIIO::ImageSpec& spec, std::uint64_t maxPixels, const std::
 
 // Interleaved channels as decoded (0..1) into linear RGB texels.
 std::shared_ptr<Texture> linearTexture(const OIIO::ImageSpec& spec,
-                                       const std::vector<float>& values) {
+                                       const std::vector<float>& values, TexelEncoding encoding) {
   const auto channels = static_cast<std::size_t>(spec.nchannels);
   std::vector<glm::vec3> texels(values.size() / channels);
   for (std::size_t i = 0; i < texels.size(); ++i)
-    for (std::size_t c = 0; c < 3; ++c)
-      texels[i][int(c)] = srgbDecode(values[i * channels + (channels >= 3 ? c : 0)]);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const float v = values[i * channels + (channels >= 3 ? c : 0)];
+      texels[i][int(c)] = encoding == TexelEncoding::kSrgb ? srgbDecode(v) : v;
+    }
+  return std::make_shared<Texture>(spec.width, spec.height, std::move(texels));
+}
+
+// The alpha channel (the last of 2 or 4), or null where there is none or it is 1 everywhere.
+std::shared_ptr<Texture> alphaTexture(const OIIO::ImageSpec& spec,
+                                      const std::vector<float>& values) {
+  const auto channels = static_cast<std::size_t>(spec.nchannels);
+  if (channels != 2 && channels != 4) return nullptr;
+  std::vector<glm::vec3> texels(values.size() / channels);
+  bool opaque = true;
+  for (std::size_t i = 0; i < texels.size(); ++i) {
+    const float a = values[i * channels + channels - 1];
+    opaque = opaque && a >= 1.f;
+    texels[i] = glm::vec3(a);
+  }
+  if (opaque) return nullptr;
   return std::make_shared<Texture>(spec.width, spec.height, std::move(texels));
 }
 
@@ -61,8 +79,8 @@ std::string decoderMessage(std::string message, const char* format) {
 
 }  // namespace
 
-std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std::uint64_t maxPixels,
-                                                  const std::string& location) {
+DecodedImage decodeImage(const std::string& bytes, std::uint64_t maxPixels,
+                         const std::string& location, TexelEncoding encoding) {
   const char* format = formatOf(bytes);
   if (!format) throw InputError(location, "the image is neither a PNG nor a JPEG file");
   if (format == std::string("texture.png"))
@@ -77,7 +95,7 @@ std::shared_ptr<const Texture> decodeColorTexture(const std::string& bytes, std:
                             std::size_t(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()))
     throw InputError(location, decoderMessage(input->geterror(), format));
-  return linearTexture(spec, values);
+  return {linearTexture(spec, values, encoding), alphaTexture(spec, values)};
 }
 
 }  // namespace covariant

@@ -13,6 +13,8 @@ covariant_add_test(renderer_test
   ellipsoid_normal_test.cpp
   vertex_color_test.cpp
   texture_test.cpp
+  normal_map_test.cpp
+  alpha_test.cpp
   validation_test.cpp
   hit_records_test.cpp
   surface_points_test.cpp

@@ -40,6 +40,16 @@ inline Scene emptyScene(int width = 96, int height = 96) {
   return scene;
 }
 
+// The square [-1, 1]^2 at z = 0 facing -z (the cameras here look along +z), uv (0, 0) at its top
+// left (x = -1, y = 1), as glTF's images: u along +x, v along -y.
+inline TriangleMesh texturedQuad() {
+  TriangleMesh quad;
+  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  quad.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  quad.triangles = {{0, 2, 1}, {0, 3, 2}};
+  return quad;
+}
+
 inline std::uint32_t addPrototype(Scene& scene, std::string name, TriangleMesh mesh) {
   Prototype prototype;
   prototype.name = std::move(name);

@@ -21,15 +21,6 @@ namespace {
 
 constexpr int kTexels = 4;
 
-// The square [-1, 1]^2 at z = 0; uv (0, 0) at its top left (x = -1, y = 1), as glTF's images.
-TriangleMesh texturedQuad() {
-  TriangleMesh quad;
-  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  quad.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-  quad.triangles = {{0, 2, 1}, {0, 3, 2}};
-  return quad;
-}
-
 glm::vec3 texelColour(int x, int y) {
   return {float(x + 1) / 8.f, float(y + 1) / 8.f, 0.5f + 0.1f * float(x == y)};
 }
@@ -45,7 +36,7 @@ Scene texturedScene(const TextureSlot& slot, const Affine& m) {
   Scene scene = test::emptyScene(128, 128);
   scene.materials[0].albedo = glm::dvec3(1.0);
   scene.materials[0].albedoTexture = slot;
-  test::addInstance(scene, test::addPrototype(scene, "quad", texturedQuad()), m);
+  test::addInstance(scene, test::addPrototype(scene, "quad", test::texturedQuad()), m);
   return scene;
 }
 

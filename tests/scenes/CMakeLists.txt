@@ -8,6 +8,7 @@ covariant_add_test(scenes_test
   gltf_primitive_test.cpp
   gltf_color_test.cpp
   gltf_texture_test.cpp
+  gltf_surface_test.cpp
   texture_scene_test.cpp
   png_check_test.cpp
   obj_reader_test.cpp

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "mapped_normal.h"
+
 namespace covariant {
 
 namespace {
@@ -20,8 +22,11 @@ class AdjointShading final : public ShadingVariant {
   }
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const EuclideanFrame<float> frame(normalMatrices_[point.instance] * point.nObject,
-                                      context_.eye - point.pWorld);
+    glm::vec3 n = normalMatrices_[point.instance] * point.nObject;
+    if (point.normalMapped())
+      n = worldMappedNormal(linearOf(context_.scene->instances[point.instance].worldFromObject),
+                            point, n);
+    const EuclideanFrame<float> frame(n, context_.eye - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
   }
 

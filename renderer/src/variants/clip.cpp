@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "mapped_normal.h"
+
 namespace covariant {
 
 namespace {
@@ -31,10 +33,18 @@ class ClipShading final : public ShadingVariant {
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    const glm::dvec3 nObject(point.nObject);
+    glm::dvec3 nObject(point.nObject);
+    glm::dvec3 nWorld = glm::dmat3(m.normalMatrix()) * nObject;
+    if (point.normalMapped()) {
+      // The tangent frame is all norms and cross products, which clipping space has none of: it
+      // is built with the world norms clip normalises with, and its normal pulled back to the
+      // covector A^T n'_w, which then maps by Q^{-T} as any normal does.
+      const glm::dmat3& A = context_.scene->instances[point.instance].worldFromObject.A;
+      nWorld = worldMappedNormal(A, point, nWorld);
+      nObject = glm::transpose(A) * nWorld;
+    }
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
-                                  glm::dmat3(m.normalMatrix()) * nObject,
-                                  glm::dvec3(context_.eye - point.pWorld));
+                                  nWorld, glm::dvec3(context_.eye - point.pWorld));
     return shadeWorldLights(context_, point, frame, visibility);
   }
 

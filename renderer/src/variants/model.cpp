@@ -1,3 +1,4 @@
+#include <covariant/geometry/normal_map.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
@@ -26,6 +27,7 @@ class ModelShading final : public ShadingVariant {
       PerInstance& m = perInstance_[i];
       m.metric = glm::mat3(metric);
       m.inverseMetric = glm::mat3(inverseFirstFundamentalMatrix(objectFromWorld));
+      m.volume = float(std::abs(glm::determinant(worldFromObject.A)));
       m.eye = glm::vec3(
           objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(context.eye)));
       for (std::size_t k = 0; k < lightCount_; ++k) {
@@ -46,8 +48,13 @@ class ModelShading final : public ShadingVariant {
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const PerInstance& m = perInstance_[point.instance];
     const glm::vec3* lights = &lights_[point.instance * lightCount_];
-    const RiemannianFrame<float> frame(m.metric, m.inverseMetric, point.nObject,
-                                       m.eye - point.pObject);
+    // A normal map's frame in modeling space: lengths by G, the cross product pulled back.
+    const glm::vec3 n =
+        point.normalMapped()
+            ? perturbedNormalCovector(m.metric, m.inverseMetric, m.volume, point.nObject,
+                                      glm::vec3(point.tObject), point.tObject.w, point.mapNormal)
+            : point.nObject;
+    const RiemannianFrame<float> frame(m.metric, m.inverseMetric, n, m.eye - point.pObject);
     return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::vec3& l, float& distanceSquared) {
                          if (context_.lights[k].type != LightType::kPoint) {
@@ -66,6 +73,7 @@ class ModelShading final : public ShadingVariant {
     glm::mat3 metric;         // G = A^T A
     glm::mat3 inverseMetric;  // G^{-1} = A^{-1} A^{-T}
     glm::vec3 eye;            // A^{-1}(eye - t)
+    float volume;             // |det A| = sqrt(det G): the metric's cross product
   };
   const ShadingContext& context_;
   std::size_t lightCount_;

@@ -2,6 +2,8 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
 
+#include "mapped_normal.h"
+
 namespace covariant {
 
 namespace {
@@ -15,7 +17,9 @@ class TangentShading final : public ShadingVariant {
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const glm::mat3 A = linearOf(context_.scene->instances[point.instance].worldFromObject);
-    const EuclideanFrame<float> frame(A * point.nObject, context_.eye - point.pWorld);
+    glm::vec3 n = A * point.nObject;
+    if (point.normalMapped()) n = worldMappedNormal(A, point, n);
+    const EuclideanFrame<float> frame(n, context_.eye - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
   }
 

@@ -2,19 +2,25 @@
 #include <covariant/renderer/light_loop.h>
 #include <covariant/renderer/shading_variant.h>
 
+#include "mapped_normal.h"
+
 namespace covariant {
 
 namespace {
 
-// The reference: n_w = normalize(A^{-T} n_m), everything else in world space.
+// The reference: n_w = normalize(A^{-T} n_m), everything else in world space; normal maps
+// perturb n_w in world space with the tangent A T_m.
 class WorldShading final : public ShadingVariant {
  public:
   explicit WorldShading(const ShadingContext& context) : context_(context) {}
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    const EuclideanFrame<float> frame(point.nObject * m.objectFromWorld,
-                                      context_.eye - point.pWorld);
+    glm::vec3 n = point.nObject * m.objectFromWorld;
+    if (point.normalMapped())
+      n = worldMappedNormal(linearOf(context_.scene->instances[point.instance].worldFromObject),
+                            point, n);
+    const EuclideanFrame<float> frame(n, context_.eye - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
   }
 

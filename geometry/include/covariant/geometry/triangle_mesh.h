@@ -17,12 +17,17 @@ struct TriangleMesh {
   // Texture coordinate sets 0 and 1 (glTF TEXCOORD_n), each either empty or one per vertex:
   // stored only when a material samples that set, so untextured meshes pay nothing.
   std::vector<glm::vec2> texcoords[2];
+  // Normal mapping: either empty or one tangent per vertex, xyz a vector of modeling space (it
+  // maps by A), w = +-1 the handedness of the bitangent B = w (N x T) (glTF TANGENT). Stored only
+  // when a material has a normal texture; interpolated barycentrically, like the normals.
+  std::vector<glm::vec4> tangents;
   std::vector<glm::uvec3> triangles;  // counter-clockwise seen from the outward side
 
   std::size_t triangleCount() const { return triangles.size(); }
   bool hasVertexNormals() const { return !normals.empty(); }
   bool hasVertexColors() const { return !colors.empty(); }
   bool hasTexcoords(int set) const { return !texcoords[set].empty(); }
+  bool hasTangents() const { return !tangents.empty(); }
 };
 
 // Drops triangles whose cross product has zero length (in double precision) and returns how
@@ -43,5 +48,15 @@ struct Bounds3 {
   bool empty() const { return lo.x > hi.x; }
 };
 Bounds3 bounds(const TriangleMesh& mesh);
+
+// Per-vertex tangents for normal mapping from the positions, the normals (the face normals where
+// the mesh has none) and texture coordinate set `set`, as MikkTSpace computes them for triangles
+// (docs/design.md, "Tangents"): each corner contributes its triangle's d p / d u projected into
+// the plane of the vertex normal, weighted by the corner's angle; corners with equal position,
+// normal and texture coordinate are welded; w is the sign of the triangle's uv area. Triangles
+// whose uv area is zero contribute nothing; a vertex without a contribution gets a tangent
+// perpendicular to its normal and w = 1. Returns false (and leaves the mesh alone) without
+// texture coordinates in `set`.
+bool generateTangents(TriangleMesh& mesh, int set);
 
 }  // namespace covariant

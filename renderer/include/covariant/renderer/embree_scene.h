@@ -72,6 +72,9 @@ struct Ray {
   glm::vec3 direction{0.f, 0.f, 1.f};
   float tnear = 0.f;
   float tfar = std::numeric_limits<float>::infinity();
+  // What a filter's random decisions (stochastic transparency) hash: the ray's key, from its
+  // sample and depth (sample_hash.h). Filters see the caller's key, not Embree's copy of the ray.
+  std::uint64_t key = 0;
 };
 
 // A hit as Embree reports it: in the object space of the instance that was hit.
@@ -155,8 +158,9 @@ class EmbreeScene {
   void intersectPacket(const Ray* rays, Hit* hits, int count,
                        const HitFilter* filter = nullptr) const;
 
-  // True if anything lies in (tnear, tfar) along the ray.
+  // True if anything lies in (tnear, tfar) along the ray; with a filter, anything it counts.
   bool occluded(const Ray& ray) const;
+  bool occluded(const Ray& ray, const HitFilter& filter) const;
 
   // Closest-hit distances only, rtcIntersect1 and nothing else: the bare loop of benchmarks.
   float intersectDistance(const Ray& ray) const;

@@ -56,6 +56,14 @@ struct SurfacePoint {
   // material's times this, the same for every variant.
   glm::vec3 color{1.f};
   glm::vec3 emissive{1.f};  // the emission texture at the hit: it multiplies the emission
+
+  // Normal mapping (docs/design.md, "Normal maps"): the interpolated tangent T_m (xyz, a vector
+  // of object space, not unit) and its handedness w = +-1, zero where the material has no normal
+  // map; and the unit tangent-space normal (x, y, z) its normal texture gives at the hit. Each
+  // variant perturbs its own normal with them (normal_map.h).
+  glm::vec4 tObject{0.f};
+  glm::vec3 mapNormal{0.f, 0.f, 1.f};
+  bool normalMapped() const { return tObject.w != 0.f; }
 };
 
 // Whether light `k` reaches the surface point. Answered once per point from a world-space

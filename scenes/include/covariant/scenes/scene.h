@@ -41,6 +41,13 @@ struct Light {
 
 enum class MaterialType { kDiffuse, kPhong };
 
+// glTF alphaMode: how a material's alpha decides its coverage (docs/scene-format.md).
+enum class AlphaMode {
+  kOpaque,  // alpha ignored
+  kMask,    // covered where alpha >= alphaCutoff, else not there at all
+  kBlend,   // covered with probability alpha (stochastic transparency, docs/design.md)
+};
+
 struct Material {
   std::string name;
   MaterialType type = MaterialType::kDiffuse;
@@ -52,6 +59,21 @@ struct Material {
   // the emission by emissionTexture.
   TextureSlot albedoTexture;
   TextureSlot emissionTexture;
+
+  // Normal maps, alpha and sidedness (glTF normalTexture, alphaMode, alphaCutoff, doubleSided).
+  // normalTexture: a tangent-space normal map (linear), its x and y scaled by normalScale.
+  // Coverage: alpha times the alpha channel of the albedo texture (alphaTexture: that channel,
+  // with the albedo texture's sampler; unused, it looks up 1), by alphaMode against alphaCutoff.
+  // Single-sided materials are invisible from behind to camera rays.
+  TextureSlot normalTexture;
+  double normalScale = 1.0;
+  double alpha = 1.0;
+  TextureSlot alphaTexture;
+  AlphaMode alphaMode = AlphaMode::kOpaque;
+  double alphaCutoff = 0.5;
+  bool doubleSided = true;
+  // Whether the material's coverage or sidedness needs a test during traversal.
+  bool needsHitFilter() const { return alphaMode != AlphaMode::kOpaque || !doubleSided; }
 };
 
 enum class PrototypeKind {
@@ -138,5 +160,11 @@ Bounds3 worldBounds(const Scene& scene);
 // normals by the normal matrix, winding reversed where det A < 0 so that the face normal from
 // world-space winding stays outward. Analytic spheres cannot be baked and stay instanced.
 Scene flattenScene(const Scene& scene);
+
+// Tangents for every triangle prototype that an instance with a normal-mapped material uses and
+// that has none (generateTangents, from the normal texture's coordinate set); a mesh without those
+// coordinates keeps none and is shaded without its normal map. For both loaders, once instances
+// and materials are known.
+void generateMissingTangents(Scene& scene);
 
 }  // namespace covariant
