@@ -17,7 +17,8 @@ TileTracer::TileTracer(const TraceJob& job)
       sum_(job.shaders.size() * kPacket),
       litWords_(litWordsFor(job.context.lights.size())),
       sampleHits_(job.records ? std::size_t(kPacket) * job.settings.spp : 0),
-      sampleLit_(sampleHits_.size() * litWords_) {}
+      sampleLit_(sampleHits_.size() * litWords_),
+      keyed_(job.filter || job.shadowFilter) {}
 
 bool TileTracer::render(const TileGrid::Rect& rect) {
   for (int j0 = rect.y0; j0 < rect.y1; j0 += kRows) {
@@ -57,8 +58,10 @@ void TileTracer::shadeSample(const Block& block, int s) {
     const int i = block.i(k), j = block.j(k);
     offsets_[k] = sampleOffset(job_.settings.seed, i, j, job_.camera.width(), s, spp);
     rays_[k] = job_.camera.generateRay(i, j, offsets_[k].x, offsets_[k].y);
-    sampleKeys_[k] = sampleKey(job_.settings.seed, pixelIndex(i, j), s);
-    rays_[k].key = rayKey(sampleKeys_[k], 0);
+    if (keyed_) {  // only filters read the keys
+      sampleKeys_[k] = sampleKey(job_.settings.seed, pixelIndex(i, j), s);
+      rays_[k].key = rayKey(sampleKeys_[k], 0);
+    }
   }
   traceRays(rays_, hits_, block.n);
   for (int k = 0; k < block.n; ++k) {
@@ -101,8 +104,9 @@ void TileTracer::traceCentres(const Block& block) {
     centreRays_[k] = job_.camera.generateRay(block.i(k), block.j(k), 0.5, 0.5);
     // A sample of its own, one past the shaded ones, for its coverage decisions.
     const int sample = job_.settings.spp;
-    centreRays_[k].key =
-        rayKey(sampleKey(job_.settings.seed, pixelIndex(block.i(k), block.j(k)), sample), 0);
+    if (keyed_)
+      centreRays_[k].key =
+          rayKey(sampleKey(job_.settings.seed, pixelIndex(block.i(k), block.j(k)), sample), 0);
   }
   traceRays(centreRays_, centreHits_, block.n);
 }

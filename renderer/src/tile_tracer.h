@@ -74,8 +74,9 @@ class TileTracer {
   std::vector<SampleHit> sampleHits_;
   std::vector<std::uint64_t> sampleLit_;
   Ray rays_[kPacket], centreRays_[kPacket];
-  glm::dvec2 offsets_[kPacket];        // of rays_ in their pixels
-  std::uint64_t sampleKeys_[kPacket];  // of rays_' samples (sample_hash.h)
+  glm::dvec2 offsets_[kPacket];             // of rays_ in their pixels
+  std::uint64_t sampleKeys_[kPacket] = {};  // of rays_' samples (sample_hash.h)
+  bool keyed_;                              // a filter draws from the rays' keys
   Hit hits_[kPacket], centreHits_[kPacket];
 };
 
