@@ -7,14 +7,18 @@
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
+#include <covariant/scenes/gltf_loader.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
 #include "agreement.h"
+#include "scenes/gltf_writer.h"
+#include "scratch_folder.h"
 #include "test_scenes.h"
 
 namespace covariant {
@@ -62,12 +66,18 @@ Scene mappedScene(const std::vector<glm::dmat3>& matrices, std::shared_ptr<const
   return scene;
 }
 
+// Whether every sample of the pixel hit something (an image without alpha: every pixel counts).
+bool covered(const Image& image, int x, int y) {
+  const int alpha = image.channelIndex("A");
+  return alpha < 0 || image.at(x, y)[alpha] == 1.f;
+}
+
 // The largest difference of two renders' colours over pixels both cover.
 double largestDifference(const Image& a, const Image& b) {
   double worst = 0.0;
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
-      if (a.at(x, y)[3] == 1.f && b.at(x, y)[3] == 1.f)
+      if (covered(a, x, y) && covered(b, x, y))
         for (int c = 0; c < 3; ++c)
           worst = std::max(worst, std::abs(double(a.at(x, y)[c]) - double(b.at(x, y)[c])));
   return worst;
@@ -131,6 +141,49 @@ TEST(NormalMaps, AFlatNormalMapEqualsNoNormalMap) {
   const std::vector<Image> a = withMap.render(variants), b = without.render(variants);
   for (std::size_t v = 0; v < variants.size(); ++v)
     EXPECT_LT(largestDifference(a[v], b[v]), 1e-5) << variants[v]->name;
+}
+
+// As Khronos' NegativeScaleTest builds it: one normal-mapped, single-sided glTF quad with its own
+// TANGENT drawn by a plain node and by a node of scale [-1, 1, 1] beside it. Loaded from the file,
+// the mirrored node shows its front (glTF: a negative determinant reverses the winding that makes
+// the front), its bumps the way the texture says, and every variant that must agree does.
+TEST(NormalMaps, AGltfNodeOfNegativeScaleValidates) {
+  test::ScratchFolder dir("gltf_negative_scale");
+  std::filesystem::copy_file(
+      std::filesystem::path(COVARIANT_SOURCE_DIR) / "scenes/examples/textures/bumps.png",
+      dir.path / "bumps.png");
+  test::GltfWriter w;
+  const int material = w.addMaterial({0.8f, 0.6f, 0.5f, 1.f});
+  w.doc["images"] = {{{"uri", "bumps.png"}}};
+  w.doc["textures"] = {{{"source", 0}}};
+  w.doc["materials"][material]["normalTexture"] = {{"index", 0}, {"scale", 1.5}};
+  const TriangleMesh quad = mappedQuad();
+  const std::vector<glm::vec3> normals(4, glm::vec3(0.f, 0.f, -1.f));
+  nlohmann::json primitive = w.primitive(quad.positions, {0, 2, 1, 0, 3, 2}, normals, material);
+  primitive["attributes"]["TEXCOORD_0"] = w.addVec2(quad.texcoords[0]);
+  primitive["attributes"]["TANGENT"] = w.addVec4(quad.tangents);
+  w.addMesh({primitive});
+  w.addNode({{"mesh", 0}, {"translation", {-1.2, 0, 0}}});
+  w.addNode({{"mesh", 0}, {"translation", {1.2, 0, 0}}, {"scale", {-1, 1, 1}}});
+  w.setScene({0, 1});
+  Scene scene = loadGltfScene(dir.write("negative.gltf", w.gltf()).string());
+  ASSERT_EQ(scene.instances.size(), 2u);
+  EXPECT_FALSE(scene.materials.at(0).doubleSided);
+  scene.camera = test::emptyScene().camera;
+  scene.camera.eye = {0.0, 0.5, -6.0};
+  scene.camera.width = 96;
+  scene.camera.height = 48;
+  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
+  test::expectAgreement(report);
+  // Both quads are seen from the front (the background is black): each fills its half.
+  const Image& image = report.images[0];
+  int left = 0, right = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.at(x, y)[0] + image.at(x, y)[1] + image.at(x, y)[2] > 0.f)
+        ++(x < image.width / 2 ? left : right);
+  EXPECT_GT(left, 200);
+  EXPECT_GT(right, 200);
 }
 
 }  // namespace
