@@ -101,17 +101,19 @@ std::uint64_t estimateTracedSceneBytes(const Scene& scene, bool flattened) {
                static_cast<double>(p.mesh.positions.size()) * kEmbreeBytesPerVertex;
     return saturate(bytes);
   }
-  // The records, and the baked mesh (positions, normals, indices) and its Embree geometry, for
-  // every instance.
+  // The records, and the baked mesh (positions, normals, tangents, indices) and its Embree
+  // geometry, for every instance.
   double bytes = double(scene.instances.size()) * sizeof(InstanceTransforms);
   for (const Instance& instance : scene.instances) {
     const TriangleMesh& mesh = scene.prototypes[instance.prototype].mesh;
     const double triangles = static_cast<double>(mesh.triangles.size());
     const double vertices = static_cast<double>(mesh.positions.size());
     const double normals = static_cast<double>(mesh.normals.size());
+    const double tangents = static_cast<double>(mesh.tangents.size());  // normal-mapped meshes
     bytes += kPrototypeBytes + sizeof(Instance) + kEmbreeBytesPerGeometry +
              triangles * (sizeof(glm::uvec3) + kEmbreeBytesPerTriangle) +
-             vertices * (sizeof(glm::vec3) + kEmbreeBytesPerVertex) + normals * sizeof(glm::vec3);
+             vertices * (sizeof(glm::vec3) + kEmbreeBytesPerVertex) + normals * sizeof(glm::vec3) +
+             tangents * sizeof(glm::vec4);
   }
   return saturate(bytes);
 }
