@@ -45,6 +45,7 @@ constexpr long long kMaxPixels = 1LL << 26;
 constexpr std::size_t kMaxPointerBytes = std::size_t{1} << 30;
 constexpr double kMaxIntensity = 1e12;
 constexpr double kMaxShininess = 1e6;
+constexpr double kMaxNormalScale = 1e6;
 
 void parseCameraLens(Camera& camera, const JsonNode& node) {
   if (auto fov = node.find("fov_y_deg")) {
@@ -131,13 +132,39 @@ Light parseLight(const JsonNode& node) {
   return light;
 }
 
+// The keys of normal maps, alpha and sidedness, the same for every material type: "normal_texture"
+// (a linear PNG or JPEG) with "normal_scale", "alpha" (times the albedo texture's alpha channel),
+// "alpha_mode" (opaque, mask, blend), "alpha_cutoff", "double_sided".
+void parseSurface(const JsonNode& node, Material& material, SceneTextures& textures) {
+  if (auto texture = node.find("normal_texture"))
+    material.normalTexture.texture = textures.image(*texture, TexelEncoding::kLinear).color;
+  if (auto scale = node.find("normal_scale"))
+    material.normalScale = scale->number(-kMaxNormalScale, kMaxNormalScale, "in -1e6..1e6");
+  if (auto alpha = node.find("alpha")) material.alpha = alpha->number(0.0, 1.0, "in 0..1");
+  if (auto mode = node.find("alpha_mode")) {
+    const std::string& name = mode->string();
+    if (name == "opaque")
+      material.alphaMode = AlphaMode::kOpaque;
+    else if (name == "mask")
+      material.alphaMode = AlphaMode::kMask;
+    else if (name == "blend")
+      material.alphaMode = AlphaMode::kBlend;
+    else
+      mode->fail("unknown alpha mode " + inQuotes(name) + " (expected opaque, mask or blend)");
+  }
+  if (auto cutoff = node.find("alpha_cutoff"))
+    material.alphaCutoff = cutoff->number(0.0, 1.0, "in 0..1");
+  if (auto sided = node.find("double_sided")) material.doubleSided = sided->boolean();
+}
+
 // "type": "pbr", glTF's metallic-roughness: base colour, metallic, roughness, emission and
 // their textures. Defaults differ from glTF's (metallic 1, roughness 1) where a scene author
 // would be surprised: an unspecified pbr material is a rough-ish dielectric.
 void parsePbrMaterial(const JsonNode& node, SceneTextures& textures, Material& material) {
   node.expectObject({"type", "base_color", "metallic", "roughness", "emissive", "emissive_strength",
                      "base_color_texture", "metallic_roughness_texture", "occlusion_texture",
-                     "occlusion_strength", "emissive_texture", "unlit"});
+                     "occlusion_strength", "emissive_texture", "unlit", "alpha", "normal_texture",
+                     "normal_scale", "alpha_mode", "alpha_cutoff", "double_sided"});
   material.type = MaterialType::kPbr;
   material.metallic = 0.0;
   material.roughness = 0.5;
@@ -150,14 +177,18 @@ void parsePbrMaterial(const JsonNode& node, SceneTextures& textures, Material& m
   if (auto n = node.find("occlusion_strength"))
     material.occlusionStrength = n->number(0.0, 1.0, "in [0, 1]");
   if (auto n = node.find("unlit")) material.unlit = n->boolean();
-  if (auto n = node.find("base_color_texture"))
-    material.albedoTexture.texture = textures.albedo(*n);
+  if (auto n = node.find("base_color_texture")) {
+    const DecodedImage image = textures.image(*n, TexelEncoding::kSrgb);
+    material.albedoTexture.texture = image.color;
+    material.alphaTexture.texture = image.alpha;
+  }
   if (auto n = node.find("emissive_texture"))
-    material.emissionTexture.texture = textures.albedo(*n);
+    material.emissionTexture.texture = textures.image(*n, TexelEncoding::kSrgb).color;
   if (auto n = node.find("metallic_roughness_texture"))
-    material.metallicRoughnessTexture.texture = textures.linearData(*n);
+    material.metallicRoughnessTexture.texture = textures.image(*n, TexelEncoding::kLinear).color;
   if (auto n = node.find("occlusion_texture"))
-    material.occlusionTexture.texture = textures.linearData(*n);
+    material.occlusionTexture.texture = textures.image(*n, TexelEncoding::kLinear).color;
+  parseSurface(node, material, textures);
 }
 
 // "albedo_texture": an image file (PNG or JPEG, sRGB) relative to the scene's folder, sampled
@@ -177,9 +208,12 @@ Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextu
     return material;
   }
   if (type == "diffuse") {
-    node.expectObject({"type", "albedo", "albedo_texture"});
+    node.expectObject({"type", "albedo", "albedo_texture", "alpha", "normal_texture",
+                       "normal_scale", "alpha_mode", "alpha_cutoff", "double_sided"});
   } else {
-    node.expectObject({"type", "albedo", "albedo_texture", "specular", "shininess"});
+    node.expectObject({"type", "albedo", "albedo_texture", "specular", "shininess", "alpha",
+                       "normal_texture", "normal_scale", "alpha_mode", "alpha_cutoff",
+                       "double_sided"});
     material.type = MaterialType::kPhong;
     if (auto s = node.find("specular")) material.specular = s->colour();
     if (auto s = node.find("shininess")) {
@@ -189,8 +223,12 @@ Material parseMaterial(const std::string& name, const JsonNode& node, SceneTextu
     }
   }
   if (auto albedo = node.find("albedo")) material.albedo = albedo->colour();
-  if (auto texture = node.find("albedo_texture"))
-    material.albedoTexture.texture = textures.albedo(*texture);
+  if (auto texture = node.find("albedo_texture")) {
+    const DecodedImage image = textures.image(*texture, TexelEncoding::kSrgb);
+    material.albedoTexture.texture = image.color;
+    material.alphaTexture.texture = image.alpha;
+  }
+  parseSurface(node, material, textures);
   return material;
 }
 
@@ -319,6 +357,7 @@ class Loader {
       flattenInstances();
     }
     buildPrototypes();
+    generateMissingTangents(scene_);
     return std::move(scene_);
   }
 

@@ -1,3 +1,4 @@
+#include <covariant/geometry/normal_map.h>
 #include <covariant/geometry/punctual_light.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
@@ -42,6 +43,7 @@ class ModelShading final : public ShadingVariant {
       m.translation = worldFromObject.t;
       m.factor = metricFactor(worldFromObject.A);
       m.inverseFactorT = glm::transpose(glm::inverse(m.factor));
+      m.volume = std::abs(glm::determinant(worldFromObject.A));
       m.eye = objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(context.eye));
       for (std::size_t k = 0; k < lightCount_; ++k) {
         const PreparedLight& light = context.lights[k];
@@ -69,8 +71,7 @@ class ModelShading final : public ShadingVariant {
     // world error, as would any float object-space vector (docs/design.md).
     const glm::dvec3 p =
         objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(point.pWorld));
-    const RiemannianFrame<double> frame(m.factor, m.inverseFactorT, glm::dvec3(point.nObject),
-                                        m.eye - p);
+    const RiemannianFrame<double> frame(m.factor, m.inverseFactorT, normal(m, point), m.eye - p);
     return shadeLights(context_, point, frame, visibility,
                        [&](std::size_t k, glm::dvec3& l, float& falloff) {
                          toLight(frame, p, first + k, context_.lights[k], l, falloff);
@@ -78,6 +79,17 @@ class ModelShading final : public ShadingVariant {
   }
 
  private:
+  struct PerInstance;
+
+  // The shading normal covector: n_m, or with a normal map the perturbed covector A^T n'_w,
+  // computed through the metric (normal_map.h).
+  static glm::dvec3 normal(const PerInstance& m, const SurfacePoint& point) {
+    if (!point.normalMapped()) return glm::dvec3(point.nObject);
+    return perturbedNormalCovector(m.factor, m.inverseFactorT, m.volume, glm::dvec3(point.nObject),
+                                   glm::dvec3(glm::vec3(point.tObject)), double(point.tObject.w),
+                                   point.mapNormal);
+  }
+
   // The unit (in G) vector towards the light and its falloff, every length through the metric.
   void toLight(const RiemannianFrame<double>& frame, const glm::dvec3& p, std::size_t slot,
                const PreparedLight& light, glm::dvec3& l, float& falloff) const {
@@ -102,6 +114,7 @@ class ModelShading final : public ShadingVariant {
     glm::dmat3 objectFromWorld;  // A^{-1}
     glm::dvec3 translation;      // t
     glm::dvec3 eye;              // A^{-1}(eye - t)
+    double volume;               // |det A| = sqrt(det G): the metric's cross product
   };
   const ShadingContext& context_;
   std::size_t lightCount_;
