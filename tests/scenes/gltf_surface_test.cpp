@@ -4,8 +4,8 @@
 // has none; the JSON keys of the same, and their errors at the key.
 
 #include <covariant/scenes/gltf_loader.h>
-#include <covariant/scenes/input_error.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/input_error.h>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
