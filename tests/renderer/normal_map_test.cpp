@@ -101,6 +101,31 @@ TEST(NormalMaps, EveryVariantThatMustAgreeAgreesUnderShearMirrorAndStretch) {
   EXPECT_GT(largestDifference(report.images[0], renderWorld(plain)), 0.1);
 }
 
+// The same quads with a metallic-roughness material and a spot light added: the BRDF's four
+// cosines come from each variant's own perturbed frame (`model`'s covector in double through the
+// metric factor), so the proof holds for pbr as for phong, and the map still shows.
+TEST(NormalMaps, APbrMaterialUnderASpotLightAgreesUnderShearMirrorAndStretch) {
+  Scene scene = mappedScene({test::shearMatrix(), kMirrorX, kStretch}, bumps());
+  for (Material& material : scene.materials) {
+    material.type = MaterialType::kPbr;
+    material.metallic = 0.3;
+    material.roughness = 0.4;
+  }
+  Light spot;
+  spot.type = LightType::kSpot;
+  spot.position = {0.0, 3.0, -4.0};
+  spot.direction = glm::normalize(glm::dvec3(0.0, -3.0, 4.0));
+  spot.innerCone = 0.3;
+  spot.outerCone = 0.9;
+  spot.intensity = 20.0;
+  scene.lights.push_back(spot);
+  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
+  test::expectAgreement(report);
+  Scene plain = scene;
+  for (Material& material : plain.materials) material.normalTexture = TextureSlot{};
+  EXPECT_GT(largestDifference(report.images[0], renderWorld(plain)), 0.05);
+}
+
 // The baked mesh of each instance, with tangents generated from its world-space vertices and
 // texture coordinates (as a tool that flattens a scene and regenerates MikkTSpace tangents
 // would), renders as the instance does.

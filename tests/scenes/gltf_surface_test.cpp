@@ -177,6 +177,31 @@ TEST(SceneSurface, TheKeysOfNormalMapsAlphaAndSidedness) {
   EXPECT_FALSE(plain.prototypes.at(0).mesh.hasTangents());
 }
 
+// A pbr material takes the same keys, and its base colour texture's alpha channel is its
+// coverage as an albedo texture's is.
+TEST(SceneSurface, APbrMaterialTakesTheKeysOfNormalMapsAlphaAndSidedness) {
+  test::ScratchFolder dir("scene_surface_pbr");
+  dir.write("normal.png", pngBytes(3));
+  dir.write("base.png", pngBytes(4));
+  const Scene scene = loadScene(
+      dir.write("scene.json", surfaceScene(R"({"type": "pbr", "base_color_texture": "base.png",
+                                 "normal_texture": "normal.png", "normal_scale": 0.5,
+                                 "alpha": 0.75, "alpha_mode": "blend", "double_sided": false})"))
+          .string());
+  const Material& m = scene.materials.at(0);
+  EXPECT_EQ(m.type, MaterialType::kPbr);
+  ASSERT_TRUE(m.normalTexture.texture);
+  EXPECT_FLOAT_EQ(m.normalTexture.texture->at(1, 0).x, 1.f);  // linear
+  EXPECT_DOUBLE_EQ(m.normalScale, 0.5);
+  EXPECT_DOUBLE_EQ(m.alpha, 0.75);
+  EXPECT_EQ(m.alphaMode, AlphaMode::kBlend);
+  EXPECT_FALSE(m.doubleSided);
+  ASSERT_TRUE(m.alphaTexture.texture);  // base.png's alpha: 0, then 1
+  EXPECT_FLOAT_EQ(m.alphaTexture.texture->at(0, 0).x, 0.f);
+  EXPECT_FLOAT_EQ(m.alphaTexture.texture->at(1, 0).x, 1.f);
+  EXPECT_TRUE(scene.prototypes.at(0).mesh.hasTangents());
+}
+
 TEST(SceneSurface, BadValuesAreRefusedAtTheKey) {
   test::ScratchFolder dir("scene_surface_bad");
   const std::pair<const char*, const char*> cases[] = {
