@@ -1,6 +1,7 @@
 #include <covariant/renderer/renderer.h>
 
 #include <covariant/renderer/camera.h>
+#include <covariant/renderer/coverage_filter.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/render_cancelled.h>
 #include <covariant/util/format_bytes.h>
@@ -184,8 +185,10 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()), clipFromWorld);
   std::vector<std::unique_ptr<ShadingVariant>> shaders;
   for (const ShadingVariantInfo* info : variants) shaders.push_back(info->create(context));
-  const HitFilter filter =
-      settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter();
+  const HitFilter filter = bothFilters(
+      settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter(),
+      coverageFilter(*t.scene, *t.transforms, RayKind::kCamera));
+  const HitFilter shadowFilter = coverageFilter(*t.scene, *t.transforms, RayKind::kShadow);
   const TraceJob job{*t.scene,
                      *t.transforms,
                      *t.embree,
@@ -194,6 +197,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      shaders,
                      settings_,
                      filter ? &filter : nullptr,
+                     shadowFilter ? &shadowFilter : nullptr,
                      glm::vec3(scene_.background.value_or(glm::dvec3(0.0))),
                      images,
                      records};

@@ -4,9 +4,10 @@
 // baseColorFactor times baseColorTexture as the base colour, metallicFactor and roughnessFactor
 // times metallicRoughnessTexture's B and G, occlusionTexture with its strength,
 // KHR_materials_unlit, and emissiveFactor (times KHR_materials_emissive_strength) times
-// emissiveTexture. A texture slot carries its texture coordinate set, its sampler's wrap modes,
-// magnification and minification filters and the KHR_texture_transform matrix; images are decoded
-// on first use (texture_image.h) and shared between the materials that use them.
+// emissiveTexture; normalTexture, alphaMode, alphaCutoff and doubleSided. A texture slot carries
+// its texture coordinate set, its sampler's wrap modes, magnification and minification filters and
+// the KHR_texture_transform matrix; images are decoded on first use (texture_image.h) and shared
+// between the materials that use them.
 
 #include <covariant/scenes/scene.h>
 
@@ -23,11 +24,9 @@
 namespace covariant {
 
 // The texture coordinate set a texture reference samples (KHR_texture_transform's texCoord
-// overrides the reference's own).
-int texCoordOf(const tinygltf::TextureInfo& info);
-
-// The occlusion texture reference as a plain one (its strength is read apart).
-tinygltf::TextureInfo plainInfo(const tinygltf::OcclusionTextureInfo& occlusion);
+// overrides the reference's own): TextureInfo, NormalTextureInfo or OcclusionTextureInfo.
+template <typename Info>
+int texCoordOf(const Info& info);
 
 class GltfMaterialReader {
  public:
@@ -42,12 +41,16 @@ class GltfMaterialReader {
   Material read(int index, std::vector<std::string>& warnings);
 
  private:
-  TextureSlot slot(const tinygltf::TextureInfo& info, const std::string& pointer,
-                   std::vector<std::string>& warnings,
+  template <typename Info>
+  TextureSlot slot(const Info& info, const std::string& pointer, std::vector<std::string>& warnings,
                    TexelEncoding encoding = TexelEncoding::kSrgb);
-  std::shared_ptr<const Texture> image(int index, TexelEncoding encoding);
   void readMetallicRoughness(const tinygltf::Material& source, const std::string& here,
                              Material& material, std::vector<std::string>& warnings);
+  // Normal maps, alpha and sidedness: normalTexture (linear) with its scale, baseColorFactor's
+  // alpha and the base colour texture's alpha channel, alphaMode, alphaCutoff, doubleSided.
+  void readSurface(const tinygltf::Material& source, const std::string& here, Material& material,
+                   std::vector<std::string>& warnings);
+  const DecodedImage& image(int index, TexelEncoding encoding);
 
   const tinygltf::Model& model_;
   std::string file_;
@@ -55,7 +58,7 @@ class GltfMaterialReader {
   std::uint64_t memoryBudget_;
   std::uint64_t decodedBytes_ = 0;
   // Decoded so far, by image and encoding (an image may serve as colour and as data).
-  std::map<std::pair<int, TexelEncoding>, std::shared_ptr<const Texture>> images_;
+  std::map<std::pair<int, TexelEncoding>, DecodedImage> images_;
 };
 
 }  // namespace covariant

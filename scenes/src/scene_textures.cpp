@@ -5,8 +5,6 @@
 
 #include <system_error>
 
-#include "texture_image.h"
-
 namespace covariant {
 
 namespace {
@@ -20,30 +18,22 @@ std::filesystem::path resolved(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::shared_ptr<const Texture> SceneTextures::albedo(const JsonNode& node) {
-  return decode(node, TexelEncoding::kSrgb);
-}
-
-std::shared_ptr<const Texture> SceneTextures::linearData(const JsonNode& node) {
-  return decode(node, TexelEncoding::kLinear);
-}
-
-std::shared_ptr<const Texture> SceneTextures::decode(const JsonNode& node, TexelEncoding encoding) {
+DecodedImage SceneTextures::image(const JsonNode& node, TexelEncoding encoding) {
   const std::string path = fileRelativeTo(node, folder_);
   const auto key = std::make_pair(resolved(path), encoding);
-  std::shared_ptr<const Texture>& texture = decoded_[key];
-  if (texture) return texture;
+  DecodedImage& image = decoded_[key];
+  if (image.color) return image;
   try {
-    texture =
-        decodeColorTexture(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path, encoding);
+    image = decodeImage(readInputFile(path, maxFileBytes_), kMaxTexturePixels, path, encoding);
   } catch (const InputError& e) {
     decoded_.erase(key);
     node.fail(e.what());
   } catch (const ResourceError& e) {
+    decoded_.erase(key);
     throw ResourceError(node.location() + ": " + e.what());
   }
-  budget_.commit(texture->memoryBytes(), node.pointer(), "decoding the texture " + path);
-  return texture;
+  budget_.commit(image.memoryBytes(), node.pointer(), "decoding the texture " + path);
+  return image;
 }
 
 }  // namespace covariant
