@@ -17,8 +17,11 @@
 
 #include <covariant/geometry/affine.h>
 #include <covariant/geometry/backface.h>
+#include <covariant/geometry/brdf.h>
+#include <covariant/geometry/normal_map.h>
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/geometry/plane.h>
+#include <covariant/geometry/punctual_light.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/geometry/shadow_terminator.h>
 #include <covariant/geometry/shapes.h>
