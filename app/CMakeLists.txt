@@ -4,7 +4,6 @@
 add_library(covariant_app STATIC
   progress_bar.cpp
   interrupt.cpp
-  render_limits.cpp
   command_render.cpp
   command_info.cpp
   resolution_option.cpp

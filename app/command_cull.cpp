@@ -1,9 +1,9 @@
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/memory_budget.h>
-#include <covariant/util/output_file.h>
-#include <covariant/util/format_bytes.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/format_bytes.h>
+#include <covariant/util/output_file.h>
 
 #include <cstdio>
 #include <iostream>

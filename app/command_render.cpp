@@ -1,31 +1,24 @@
 #include <covariant/renderer/aov_pictures.h>
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/image_output.h>
-#include <covariant/renderer/memory_budget.h>
+#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
-#include <covariant/report/run_stats.h>
-#include <covariant/scenes/scene_file.h>
-#include <covariant/scenes/scene_loader.h>
+#include <covariant/report/render_run.h>
 #include <covariant/util/input_error.h>
 #include <covariant/util/nearest_name.h>
-#include <covariant/util/output_file.h>
-#include "render_limits.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <regex>
 #include <string>
 #include <system_error>
 
 #include <covariant/cluster/cluster.h>
-#include <covariant/cluster/tile_exchange.h>
-#include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"
@@ -67,20 +60,6 @@ DisplayMapping displayMapping(const RenderOptions& options) {
     throw InputError("--tonemap",
                      "unknown tone map '" + options.toneMap + "' (" + toneMapNames() + ")");
   return mapping;
-}
-
-// An 8-bit output with --aov: one false-colour picture per AOV beside it, and what its colours
-// mean on stdout.
-void writeAovPictures(const Image& image, const std::string& output, bool quiet) {
-  DisplayMapping asIs;
-  asIs.displayReferred = true;
-  for (const AovPicture& picture : aovPictures(image)) {
-    const std::string path = aovPicturePath(output, picture.aov);
-    writeImage(picture.image, path, asIs);
-    if (!quiet)
-      std::printf("%s%s%s\n", path.c_str(), picture.legend.empty() ? "" : ": ",
-                  picture.legend.c_str());
-  }
 }
 
 std::vector<std::string> variantNames(const ShadingRegistry& registry) {
@@ -138,24 +117,6 @@ RenderSettings renderSettingsOf(const RenderOptions& options) {
   return settings;
 }
 
-// Every output, checked before the work starts so that a bad path costs nothing.
-void checkRenderOutputs(const RenderOptions& options, const std::string& output, unsigned aovs) {
-  checkOutputPath(output, aovs != 0 && !isDisplayFormat(output));
-  if (isDisplayFormat(output))
-    for (const std::string& aov : aovNames(aovs)) checkOutputPath(aovPicturePath(output, aov));
-  checkReportTarget(options.stats);
-}
-
-void writeRenderOutputs(const RenderOptions& options, const DisplayMapping& mapping,
-                        const Image& image, const std::string& output, unsigned aovs) {
-  if (isDisplayFormat(output) && aovs) {
-    writeImage(colourOnly(image), output, mapping);
-    writeAovPictures(image, output, options.quiet);
-  } else {
-    writeImage(image, output, mapping);
-  }
-}
-
 }  // namespace
 
 int runRender(const RenderOptions& options, Cluster& cluster) {
@@ -163,40 +124,21 @@ int runRender(const RenderOptions& options, Cluster& cluster) {
   const ShadingVariantInfo& variant = variantOf(registry, options.shading);
   checkSamplesPerPixel(options.spp);
   checkThreadCount(options.threads);
-  const DisplayMapping mapping = displayMapping(options);
-  RenderSettings settings = renderSettingsOf(options);
+  RenderRunOptions run;
+  run.mapping = displayMapping(options);
+  run.settings = renderSettingsOf(options);
   installInterruptHandler(cluster.distributed());
-  settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
-
-  const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
-                                        {options.gltfScene, &std::cerr});
-  const std::string output = outputPath(options);
-  // Only rank 0 of a distributed run writes.
-  cluster.agree([&] { checkRenderOutputs(options, output, settings.aovs); }, true);
+  run.settings.cancel = &interruptRequested();  // Ctrl-C: exit 130, nothing written
+  run.scene = options.scene;
+  run.gltfScene = options.gltfScene;
+  run.output = outputPath(options);
+  run.stats = options.stats;
+  run.quiet = options.quiet;
 
   ProgressBar progress("rendering", !options.quiet && cluster.root());
-  if (progress.enabled()) settings.progress = [&progress](double f) { progress.update(f); };
-  TileExchange exchange(cluster);
-  exchange.prepare(settings);
-  Image image;
-  RenderStats stats;
-  exchange.run([&] {
-    Renderer renderer(scene, settings);
-    image = renderer.render(variant);
-    stats = renderer.stats();
-  });
-  progress.finish();
-  stats = exchange.combine(std::move(stats));
-  if (!cluster.root()) return 0;
-  writeRenderOutputs(options, mapping, image, output, settings.aovs);
-  if (!options.stats.empty()) writeReport(options.stats, renderStatsJson(stats));
-  if (!options.quiet)
-    std::fprintf(
-        textStream(options.stats), "%s: %dx%d, %d spp, %s, build %s, render %s, %.2f Mrays/s%s\n",
-        output.c_str(), stats.width, stats.height, stats.spp,
-        formatCount(stats.instances, "instance").c_str(), formatSeconds(stats.buildSeconds).c_str(),
-        formatSeconds(stats.renderSeconds).c_str(), stats.mraysPerSecond(),
-        distributedSummary(stats).c_str());
+  if (progress.enabled()) run.settings.progress = [&progress](double f) { progress.update(f); };
+  run.rendered = [&progress] { progress.finish(); };
+  runRenderCommand(run, variant, cluster);
   return 0;
 }
 

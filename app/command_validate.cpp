@@ -6,12 +6,12 @@
 #include <utility>
 
 #include <covariant/cluster/cluster.h>
+#include <covariant/renderer/render_limits.h>
 #include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
 #include "interrupt.h"
 #include "progress_bar.h"
-#include "render_limits.h"
 #include "resolution_option.h"
 
 namespace covariant {

@@ -8,10 +8,11 @@ covariant_add_library(covariant_bench bench
   src/macro.cpp
   src/plot.cpp
   src/embree_xml.cpp
-  src/viewer.cpp)
+  src/viewer.cpp
+  src/run.cpp)
 target_link_libraries(covariant_bench
   PUBLIC covariant_renderer benchmark::benchmark nlohmann_json::nlohmann_json
-  PRIVATE TBB::tbb)
+  PRIVATE covariant_report TBB::tbb)
 # The micro-benchmarks time renderer internals (surface points, the smooth shadow start, bare
 # primary rays): the renderer's own headers, in the build tree only.
 target_include_directories(covariant_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)

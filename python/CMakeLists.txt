@@ -23,7 +23,7 @@ pybind11_add_module(covariant_python MODULE
   src/commands.cpp)
 set_target_properties(covariant_python PROPERTIES OUTPUT_NAME _covariant
   LIBRARY_OUTPUT_DIRECTORY ${package})
-target_link_libraries(covariant_python PRIVATE covariant_report covariant_renderer
+target_link_libraries(covariant_python PRIVATE covariant_bench covariant_report covariant_renderer
   covariant_scenes covariant_util nlohmann_json::nlohmann_json TBB::tbb covariant_warnings)
 # The package beside the compiled module, so that the build tree imports as installed.
 set(package_files covariant/__init__.py covariant/__init__.pyi covariant/py.typed)

@@ -32,7 +32,8 @@ covariant_add_library(covariant_renderer renderer
   src/cull_filter.cpp
   src/primary_rays.cpp
   src/versions.cpp
-  src/render_settings.cpp)
+  src/render_settings.cpp
+  src/render_limits.cpp)
 # The headers in src/ are the renderer's own: a variant's light loop, the tile tracer's helpers.
 target_include_directories(covariant_renderer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_source_files_properties(src/versions.cpp PROPERTIES COMPILE_DEFINITIONS COVARIANT_VERSION="${PROJECT_VERSION}")

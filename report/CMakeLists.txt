@@ -6,6 +6,7 @@ covariant_add_library(covariant_report report
   src/run_stats.cpp
   src/info_report.cpp
   src/validate_run.cpp
+  src/render_run.cpp
   src/file_sha256.cpp)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the scene in validate's reports
 target_link_libraries(covariant_report

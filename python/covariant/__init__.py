@@ -1,7 +1,7 @@
 """covariant: load scenes of instanced meshes or build them from numpy arrays, render them to
-numpy arrays, validate the shading variants against each other, classify back faces and
-describe the scene. The functions live in the compiled module covariant._covariant; their
-documentation is help(covariant.render) and docs/python.md.
+numpy arrays, validate the shading variants against each other, classify back faces, describe
+the scene and run the benchmarks. The functions live in the compiled module covariant._covariant;
+their documentation is help(covariant.render) and docs/python.md.
 """
 
 from ._covariant import (
@@ -10,6 +10,7 @@ from ._covariant import (
     ResourceError,
     Scene,
     __version__,
+    bench,
     cull,
     info,
     load,
@@ -22,6 +23,7 @@ __all__ = [
     "InputError",
     "ResourceError",
     "Scene",
+    "bench",
     "cull",
     "info",
     "load",

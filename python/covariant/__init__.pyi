@@ -150,3 +150,17 @@ def cull(scene: Scene) -> dict:
     """Classifies every triangle of every instance as back- or front-facing from the camera
     eye in the four spaces and returns the dict of `covariant cull --json` (its
     'disagreements' is the check)."""
+
+def bench(
+    quick: bool = True,
+    sections: Union[str, Sequence[str], None] = None,
+    threads: int = 0,
+    scaling_counts: Optional[Sequence[int]] = None,
+) -> dict:
+    """Runs the benchmark sections and returns the report as a dict, the same as
+    `covariant bench --json`; nothing is printed. quick: small sizes and few repetitions
+    (the command's default is the full run); sections: names to run (None: all, as
+    `bench --sections` lists them); threads: 0 for every core; scaling_counts: the
+    scaling section's instance counts (None: its defaults). The traversal section times
+    the 10,000-instance anisotropic grid. The GIL is released; Ctrl-C raises
+    KeyboardInterrupt once the running section ends."""

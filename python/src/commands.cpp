@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include <covariant/bench/run.h>
 #include <covariant/renderer/aov.h>
 #include <covariant/renderer/cull_filter.h>
 #include <covariant/renderer/culling.h>
@@ -236,6 +237,44 @@ py::dict cull(SceneObject& scene) {
   return fromJson(json);
 }
 
+// The command's option names in bench's errors, as the keyword arguments they come from.
+void checkBench(const BenchRunOptions& options) {
+  try {
+    checkBenchOptions(options);
+  } catch (const InputError& e) {
+    std::string argument = e.location().substr(2);  // "--scaling-counts" -> "scaling_counts"
+    for (char& c : argument)
+      if (c == '-') c = '_';
+    throw InputError(argument, std::string(e.what()).substr(e.location().size() + 2));
+  }
+}
+
+py::dict bench(bool quick, const py::object& sections, int threads,
+               const py::object& scalingCounts) {
+  BenchRunOptions options;
+  options.quick = quick;
+  options.threads = threads;
+  options.print = false;
+  if (!sections.is_none())
+    options.sections = py::isinstance<py::str>(sections)
+                           ? std::vector<std::string>{sections.cast<std::string>()}
+                           : castArgument<std::vector<std::string>>(
+                                 sections, "sections", "a list of section names or a string");
+  if (!scalingCounts.is_none())
+    options.scalingCounts = castArgument<std::vector<long long>>(scalingCounts, "scaling_counts",
+                                                                 "a list of instance counts");
+  checkBench(options);
+  std::string json;
+  runReleased(
+      [&](const WorkControl& control) {
+        BenchRunOptions run = options;
+        run.cancel = control.cancel;
+        json = runBench(run, stdout).dump();
+      },
+      py::none());
+  return fromJson(json);
+}
+
 SceneObject load(const std::string& path, int gltfScene) {
   std::optional<Scene> scene;
   runReleased(
@@ -290,6 +329,15 @@ void bindCommands(py::module_& m) {
         "Classifies every triangle of every instance as back- or front-facing from the camera\n"
         "eye in the four spaces and returns the dict of `covariant cull --json` (its\n"
         "'disagreements' is the check).");
+  m.def("bench", &bench, py::arg("quick") = true, py::arg("sections") = py::none(),
+        py::arg("threads") = 0, py::arg("scaling_counts") = py::none(),
+        "Runs the benchmark sections and returns the report as a dict, the same as\n"
+        "`covariant bench --json`; nothing is printed. quick: small sizes and few repetitions\n"
+        "(the command's default is the full run); sections: names to run (None: all, as\n"
+        "`bench --sections` lists them); threads: 0 for every core; scaling_counts: the\n"
+        "scaling section's instance counts (None: its defaults). The traversal section times\n"
+        "the 10,000-instance anisotropic grid. The GIL is released; Ctrl-C raises\n"
+        "KeyboardInterrupt once the running section ends.");
 }
 
 }  // namespace covariant::python

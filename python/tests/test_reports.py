@@ -68,3 +68,42 @@ def test_no_page_is_written_when_validate_fails_its_arguments(tmp_path):
     with pytest.raises(covariant.InputError):
         covariant.validate(arrays_scene(), spp=0, report=str(page))
     assert not page.exists()
+
+
+def same_shape(ours, theirs, where="bench"):
+    """The same keys at every level, and numbers where the command has numbers: the figures
+    themselves are timings and differ from run to run."""
+    if isinstance(theirs, dict):
+        assert isinstance(ours, dict) and ours.keys() == theirs.keys(), where
+        for key in theirs:
+            same_shape(ours[key], theirs[key], where + "/" + key)
+    elif isinstance(theirs, list):
+        assert isinstance(ours, list) and len(ours) == len(theirs), where
+        for k, (mine, its) in enumerate(zip(ours, theirs)):
+            same_shape(mine, its, where + "/" + str(k))
+    elif isinstance(theirs, (int, float)) and not isinstance(theirs, bool):
+        assert isinstance(ours, (int, float)) and not isinstance(ours, bool), where
+    else:
+        assert ours == theirs, where
+
+
+@needs_cli
+def test_bench_is_the_commands():
+    ours = covariant.bench(sections=["hit_transform"])
+    theirs = command_json("bench", "--quick", "--sections", "hit_transform")
+    assert list(ours) == list(theirs)
+    assert "normal_matrix" not in ours and ours["quick"] is True
+    same_shape(ours, theirs)
+    assert ours["hit_transform"]["ns_per_hit"] > 0 and ours["peak_rss_bytes"] > 0
+
+
+def test_bench_errors_name_the_argument():
+    with pytest.raises(covariant.InputError) as error:
+        covariant.bench(sections="normal_matrx")
+    assert error.value.location == "sections" and "normal_matrix" in str(error.value)
+    with pytest.raises(covariant.InputError) as error:
+        covariant.bench(sections="scaling", scaling_counts=[0])
+    assert error.value.location == "scaling_counts"
+    with pytest.raises(covariant.InputError) as error:
+        covariant.bench(threads=-1)
+    assert error.value.location == "threads"

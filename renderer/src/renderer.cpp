@@ -3,6 +3,7 @@
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/render_cancelled.h>
+#include <covariant/util/format_bytes.h>
 #include <covariant/util/input_error.h>
 
 #include "tile_loop.h"

@@ -11,6 +11,7 @@
 #include <covariant/report/validation_page.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/scenes/scene_loader.h>
+#include <covariant/util/format_bytes.h>
 #include <covariant/util/input_error.h>
 #include <covariant/util/output_file.h>
 #include <covariant/util/report_output.h>

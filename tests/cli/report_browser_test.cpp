@@ -4,9 +4,9 @@
 // failure view: with `model-euclidean` forced to claim agreement, the page names the instances it
 // fails on and shows the zoomed crop of the worst region.
 
+#include <covariant/cluster/cluster.h>
 #include <covariant/renderer/image_output.h>
 #include <covariant/renderer/shading_registry.h>
-#include <covariant/cluster/cluster.h>
 #include <covariant/report/validate_run.h>
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 #include <covariant/renderer/image_output.h>
-#include <covariant/util/output_file.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/tone_mapping.h>
 #include <covariant/util/input_error.h>
+#include <covariant/util/output_file.h>
 
 #include <gtest/gtest.h>
 #include <filesystem>

@@ -1,8 +1,8 @@
 // The progress line: elapsed time and an ETA, and never wider than the terminal, so that a
 // narrow terminal does not wrap it into lines that the next redraw cannot clear.
 
-#include "progress_bar.h"
 #include <covariant/report/run_stats.h>
+#include "progress_bar.h"
 
 #include <gtest/gtest.h>
 

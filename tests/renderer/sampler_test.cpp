@@ -1,4 +1,5 @@
 #include <covariant/renderer/renderer.h>
+#include <covariant/renderer/sample_offset.h>
 #include <covariant/renderer/sobol_sampler.h>
 #include <gtest/gtest.h>
 

@@ -19,6 +19,7 @@
 #include <covariant/geometry/backface.h>
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/geometry/plane.h>
+#include <covariant/geometry/punctual_light.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/geometry/shadow_terminator.h>
 #include <covariant/geometry/shapes.h>
@@ -46,6 +47,7 @@
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/rank_stats.h>
 #include <covariant/renderer/render_cancelled.h>
+#include <covariant/renderer/render_limits.h>
 #include <covariant/renderer/render_settings.h>
 #include <covariant/renderer/render_stats.h>
 #include <covariant/renderer/renderer.h>
@@ -53,6 +55,7 @@
 #include <covariant/renderer/scene_info.h>
 #include <covariant/renderer/setting_error.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/sobol_sampler.h>
 #include <covariant/renderer/spread.h>
 #include <covariant/renderer/validation.h>
 #include <covariant/renderer/versions.h>
@@ -63,6 +66,7 @@
 #include <covariant/cluster/transport.h>
 
 #include <covariant/report/info_report.h>
+#include <covariant/report/render_run.h>
 #include <covariant/report/report_images.h>
 #include <covariant/report/run_stats.h>
 #include <covariant/report/validate_run.h>
@@ -71,4 +75,5 @@
 #include <covariant/bench/embree_xml.h>
 #include <covariant/bench/harness.h>
 #include <covariant/bench/plot.h>
+#include <covariant/bench/run.h>
 #include <covariant/bench/sections.h>

@@ -22,7 +22,7 @@ struct RenderSettings {
   int width = 0;
   int height = 0;
   int spp = kDefaultSamplesPerPixel;  // 1..kMaxSamplesPerPixel; 1: the pixel centre
-  int threads = 0;  // 0: every core; at most kMaxThreads
+  int threads = 0;                    // 0: every core; at most kMaxThreads
   std::uint64_t seed = 0;
   unsigned aovs = 0;  // Aov flags
   // A surface seen from behind is shaded as if it faced the viewer, so it is lit only by lights on

@@ -1,4 +1,4 @@
-#include "render_limits.h"
+#include <covariant/renderer/render_limits.h>
 
 #include <covariant/util/input_error.h>
 
