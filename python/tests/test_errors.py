@@ -40,7 +40,7 @@ def test_light_camera_and_background_errors():
     scene.add_light({"type": "ambient"})
     raises_at("/lights/1/intensity", scene.add_light,
               {"type": "point", "position": [0, 1, 0], "intensity": -1})
-    raises_at("/lights/1/type", scene.add_light, {"type": "spot"})
+    raises_at("/lights/1/type", scene.add_light, {"type": "laser"})  # "spot" is one now
     with pytest.raises(covariant.InputError) as caught:
         scene.camera = {"eye": [0, 0, 0], "look_at": [0, 0, 0]}
     assert caught.value.pointer == "/camera/look_at"
