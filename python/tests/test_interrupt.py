@@ -119,3 +119,16 @@ def test_the_scene_cannot_change_while_it_renders():
     assert errors and "being rendered" in errors[0]
     assert scene.light_count == 2
     scene.add_light({"type": "ambient"})  # afterwards it can
+
+
+def test_sigint_stops_bench_after_the_running_section():
+    # The quick run of every section takes tens of seconds, so the signal comes while a section
+    # runs: the cancel flag stops the run at the next section and that surfaces as
+    # KeyboardInterrupt (not as the library's RenderCancelled, a RuntimeError).
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            covariant.bench()
+    finally:
+        timer.cancel()
