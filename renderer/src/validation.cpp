@@ -2,6 +2,7 @@
 
 #include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/versions.h>
+#include <covariant/util/format_bytes.h>
 #include <covariant/util/input_error.h>
 
 #include <OpenImageIO/imagebuf.h>
@@ -81,20 +82,24 @@ std::string instanceLabel(const InstanceDifference& d) {
   return d.name.empty() ? where : where + " \"" + d.name + "\"";
 }
 
+// "1 pixel differs", "3 pixels differ".
+std::string differ(unsigned long long pixels) {
+  return formatCount(pixels, "pixel") + (pixels == 1 ? " differs" : " differ");
+}
+
 // The status of a compared variant and the sentence that says why.
 void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo& transforms,
            const std::string& reference) {
   const auto over = static_cast<unsigned long long>(c.pixelsOverTolerance);
-  const std::string ties = c.geometricTies
-                               ? formatted(" (%llu pixels of geometric ties left out)",
-                                           static_cast<unsigned long long>(c.geometricTies))
-                               : std::string();
+  const std::string ties = c.geometricTies ? " (" + formatCount(c.geometricTies, "pixel") +
+                                                 " of geometric ties left out)"
+                                           : std::string();
   if (!c.expectedEqual) {
     c.status = VariantStatus::kMeasured;
     c.reason = formatted(
         "may differ: it is exact only for similarity transforms and %zu instance%s anisotropic; "
-        "%llu pixels differ from %s by more than the tolerance%s",
-        transforms.anisotropic, transforms.anisotropic == 1 ? " is" : "s are", over,
+        "%s from %s by more than the tolerance%s",
+        transforms.anisotropic, transforms.anisotropic == 1 ? " is" : "s are", differ(over).c_str(),
         reference.c_str(), ties.c_str());
     return;
   }
@@ -102,13 +107,14 @@ void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo
                               ? "expected equal for every transform"
                               : "expected equal because every instance is a similarity";
   c.status = c.pixelsOverTolerance == 0 ? VariantStatus::kPass : VariantStatus::kFail;
-  c.reason = c.status == VariantStatus::kPass
-                 ? formatted("%s, and no pixel differs from %s by more than the tolerance%s",
-                             why.c_str(), reference.c_str(), ties.c_str())
-                 : formatted(
-                       "%s, but %llu pixels differ from %s by more than the tolerance "
-                       "(largest difference %.3g)%s",
-                       why.c_str(), over, reference.c_str(), c.maxAbsError, ties.c_str());
+  c.reason =
+      c.status == VariantStatus::kPass
+          ? formatted("%s, and no pixel differs from %s by more than the tolerance%s", why.c_str(),
+                      reference.c_str(), ties.c_str())
+          : formatted(
+                "%s, but %s from %s by more than the tolerance "
+                "(largest difference %.3g)%s",
+                why.c_str(), differ(over).c_str(), reference.c_str(), c.maxAbsError, ties.c_str());
 }
 
 }  // namespace
@@ -364,8 +370,7 @@ namespace {
 // Under the table: where a failing variant fails.
 std::string failurePlaces(const VariantComparison& c) {
   const std::size_t n = c.instancesOverTolerance.size();
-  std::string text = formatted("%s fails on %llu pixels", c.name.c_str(),
-                               static_cast<unsigned long long>(c.pixelsOverTolerance));
+  std::string text = c.name + " fails on " + formatCount(c.pixelsOverTolerance, "pixel");
   text += n ? formatted(
                   ", showing %zu instance%s (most pixels first; an edge pixel counts for "
                   "each instance its samples hit):\n",
@@ -374,19 +379,18 @@ std::string failurePlaces(const VariantComparison& c) {
   for (std::size_t k = 0; k < n && k < kTableInstancesListed; ++k) {
     const InstanceDifference& d = c.instancesOverTolerance[k];
     text += formatted(
-        "  %-40s condition number %-9.3g %8llu pixels, largest difference %s\n",
-        instanceLabel(d).c_str(), d.conditionNumber, static_cast<unsigned long long>(d.pixels),
+        "  %-40s condition number %-9.3g %14s, largest difference %s\n", instanceLabel(d).c_str(),
+        d.conditionNumber, formatCount(d.pixels, "pixel").c_str(),
         std::isfinite(d.maxAbsError) ? formatted("%.3g", d.maxAbsError).c_str() : "non-finite");
   }
   if (n > kTableInstancesListed)
     text += formatted("  and %zu more instances (--json lists %zu)\n", n - kTableInstancesListed,
                       kJsonInstancesListed);
   if (c.backgroundPixelsOverTolerance)
-    text += formatted("  %llu pixels on the background (no sample hit an instance)\n",
-                      static_cast<unsigned long long>(c.backgroundPixelsOverTolerance));
+    text += "  " + formatCount(c.backgroundPixelsOverTolerance, "pixel") +
+            " on the background (no sample hit an instance)\n";
   if (c.nonFinitePixels)
-    text += formatted("  %llu pixels with a NaN or infinite difference\n",
-                      static_cast<unsigned long long>(c.nonFinitePixels));
+    text += "  " + formatCount(c.nonFinitePixels, "pixel") + " with a NaN or infinite difference\n";
   return text;
 }
 

@@ -3,6 +3,7 @@
 #include <covariant/geometry/transform_class.h>
 #include <covariant/renderer/difference_heat_map.h>
 #include <covariant/renderer/versions.h>
+#include <covariant/util/format_bytes.h>
 
 #include <cmath>
 #include <cstdio>
@@ -196,7 +197,7 @@ std::string runTable(const ValidationPage& page) {
 
 // "12 pixels over, largest difference 0.3" of a variant; NaN and infinity by name.
 std::string figuresOf(const VariantComparison& c) {
-  std::string text = std::to_string(c.pixelsOverTolerance) + " pixels over, ";
+  std::string text = formatCount(c.pixelsOverTolerance, "pixel") + " over, ";
   if (c.nonFinitePixels)
     return text + std::to_string(c.nonFinitePixels) + " of them with a NaN or infinite difference";
   return text + "largest difference " + number(c.maxAbsError);
@@ -292,8 +293,7 @@ std::string equations(const ShadingVariantInfo& info) {
 }
 
 std::string largestCell(const VariantComparison& c) {
-  if (c.nonFinitePixels)
-    return "NaN or &infin; in " + std::to_string(c.nonFinitePixels) + " pixels";
+  if (c.nonFinitePixels) return "NaN or &infin; in " + formatCount(c.nonFinitePixels, "pixel");
   return number(c.maxAbsError);
 }
 
@@ -402,7 +402,8 @@ std::string failureSection(const ValidationPage& page, const VariantComparison& 
                            const RegionCrop& crop) {
   const std::size_t n = c.instancesOverTolerance.size();
   std::string html = "<h2>Where <code>" + escaped(c.name) + "</code> fails</h2>\n<p>" +
-                     std::to_string(c.pixelsOverTolerance) + " pixels differ from " +
+                     formatCount(c.pixelsOverTolerance, "pixel") +
+                     (c.pixelsOverTolerance == 1 ? " differs from " : " differ from ") +
                      code(page.report->reference) + " by more than the tolerance";
   if (c.nonFinitePixels)
     html += ", " + std::to_string(c.nonFinitePixels) +
