@@ -21,7 +21,6 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <ctime>
 #include <optional>
 
 #include "json_value.h"
@@ -160,16 +159,6 @@ py::dict render(SceneObject& scene, int spp, const py::object& resolution,
       },
       progress);
   return outputsOf(image, settings.aovs);
-}
-
-// "2026-12-18 11:30:00 UTC": when the page was made.
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
-  return text;
 }
 
 // The scene's file for reports, or what built it.

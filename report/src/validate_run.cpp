@@ -19,7 +19,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -91,16 +90,6 @@ ValidationSettings settingsOf(const ValidateOptions& options) {
   settings.render.progress = options.progress;
   settings.render.cancel = options.cancel;
   return settings;
-}
-
-// "2026-12-18 11:30:00 UTC": when the report was made.
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
-  return text;
 }
 
 void writeHtmlReport(const ValidateOptions& options, const ValidationReport& report,

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 #include <unordered_map>
@@ -541,6 +542,15 @@ std::string validationPageHtml(const ValidationPage& page) {
          verdict(*page.report) + terms(page) + runTable(page) + transformClasses(page) +
          variantTable(page) + failures(page, images) + pictures(page, images) + culling(page) +
          instanceTable(page) + "</body>\n</html>\n";
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  return text;
 }
 
 }  // namespace covariant

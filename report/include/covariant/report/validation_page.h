@@ -25,4 +25,7 @@ struct ValidationPage {
 
 std::string validationPageHtml(const ValidationPage& page);
 
+// "2026-12-18 11:30:00 UTC": the time now, as a page's `date` says it.
+std::string utcNow();
+
 }  // namespace covariant
