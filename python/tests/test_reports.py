@@ -71,17 +71,22 @@ def test_no_page_is_written_when_validate_fails_its_arguments(tmp_path):
 
 
 def same_shape(ours, theirs, where="bench"):
-    """The same keys at every level, and numbers where the command has numbers: the figures
-    themselves are timings and differ from run to run."""
+    """The same keys at every level, numbers where the command has numbers and flags where it has
+    flags: the figures themselves are timings and differ from run to run, and so does whether a
+    spread is `noisy`."""
     if isinstance(theirs, dict):
         assert isinstance(ours, dict) and ours.keys() == theirs.keys(), where
         for key in theirs:
             same_shape(ours[key], theirs[key], where + "/" + key)
+    elif where.endswith("/noisy_figures"):  # which figures were noisy differs from run to run
+        assert isinstance(ours, list), where
     elif isinstance(theirs, list):
         assert isinstance(ours, list) and len(ours) == len(theirs), where
         for k, (mine, its) in enumerate(zip(ours, theirs)):
             same_shape(mine, its, where + "/" + str(k))
-    elif isinstance(theirs, (int, float)) and not isinstance(theirs, bool):
+    elif isinstance(theirs, bool):
+        assert isinstance(ours, bool), where
+    elif isinstance(theirs, (int, float)):
         assert isinstance(ours, (int, float)) and not isinstance(ours, bool), where
     else:
         assert ours == theirs, where

@@ -1,4 +1,4 @@
-#include <covariant/renderer/coverage_filter.h>
+#include "coverage_filter.h"
 
 #include <covariant/geometry/shading_math.h>
 #include <covariant/scenes/texture.h>

@@ -1,12 +1,12 @@
 #include <covariant/renderer/renderer.h>
 
 #include <covariant/renderer/camera.h>
-#include <covariant/renderer/coverage_filter.h>
 #include <covariant/renderer/memory_budget.h>
 #include <covariant/renderer/render_cancelled.h>
 #include <covariant/util/format_bytes.h>
 #include <covariant/util/input_error.h>
 
+#include "coverage_filter.h"
 #include "tile_loop.h"
 #include "tile_tracer.h"
 

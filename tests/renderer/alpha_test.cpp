@@ -3,7 +3,6 @@
 // the shadow rays through; a single-sided quad is invisible from behind yet casts its shadow; and
 // `validate` stays exact on masked and blended instances under shear, mirror and stretch.
 
-#include <covariant/renderer/coverage_filter.h>
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "agreement.h"
+#include "coverage_filter.h"
 #include "test_scenes.h"
 
 namespace covariant {
