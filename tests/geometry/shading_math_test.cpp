@@ -212,9 +212,9 @@ TEST(ShadingMath, TheMetricFactorIsTheCholeskyFactorOfTheMetric) {
   });
 }
 
-// Up to the loader's limit (cond 1e8) the factor keeps a length to ~eps cond: an object-space
-// vector along A's thin direction (where v^T G v cancels most) gets its world length to 1e-7 in
-// double, where G = A^T A, formed in double, is off by eps cond^2 ~ 1.
+// Up to cond 1e8 (ten times the loader's limit) the factor keeps a length to ~eps cond: an
+// object-space vector along A's thin direction (where v^T G v cancels most) gets its world length
+// to 1e-7 in double, where G = A^T A, formed in double, is off by eps cond^2 ~ 1.
 TEST(ShadingMath, TheMetricFactorKeepsLengthsUpToTheLoadersConditionNumber) {
   for (const double c : {1e2, 1e4, 1e6, 1e8}) {
     SCOPED_TRACE(c);

@@ -1,8 +1,8 @@
 // `validate` on the family of ill-conditioned scenes users build: phong-glazed boards (a cube
 // rotated, scaled thin and rotated again), sheared boxes and smooth ellipsoids, condition numbers
-// 10 to 10^8 (the loader's limit), shininess 10 to 500, one directional, one point and one ambient
+// 10 to 10^7 (the loader's limit), shininess 10 to 500, one directional, one point and one ambient
 // light. The default tolerance is derived per scene (validation.h); every variant expected equal
-// must pass at it up to condition number 10^3, no scene may fail up to 10^8, and the naive
+// must pass at it up to condition number 10^3, no scene may fail up to 10^7, and the naive
 // `model-euclidean` must stay 100x over it on every anisotropic scene, so that the tolerance
 // cannot hide a real error.
 
@@ -131,10 +131,9 @@ std::vector<FamilyScene> family() {
     for (const double c : {10.0, 40.0, 100.0, 1e3, 1e4, 1e5, 1e6})
       for (const double s : {10.0, 50.0, 500.0}) scenes.push_back({shape, c, s});
   for (const double c : {10.0, 1e3, 1e6}) scenes.push_back({Shape::kShear, c, 50.0});
-  // Condition number 1e7, near float's limit. At the loader's 1e8 a float copy of A is no longer
-  // A (rounding moves sigma_min by ~1e-7 |A|, more than sigma_min itself): Embree inverts its float
-  // instance matrix, the object-space ray overflows, and Embree's ray-validity assertion stops
-  // the program (a separate issue), so the family stops at 1e7.
+  // Condition number 1e7, the loader's limit: beyond it (seen at 9.9e7) float's rounding of A is
+  // of the order of sigma_min, Embree's float inverse of the instance matrix overflows and its
+  // ray-validity assertion stops the program, so the loader refuses such matrices.
   for (const Shape shape : {Shape::kBoard, Shape::kEllipsoid, Shape::kShear})
     scenes.push_back({shape, 1e7, 500.0});
   for (const Shape shape : {Shape::kBoard, Shape::kEllipsoid, Shape::kShear})

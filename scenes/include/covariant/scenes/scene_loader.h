@@ -11,7 +11,10 @@ namespace covariant {
 // for them (groups multiply); beyond it loading fails with ResourceError.
 struct LoadLimits {
   std::size_t maxInstances = 50'000'000;
-  double maxConditionNumber = 1e8;  // larger is treated as singular
+  // Larger is treated as singular: Embree traces an instance through its own float inverse of
+  // the matrix, and beyond about 1e7 float's rounding of A is of the order of sigma_min, so the
+  // inverse can overflow and Embree's ray-validity assertion stops the process (seen at 9.9e7).
+  double maxConditionNumber = 1e7;
   // Memory loading may use, by estimate (the parsed document, the instances, the meshes); a
   // scene that needs more fails with ResourceError before allocating. The command sets it to
   // what the machine has available (covariant/renderer/memory_budget.h); hosts should too.
