@@ -213,12 +213,17 @@ TEST(ReportInBrowser, AFailureNamesItsInstancesAndShowsTheWorstRegion) {
   const std::size_t crop = failure.find("id=\"crop-model-euclidean\"");
   ASSERT_NE(crop, std::string::npos);
   const std::string crops = failure.substr(crop);
-  const std::regex cropImage(
-      "<img class=\"crop\" src=\"data:image/png;base64,[^\"]+\" "
-      "width=\"256\" height=\"256\"");
-  EXPECT_EQ(std::distance(std::sregex_iterator(crops.begin(), crops.end(), cropImage),
-                          std::sregex_iterator()),
-            3);
+  // A scan, not std::regex: libstdc++'s regex recurses once per character of the base64 data,
+  // which overflows the stack under AddressSanitizer.
+  const std::string open = "<img class=\"crop\" src=\"data:image/png;base64,";
+  const std::string size = "\" width=\"256\" height=\"256\"";
+  int zoomed = 0;
+  for (std::size_t at = crops.find(open); at != std::string::npos; at = crops.find(open, at + 1)) {
+    const std::size_t data = at + open.size(), quote = crops.find('"', data);
+    zoomed +=
+        quote > data && quote != std::string::npos && crops.compare(quote, size.size(), size) == 0;
+  }
+  EXPECT_EQ(zoomed, 3);
   for (const std::string& image : decodedImages(loaded)) EXPECT_EQ(image.rfind("ok ", 0), 0u);
   EXPECT_NE(loaded.find("covariant validate shelf.json --report report.html"), std::string::npos);
   // The failing instance's row is marked in the instance table, the floor's is not.
