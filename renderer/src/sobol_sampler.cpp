@@ -1,5 +1,7 @@
 #include <covariant/renderer/sobol_sampler.h>
 
+#include "sample_hash.h"
+
 namespace covariant {
 
 namespace {
@@ -36,19 +38,13 @@ std::uint32_t sobolSecondDimension(std::uint32_t index) {
   return result;
 }
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
 std::uint32_t hashToSeed(std::uint64_t x) {
   x = splitmix64(x);
   return static_cast<std::uint32_t>(x ^ (x >> 32));
 }
 
-double unitFromBits(std::uint32_t bits) {
+// [0, 1) from all 32 bits of a scrambled Sobol coordinate.
+double unitFromWord(std::uint32_t bits) {
   return bits * 0x1.0p-32;
 }
 
@@ -64,7 +60,7 @@ glm::dvec2 sobolSample2D(std::uint64_t seed, std::uint32_t dimension, std::uint3
   const std::uint32_t x = nestedUniformScramble(reverseBits(shuffled), hashToSeed(key + 1));
   const std::uint32_t y =
       nestedUniformScramble(sobolSecondDimension(shuffled), hashToSeed(key + 2));
-  return {unitFromBits(x), unitFromBits(y)};
+  return {unitFromWord(x), unitFromWord(y)};
 }
 
 }  // namespace covariant
