@@ -1,6 +1,7 @@
 #include "scene_object.h"
 
 #include <covariant/renderer/memory_budget.h>
+#include <covariant/scenes/default_lighting.h>
 #include <covariant/scenes/scene_entries.h>
 #include <covariant/util/available_memory.h>
 #include <covariant/util/input_error.h>
@@ -59,6 +60,19 @@ SceneObject::SceneObject(Scene scene) : scene_(std::move(scene)) {
   for (std::size_t i = 0; i < scene_.prototypes.size(); ++i)
     meshes_.emplace(scene_.prototypes[i].name, static_cast<std::uint32_t>(i));
   calls_ = static_cast<std::uint32_t>(scene_.instanceSources.size());
+}
+
+SceneObject::Hold::Hold(SceneObject& scene) : scene_(scene) {
+  if (scene_.holds_++ == 0)
+    scene_.defaultLit_ = lightIfUnlit(
+        scene_.scene_, scene_.scene_.path.empty() ? std::string("<arrays>") : scene_.scene_.path);
+}
+
+SceneObject::Hold::~Hold() {
+  if (--scene_.holds_ > 0 || !scene_.defaultLit_) return;
+  scene_.scene_.lights.pop_back();
+  scene_.scene_.notes.pop_back();
+  scene_.defaultLit_ = false;
 }
 
 void SceneObject::requireIdle() const {

@@ -33,11 +33,14 @@ class SceneObject {
   pybind11::object background() const;
 
   const Scene& scene() const { return scene_; }
-  // A render or validate holds the scene; changing it meanwhile is a RuntimeError.
+  // A render or validate holds the scene; changing it meanwhile is a RuntimeError. While held,
+  // a scene without lights and emitters is lit as a scene file would be (default_lighting.h):
+  // the first hold adds the grey environment, the last takes it away again, so that a light
+  // added later is the scene's only one, as in a file.
   class Hold {
    public:
-    explicit Hold(SceneObject& scene) : scene_(scene) { ++scene_.holds_; }
-    ~Hold() { --scene_.holds_; }
+    explicit Hold(SceneObject& scene);
+    ~Hold();
     Hold(const Hold&) = delete;
     Hold& operator=(const Hold&) = delete;
 
@@ -55,6 +58,7 @@ class SceneObject {
   std::unordered_map<std::string, std::uint32_t> materials_, meshes_;
   std::uint32_t calls_ = 0;  // add_instances calls so far: each is one InstanceSource
   int holds_ = 0;
+  bool defaultLit_ = false;  // holds_ > 0 and the grey environment added by the first
 };
 
 void bindScene(pybind11::module_& module);

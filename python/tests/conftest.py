@@ -43,25 +43,25 @@ def read_obj(path):
             np.array(faces, np.uint32))
 
 
-def scene_file_text():
+def scene_file_text(lights=LIGHTS):
     """The test scene as a scene file: the octahedron under MATRICES, clay, gloss, clay."""
     instances = [{"mesh": "octahedron", "material": material,
                   "transform": {"matrix": matrix.reshape(-1).tolist()}}
                  for matrix, material in zip(MATRICES, ["clay", "gloss", "clay"])]
-    return json.dumps({"camera": CAMERA, "background": [0.05, 0.1, 0.15], "lights": LIGHTS,
+    return json.dumps({"camera": CAMERA, "background": [0.05, 0.1, 0.15], "lights": lights,
                        "materials": MATERIALS,
                        "meshes": {"octahedron": {"file": str(OCTAHEDRON)}},
                        "instances": instances})
 
 
-def arrays_scene():
+def arrays_scene(lights=LIGHTS):
     """The same scene built from arrays."""
     scene = covariant.Scene()
     vertices, normals, indices = read_obj(OCTAHEDRON)
     scene.add_mesh("octahedron", vertices=vertices, indices=indices, normals=normals)
     for name, material in MATERIALS.items():
         scene.add_material(name, material)
-    for light in LIGHTS:
+    for light in lights:
         scene.add_light(light)
     scene.camera = CAMERA
     scene.background = [0.05, 0.1, 0.15]

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 import covariant
-from conftest import CAMERA, EXAMPLES, MATRICES, OCTAHEDRON, read_obj
+from conftest import (CAMERA, EXAMPLES, LIGHTS, MATRICES, OCTAHEDRON, arrays_scene, read_obj,
+                      scene_file_text)
 
 
 def octahedra(light):
@@ -50,3 +51,21 @@ def test_load_reads_the_environment_example():
     scene = covariant.load(str(EXAMPLES / "environment.json"))
     image = covariant.render(scene, spp=1, resolution=(48, 30))["color"]
     assert image.shape == (30, 48, 3) and image.max() > 0.0
+
+
+def test_a_scene_without_lights_is_lit_as_the_same_scene_file_is(tmp_path):
+    # The scene file loader's grey environment (and the CLI's): the same for a dict-built scene,
+    # for the render only, so that a light added afterwards is the scene's only light.
+    path = tmp_path / "unlit.json"
+    path.write_text(scene_file_text(lights=[]))
+    from_file = covariant.render(covariant.load(str(path)), spp=2)
+    scene = arrays_scene(lights=[])
+    from_arrays = covariant.render(scene, spp=2)
+    surface = from_arrays["alpha"][..., 0] > 0.0
+    assert surface.any() and from_arrays["color"][surface].mean() > 0.1
+    assert np.array_equal(from_arrays["color"], from_file["color"])
+    assert scene.light_count == 0
+    scene.add_light(LIGHTS[0])
+    path.write_text(scene_file_text(lights=LIGHTS[:1]))
+    assert np.array_equal(covariant.render(scene, spp=2)["color"],
+                          covariant.render(covariant.load(str(path)), spp=2)["color"])

@@ -13,18 +13,38 @@ namespace covariant {
 
 namespace {
 
-// Each texel's share of the light: its luminance (after the scale, which may tint it) times the
-// solid angle it covers, 2 pi^2 sin(theta) / (W H) at its centre row; the constants are dropped,
-// the scale's largest channel too, so that no float texel's weight overflows.
+// The mean over texel (x, y)'s cell of the bilinear interpolant of `values` (a width x height
+// image, u wrapping, v clamping as the lookup does): its 3 x 3 neighbourhood weighted by
+// kBilinearCellMean along each axis. Positive wherever the interpolant is anywhere in the cell.
+double cellMean(const std::vector<double>& values, int width, int height, int x, int y) {
+  double mean = 0.0;
+  for (int j = -1; j <= 1; ++j) {
+    const int row = std::clamp(y + j, 0, height - 1);
+    for (int i = -1; i <= 1; ++i) {
+      const int column = (x + i + width) % width;
+      mean += kBilinearCellMean[j + 1] * kBilinearCellMean[i + 1] *
+              values[std::size_t(row) * std::size_t(width) + std::size_t(column)];
+    }
+  }
+  return mean;
+}
+
+// Each texel cell's share of the light: the mean luminance of the interpolated image over it
+// (after the scale, which may tint it), so that the density is positive wherever the lookup is,
+// times the solid angle it covers, 2 pi^2 sin(theta) / (W H) at its centre row; the constants
+// are dropped, the scale's largest channel too, so that no float texel's weight overflows.
 PiecewiseConstant2D luminanceDistribution(const EnvironmentImage& image, glm::dvec3 scale) {
   const double largest = std::max(scale.r, std::max(scale.g, scale.b));
   if (largest > 0.0) scale /= largest;
+  std::vector<double> luminance(image.texels.size());
+  for (std::size_t t = 0; t < luminance.size(); ++t)
+    luminance[t] = relativeLuminance(glm::dvec3(image.texels[t]) * scale);
   std::vector<float> weights(image.texels.size());
   for (int y = 0; y < image.height; ++y) {
     const double sinTheta = std::sin(glm::pi<double>() * (y + 0.5) / image.height);
     for (int x = 0; x < image.width; ++x)
       weights[std::size_t(y) * std::size_t(image.width) + std::size_t(x)] =
-          static_cast<float>(relativeLuminance(glm::dvec3(image.at(x, y)) * scale) * sinTheta);
+          static_cast<float>(cellMean(luminance, image.width, image.height, x, y) * sinTheta);
   }
   return PiecewiseConstant2D(weights, std::size_t(image.width), std::size_t(image.height));
 }
@@ -85,7 +105,7 @@ EnvironmentLight::Sample EnvironmentLight::sample(glm::dvec2 u, const glm::dvec3
   const double sinTheta = sinFromUp(local);
   if (!(p.pdf > 0.0) || !(sinTheta > 0.0)) return s;
   s.direction = worldFromLocal(local);
-  s.radiance = glm::dvec3(image_->at(int(p.binU), int(p.binV))) * scale_;
+  s.radiance = radiance(s.direction);
   s.pdf = p.pdf / equirectangularSolidAnglePerArea(sinTheta);
   return s;
 }
@@ -103,8 +123,12 @@ double EnvironmentLight::pdf(const glm::dvec3& direction, const glm::dvec3& norm
 
 glm::dvec3 EnvironmentLight::radiance(const glm::dvec3& direction) const {
   if (!image_) return scale_;
-  const glm::ivec2 texel = texelOf(localFromWorld(direction));
-  return glm::dvec3(image_->at(texel.x, texel.y)) * scale_;
+  const BilinearTexels b = equirectangularBilinear(equirectangularUv(localFromWorld(direction)),
+                                                   image_->width, image_->height);
+  const auto at = [&](int x, int y) { return glm::dvec3(image_->at(x, y)); };
+  return glm::mix(glm::mix(at(b.x0, b.y0), at(b.x1, b.y0), b.fx),
+                  glm::mix(at(b.x0, b.y1), at(b.x1, b.y1), b.fx), b.fy) *
+         scale_;
 }
 
 std::uint64_t EnvironmentLight::memoryBytes() const {

@@ -19,10 +19,35 @@ bool sameHit(const SampleHit& a, const SampleHit& b) {
   return a.instance == b.instance && a.primitive == b.primitive && a.grazing == b.grazing;
 }
 
+void setBit(std::uint64_t* words, std::size_t bit) {
+  words[bit / 64] |= std::uint64_t(1) << (bit % 64);
+}
+
+// The bits after the scene's lights: each of the point's two emitter samples that reached it on
+// the side its unit world shading normal n faces, the test the variants make before shading it,
+// away from grazing at both ends: a point of a flat emitter samples its own plane (cosines 0 up
+// to rounding) and a small curved one is sampled up to its silhouette, where rounding decides,
+// and such samples bring next to nothing (both cosines are factors of their light).
+void recordEmitterSamples(const ShadingContext& context, const SurfacePoint& point,
+                          const Normal3f& n, LightVisibility& visibility, std::uint64_t* lit) {
+  const EmitterSamples& samples = visibility.emitterSamples();
+  const std::size_t first = context.lights.size();
+  for (std::size_t t = 0; t < kEmitterSampleBits; ++t) {
+    const EmitterSample& sample = t == 0 ? samples.light : samples.brdf;
+    if (!sample.present) continue;
+    glm::vec3 l;
+    float lightPdf;
+    worldEmitterDirection(sample, point.pWorld, l, lightPdf);
+    const bool grazing =
+        !sample.atInfinity && std::abs(glm::dot(sample.normal, l)) < kGrazingCosine;
+    if (dot(n, l) > kGrazingCosine && !grazing) setBit(lit, first + t);
+  }
+}
+
 }  // namespace
 
 std::size_t litWordsFor(std::size_t lightCount) {
-  return (lightCount + 63) / 64;
+  return (lightCount + kEmitterSampleBits + 63) / 64;
 }
 
 HitRecords::HitRecords(int width, int height, int spp, std::size_t lightCount)
@@ -143,11 +168,12 @@ SampleHit recordSample(const ShadingContext& context, const SurfacePoint& point,
   for (std::size_t k = 0; k < context.lights.size(); ++k) {
     const PreparedLight& light = context.lights[k];
     if (light.type == LightType::kAmbient) continue;
-    glm::vec3 l;
+    glm::vec3 l = visibility.environment().toLight;  // the environment: this sample's
     float falloff;
-    worldLightDirection(light, point.pWorld, visibility, l, falloff);
-    if (dot(n, l) > 0.f && visibility.visible(k)) lit[k / 64] |= std::uint64_t(1) << (k % 64);
+    if (light.type != LightType::kEnvironment) worldLightDirection(light, point.pWorld, l, falloff);
+    if (dot(n, l) > 0.f && visibility.visible(k)) setBit(lit, k);
   }
+  if (context.sampledLights) recordEmitterSamples(context, point, n, visibility, lit);
   const Normal3f ng = normalWorldFromObject(m, point.ngObject);
   const float incidence = std::abs(dot(ng, glm::normalize(context.eye - point.pWorld)));
   return {point.instance, point.primitive, incidence < kGrazingCosine};

@@ -51,12 +51,30 @@ float phongTechniquePdf(const Frame& frame, const Vector& l, const PreparedMater
   return phongPdf(m, pSpecular, cosNL, cosNH, static_cast<float>(vh));
 }
 
-// The environment's light sample weighted by the power heuristic against the BRDF technique,
-// whose rays that miss see it too: `pdf()` is the BRDF technique's density towards the sample.
+// The environment's term for reflectance piFCos towards its sample: the sample's radiance,
+// weighted by the power heuristic against the BRDF technique, whose rays that miss see it too:
+// `pdf()` is the BRDF technique's density towards the sample.
 template <typename Pdf>
-[[gnu::noinline]] float environmentWeight(const LightVisibility& visibility, const Pdf& pdf) {
+[[gnu::noinline]] glm::vec3 environmentTerm(const glm::vec3& piFCos,
+                                            const LightVisibility& visibility, const Pdf& pdf) {
   const EnvironmentSample& e = visibility.environment();
-  return e.weighted ? powerHeuristic(e.pdf, pdf()) : 1.f;
+  return piFCos * e.radiance * (e.weighted ? powerHeuristic(e.pdf, pdf()) : 1.f);
+}
+
+// The unit vector towards light k in the variant's space and the falloff there, from the
+// variant's callables (shadeLights): the environment's (only where Sampled) is this sample's
+// direction, whose falloff is 1 and is not set.
+template <bool Sampled, typename Vector, typename Lights>
+bool toLightK(const PreparedLight& light, std::size_t k, const LightVisibility& visibility,
+              const Lights& lights, Vector& l, float& falloff) {
+  if constexpr (Sampled) {
+    if (light.type == LightType::kEnvironment) {
+      lights.toDirection(visibility.environment().toLight, l);
+      return true;
+    }
+  }
+  lights.toLight(k, l, falloff);
+  return false;
 }
 
 // The light loop of a metallic-roughness material (brdf.h): cos(n, v) once per point, then per
@@ -64,13 +82,12 @@ template <typename Pdf>
 // materials (KHR_materials_unlit) are their base colour. Ambient light is weighted by the
 // occlusion texture, direct light is not (glTF's occlusionTexture is for indirect light). Kept out
 // of line, so that the diffuse and phong loop of every variant stays as compact as it was.
-template <typename Frame, typename ToLight, typename ToEmitter>
+template <bool Sampled, typename Frame, typename Lights>
 [[gnu::noinline]] glm::vec3 shadeMetallicRoughness(const ShadingContext& context,
                                                    const SurfacePoint& point,
                                                    const PreparedMaterial& material,
                                                    const Frame& frame, LightVisibility& visibility,
-                                                   const ToLight& toLight,
-                                                   const ToEmitter& toEmitter) {
+                                                   Lights lights) {
   if (material.unlit) return material.albedo;
   const MetallicRoughness<float> brdf = metallicRoughnessAt(material, point);
   const float cosNV = static_cast<float>(frame.viewCosine());
@@ -83,37 +100,38 @@ template <typename Frame, typename ToLight, typename ToEmitter>
     }
     typename FrameVector<Frame>::type l;
     float falloff;
-    toLight(k, l, falloff);
+    const bool environment = toLightK<Sampled>(light, k, visibility, lights, l, falloff);
     const float cosNL = static_cast<float>(frame.cosine(l));
     if (!(cosNL > 0.f) || !visibility.visible(k)) continue;
     decltype(frame.viewCosine()) cosNH, cosVH;
     frame.halfCosines(l, cosNH, cosVH);
     const float nh = static_cast<float>(cosNH), vh = static_cast<float>(cosVH);
-    glm::vec3 c = metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, vh) *
-                  incident(light, falloff, visibility);
-    if (light.type == LightType::kEnvironment)
-      c *= environmentWeight(visibility, [&] {
-        return metallicRoughnessPdf(brdf, specularProbability(material, point), cosNL, cosNV, nh,
-                                    vh);
-      });
-    color += c;
+    const glm::vec3 piFCos = metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, vh);
+    color += environment ? environmentTerm(piFCos, visibility,
+                                           [&] {
+                                             return metallicRoughnessPdf(
+                                                 brdf, specularProbability(material, point), cosNL,
+                                                 cosNV, nh, vh);
+                                           })
+                         : piFCos * incident(light, falloff);
   }
-  if (context.sampledLights) {
+  if constexpr (Sampled) {
     const float pSpecular = specularProbability(material, point);
-    color +=
-        shadeEmitters(frame, visibility, toEmitter, [&](const auto& l, float cosNL, float& pdf) {
-          decltype(frame.viewCosine()) cosNH, cosVH;
-          frame.halfCosines(l, cosNH, cosVH);
-          const float nh = static_cast<float>(cosNH), vh = static_cast<float>(cosVH);
-          pdf = metallicRoughnessPdf(brdf, pSpecular, cosNL, cosNV, nh, vh);
-          return metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, vh);
-        });
+    color += shadeEmitters(frame, visibility, lights.toEmitter,
+                           [&](const auto& l, float cosNL, float& pdf) {
+                             decltype(frame.viewCosine()) cosNH, cosVH;
+                             frame.halfCosines(l, cosNH, cosVH);
+                             const float nh = static_cast<float>(cosNH);
+                             const float vh = static_cast<float>(cosVH);
+                             pdf = metallicRoughnessPdf(brdf, pSpecular, cosNL, cosNV, nh, vh);
+                             return metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, vh);
+                           });
   }
   return color;
 }
 
-// The emitter samples of a diffuse or phong material, out of line so that their loop costs a
-// scene without sampled lights nothing but the test of ShadingContext::sampledLights.
+// The emitter samples of a diffuse or phong material, out of line so that their loop stays out
+// of the compact punctual-light loop.
 template <typename Frame, typename ToEmitter>
 [[gnu::noinline]] glm::vec3 shadePhongEmitters(const SurfacePoint& point,
                                                const PreparedMaterial& material, const Frame& frame,
@@ -127,26 +145,13 @@ template <typename Frame, typename ToEmitter>
   });
 }
 
-// The light loop every variant shares, so that they differ only in how they get the cosines and
-// the falloff: the material is the instance's, its albedo times the point's colour (vertex colour
-// and texture), its emission (times the emission texture) added once; ambient adds albedo *
-// radiance; a light is shadow-tested only where the surface faces it. `frame` answers cosine(l)
-// and halfCosine(l) (shading_math.h), in float or double; `toLight(k, l, falloff)` sets the unit
-// vector towards light k in the variant's space (unit in that space's norm) and what the light's
-// radiance is multiplied by there: 1 for directional lights, 1/d^2 with d the world distance for
-// point lights, times the cone's attenuation for spot lights (punctual_light.h). The environment
-// is a directional light towards this sample's direction (visibility.environment()), weighted
-// against the BRDF technique (environmentWeight). Out parameters
-// rather than a returned struct: GCC spilled the struct through the stack, which cost a third of
-// the shading time. Metallic-roughness materials take their own loop, so that diffuse and phong
-// pay nothing for its extra cosines. `toEmitter` is shadeEmitters', for the sampled lights.
-template <typename Frame, typename ToLight, typename ToEmitter>
-glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, const Frame& frame,
-                      LightVisibility& visibility, const ToLight& toLight,
-                      const ToEmitter& toEmitter) {
-  const PreparedMaterial material = materialAt(context, point);
-  if (material.type == MaterialType::kPbr)
-    return shadeMetallicRoughness(context, point, material, frame, visibility, toLight, toEmitter);
+// The diffuse and phong light loop: emission once; ambient adds albedo * radiance; a light is
+// shadow-tested only where the surface faces it. Without sampled lights (Sampled false) it is
+// the loop of punctual lights alone, with no test for the environment or the emitters.
+template <bool Sampled, typename Frame, typename Lights>
+glm::vec3 shadePhongLights(const ShadingContext& context, const SurfacePoint& point,
+                           const PreparedMaterial& material, const Frame& frame,
+                           LightVisibility& visibility, const Lights& lights) {
   glm::vec3 color = material.emission;
   for (std::size_t k = 0; k < context.lights.size(); ++k) {
     const PreparedLight& light = context.lights[k];
@@ -156,30 +161,88 @@ glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, 
     }
     typename FrameVector<Frame>::type l;
     float falloff;
-    toLight(k, l, falloff);
+    const bool environment = toLightK<Sampled>(light, k, visibility, lights, l, falloff);
     const float cosNL = static_cast<float>(frame.cosine(l));
     if (!(cosNL > 0.f) || !visibility.visible(k)) continue;
     const float cosNH = static_cast<float>(frame.halfCosine(l));
-    glm::vec3 c = reflectance(material, cosNL, cosNH) * incident(light, falloff, visibility);
-    if (light.type == LightType::kEnvironment)
-      c *= environmentWeight(visibility, [&] {
-        float nh;
-        return phongTechniquePdf(frame, l, material, specularProbability(material, point), cosNL,
-                                 nh);
-      });
-    color += c;
+    const glm::vec3 piFCos = reflectance(material, cosNL, cosNH);
+    color += environment ? environmentTerm(piFCos, visibility,
+                                           [&] {
+                                             float nh;
+                                             return phongTechniquePdf(
+                                                 frame, l, material,
+                                                 specularProbability(material, point), cosNL, nh);
+                                           })
+                         : piFCos * incident(light, falloff);
   }
-  if (context.sampledLights)
-    color += shadePhongEmitters(point, material, frame, visibility, toEmitter);
+  if constexpr (Sampled)
+    color += shadePhongEmitters(point, material, frame, visibility, lights.toEmitter);
   return color;
 }
 
-// The world-space light vector from the surface point pWorld and the falloff there (the
-// reference's arithmetic).
-inline void worldLightDirection(const PreparedLight& light, const glm::vec3& pWorld,
-                                const LightVisibility& visibility, glm::vec3& l, float& falloff) {
-  if (isAtInfinity(light.type)) {  // ambient lights never get here
-    l = visibility.towardsInfinity(light);
+// shadePhongLights with sampled lights, out of line: the loop of a scene without them stays
+// the compact one that is inlined into each variant.
+template <typename Frame, typename Lights>
+[[gnu::noinline]] glm::vec3 shadeSampledPhongLights(const ShadingContext& context,
+                                                    const SurfacePoint& point,
+                                                    const PreparedMaterial& material,
+                                                    const Frame& frame, LightVisibility& visibility,
+                                                    Lights lights) {
+  return shadePhongLights<true>(context, point, material, frame, visibility, lights);
+}
+
+// A variant's three callables, in its own space (shadeLights), copied into the out-of-line
+// loops that take them: a closure passed by reference would have to be stored on the stack at
+// every point, also where that loop is not called (20 instructions a point in `model`).
+template <typename ToLight, typename ToDirection, typename ToEmitter>
+struct LightVectors {
+  ToLight toLight;
+  ToDirection toDirection;
+  ToEmitter toEmitter;
+};
+
+// What stands for toDirection and toEmitter in a loop without sampled lights, which never calls
+// them.
+struct NoLightVectors {};
+
+// The light loop every variant shares, so that they differ only in how they get the cosines and
+// the falloff: the material is the instance's, its albedo times the point's colour (vertex colour
+// and texture), its emission (times the emission texture) added once. `frame` answers cosine(l)
+// and halfCosine(l) (shading_math.h), in float or double; `toLight(k, l, falloff)` sets the unit
+// vector towards punctual or directional light k in the variant's space (unit in that space's
+// norm) and what the light's radiance is multiplied by there: 1 for directional lights, 1/d^2
+// with d the world distance for point lights, times the cone's attenuation for spot lights
+// (punctual_light.h). `toDirection(w, l)` sets l towards the unit world direction w (the
+// environment's sample, a directional light of this sample's radiance, weighted against the BRDF
+// technique: environmentTerm); `toEmitter` is shadeEmitters', for the emitter samples. Out
+// parameters rather than a returned struct: GCC spilled the struct through the stack, which cost
+// a third of the shading time. The loops are specialised once per point on whether the scene
+// has sampled lights, so that a scene of punctual lights pays nothing for them, and
+// metallic-roughness materials take their own loop, so that diffuse and phong pay nothing for
+// its extra cosines.
+template <typename Frame, typename ToLight, typename ToDirection, typename ToEmitter>
+glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, const Frame& frame,
+                      LightVisibility& visibility, const ToLight& toLight,
+                      const ToDirection& toDirection, const ToEmitter& toEmitter) {
+  const PreparedMaterial material = materialAt(context, point);
+  if (!context.sampledLights) {
+    const LightVectors<ToLight, NoLightVectors, NoLightVectors> lights{toLight, {}, {}};
+    if (material.type == MaterialType::kPbr)
+      return shadeMetallicRoughness<false>(context, point, material, frame, visibility, lights);
+    return shadePhongLights<false>(context, point, material, frame, visibility, lights);
+  }
+  const LightVectors<ToLight, ToDirection, ToEmitter> lights{toLight, toDirection, toEmitter};
+  if (material.type == MaterialType::kPbr)
+    return shadeMetallicRoughness<true>(context, point, material, frame, visibility, lights);
+  return shadeSampledPhongLights(context, point, material, frame, visibility, lights);
+}
+
+// The world-space vector towards a punctual or directional light from the surface point pWorld
+// and the falloff there (the reference's arithmetic).
+inline void worldLightDirection(const PreparedLight& light, const glm::vec3& pWorld, glm::vec3& l,
+                                float& falloff) {
+  if (light.type == LightType::kDirectional) {  // ambient lights never get here
+    l = light.toLight;
     falloff = 1.f;
     return;
   }
@@ -213,8 +276,9 @@ glm::vec3 shadeWorldLights(const ShadingContext& context, const SurfacePoint& po
   return shadeLights(
       context, point, frame, visibility,
       [&](std::size_t k, glm::vec3& l, float& falloff) {
-        worldLightDirection(context.lights[k], point.pWorld, visibility, l, falloff);
+        worldLightDirection(context.lights[k], point.pWorld, l, falloff);
       },
+      [](const glm::vec3& w, glm::vec3& l) { l = w; },
       [&](const EmitterSample& sample, glm::vec3& l, float& lightPdf) {
         worldEmitterDirection(sample, point.pWorld, l, lightPdf);
       });

@@ -23,12 +23,11 @@ inline glm::vec3 reflectance(const PreparedMaterial& m, float cosNL, float cosNH
   return result * cosNL;
 }
 
-// What a light delivers to a surface facing it: its radiance (the environment's: this sample's)
-// times the falloff the variant computed in its own space (1 for directional lights and the
-// environment, 1/d^2 for point lights, times the cone's attenuation for spot lights).
-inline glm::vec3 incident(const PreparedLight& light, float falloff,
-                          const LightVisibility& visibility) {
-  return visibility.radiance(light) * falloff;
+// What a punctual or directional light delivers to a surface facing it: its radiance times the
+// falloff the variant computed in its own space (1 for directional lights, 1/d^2 for point
+// lights, times the cone's attenuation for spot lights).
+inline glm::vec3 incident(const PreparedLight& light, float falloff) {
+  return light.radiance * falloff;
 }
 
 // The metallic-roughness material at a point: the base colour (albedo times vertex colour and

@@ -188,8 +188,9 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      double progressShare) {
   const PinholeCamera camera(scene_.camera, width_, height_);
   const glm::mat4 clipFromWorld(camera.clipFromView() * camera.viewFromWorld());
-  ShadingContext context =
-      makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()), clipFromWorld);
+  ShadingContext context = makeShadingContext(*t.scene, *t.transforms, glm::vec3(camera.eye()),
+                                              clipFromWorld, environment_);
+  environment_ = context.environment;
   const AreaLights areaLights(*t.scene);  // nothing stored without emitters
   context.sampledLights = !areaLights.empty() || context.environment;
   std::vector<std::unique_ptr<ShadingVariant>> shaders;

@@ -5,7 +5,8 @@ namespace covariant {
 
 ShadingContext makeShadingContext(const Scene& scene,
                                   const std::vector<InstanceTransforms>& transforms,
-                                  const glm::vec3& eye, const glm::mat4& clipFromWorld) {
+                                  const glm::vec3& eye, const glm::mat4& clipFromWorld,
+                                  std::shared_ptr<const EnvironmentLight> environment) {
   ShadingContext context;
   context.scene = &scene;
   context.transforms = &transforms;
@@ -17,8 +18,11 @@ ShadingContext makeShadingContext(const Scene& scene,
     // A directional light's `direction` is where the light travels; shading wants the way back.
     if (light.type == LightType::kDirectional)
       prepared.toLight = glm::vec3(-glm::normalize(light.direction));
-    if (light.type == LightType::kEnvironment)
-      context.environment = std::make_shared<const EnvironmentLight>(light);
+    if (light.type == LightType::kEnvironment) {
+      context.environment =
+          environment ? std::move(environment) : std::make_shared<const EnvironmentLight>(light);
+      context.sampledLights = true;
+    }
     prepared.position = glm::vec3(light.position);
     prepared.radiance = glm::vec3(light.color * light.intensity);
     prepared.shadows = light.shadows;

@@ -1,15 +1,33 @@
 #include <covariant/scenes/scene.h>
 
 #include <covariant/geometry/normal_matrix.h>
+#include <covariant/scenes/default_lighting.h>
 #include <covariant/util/input_error.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
+#include <sstream>
 #include <utility>
 
 namespace covariant {
+
+bool lightIfUnlit(Scene& scene, const std::string& where) {
+  if (!scene.lights.empty()) return false;
+  for (const Material& material : scene.materials)
+    if (material.emission != glm::dvec3(0.0)) return false;
+  Light grey;
+  grey.type = LightType::kEnvironment;
+  grey.color = glm::dvec3(kDefaultEnvironmentRadiance);
+  scene.lights.push_back(grey);
+  std::ostringstream radiance;
+  radiance << kDefaultEnvironmentRadiance;
+  scene.notes.push_back(where + ": the scene has no lights, so it is lit by a uniform grey " +
+                        "environment of radiance " + radiance.str() +
+                        " (docs/scene-format.md, Lights)");
+  return true;
+}
 
 CameraFrame cameraFrame(const Camera& camera) {
   const glm::dvec3 f = glm::normalize(camera.lookAt - camera.eye);

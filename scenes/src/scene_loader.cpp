@@ -5,6 +5,7 @@
 #include <covariant/scenes/scene_loader.h>
 #include <covariant/util/format_bytes.h>
 
+#include <covariant/scenes/default_lighting.h>
 #include <covariant/scenes/gltf_loader.h>
 #include <covariant/scenes/image_size.h>
 #include <covariant/scenes/scene_entries.h>
@@ -395,21 +396,10 @@ class Loader {
     }
   }
 
-  // Without lights and emissive materials the image would be black: it is lit by a uniform grey
-  // environment instead, and says so.
+  // Without lights and emissive materials the image would be black (default_lighting.h).
   void lightIfUnlit(const JsonNode& root) {
-    if (!scene_.lights.empty()) return;
-    for (const Material& material : scene_.materials)
-      if (material.emission != glm::dvec3(0.0)) return;
-    Light grey;
-    grey.type = LightType::kEnvironment;
-    grey.color = glm::dvec3(kDefaultEnvironmentRadiance);
-    scene_.lights.push_back(grey);
-    const std::string where =
-        root.find("lights") ? pointerLocation(file_, text_, "/lights") : file_;
-    scene_.notes.push_back(where + ": the scene has no lights, so it is lit by a uniform grey " +
-                           "environment of radiance " + formatNumber(kDefaultEnvironmentRadiance) +
-                           " (docs/scene-format.md, Lights)");
+    covariant::lightIfUnlit(scene_,
+                            root.find("lights") ? pointerLocation(file_, text_, "/lights") : file_);
   }
 
   // For an error inside an instance entry: the names of the entries on the way to it, which the

@@ -120,10 +120,11 @@ TEST(EnvironmentLight, SamplesCarryThePdfAndRadianceOfTheirDirection) {
     EXPECT_NEAR(glm::length(s.direction), 1.0, 1e-12);
     EXPECT_NEAR(env.pdf(s.direction, kUp) / s.pdf, 1.0, 1e-6);
     EXPECT_EQ(env.radiance(s.direction), s.radiance);
-    bright += s.radiance.r > 100.0;
+    bright += s.radiance.r > 0.31;  // the sky's red is at most 0.3: the sun is interpolated in
   }
-  // The sun texel holds most of the luminance: most samples go there.
-  EXPECT_GT(bright, 2048);
+  // The sun texel holds about half the luminance: well over a third of the samples see it (its
+  // neighbours' cells are drawn too, and their halves away from it see the sky alone).
+  EXPECT_GT(bright, 4096 * 3 / 8);
 }
 
 TEST(EnvironmentLight, RotationTurnsTheImageAboutUpCounterClockwiseSeenFromAbove) {
@@ -133,17 +134,81 @@ TEST(EnvironmentLight, RotationTurnsTheImageAboutUpCounterClockwiseSeenFromAbove
   // +90 degrees about +y: (x, y, z) -> (z, y, -x).
   const glm::dvec3 turned(local.z, local.y, -local.x);
   const EnvironmentLight unrotated(environment(image)), rotated(environment(image, 90.0));
-  EXPECT_EQ(unrotated.radiance(local), glm::dvec3(100.0));
-  EXPECT_EQ(rotated.radiance(turned), glm::dvec3(100.0));
+  // At the texel's centre the interpolation is the texel (up to the rounding of the direction).
+  EXPECT_NEAR(unrotated.radiance(local).g, 100.0, 1e-9);
+  EXPECT_NEAR(rotated.radiance(turned).g, 100.0, 1e-9);
   EXPECT_EQ(rotated.radiance(local), glm::dvec3(0.0));
-  // Every sample of the rotated light comes from around the turned texel.
+  // Every sample of the rotated light comes from around the turned texel: from its cell or a
+  // neighbour's, into which the interpolation spreads its light (in the half nearest to it).
   const double texelAngle = 2.0 * kPi / 16.0;
   for (std::uint32_t i = 0; i < 256; ++i) {
     const EnvironmentLight::Sample s =
         rotated.sample(sobolSample2D(3, kEnvironmentDimension, i), kUp);
-    EXPECT_LT(std::acos(std::min(1.0, glm::dot(s.direction, turned))), texelAngle);
-    EXPECT_EQ(s.radiance, glm::dvec3(100.0));
+    EXPECT_LT(std::acos(std::min(1.0, glm::dot(s.direction, turned))), 2.0 * texelAngle);
+    EXPECT_EQ(s.radiance, rotated.radiance(s.direction));
   }
+}
+
+// The lookup interpolates bilinearly between texel centres: an image linear in x and y (and
+// across the seam where u wraps) comes back linear, without the steps of a nearest-texel lookup.
+TEST(EnvironmentLight, ASmoothGradientIsReproducedWithoutSteps) {
+  auto image = blackImage(16, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x)
+      image->texels[std::size_t(y) * 16 + std::size_t(x)] = glm::vec3(float(x), float(y), 1.f);
+  const EnvironmentLight env(environment(image));
+  // Between the centres of columns 2 and 13 and of rows 0 and 7, 20 steps a texel.
+  for (int i = 0; i <= 220; ++i)
+    for (int j = 0; j <= 140; j += 7) {
+      const double x = 2.0 + i / 20.0, y = j / 20.0;
+      const glm::dvec3 l = env.radiance(equirectangularDirection({(x + 0.5) / 16, (y + 0.5) / 8}));
+      ASSERT_NEAR(l.r, x, 1e-6) << x << " " << y;
+      ASSERT_NEAR(l.g, y, 1e-6) << x << " " << y;
+    }
+  // Across the seam, halfway between the last column's centre and the first's: their mean.
+  EXPECT_NEAR(env.radiance(equirectangularDirection({0.0, 0.5})).r, 7.5, 1e-6);
+  EXPECT_NEAR(env.radiance(equirectangularDirection({1.0 - 1e-9, 0.5})).r, 7.5, 1e-6);
+  // Above the first row's centres it clamps: the pole is the first row's value.
+  EXPECT_NEAR(env.radiance(equirectangularDirection({(4 + 0.5) / 16, 0.01})).g, 0.0, 1e-6);
+}
+
+// E = the integral of L(w) max(0, w.y) over the sphere for an unrotated environment, by the
+// midpoint rule over the image, `perTexel` x `perTexel` points a texel.
+double irradianceFacingUp(const EnvironmentLight& env, const EnvironmentImage& image,
+                          int perTexel = 16) {
+  const int nu = image.width * perTexel, nv = image.height * perTexel;
+  double sum = 0.0;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv / 2; ++j) {  // the upper half: w.y > 0
+      const glm::dvec2 uv((i + 0.5) / nu, (j + 0.5) / nv);
+      const glm::dvec3 d = equirectangularDirection(uv);
+      sum += env.radiance(d).g * d.y * equirectangularSolidAnglePerArea(std::sin(kPi * uv.y));
+    }
+  return sum / (double(nu) * nv);
+}
+
+// Light sampling is unbiased for what the lookup returns: where the interpolation spreads a
+// bright texel into its neighbours the density is positive too, and the estimate of E converges
+// to the quadrature of the interpolated radiance.
+TEST(EnvironmentLight, SamplingIsUnbiasedForTheInterpolatedRadiance) {
+  auto image = blackImage(32, 16);
+  image->texels[std::size_t(4) * 32 + 5] = glm::vec3(50.f);
+  const EnvironmentLight env(environment(image));
+  for (int i = 0; i < 32 * 8; ++i)
+    for (int j = 0; j < 16 * 8; ++j) {
+      const glm::dvec3 d = equirectangularDirection({(i + 0.5) / 256, (j + 0.5) / 128});
+      if (env.radiance(d).g > 0.0) {
+        ASSERT_GT(env.pdf(d, kUp), 0.0) << i << " " << j;
+      }
+    }
+  const double reference = irradianceFacingUp(env, *image);
+  double sum = 0.0;
+  const int n = 1 << 16;
+  for (int i = 0; i < n; ++i) {
+    const EnvironmentLight::Sample s = env.sample(sobolSample2D(5, kEnvironmentDimension, i), kUp);
+    if (s.pdf > 0.0) sum += s.radiance.g * std::max(0.0, s.direction.y) / s.pdf;
+  }
+  EXPECT_NEAR(sum / n, reference, 2e-3 * reference);
 }
 
 TEST(EnvironmentLight, ABlackImageHasNothingToSample) {
@@ -279,22 +344,21 @@ TEST(EnvironmentRender, ALambertianPlaneUnderAUniformEnvironmentReflectsAlbedoTi
   }
 }
 
-// A single texel of radiance Lt: a surface facing +y receives Lt times the integral of cos theta
-// over the texel, Lt (phi1 - phi0) (sin^2 theta1 - sin^2 theta0) / 2, and reflects albedo / pi
-// of it, exactly what a directional light from the texel's centre of intensity E / (pi cos) gives.
+// A single texel of radiance Lt, interpolated into its neighbours: a surface facing +y receives
+// E, the integral of the interpolated radiance times cos theta, and reflects albedo / pi of it,
+// what a directional light from the texel's centre of intensity E / (pi cos) gives.
 TEST(EnvironmentRender, ASingleBrightTexelConvergesToItsDirectionalLightEquivalent) {
   const int width = 32, height = 16, tx = 5, ty = 4;
   const double texel = 50.0;
   auto image = blackImage(width, height);
   image->texels[std::size_t(ty) * width + tx] = glm::vec3(float(texel));
-  const double theta0 = kPi * ty / height, theta1 = kPi * (ty + 1) / height;
-  const double cosIntegral =
-      (2.0 * kPi / width) * (std::pow(std::sin(theta1), 2) - std::pow(std::sin(theta0), 2)) / 2.0;
-  const double albedo = 0.7, expected = albedo / kPi * texel * cosIntegral;
+  // The irradiance of the interpolated texel (turning about +y does not change it).
+  const double irradiance = irradianceFacingUp(EnvironmentLight(environment(image)), *image);
+  const double albedo = 0.7, expected = albedo / kPi * irradiance;
   const double rotation = 35.0;
 
   RenderSettings settings;
-  settings.spp = 32;
+  settings.spp = 64;
   const ShadingVariantInfo& world = registry().get("world");
   const Scene lit = planeUnder(environment(image, rotation), albedo);
   const Image fromTexel = Renderer(lit, settings).render(world);
@@ -307,13 +371,22 @@ TEST(EnvironmentRender, ASingleBrightTexelConvergesToItsDirectionalLightEquivale
                            -std::sin(a) * c.x + std::cos(a) * c.z);
   Light sun;
   sun.direction = -toTexel;
-  sun.intensity = texel * cosIntegral / (kPi * toTexel.y);
+  sun.intensity = irradiance / (kPi * toTexel.y);
+  // Per pixel, within the noise of 64 samples: the light is drawn over the texel's cell and its
+  // neighbours' (in proportion to the interpolated luminance's mean there), not in proportion to
+  // the interpolated radiance itself.
   const Image fromSun = Renderer(planeUnder(sun, albedo), settings).render(world);
+  double squares = 0.0;
+  int pixels = 0;
   for (int y = 0; y < fromSun.height; ++y)
     for (int x = 0; x < fromSun.width; ++x)
       if (fromSun.at(x, y)[3] == 1.f && fromTexel.at(x, y)[3] == 1.f) {
-        ASSERT_NEAR(fromTexel.at(x, y)[0], fromSun.at(x, y)[0], 0.03 * expected) << x << " " << y;
+        const double d = double(fromTexel.at(x, y)[0]) - double(fromSun.at(x, y)[0]);
+        ASSERT_LT(std::abs(d), 0.25 * expected) << x << " " << y;
+        squares += d * d;
+        ++pixels;
       }
+  EXPECT_LT(std::sqrt(squares / pixels), 0.1 * expected);
 }
 
 TEST(EnvironmentRender, CameraRaysThatMissSeeTheEnvironmentUnlessABackgroundIsSet) {

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "test_scenes.h"
 
 namespace covariant {
@@ -142,6 +144,74 @@ TEST(HitRecords, RecordWhatThePixelCentreHit) {
       hits += hit.instance != SampleHit::kMissed;
     }
   EXPECT_GT(hits, 0u);
+}
+
+// A floor (instance 0) seen from above, lit by an emitting square beyond its far edge, facing it,
+// and by a uniform environment or not; `walled`, a wall out of the camera's view hides the
+// emitter from the floor (and a wedge of the sky near the horizon).
+Scene floorUnderAnEmitter(bool walled, bool environment) {
+  Scene scene = test::emptyScene(24, 24);
+  scene.camera.eye = {0.0, 6.0, -0.5};
+  scene.lights.clear();
+  if (environment) {
+    Light sky;
+    sky.type = LightType::kEnvironment;
+    scene.lights.push_back(sky);
+  }
+  const auto plane = test::addPrototype(scene, "plane", makePlane());
+  test::addInstance(scene, plane, Affine{glm::dmat3(3.0), glm::dvec3(0.0)}, 0);
+  Material emitter;
+  emitter.emission = glm::dvec3(4.0);
+  scene.materials.push_back(emitter);
+  // The square's +y face turned down (y mirrored), at y = 1 beyond the floor's edge at z = 3.
+  const glm::dmat3 down(0.5, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.5);
+  test::addInstance(scene, plane, Affine{down, glm::dvec3(0.0, 1.0, 8.0)},
+                    std::uint32_t(scene.materials.size() - 1));
+  if (walled)  // x in [-10, 10], y in [-3, 3] at z = 4
+    test::addInstance(
+        scene, plane,
+        Affine{glm::dmat3(10.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 3.0, 0.0), glm::dvec3(0, 0, 4)}, 0);
+  return scene;
+}
+
+// The share of the floor's samples with bit `bit` in their light set.
+double litShare(const HitRecords& records, std::size_t bit) {
+  std::size_t floor = 0, lit = 0;
+  for (int j = 0; j < records.height(); ++j)
+    for (int i = 0; i < records.width(); ++i)
+      for (int s = 0; s < records.spp(); ++s) {
+        if (records.hit(i, j, s).instance != 0) continue;
+        ++floor;
+        lit += records.lit(i, j, s, bit);
+      }
+  return floor ? double(lit) / double(floor) : -1.0;
+}
+
+// The sampled lights are in the light set, after the scene's lights: the light technique's
+// sample of the area light where it reached the floor, the BRDF technique's where it reached an
+// emitter or the environment; and a pixel whose emitter samples differ between two traces is a
+// tie, as one whose shadow rays differ is.
+TEST(HitRecords, AreaLightAndEnvironmentSamplesAreInTheLightSet) {
+  for (bool environment : {false, true}) {
+    SCOPED_TRACE(environment ? "with the environment" : "area light alone");
+    const Scene open = floorUnderAnEmitter(false, environment);
+    const Scene walled = floorUnderAnEmitter(true, environment);
+    const std::size_t lights = open.lights.size();
+    const RecordedRender lit = renderRecorded(open, 4), hidden = renderRecorded(walled, 4);
+    ASSERT_EQ(lit.hits.litWords(), 1u);
+    EXPECT_GT(litShare(lit.hits, lights), 0.9);     // the light technique reaches the floor
+    EXPECT_EQ(litShare(hidden.hits, lights), 0.0);  // not through the wall
+    if (environment) {
+      EXPECT_GT(litShare(lit.hits, 0), 0.9);           // the environment's own sample: light 0
+      EXPECT_GT(litShare(lit.hits, lights + 1), 0.9);  // BRDF rays that see the sky
+      EXPECT_GT(litShare(hidden.hits, lights + 1), 0.7);
+    } else {
+      EXPECT_LT(litShare(lit.hits, lights + 1), 0.1);  // BRDF rays rarely reach the emitter
+      EXPECT_EQ(litShare(hidden.hits, lights + 1), 0.0);
+    }
+    const std::vector<std::uint8_t> ties = geometricTies(lit.hits, hidden.hits);
+    EXPECT_GT(std::count(ties.begin(), ties.end(), 1), std::ptrdiff_t(ties.size() / 2));
+  }
 }
 
 }  // namespace

@@ -74,14 +74,9 @@ class ModelShading final : public ShadingVariant {
     return shadeLights(
         context_, point, frame, visibility,
         [&](std::size_t k, glm::dvec3& l, float& falloff) {
-          const PreparedLight& light = context_.lights[k];
-          if (light.type == LightType::kEnvironment) {  // this sample's direction
-            l = directionInModel(m, glm::dvec3(visibility.towardsInfinity(light)));
-            falloff = 1.f;
-            return;
-          }
-          toLight(frame, p, first + k, light, l, falloff);
+          toLight(frame, p, first + k, context_.lights[k], l, falloff);
         },
+        [&](const glm::vec3& w, glm::dvec3& l) { l = directionInModel(m, glm::dvec3(w)); },
         [&](const EmitterSample& sample, glm::dvec3& l, float& lightPdf) {
           toEmitter(frame, p, m, point.instance, sample, l, lightPdf);
         });

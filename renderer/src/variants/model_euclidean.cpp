@@ -58,12 +58,6 @@ class ModelEuclideanShading final : public ShadingVariant {
             falloff = 1.f;
             return;
           }
-          if (light.type == LightType::kEnvironment) {  // this sample's direction, moved in
-            l = glm::normalize((*context_.transforms)[point.instance].objectFromWorld *
-                               visibility.towardsInfinity(light));
-            falloff = 1.f;
-            return;
-          }
           l = glm::normalize(lights[k] - point.pObject);
           // The falloff and the cone as `world` has them.
           const glm::vec3 d = light.position - point.pWorld;
@@ -72,6 +66,9 @@ class ModelEuclideanShading final : public ShadingVariant {
           if (light.type == LightType::kSpot)
             falloff *= spotAttenuation(-glm::dot(d, light.spotAxis) / std::sqrt(distanceSquared),
                                        light.coneScale, light.coneOffset);
+        },
+        [&](const glm::vec3& w, glm::vec3& l) {  // moved in, normalised in modeling space
+          l = glm::normalize((*context_.transforms)[point.instance].objectFromWorld * w);
         },
         [&](const EmitterSample& sample, glm::vec3& l, float& lightPdf) {
           // The direction normalised in modeling space, the density as `world` has it.

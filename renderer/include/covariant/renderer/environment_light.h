@@ -1,16 +1,18 @@
 #pragma once
 
 // An environment light: radiance arriving from every direction at infinity, an equirectangular
-// image (geometry/equirectangular.h, nearest texel) turned about +y and scaled by colour x
-// intensity, or that scale alone (uniform). Built once per render from the scene's light. Image
-// environments are importance-sampled by luminance: texel (x, y) is drawn with probability
-// proportional to its luminance times sin(theta) at its centre (the solid angle it covers), then
-// a point uniform in it, so that a sample's solid-angle pdf is p(u, v) / (2 pi^2 sin theta).
+// image (geometry/equirectangular.h, interpolated bilinearly between texel centres, as Cycles'
+// Linear interpolation does) turned about +y and scaled by colour x intensity, or that scale
+// alone (uniform). Built once per Renderer from the scene's light and shared by its traces.
+// Image environments are importance-sampled by luminance: texel cell (x, y) is drawn with
+// probability proportional to the mean luminance of the interpolated image over it (which is
+// positive wherever the lookup is) times sin(theta) at its centre (the solid angle it covers),
+// then a point uniform in it, so that a sample's solid-angle pdf is p(u, v) / (2 pi^2 sin theta).
 // Uniform environments are sampled cosine-weighted about the normal of the side being lit, pdf
 // max(0, cos) / pi (a Lambertian surface that nothing hides then gets no noise at all; image
-// environments do not use the normal). pdf() and
-// radiance() use the same texels as sample(), so that a direction found by any other strategy
-// (a BRDF sample) is weighted consistently.
+// environments do not use the normal). pdf() is the density sample() draws with and radiance()
+// the lookup a sample carries, so that a direction found by any other strategy (a BRDF sample) is
+// weighted consistently.
 
 #include <covariant/geometry/piecewise_constant.h>
 #include <covariant/scenes/scene.h>

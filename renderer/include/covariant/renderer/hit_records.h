@@ -28,10 +28,18 @@ struct SampleHit {
   bool grazing = false;              // |cos(Ng, view)| < kGrazingCosine
 };
 
+// The light set's bits after the scene's lights (bit `lights` and `lights` + 1): the sampled
+// lights' two samples of the point (EmitterSample: the light technique's point of an area light,
+// the BRDF technique's direction to an area light or the environment).
+inline constexpr std::size_t kEmitterSampleBits = 2;
+
 // Every sample of one trace: its hit and the set of lights that lit it, one bit per light of
-// the scene in litWords() 64-bit words. A light lit the sample when the surface faces it (world
-// shading normal, the test every variant makes before asking for a shadow ray) and its shadow ray
-// reaches the point; ambient lights are never in the set. Exact but compact: a pixel whose samples
+// the scene and kEmitterSampleBits more in litWords() 64-bit words. A light lit the sample when
+// the surface faces it (world shading normal, the test every variant makes before asking for a
+// shadow ray) and its shadow ray reaches the point (the environment: towards this sample's
+// direction); an emitter sample when it reached the point unoccluded, the surface faces it and
+// neither end sees the other within kGrazingCosine of its plane (where rounding decides, for next
+// to no light); ambient lights are never in the set. Exact but compact: a pixel whose samples
 // all saw the same (most of them) keeps one record, any other pixel one per sample, so that the
 // memory grows with the pixels on edges, not with the samples of every pixel.
 class HitRecords {
@@ -75,7 +83,7 @@ class HitRecords {
   std::vector<std::vector<std::uint64_t>> samplesLit_;
 };
 
-// The 64-bit words of a light set of `lightCount` lights.
+// The 64-bit words of a light set of `lightCount` lights and the emitter samples.
 std::size_t litWordsFor(std::size_t lightCount);
 
 // Bytes HitRecords(width, height, spp, lightCount) allocates up front (pixels that are not
@@ -83,8 +91,8 @@ std::size_t litWordsFor(std::size_t lightCount);
 std::uint64_t estimateHitRecordBytes(int width, int height, std::size_t lightCount);
 
 // The record of one shaded sample: `point` of the trace whose context is `context`, its lights
-// asked of `visibility` (the shadow rays the variants shared, so usually nothing is traced) and
-// written to the litWordsFor(lights) words at `lit`.
+// and emitter samples asked of `visibility` (the shadow rays and samples the variants shared, so
+// usually nothing is traced) and written to the litWordsFor(lights) words at `lit`.
 SampleHit recordSample(const ShadingContext& context, const SurfacePoint& point,
                        LightVisibility& visibility, std::uint64_t* lit);
 

@@ -53,6 +53,9 @@ class Renderer {
   int width_ = 0, height_ = 0;
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<Traced> instanced_, flattened_;
+  // The scene's environment light (its importance distribution), built by the first trace and
+  // shared by the others: the instanced and the flattened scene have the same lights.
+  std::shared_ptr<const EnvironmentLight> environment_;
   RenderStats stats_;
 };
 

@@ -57,14 +57,18 @@ struct ShadingContext {
   std::shared_ptr<const EnvironmentLight> environment;
   glm::vec3 eye{0.f};
   glm::mat4 clipFromWorld{1.f};  // C V
-  // Whether the scene has sampled lights (emitting meshes, docs/design.md "Area lights"): the
-  // variants then add LightVisibility::emitterSamples(), and pay one test without them.
+  // Whether the scene has sampled lights (the environment, emitting meshes: docs/design.md
+  // "Area lights"): the light loops, specialised on it, then add the environment's sample and
+  // LightVisibility::emitterSamples(); without them they are the loop of punctual lights alone.
   bool sampledLights = false;
 };
 
+// `environment`: the scene's environment light if it is built already (the traces of one
+// Renderer share it), else null and it is built here from the scene's light.
 ShadingContext makeShadingContext(const Scene& scene,
                                   const std::vector<InstanceTransforms>& transforms,
-                                  const glm::vec3& eye, const glm::mat4& clipFromWorld);
+                                  const glm::vec3& eye, const glm::mat4& clipFromWorld,
+                                  std::shared_ptr<const EnvironmentLight> environment = nullptr);
 
 // One primary hit, in the object space Embree reports it in, plus the world hit point.
 struct SurfacePoint {
@@ -148,10 +152,6 @@ class LightVisibility {
   // The unit world vector towards a directional light or the environment (its sample).
   const glm::vec3& towardsInfinity(const PreparedLight& light) const {
     return light.type == LightType::kEnvironment ? environment_.toLight : light.toLight;
-  }
-  // What light k's radiance is for this sample: its own, or the environment sample's.
-  const glm::vec3& radiance(const PreparedLight& light) const {
-    return light.type == LightType::kEnvironment ? environment_.radiance : light.radiance;
   }
 
  protected:
