@@ -35,6 +35,7 @@
 #include <covariant/geometry/transform_class.h>
 #include <covariant/geometry/triangle_mesh.h>
 
+#include <covariant/scenes/default_lighting.h>
 #include <covariant/scenes/gltf_loader.h>
 #include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/obj_reader.h>
