@@ -155,10 +155,7 @@ void TileTracer::shadeSample(const Block& block, int s) {
   }
 }
 
-void TileTracer::add(std::size_t v, int k, int s, const glm::vec3& colour) {
-  const std::size_t at = v * kPacket + std::size_t(k);
-  sum_[at] += colour;
-  if (!tally_) return;
+void TileTracer::tally(std::size_t at, int s, const glm::vec3& colour) {
   if (!half_.empty() && inHalfBuffer(s)) half_[at] += colour;
   if (!squares_.empty()) squares_[at] += glm::dvec3(colour) * glm::dvec3(colour);
 }
@@ -192,7 +189,9 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
       sampler_ ? pixelSequence(job_.settings.seed, pixelIndex(pixel.i, pixel.j)) : 0;
   shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing, sampleKeys_[k], sequence,
                  static_cast<std::uint32_t>(s),
-                 environmentSample(pixel, s, (ngWorld * facing).asVector()));
+                 job_.context.environment
+                     ? environmentSample(pixel, s, (ngWorld * facing).asVector())
+                     : EnvironmentSample{});
   for (std::size_t v = 0; v < job_.shaders.size(); ++v)
     add(v, k, s, job_.shaders[v]->shade(point, shadows_));
   if (job_.records)

@@ -77,7 +77,14 @@ class TileTracer {
   void traceRays(const Ray* rays, Hit* hits, int n);
   void shadeSample(const Block& block, int s);
   void shadeHit(int k, int s, std::size_t sample, const PixelSample& pixel);
-  void add(std::size_t v, int k, int s, const glm::vec3& colour);
+  // Sample s's colour into variant v's sum for the block's pixel k, inline (called per variant
+  // per sample), and into the tallies where they are kept.
+  void add(std::size_t v, int k, int s, const glm::vec3& colour) {
+    const std::size_t at = v * kPacket + std::size_t(k);
+    sum_[at] += colour;
+    if (tally_) tally(at, s, colour);
+  }
+  void tally(std::size_t at, int s, const glm::vec3& colour);
   void loadSums(const Block& block, const AdaptiveFilm& film, const int* index);
   EnvironmentSample environmentSample(const PixelSample& pixel, int s, const glm::vec3& lit) const;
   void traceCentres(const Block& block, bool reuseSample);
