@@ -155,6 +155,10 @@ def build(depsgraph, covariant, image_folder):
     world = lights.world_colour(scene.world)
     if world is not None and max(world) > 0.0:
         builder.scene.add_light(lights.world_light(world, capabilities.light_types))
+    elif not light_dicts:
+        # Cycles renders a scene without lights under a black world black; covariant would light
+        # it with its grey default environment: an ambient light of 0 says that there is none.
+        builder.scene.add_light({"type": "ambient", "intensity": 0.0})
     builder.scene.background = None if scene.render.film_transparent or world is None else world
     builder.scene.camera = camera.convert(scene.camera, scene.render, warnings.append)
     pass_index = np.concatenate(builder.pass_index) if builder.pass_index else np.zeros(0, np.float32)
