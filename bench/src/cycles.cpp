@@ -29,15 +29,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Run by `blender -b --factory-startup --python SCRIPT -- GLTF EXR SPP WIDTH HEIGHT THREADS`:
-// the file imported as blender/cycles_import.py does (kCyclesImportPy: glTF's light units, lights
-// of zero size), Cycles on the CPU with the renderer's settings, and the image written with
-// Cycles' own timings in its metadata. Blender's start-up and the import are outside Cycles'
-// render time.
+// Run by `blender -b --factory-startup --python SCRIPT -- GLTF EXR SPP WIDTH HEIGHT THREADS
+// BOUNCES SKY_R SKY_G SKY_B`: the file imported as blender/cycles_import.py does (kCyclesImportPy:
+// glTF's light units, lights of zero size), a uniform world of the sky's radiance, Cycles on the
+// CPU with the renderer's settings, and the image written with Cycles' own timings in its
+// metadata. Blender's start-up and the import are outside Cycles' render time. Every bounce limit
+// (total and per kind) is BOUNCES, as covariant's one limit; what Cycles does to trade accuracy
+// for speed is off: no clamping, no glossy filter, caustics kept, every light sample traced (light
+// sampling threshold 0), no path guiding, no fast GI, no adaptive sampling, no denoiser.
 constexpr const char* kCyclesRenderPy = R"py(
 import sys
-gltf, exr, spp, width, height, threads = sys.argv[sys.argv.index("--") + 1:]
+gltf, exr, spp, width, height, threads, bounces, *sky = sys.argv[sys.argv.index("--") + 1:]
 scene = import_gltf_for_cycles(gltf)
+scene.world = bpy.data.worlds.new("sky")
+scene.world.use_nodes = True
+background = scene.world.node_tree.nodes["Background"]
+background.inputs["Color"].default_value = [float(c) for c in sky] + [1.0]
+background.inputs["Strength"].default_value = 1.0
 render = scene.render
 render.engine = "CYCLES"
 render.resolution_x, render.resolution_y = int(width), int(height)
@@ -48,14 +56,25 @@ render.image_settings.file_format = "OPEN_EXR"
 render.use_file_extension = False
 render.filepath = exr
 scene.view_settings.view_transform = "Standard"
+scene.view_layers[0].cycles.use_denoising = False
 cycles = scene.cycles
 cycles.device = "CPU"
 cycles.samples = int(spp)
 cycles.use_adaptive_sampling = False
 cycles.use_denoising = False
-cycles.max_bounces = 0  # direct light only, as covariant's integrator
+for limit in ("max_bounces", "diffuse_bounces", "glossy_bounces", "transmission_bounces",
+              "volume_bounces", "transparent_max_bounces"):
+    setattr(cycles, limit, int(bounces))  # 0: direct light only
+cycles.min_light_bounces = cycles.min_transparent_bounces = 0
+cycles.caustics_reflective = cycles.caustics_refractive = True
+cycles.blur_glossy = 0.0
+cycles.sample_clamp_direct = cycles.sample_clamp_indirect = 0.0
+cycles.light_sampling_threshold = 0.0
+cycles.use_guiding = False
+cycles.use_fast_gi = False
 cycles.pixel_filter_type = "BOX"
 cycles.seed = 0
+cycles.use_animated_seed = False
 bpy.ops.render.render(write_still=True)
 )py";
 
@@ -100,7 +119,7 @@ void readCyclesTimes(const fs::path& exr, CyclesRun& run) {
 struct CyclesJob {
   std::string blender;
   fs::path folder, script, gltf;
-  int spp, size, threads;
+  int spp, size, threads, bounces;
 };
 
 CyclesRun runCycles(const CyclesJob& job) {
@@ -108,12 +127,27 @@ CyclesRun runCycles(const CyclesJob& job) {
   std::error_code ignored;
   fs::remove(exr, ignored);
   // A bound on a run, so that a Blender that stalls cannot hang the bench.
-  const ChildRun child =
-      runChild({"timeout", "1800", job.blender, "-b", "--factory-startup", "--python-exit-code",
-                "1", "--python", job.script.string(), "--", job.gltf.string(), exr.string(),
-                std::to_string(job.spp), std::to_string(job.size), std::to_string(job.size),
-                std::to_string(job.threads)},
-               job.folder / "blender.log");
+  const ChildRun child = runChild({"timeout",
+                                   "1800",
+                                   job.blender,
+                                   "-b",
+                                   "--factory-startup",
+                                   "--python-exit-code",
+                                   "1",
+                                   "--python",
+                                   job.script.string(),
+                                   "--",
+                                   job.gltf.string(),
+                                   exr.string(),
+                                   std::to_string(job.spp),
+                                   std::to_string(job.size),
+                                   std::to_string(job.size),
+                                   std::to_string(job.threads),
+                                   std::to_string(job.bounces),
+                                   std::to_string(kGridSkyRadiance.r),
+                                   std::to_string(kGridSkyRadiance.g),
+                                   std::to_string(kGridSkyRadiance.b)},
+                                  job.folder / "blender.log");
   CyclesRun run;
   if (!child.exitedWithZero) return run;
   run.peakRssBytes = child.peakRssBytes;
@@ -144,6 +178,17 @@ double covariantSeconds(Renderer& renderer) {
   const double before = renderer.stats().renderSeconds;
   renderer.render(ShadingRegistry::builtIn().get("world"));
   return renderer.stats().renderSeconds - before;
+}
+
+// The file as covariant renders it: with the sky Cycles gets as its world, as a uniform
+// environment light.
+Scene loadWithSky(const fs::path& gltf) {
+  Scene scene = loadAnyScene(gltf.string());
+  Light sky;
+  sky.type = LightType::kEnvironment;
+  sky.color = kGridSkyRadiance;
+  scene.lights.push_back(sky);
+  return scene;
 }
 
 nlohmann::ordered_json skipped(const BenchOptions& options, const std::string& why) {
@@ -234,13 +279,13 @@ nlohmann::ordered_json benchCycles(const BenchOptions& options) {
   job.gltf = job.folder / "grid.gltf";
   std::ofstream(job.script) << kCyclesImportPy << kCyclesRenderPy;
   writeAnisotropicGridGltf(s.instances, s.size, s.size, job.gltf);
-  job.spp = s.spp, job.size = s.size, job.threads = options.threads;
+  job.spp = s.spp, job.size = s.size, job.threads = options.threads, job.bounces = 0;
 
   RenderSettings settings;
   settings.width = settings.height = s.size;
   settings.spp = s.spp;
   settings.threads = options.threads;
-  Renderer renderer(loadAnyScene(job.gltf.string()), settings);
+  Renderer renderer(loadWithSky(job.gltf), settings);
   covariantSeconds(renderer);  // builds, and warms up
   const Alternation a = alternate(job, renderer, s);
   if (a.theirs.empty())

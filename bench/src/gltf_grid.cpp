@@ -1,5 +1,6 @@
 #include <covariant/bench/gltf_grid.h>
 
+#include <covariant/geometry/shapes.h>
 #include <covariant/scenes/instance_grid.h>
 
 #include <fstream>
@@ -36,25 +37,44 @@ std::size_t addAccessor(Json& gltf, std::string& buffer, const std::vector<Vecto
   return gltf["accessors"].size() - 1;
 }
 
-void addMesh(Json& gltf, std::string& buffer, const Scene& grid) {
-  const TriangleMesh& mesh = grid.prototypes.front().mesh;
+// Appends `mesh` as a glTF mesh of one primitive with material `material` (its NORMAL only
+// where it has vertex normals: glTF shades a primitive without them flat, as covariant does).
+void addMesh(Json& gltf, std::string& buffer, const TriangleMesh& mesh, std::size_t material) {
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const std::size_t positions = addAccessor(gltf, buffer, mesh.positions, "VEC3", 5126);
   gltf["accessors"][positions]["min"] = {lo.x, lo.y, lo.z};
   gltf["accessors"][positions]["max"] = {hi.x, hi.y, hi.z};
-  const std::size_t normals = addAccessor(gltf, buffer, mesh.normals, "VEC3", 5126);
+  Json attributes = {{"POSITION", positions}};
+  if (!mesh.normals.empty())
+    attributes["NORMAL"] = addAccessor(gltf, buffer, mesh.normals, "VEC3", 5126);
   const std::size_t indices = addAccessor(gltf, buffer, mesh.triangles, "SCALAR", 5125);
-  gltf["meshes"] = {{{"primitives",
-                      {{{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}},
-                        {"indices", indices},
-                        {"material", 0}}}}}};
+  gltf["meshes"].push_back(
+      {{"primitives",
+        {{{"attributes", attributes}, {"indices", indices}, {"material", material}}}}});
+}
+
+Json dielectric(const std::string& name, const glm::dvec3& color, double roughness) {
+  return {{"name", name},
+          {"pbrMetallicRoughness",
+           {{"baseColorFactor", {color.r, color.g, color.b, 1.0}},
+            {"metallicFactor", 0.0},
+            {"roughnessFactor", roughness}}}};
+}
+
+// Mesh 0, the grid's sphere in the grid's colour, and mesh 1, the ground: a square 4 times as wide
+// as the grid's cube, 0.05 of its side below it, on which the grid casts its shadow and from which
+// light bounces back into the grid.
+void addMeshes(Json& gltf, std::string& buffer, const Scene& grid) {
   const Material& m = grid.materials.front();
-  gltf["materials"] = {{{"name", m.name},
-                        {"pbrMetallicRoughness",
-                         {{"baseColorFactor", {m.albedo.r, m.albedo.g, m.albedo.b, 1.0}},
-                          {"metallicFactor", 0.0},
-                          {"roughnessFactor", 0.5}}}}};
+  gltf["materials"] = {dielectric(m.name, m.albedo, 0.5),
+                       dielectric("ground", glm::dvec3(kGridGroundAlbedo), 1.0)};
+  addMesh(gltf, buffer, grid.prototypes.front().mesh, 0);
+  TriangleMesh ground = makePlane();
+  for (glm::vec3& p : ground.positions) p *= float(2.0 * kInstanceGridExtent);
+  addMesh(gltf, buffer, ground, 1);
+  gltf["nodes"].push_back(
+      {{"name", "ground"}, {"translation", {0.0, -0.55 * kInstanceGridExtent, 0.0}}, {"mesh", 1}});
 }
 
 // The camera and the directional light, each a node looking down its -z.
@@ -89,9 +109,9 @@ void writeAnisotropicGridGltf(std::size_t count, int width, int height,
   const std::vector<AnisotropicFactors> factors = anisotropicGridFactors(count, 1);
   Json gltf = {{"asset", {{"version", "2.0"}, {"generator", "covariant bench"}}}, {"scene", 0}};
   std::string buffer;
-  addMesh(gltf, buffer, grid);
   addCameraAndLight(gltf, grid);
-  Json roots = {0, 1};
+  addMeshes(gltf, buffer, grid);
+  Json roots = {0, 1, 2};
   for (std::size_t k = 0; k < count; ++k) {
     const AnisotropicFactors& f = factors[k];
     const std::size_t node = gltf["nodes"].size();

@@ -1,6 +1,7 @@
 // The glTF file of the anisotropic grid that bench hands to Blender (the `cycles` section): loaded
 // back, it is the grid itself. Its two nodes per instance compose R S Q^T exactly, shear included;
-// the camera looks where the grid's does and the light is the grid's key light.
+// the camera looks where the grid's does, the light is the grid's key light, and the ground lies
+// under the grid.
 
 #include <gtest/gtest.h>
 
@@ -22,19 +23,35 @@ TEST(GltfGrid, LoadsBackAsTheGrid) {
   const Scene grid = makeInstanceGrid(count, GridTransform::kAnisotropic, 1, 24, 64, 48);
   const Scene loaded = loadAnyScene(file.string());
 
-  ASSERT_EQ(loaded.instances.size(), count);
+  ASSERT_EQ(loaded.instances.size(), count + 1) << "the ground, then the grid";
   double worst = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const Affine& a = grid.instances[k].worldFromObject;
-    const Affine& b = loaded.instances[k].worldFromObject;
+    const Affine& b = loaded.instances[k + 1].worldFromObject;
     for (int c = 0; c < 3; ++c) {
       worst = std::max(worst, glm::length(a.A[c] - b.A[c]));
       EXPECT_NEAR(glm::length(a.t - b.t), 0.0, 1e-5 * kInstanceGridExtent) << k;
     }
   }
   EXPECT_LT(worst, 1e-6) << "the linear parts, as floats in the file";
-  ASSERT_EQ(loaded.prototypes.size(), 1u);
-  EXPECT_EQ(loaded.prototypes[0].mesh.triangleCount(), grid.prototypes[0].mesh.triangleCount());
+  ASSERT_EQ(loaded.prototypes.size(), 2u);
+  const Instance& ground = loaded.instances[0];
+  const Instance& sphere = loaded.instances[1];
+  EXPECT_EQ(loaded.prototypes[sphere.prototype].mesh.triangleCount(),
+            grid.prototypes[0].mesh.triangleCount());
+  EXPECT_EQ(loaded.prototypes[ground.prototype].mesh.triangleCount(), 2u);
+  // Below every sphere (each within its cell, of radius at most 1/2.5 of one), and wider.
+  double lowest = 1e30;
+  for (const Instance& i : grid.instances) lowest = std::min(lowest, i.worldFromObject.t.y);
+  const double cell = kInstanceGridExtent / 5.0;
+  EXPECT_LT(ground.worldFromObject.t.y, lowest - cell / 2.5);
+  for (const glm::vec3& p : loaded.prototypes[ground.prototype].mesh.positions) {
+    const glm::dvec3 world = ground.worldFromObject.applyPoint(glm::dvec3(p));
+    EXPECT_NEAR(std::abs(world.x), 2.0 * kInstanceGridExtent, 1e-3);
+    EXPECT_NEAR(std::abs(world.z), 2.0 * kInstanceGridExtent, 1e-3);
+  }
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(loaded.materials[ground.material].albedo[c], kGridGroundAlbedo, 1e-7);
 
   const glm::dvec3 want = glm::normalize(grid.camera.lookAt - grid.camera.eye);
   const glm::dvec3 got = glm::normalize(loaded.camera.lookAt - loaded.camera.eye);

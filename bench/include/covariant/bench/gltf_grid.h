@@ -5,14 +5,23 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <glm/vec3.hpp>
 
 namespace covariant {
+
+// The ground's albedo in the file (a rough dielectric: metallic 0, roughness 1).
+inline constexpr double kGridGroundAlbedo = 0.8;
+// The uniform sky the `cycles` section lights the file with in both renderers (glTF has no
+// environment light): radiance per channel.
+inline const glm::dvec3 kGridSkyRadiance{0.25, 0.3, 0.4};
 
 // Writes makeInstanceGrid(count, kAnisotropic, 1, 24, width, height) as `file` (.gltf) and its
 // buffer beside it (same name, .bin): the sphere mesh once, each instance as a node T R S holding
 // a node Q^T with the mesh (its linear part R S Q^T exactly, shear included), the grid's camera,
-// its directional light (KHR_lights_punctual, in lux) and a glTF material of the grid's colour
-// (metallic 0, roughness 0.5). The grid's ambient light has no glTF counterpart and is left out.
+// its directional light (KHR_lights_punctual, in lux), a glTF material of the grid's colour
+// (metallic 0, roughness 0.5), and a ground under the grid (a square node of its own, 4 times the
+// grid's width, of albedo kGridGroundAlbedo) that makes light bounce. The grid's ambient light has
+// no glTF counterpart and is left out.
 void writeAnisotropicGridGltf(std::size_t count, int width, int height,
                               const std::filesystem::path& file);
 
