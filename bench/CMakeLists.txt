@@ -12,6 +12,7 @@ covariant_add_library(covariant_bench bench
   src/child_process.cpp
   src/gltf_grid.cpp
   src/cycles.cpp
+  src/cycles_blender.cpp
   src/run.cpp)
 target_link_libraries(covariant_bench
   PUBLIC covariant_renderer benchmark::benchmark nlohmann_json::nlohmann_json

@@ -1,6 +1,6 @@
 // The optional `cycles` section: Blender's Cycles (CPU) against the renderer, both rendering the
-// same glTF file of the anisotropic grid with the same image size, samples, threads and direct
-// light only, alternated.
+// same anisotropic grid over a ground under a sun and a sky, with the same image size, samples,
+// threads and bounces, alternated; direct light and path traced.
 
 #include <covariant/bench/gltf_grid.h>
 #include <covariant/bench/harness.h>
@@ -8,152 +8,25 @@
 #include <covariant/renderer/renderer.h>
 #include <covariant/renderer/shading_registry.h>
 #include <covariant/report/run_stats.h>
+#include <covariant/scenes/instance_grid.h>
 #include <covariant/scenes/scene_file.h>
 #include <covariant/util/format_bytes.h>
 
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 
 #include "child_process.h"
-#include "cycles_import_py.h"
+#include "cycles_blender.h"
 
 namespace covariant {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// Run by `blender -b --factory-startup --python SCRIPT -- GLTF EXR SPP WIDTH HEIGHT THREADS
-// BOUNCES SKY_R SKY_G SKY_B`: the file imported as blender/cycles_import.py does (kCyclesImportPy:
-// glTF's light units, lights of zero size), a uniform world of the sky's radiance, Cycles on the
-// CPU with the renderer's settings, and the image written with Cycles' own timings in its
-// metadata. Blender's start-up and the import are outside Cycles' render time. Every bounce limit
-// (total and per kind) is BOUNCES, as covariant's one limit; what Cycles does to trade accuracy
-// for speed is off: no clamping, no glossy filter, caustics kept, every light sample traced (light
-// sampling threshold 0), no path guiding, no fast GI, no adaptive sampling, no denoiser.
-constexpr const char* kCyclesRenderPy = R"py(
-import sys
-gltf, exr, spp, width, height, threads, bounces, *sky = sys.argv[sys.argv.index("--") + 1:]
-scene = import_gltf_for_cycles(gltf)
-scene.world = bpy.data.worlds.new("sky")
-scene.world.use_nodes = True
-background = scene.world.node_tree.nodes["Background"]
-background.inputs["Color"].default_value = [float(c) for c in sky] + [1.0]
-background.inputs["Strength"].default_value = 1.0
-render = scene.render
-render.engine = "CYCLES"
-render.resolution_x, render.resolution_y = int(width), int(height)
-render.resolution_percentage = 100
-render.threads_mode = "FIXED" if int(threads) > 0 else "AUTO"
-render.threads = max(1, int(threads))
-render.image_settings.file_format = "OPEN_EXR"
-render.use_file_extension = False
-render.filepath = exr
-scene.view_settings.view_transform = "Standard"
-scene.view_layers[0].cycles.use_denoising = False
-cycles = scene.cycles
-cycles.device = "CPU"
-cycles.samples = int(spp)
-cycles.use_adaptive_sampling = False
-cycles.use_denoising = False
-for limit in ("max_bounces", "diffuse_bounces", "glossy_bounces", "transmission_bounces",
-              "volume_bounces", "transparent_max_bounces"):
-    setattr(cycles, limit, int(bounces))  # 0: direct light only
-cycles.min_light_bounces = cycles.min_transparent_bounces = 0
-cycles.caustics_reflective = cycles.caustics_refractive = True
-cycles.blur_glossy = 0.0
-cycles.sample_clamp_direct = cycles.sample_clamp_indirect = 0.0
-cycles.light_sampling_threshold = 0.0
-cycles.use_guiding = False
-cycles.use_fast_gi = False
-cycles.pixel_filter_type = "BOX"
-cycles.seed = 0
-cycles.use_animated_seed = False
-bpy.ops.render.render(write_still=True)
-)py";
-
-// Blender's "MM:SS.cc" or "HH:MM:SS.cc" in seconds, or a negative number.
-double blenderSeconds(const std::string& text) {
-  double seconds = 0.0;
-  std::istringstream fields(text);
-  std::string field;
-  int count = 0;
-  while (std::getline(fields, field, ':')) {
-    try {
-      seconds = 60.0 * seconds + std::stod(field);
-    } catch (const std::exception&) {
-      return -1.0;
-    }
-    ++count;
-  }
-  return count >= 2 ? seconds : -1.0;
-}
-
-struct CyclesRun {
-  double renderSeconds = -1.0, syncSeconds = -1.0;
-  std::uint64_t peakRssBytes = 0;
-};
-
-// Cycles' render and synchronisation times, from the metadata Cycles writes into the image.
-void readCyclesTimes(const fs::path& exr, CyclesRun& run) {
-  auto input = OIIO::ImageInput::open(exr.string());
-  if (!input) return;
-  const OIIO::ImageSpec& spec = input->spec();
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    const std::string name = p.name().string();
-    auto endsWith = [&](const std::string& tail) {
-      return name.size() > tail.size() && name.compare(0, 7, "cycles.") == 0 &&
-             name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-    };
-    if (endsWith(".render_time")) run.renderSeconds = blenderSeconds(p.get_string());
-    if (endsWith(".synchronization_time")) run.syncSeconds = blenderSeconds(p.get_string());
-  }
-}
-
-struct CyclesJob {
-  std::string blender;
-  fs::path folder, script, gltf;
-  int spp, size, threads, bounces;
-};
-
-CyclesRun runCycles(const CyclesJob& job) {
-  const fs::path exr = job.folder / "cycles.exr";
-  std::error_code ignored;
-  fs::remove(exr, ignored);
-  // A bound on a run, so that a Blender that stalls cannot hang the bench.
-  const ChildRun child = runChild({"timeout",
-                                   "1800",
-                                   job.blender,
-                                   "-b",
-                                   "--factory-startup",
-                                   "--python-exit-code",
-                                   "1",
-                                   "--python",
-                                   job.script.string(),
-                                   "--",
-                                   job.gltf.string(),
-                                   exr.string(),
-                                   std::to_string(job.spp),
-                                   std::to_string(job.size),
-                                   std::to_string(job.size),
-                                   std::to_string(job.threads),
-                                   std::to_string(job.bounces),
-                                   std::to_string(kGridSkyRadiance.r),
-                                   std::to_string(kGridSkyRadiance.g),
-                                   std::to_string(kGridSkyRadiance.b)},
-                                  job.folder / "blender.log");
-  CyclesRun run;
-  if (!child.exitedWithZero) return run;
-  run.peakRssBytes = child.peakRssBytes;
-  readCyclesTimes(exr, run);
-  return run;
-}
 
 // A folder removed with what it holds when the section ends, however it ends.
 struct RemovedOnExit {
@@ -164,58 +37,73 @@ struct RemovedOnExit {
   }
 };
 
-// The last line of Blender's output that is not blank, for a failure's reason.
-std::string lastLogLine(const fs::path& log) {
-  std::ifstream file(log);
-  std::string last;
-  for (std::string line; std::getline(file, line);)
-    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
-  return last;
+// A scene of the section: the grid of `instances`, as glTF nodes that Blender's importer makes an
+// object each of, or (geometryNodes) as records that Blender instances with geometry nodes, the
+// file holding the first instance only.
+struct CyclesScene {
+  std::size_t instances;
+  bool geometryNodes;
+  int repetitions;
+};
+
+// One way of computing light: covariant's integrator and Cycles' bounce limit.
+struct Integrator {
+  const char* name;
+  int bounces;
+};
+
+struct CyclesSizes {
+  std::vector<CyclesScene> scenes;
+  int size, spp;
+  std::vector<Integrator> integrators;
+};
+
+CyclesSizes cyclesSizes(const BenchOptions& options) {
+  const std::vector<Integrator> integrators = {{"direct", 0}};
+  if (options.quick) return {{{1000, false, 2}, {1000, true, 1}}, 128, 4, integrators};
+  return {{{10000, false, 3}, {1000000, true, 3}}, 1024, 4, integrators};
 }
 
-// One render's seconds (the build excluded: the renderer builds on its first render).
-double covariantSeconds(Renderer& renderer) {
-  const double before = renderer.stats().renderSeconds;
-  renderer.render(ShadingRegistry::builtIn().get("world"));
-  return renderer.stats().renderSeconds - before;
+const char* routeName(const CyclesScene& scene) {
+  return scene.geometryNodes ? "geometry nodes" : "glTF nodes";
 }
 
-// The file as covariant renders it: with the sky Cycles gets as its world, as a uniform
-// environment light.
-Scene loadWithSky(const fs::path& gltf) {
-  Scene scene = loadAnyScene(gltf.string());
+// The file as covariant renders it: with the sky Cycles gets as its world (a uniform environment
+// light), and the instances Blender adds from the records.
+Scene covariantScene(const CyclesJob& job, const CyclesScene& s) {
+  Scene scene = loadAnyScene(job.gltf.string());
   Light sky;
   sky.type = LightType::kEnvironment;
   sky.color = kGridSkyRadiance;
   scene.lights.push_back(sky);
+  if (!s.geometryNodes) return scene;
+  const Scene grid = makeInstanceGrid(s.instances, GridTransform::kAnisotropic, 1, 24);
+  const Instance first = scene.instances.back();  // the file's one sphere, after the ground
+  scene.instances.reserve(scene.instances.size() + grid.instances.size() - 1);
+  for (std::size_t k = 1; k < grid.instances.size(); ++k) {
+    scene.instances.push_back(first);
+    scene.instances.back().worldFromObject = grid.instances[k].worldFromObject;
+    scene.instances.back().element = Instance::kNoElement;
+  }
   return scene;
 }
 
-nlohmann::ordered_json skipped(const BenchOptions& options, const std::string& why) {
-  if (options.print) std::fprintf(options.out, "\ncycles: skipped, %s\n", why.c_str());
-  return {{"skipped", why}};
+RenderSettings covariantSettings(const CyclesSizes& s, const BenchOptions& options,
+                                 const Integrator&) {
+  RenderSettings settings;
+  settings.width = settings.height = s.size;
+  settings.spp = s.spp;
+  settings.threads = options.threads;
+  return settings;
 }
 
-}  // namespace
-
-namespace {
-
-// The sizes of a run: 10,000 instances at 1024x1024 (1,000 at 128x128 with --quick).
-struct CyclesSizes {
-  std::size_t instances;
-  int size, spp, repetitions;
-};
-
-CyclesSizes cyclesSizes(const BenchOptions& options) {
-  return options.quick ? CyclesSizes{1000, 128, 4, 2} : CyclesSizes{10000, 1024, 4, 3};
-}
-
-// Blender on the PATH and its version line ("Blender 3.4.1"), or empty.
-std::string blenderVersion(const std::string& blender) {
-  std::string output;
-  if (blender.empty() || !runCapturing("'" + blender + "' --version", output)) return "";
-  const std::string line = output.substr(0, output.find('\n'));
-  return line.rfind("Blender ", 0) == 0 ? line : "";
+// One render by a renderer of its own, as Cycles renders once per process: its time without the
+// build, which `build` gets.
+double covariantSeconds(const Scene& scene, const RenderSettings& settings, double& build) {
+  Renderer renderer(scene, settings);
+  renderer.render(ShadingRegistry::builtIn().get("world"));
+  build = renderer.stats().buildSeconds;
+  return renderer.stats().renderSeconds;
 }
 
 double megasamples(const CyclesSizes& s, double seconds) {
@@ -226,41 +114,107 @@ int threadCount(const BenchOptions& options) {
   return options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
 }
 
-void printCycles(const BenchOptions& options, const CyclesSizes& s, const Spread& cycles,
-                 const Spread& ours, const Spread& ratio, std::uint64_t blenderRss) {
-  const int threads = threadCount(options);
-  std::fprintf(options.out,
-               "\ncycles (%zu anisotropic instances, glTF, %dx%d, %d spp, direct light, %d "
-               "threads; Msamples/s median [min, max] of %d)\n"
-               "  %-18s %10.3f  [%.3f, %.3f]\n  %-18s %10.3f  [%.3f, %.3f]\n"
-               "  %-18s %10.2fx [%.2f, %.2f]\n"
-               "  peak resident set: Blender %s, covariant %s\n",
-               s.instances, s.size, s.size, s.spp, threads, ratio.repetitions, "Cycles",
-               cycles.median, cycles.min, cycles.max, "covariant", ours.median, ours.min, ours.max,
-               "covariant/Cycles", ratio.median, ratio.min, ratio.max,
-               formatBytes(blenderRss).c_str(), formatBytes(std::uint64_t(peakRssBytes())).c_str());
-}
+struct Row {
+  std::vector<double> theirs, ours, ratios;  // Msamples/s, Cycles' time over ours
+};
 
 struct Alternation {
-  std::vector<double> theirs, ours, ratios, syncs;  // Msamples/s, Cycles' time over ours, seconds
+  std::vector<Row> rows;              // per integrator
+  std::vector<double> syncs, builds;  // seconds
   std::uint64_t blenderRss = 0;
 };
 
 // Cycles and the renderer in turn, so that drift on a shared machine hits both alike; stops at
 // the first Cycles run that gives no time.
-Alternation alternate(const CyclesJob& job, Renderer& renderer, const CyclesSizes& s) {
+Alternation alternate(const CyclesJob& job, const Scene& scene, const CyclesSizes& s,
+                      const CyclesScene& c, const BenchOptions& options) {
   Alternation a;
-  for (int r = 0; r < s.repetitions; ++r) {
+  a.rows.resize(s.integrators.size());
+  for (int r = 0; r < c.repetitions; ++r) {
     const CyclesRun cycles = runCycles(job);
-    if (cycles.renderSeconds <= 0.0) break;
-    const double seconds = covariantSeconds(renderer);
-    a.theirs.push_back(megasamples(s, cycles.renderSeconds));
-    a.ours.push_back(megasamples(s, seconds));
-    a.ratios.push_back(cycles.renderSeconds / seconds);
+    if (cycles.renderSeconds.empty()) break;
+    for (std::size_t i = 0; i < s.integrators.size(); ++i) {
+      double build = 0.0;
+      const double seconds =
+          covariantSeconds(scene, covariantSettings(s, options, s.integrators[i]), build);
+      a.rows[i].theirs.push_back(megasamples(s, cycles.renderSeconds[i]));
+      a.rows[i].ours.push_back(megasamples(s, seconds));
+      a.rows[i].ratios.push_back(cycles.renderSeconds[i] / seconds);
+      a.builds.push_back(build);
+    }
     a.syncs.push_back(cycles.syncSeconds);
     a.blenderRss = std::max(a.blenderRss, cycles.peakRssBytes);
   }
   return a;
+}
+
+void printScene(const BenchOptions& options, const CyclesSizes& s, const CyclesScene& c,
+                const Alternation& a) {
+  std::fprintf(options.out,
+               "\ncycles (%zu anisotropic instances as %s, a ground, sun and sky, %dx%d, %d spp, "
+               "%d threads; Msamples/s median [min, max] of %zu)\n",
+               c.instances, routeName(c), s.size, s.size, s.spp, threadCount(options),
+               a.syncs.size());
+  for (std::size_t i = 0; i < s.integrators.size(); ++i) {
+    const Spread theirs = summarize(a.rows[i].theirs), ours = summarize(a.rows[i].ours),
+                 ratio = summarize(a.rows[i].ratios);
+    std::fprintf(options.out,
+                 "  %s, %d bounces\n    %-18s %10.3f  [%.3f, %.3f]\n"
+                 "    %-18s %10.3f  [%.3f, %.3f]\n    %-18s %10.2fx [%.2f, %.2f]\n",
+                 s.integrators[i].name, s.integrators[i].bounces, "Cycles", theirs.median,
+                 theirs.min, theirs.max, "covariant", ours.median, ours.min, ours.max,
+                 "covariant/Cycles", ratio.median, ratio.min, ratio.max);
+  }
+  std::fprintf(options.out, "  peak resident set: Blender %s, covariant %s\n",
+               formatBytes(a.blenderRss).c_str(),
+               formatBytes(std::uint64_t(peakRssBytes())).c_str());
+}
+
+nlohmann::ordered_json sceneJson(const CyclesSizes& s, const CyclesScene& c, const Alternation& a) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < s.integrators.size(); ++i) {
+    const Spread theirs = summarize(a.rows[i].theirs), ours = summarize(a.rows[i].ours),
+                 ratio = summarize(a.rows[i].ratios);
+    rows.push_back({{"integrator", s.integrators[i].name},
+                    {"max_bounces", s.integrators[i].bounces},
+                    {"cycles_msamples_per_second", theirs.median},
+                    {"covariant_msamples_per_second", ours.median},
+                    {"ratio", ratio.median},
+                    {"spread",
+                     {{"cycles", toJson(theirs)},
+                      {"covariant", toJson(ours)},
+                      {"ratio", toJson(ratio, false)}}}});
+  }
+  return {{"instances", c.instances},
+          {"route", routeName(c)},
+          {"cycles_synchronization_seconds", summarize(a.syncs).median},
+          {"covariant_build_seconds", summarize(a.builds).median},
+          {"blender_peak_rss_bytes", a.blenderRss},
+          {"covariant_peak_rss_bytes", peakRssBytes()},
+          {"rows", rows}};
+}
+
+// One scene written, rendered by both in turn and reported; {"skipped": why} when Blender gave no
+// time.
+nlohmann::ordered_json runScene(CyclesJob job, const CyclesSizes& s, const CyclesScene& c,
+                                const BenchOptions& options) {
+  job.records = c.geometryNodes ? job.folder / "grid.records" : fs::path();
+  writeAnisotropicGridGltf(c.instances, s.size, s.size, job.gltf, c.geometryNodes ? 1 : SIZE_MAX);
+  if (c.geometryNodes) writeAnisotropicGridRecords(c.instances, 1, job.records);
+  const Scene scene = covariantScene(job, c);
+  const Alternation a = alternate(job, scene, s, c, options);
+  if (a.syncs.empty())
+    return {{"instances", c.instances},
+            {"route", routeName(c)},
+            {"skipped", "gave no render time (the last line of its output: \"" +
+                            lastBlenderLogLine(job) + "\")"}};
+  if (options.print) printScene(options, s, c, a);
+  return sceneJson(s, c, a);
+}
+
+nlohmann::ordered_json skipped(const BenchOptions& options, const std::string& why) {
+  if (options.print) std::fprintf(options.out, "\ncycles: skipped, %s\n", why.c_str());
+  return {{"skipped", why}};
 }
 
 }  // namespace
@@ -277,39 +231,31 @@ nlohmann::ordered_json benchCycles(const BenchOptions& options) {
   const RemovedOnExit scratch{job.folder};
   job.script = job.folder / "render.py";
   job.gltf = job.folder / "grid.gltf";
-  std::ofstream(job.script) << kCyclesImportPy << kCyclesRenderPy;
-  writeAnisotropicGridGltf(s.instances, s.size, s.size, job.gltf);
-  job.spp = s.spp, job.size = s.size, job.threads = options.threads, job.bounces = 0;
+  job.spp = s.spp, job.size = s.size, job.threads = options.threads;
+  for (const Integrator& i : s.integrators) job.bounces.push_back(i.bounces);
+  writeCyclesScript(job);
 
-  RenderSettings settings;
-  settings.width = settings.height = s.size;
-  settings.spp = s.spp;
-  settings.threads = options.threads;
-  Renderer renderer(loadWithSky(job.gltf), settings);
-  covariantSeconds(renderer);  // builds, and warms up
-  const Alternation a = alternate(job, renderer, s);
-  if (a.theirs.empty())
-    return skipped(options, version + " gave no render time (the last line of its output: \"" +
-                                lastLogLine(job.folder / "blender.log") + "\")");
-  const Spread cycles = summarize(a.theirs), ours = summarize(a.ours), ratio = summarize(a.ratios);
-  if (options.print) printCycles(options, s, cycles, ours, ratio, a.blenderRss);
-  return {
-      {"blender", version},
-      {"instances", s.instances},
-      {"width", s.size},
-      {"height", s.size},
-      {"spp", s.spp},
-      {"max_bounces", 0},
-      {"threads", threadCount(options)},
-      {"cycles_msamples_per_second", cycles.median},
-      {"covariant_msamples_per_second", ours.median},
-      {"ratio", ratio.median},
-      {"cycles_synchronization_seconds", summarize(a.syncs).median},
-      {"covariant_build_seconds", renderer.stats().buildSeconds},
-      {"blender_peak_rss_bytes", a.blenderRss},
-      {"covariant_peak_rss_bytes", peakRssBytes()},
-      {"spread",
-       {{"cycles", toJson(cycles)}, {"covariant", toJson(ours)}, {"ratio", toJson(ratio, false)}}}};
+  nlohmann::ordered_json scenes = nlohmann::ordered_json::array();
+  std::string failure;  // the first scene's that failed
+  for (const CyclesScene& c : s.scenes) {
+    scenes.push_back(runScene(job, s, c, options));
+    if (!scenes.back().contains("skipped")) continue;
+    const std::string why = version + " " + scenes.back()["skipped"].get<std::string>();
+    scenes.back()["skipped"] = why;
+    if (failure.empty()) failure = why;
+    if (options.print)
+      std::fprintf(options.out, "\ncycles, %zu instances as %s: skipped, %s\n", c.instances,
+                   routeName(c), why.c_str());
+  }
+  const bool none = std::all_of(scenes.begin(), scenes.end(),
+                                [](const auto& scene) { return scene.contains("skipped"); });
+  if (none) return skipped(options, failure);
+  return {{"blender", version},
+          {"width", s.size},
+          {"height", s.size},
+          {"spp", s.spp},
+          {"threads", threadCount(options)},
+          {"scenes", scenes}};
 }
 
 }  // namespace covariant

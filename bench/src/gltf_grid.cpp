@@ -104,7 +104,7 @@ void addCameraAndLight(Json& gltf, const Scene& grid) {
 }  // namespace
 
 void writeAnisotropicGridGltf(std::size_t count, int width, int height,
-                              const std::filesystem::path& file) {
+                              const std::filesystem::path& file, std::size_t asNodes) {
   const Scene grid = makeInstanceGrid(count, GridTransform::kAnisotropic, 1, 24, width, height);
   const std::vector<AnisotropicFactors> factors = anisotropicGridFactors(count, 1);
   Json gltf = {{"asset", {{"version", "2.0"}, {"generator", "covariant bench"}}}, {"scene", 0}};
@@ -112,7 +112,7 @@ void writeAnisotropicGridGltf(std::size_t count, int width, int height,
   addCameraAndLight(gltf, grid);
   addMeshes(gltf, buffer, grid);
   Json roots = {0, 1, 2};
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k < std::min(count, asNodes); ++k) {
     const AnisotropicFactors& f = factors[k];
     const std::size_t node = gltf["nodes"].size();
     roots.push_back(node);
@@ -128,6 +128,23 @@ void writeAnisotropicGridGltf(std::size_t count, int width, int height,
   gltf["buffers"] = {{{"uri", bin.filename().string()}, {"byteLength", buffer.size()}}};
   std::ofstream(bin, std::ios::binary) << buffer;
   std::ofstream(file) << gltf.dump();
+}
+
+void writeAnisotropicGridRecords(std::size_t count, std::size_t first,
+                                 const std::filesystem::path& file) {
+  const Scene grid = makeInstanceGrid(count, GridTransform::kAnisotropic, 1, 24);
+  const std::vector<AnisotropicFactors> factors = anisotropicGridFactors(count, 1);
+  std::vector<double> records;
+  records.reserve((count - std::min(first, count)) * 14);
+  for (std::size_t k = first; k < count; ++k) {
+    const glm::dvec3& t = grid.instances[k].worldFromObject.t;
+    const AnisotropicFactors& f = factors[k];
+    records.insert(records.end(), {t.x, t.y, t.z, f.r.x, f.r.y, f.r.z, f.r.w, f.s.x, f.s.y, f.s.z,
+                                   f.q.x, f.q.y, f.q.z, f.q.w});
+  }
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(records.data()),
+             std::streamsize(records.size() * sizeof(double)));
 }
 
 }  // namespace covariant

@@ -126,15 +126,28 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   const auto& cycles = j.at("cycles");
   if (std::system("command -v blender >/dev/null 2>&1") == 0) {
     ASSERT_FALSE(cycles.contains("skipped")) << cycles.dump();
-    EXPECT_EQ(cycles.at("instances"), 1000);
-    EXPECT_EQ(cycles.at("max_bounces"), 0);
-    EXPECT_GT(cycles.at("cycles_msamples_per_second").get<double>(), 0.0);
-    EXPECT_GT(cycles.at("covariant_msamples_per_second").get<double>(), 0.0);
-    EXPECT_GT(cycles.at("blender_peak_rss_bytes").get<double>(), 0.0);
-    EXPECT_GT(cycles.at("covariant_peak_rss_bytes").get<double>(), 0.0);
-    const auto& ratio = cycles.at("spread").at("ratio");
-    EXPECT_GE(cycles.at("ratio").get<double>(), ratio.at("min").get<double>());
-    EXPECT_LE(cycles.at("ratio").get<double>(), ratio.at("max").get<double>());
+    // The grid as glTF nodes (Blender's importer) and as geometry nodes, each with its rows.
+    const auto& scenes = cycles.at("scenes");
+    ASSERT_EQ(scenes.size(), 2u) << cycles.dump();
+    EXPECT_EQ(scenes[0].at("route"), "glTF nodes");
+    EXPECT_EQ(scenes[1].at("route"), "geometry nodes");
+    for (const auto& scene : scenes) {
+      ASSERT_FALSE(scene.contains("skipped")) << scene.dump();
+      EXPECT_EQ(scene.at("instances"), 1000);
+      EXPECT_GT(scene.at("blender_peak_rss_bytes").get<double>(), 0.0);
+      EXPECT_GT(scene.at("covariant_peak_rss_bytes").get<double>(), 0.0);
+      const auto& rows = scene.at("rows");
+      ASSERT_FALSE(rows.empty());
+      EXPECT_EQ(rows[0].at("integrator"), "direct");
+      EXPECT_EQ(rows[0].at("max_bounces"), 0);
+      for (const auto& row : rows) {
+        EXPECT_GT(row.at("cycles_msamples_per_second").get<double>(), 0.0);
+        EXPECT_GT(row.at("covariant_msamples_per_second").get<double>(), 0.0);
+        const auto& ratio = row.at("spread").at("ratio");
+        EXPECT_GE(row.at("ratio").get<double>(), ratio.at("min").get<double>());
+        EXPECT_LE(row.at("ratio").get<double>(), ratio.at("max").get<double>());
+      }
+    }
     EXPECT_NE(r.err.find("covariant/Cycles"), std::string::npos);
   } else {
     EXPECT_NE(cycles.at("skipped").get<std::string>().find("not installed"), std::string::npos);
