@@ -175,6 +175,42 @@ def screenshot(path, ours, cycles):
     image.save()
 
 
+def save_png(path, pixels):
+    """An (h, w, 4) array of values in [0, 1], row 0 at the top, as an 8-bit PNG of those values."""
+    height, width = pixels.shape[:2]
+    image = bpy.data.images.new(os.path.basename(path), width, height, alpha=True)
+    image.pixels.foreach_set(np.ascontiguousarray(pixels[::-1], np.float32).ravel())
+    image.filepath_raw = path
+    image.file_format = "PNG"
+    image.save()
+    bpy.data.images.remove(image)
+
+
+def ratio_picture(ours, theirs):
+    """Red where covariant is brighter, blue where Cycles is, saturated at 20%."""
+    a, b = ours.sum(-1), theirs.sum(-1)
+    r = np.where(np.maximum(a, b) > 0.02, a / np.maximum(b, 1e-6) - 1.0, 0.0)
+    out = np.zeros(ours.shape)
+    out[..., 0], out[..., 2] = np.clip(5 * r, 0, 1), np.clip(-5 * r, 0, 1)
+    return out
+
+
+def write_figure(path, pairs):
+    """One row per scene: covariant, Cycles, their ratio; 4 px of white between pictures."""
+    rows = []
+    for ours, theirs in pairs:
+        gap = np.ones((ours.shape[0], 4, 3))
+        rows.append(np.concatenate([srgb(ours), gap, srgb(theirs), gap,
+                                    ratio_picture(ours, theirs)], 1))
+    width = max(r.shape[1] for r in rows)
+    padded = []
+    for r in rows:
+        padded += [np.pad(r, ((0, 4), (0, width - r.shape[1]), (0, 0)), constant_values=1.0)]
+    picture = np.concatenate(padded, 0)[:-4]
+    save_png(path, np.concatenate([picture, np.ones(picture.shape[:2] + (1,))], -1))
+    print(f"wrote {path}")
+
+
 def validate_report(path):
     """The operator writes the page, and says where (and the verdict) in its report."""
     if os.path.exists(path):

@@ -84,17 +84,6 @@ def arguments():
     return parser.parse_args(argv)
 
 
-def save_png(path, pixels):
-    """An (h, w, 4) array of values in [0, 1], row 0 at the top, as an 8-bit PNG of those values."""
-    height, width = pixels.shape[:2]
-    image = bpy.data.images.new(os.path.basename(path), width, height, alpha=True)
-    image.pixels.foreach_set(np.ascontiguousarray(pixels[::-1], np.float32).ravel())
-    image.filepath_raw = path
-    image.file_format = "PNG"
-    image.save()
-    bpy.data.images.remove(image)
-
-
 def render_covariant(path, size, spp):
     import covariant
     scene = covariant.load(path)
@@ -308,39 +297,9 @@ def check_mapped(rows, ours, theirs, masks):
     return ok
 
 
-def srgb(linear):
-    c = np.clip(linear, 0.0, 1.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
-
-
-def ratio_picture(ours, theirs):
-    """Red where covariant is brighter, blue where Cycles is, saturated at 20%."""
-    a, b = ours.sum(-1), theirs.sum(-1)
-    r = np.where(np.maximum(a, b) > 0.02, a / np.maximum(b, 1e-6) - 1.0, 0.0)
-    out = np.zeros(ours.shape)
-    out[..., 0], out[..., 2] = np.clip(5 * r, 0, 1), np.clip(-5 * r, 0, 1)
-    return out
-
-
-def write_figure(path, pairs):
-    """One row per scene: covariant, Cycles, their ratio; 4 px of white between pictures."""
-    rows = []
-    for ours, theirs in pairs:
-        gap = np.ones((ours.shape[0], 4, 3))
-        rows.append(np.concatenate([srgb(ours), gap, srgb(theirs), gap,
-                                    ratio_picture(ours, theirs)], 1))
-    width = max(r.shape[1] for r in rows)
-    padded = []
-    for r in rows:
-        padded += [np.pad(r, ((0, 4), (0, width - r.shape[1]), (0, 0)), constant_values=1.0)]
-    picture = np.concatenate(padded, 0)[:-4]
-    save_png(path, np.concatenate([picture, np.ones(picture.shape[:2] + (1,))], -1))
-    print(f"wrote {path}")
-
-
 def main():
     args = arguments()
-    paths = pbr_scenes.write_all(os.path.join(args.out, "scenes"), save_png)
+    paths = pbr_scenes.write_all(os.path.join(args.out, "scenes"), compare.save_png)
     ok, pairs = True, []
     for name in ("spheres", "panels", "mapped"):
         size = tuple(int(round(s * args.scale)) for s in pbr_scenes.SIZES[name])
@@ -365,7 +324,7 @@ def main():
             ok &= check_panels(rows, ours, theirs, ours_ids, cycles_ids, masks)
         pairs.append((ours, theirs))
     if args.figure:
-        write_figure(args.figure, pairs)
+        compare.write_figure(args.figure, pairs)
     if not ok:
         sys.exit(1)
 
