@@ -51,6 +51,9 @@ struct RenderOptions {
   int minSpp = 0;
   double timeLimit = 0.0;
   bool timeLimitGiven = false;
+  // Path tracing by default: a user who asks for a picture wants its indirect light too.
+  std::string integrator = "direct";
+  int maxBounces = kDefaultMaxBounces;
 };
 
 // Checked before the work starts, like every other option.
@@ -94,7 +97,8 @@ std::string outputPath(const RenderOptions& options) {
 
 namespace {
 
-// The adaptive sampling options into `settings`, checked by the renderer's rules under the
+// The adaptive sampling options into `settings`, and with them the settings already there
+// (--max-bounces), checked by the renderer's rules under the
 // options' names.
 void checkNoiseOptions(const RenderOptions& options, RenderSettings& settings) {
   if (options.timeLimitGiven && !(options.timeLimit > 0.0))  // 0 would mean none: say so
@@ -108,6 +112,7 @@ void checkNoiseOptions(const RenderOptions& options, RenderSettings& settings) {
     const std::string message = std::string(e.what()).substr(e.location().size() + 2);
     for (const auto& [member, option] : {std::pair{"noiseThreshold", "--noise-threshold"},
                                          {"minSamples", "--min-spp"},
+                                         {"maxBounces", "--max-bounces"},
                                          {"timeLimit", "--time-limit"}})
       if (e.setting() == member) throw InputError(option, message);
     throw;
@@ -139,6 +144,8 @@ RenderSettings renderSettingsOf(const RenderOptions& options) {
   }
   if (!options.resolution.empty())
     parseResolution(options.resolution, settings.width, settings.height);
+  settings.integrator = *parseIntegrator(options.integrator);  // checked by its option
+  settings.maxBounces = options.maxBounces;
   checkNoiseOptions(options, settings);
   return settings;
 }
@@ -257,6 +264,7 @@ void addRenderCommand(CLI::App& app, CommandAction& run) {
       ->capture_default_str()
       ->check(checkSeed, "UINT64");
   addNoiseOptions(*command, *options);
+  addIntegratorOptions(*command, options->integrator, options->maxBounces);
   command->add_flag("--one-sided", options->oneSided,
                     "Shade the back of a surface with its outward normal (shows wrongly "
                     "oriented normals dark) instead of as a surface facing the viewer");

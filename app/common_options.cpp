@@ -1,6 +1,8 @@
 #include "common_options.h"
 
 #include <covariant/renderer/limits.h>
+#include <covariant/renderer/render_settings.h>
+#include <covariant/util/nearest_name.h>
 
 #include <charconv>
 #include <cstddef>
@@ -71,6 +73,28 @@ void addSppOption(CLI::App& command, int& spp) {
       .add_option("--spp", spp,
                   "Samples per pixel, 1.." + std::to_string(kMaxSamplesPerPixel) +
                       ", stratified and deterministic (1 = the pixel centre)")
+      ->capture_default_str()
+      ->check(wholeNumberProblem<int>, "");
+}
+
+void addIntegratorOptions(CLI::App& command, std::string& integrator, int& maxBounces) {
+  command
+      .add_option("--integrator", integrator,
+                  "Light transport: path (path tracing: global illumination) or direct (direct "
+                  "light only, faster and noiseless where lights are punctual)")
+      ->capture_default_str()
+      ->check(
+          [](const std::string& text) {
+            return parseIntegrator(text)
+                       ? std::string()
+                       : "unknown integrator '" + text + "' " + nameHint(text, integratorNames());
+          },
+          "");
+  command
+      .add_option("--max-bounces", maxBounces,
+                  "Path tracing: bounces after the camera's hit, 0.." +
+                      std::to_string(kMaxBounces) +
+                      " (0: direct light alone; the default is Cycles')")
       ->capture_default_str()
       ->check(wholeNumberProblem<int>, "");
 }

@@ -18,6 +18,8 @@ void addThreadsOption(CLI::App& command, int& threads);
 void addResolutionOption(CLI::App& command, std::string& resolution);
 void addGltfSceneOption(CLI::App& command, int& gltfScene);
 void addSppOption(CLI::App& command, int& spp);
+// --integrator NAME and --max-bounces N, with `integrator`'s value as the default.
+void addIntegratorOptions(CLI::App& command, std::string& integrator, int& maxBounces);
 
 // SCENE, required: a scene file or a glTF file.
 void addSceneArgument(CLI::App& command, std::string& scene);

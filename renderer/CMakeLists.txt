@@ -31,6 +31,8 @@ covariant_add_library(covariant_renderer renderer
   src/shadow_start.cpp
   src/area_lights.cpp
   src/light_sampler.cpp
+  src/bounce_sampling.cpp
+  src/path_tracer.cpp
   src/scene_info.cpp
   src/memory_budget.cpp
   src/culling.cpp

@@ -192,7 +192,8 @@ nlohmann::ordered_json shadingRows(const Scene& scene, const BenchOptions& optio
   const ShadingContext context =
       makeShadingContext(scene, transforms, glm::vec3(camera.eye()),
                          glm::mat4(camera.clipFromView() * camera.viewFromWorld()));
-  const std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, kBatch * 4, 42);
+  std::vector<SurfacePoint> points = sampleSurfacePoints(scene, transforms, kBatch * 4, 42);
+  for (SurfacePoint& p : points) p.from = context.eye;  // seen from the camera
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   std::vector<std::unique_ptr<ShadingVariant>> shaders;
   EveryLightVisible visibility;

@@ -22,6 +22,14 @@ class CovariantSettings(bpy.types.PropertyGroup):
         name="Noise Threshold", default=0.0, min=0.0, max=1.0, precision=4,
         description="Adaptive sampling as Cycles' Noise Threshold: a pixel stops once its error "
                     "estimate and its neighbours' are below it (0: off, every pixel takes Samples)")
+    integrator: bpy.props.EnumProperty(
+        name="Integrator", default="path",
+        items=(("path", "Path Tracing", "Global illumination: light bounces between surfaces"),
+               ("direct", "Direct Light", "Light straight from the lights only")))
+    max_bounces: bpy.props.IntProperty(
+        name="Max Bounces", default=12, min=0, max=1024,
+        description="Bounces of a path after the camera's hit (0: direct light alone), as "
+                    "Cycles' Total Max Bounces")
 
 
 class COVARIANT_PT_render(bpy.types.Panel):
@@ -39,6 +47,8 @@ class COVARIANT_PT_render(bpy.types.Panel):
         layout = self.layout
         layout.prop(context.scene.covariant, "samples")
         layout.prop(context.scene.covariant, "noise_threshold")
+        layout.prop(context.scene.covariant, "integrator")
+        layout.prop(context.scene.covariant, "max_bounces")
         layout.operator(operators.CovariantValidate.bl_idname)
 
 

@@ -67,6 +67,8 @@ class CovariantRenderEngine(bpy.types.RenderEngine):
         try:
             out = covariant.render(converted.scene, spp=scene.covariant.samples, aovs=aovs,
                                    noise_threshold=scene.covariant.noise_threshold,
+                                   integrator=scene.covariant.integrator,
+                                   max_bounces=scene.covariant.max_bounces,
                                    progress=self._progress)
         except (covariant.Cancelled, KeyboardInterrupt):
             return

@@ -115,6 +115,8 @@ def render(
     noise_threshold: float = 0.0,
     min_spp: int = 0,
     time_limit: Optional[float] = None,
+    integrator: str = "direct",
+    max_bounces: int = 12,
     progress: Progress = None,
 ) -> Dict[str, npt.NDArray[np.float32]]:
     """Renders the scene and returns a dict of float32 (H, W, C) arrays, row 0 at the top:
@@ -127,8 +129,10 @@ def render(
     (Cycles' Noise Threshold; 0: off); min_spp: samples before the first test (0:
     Cycles' rule from the threshold); time_limit: seconds of tracing after which no new
     round of samples starts (None: none; the image is then not reproducible);
-    resolution: (width, height), None for the camera's; shading: a shading variant by
-    name; threads: 0 for every core; one_sided: shade back faces with their outward
+    integrator: 'path' (path tracing, global illumination) or 'direct' (direct light
+    only); max_bounces: bounces of a path after the camera's hit (0: direct light alone;
+    12, Cycles' default); resolution: (width, height), None for the camera's; shading: a
+    shading variant by name; threads: 0 for every core; one_sided: shade back faces with their outward
     normal; cull: a space by name, as `render --cull` takes, in which primary rays skip
     back faces. The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt
     within a tile. progress(fraction) is called on this thread; returning False stops

@@ -44,7 +44,8 @@ void checkSettings(const RenderSettings& settings) {
                                             {"height", "resolution"},
                                             {"noiseThreshold", "noise_threshold"},
                                             {"minSamples", "min_spp"},
-                                            {"timeLimit", "time_limit"}})
+                                            {"timeLimit", "time_limit"},
+                                            {"maxBounces", "max_bounces"}})
       if (member == setting) throw InputError(argument, message);
     throw InputError(member, message);
   }
@@ -104,6 +105,14 @@ unsigned aovsOf(const py::object& aovs) {
   }
 }
 
+Integrator integratorOf(const std::string& name) {
+  const std::optional<Integrator> integrator = parseIntegrator(name);
+  if (!integrator)
+    throw InputError("integrator",
+                     "unknown integrator '" + name + "' " + nameHint(name, integratorNames()));
+  return *integrator;
+}
+
 const ShadingVariantInfo& variantOf(const ShadingRegistry& registry, const std::string& name) {
   std::vector<std::string> known;
   for (const ShadingVariantInfo& info : registry.all()) known.push_back(info.name);
@@ -151,10 +160,13 @@ py::dict outputsOf(const Image& image, unsigned aovs) {
 py::dict render(SceneObject& scene, int spp, const py::object& resolution,
                 const std::string& shading, const py::object& aovs, int threads, std::uint64_t seed,
                 bool oneSided, const py::object& cull, double noiseThreshold, int minSpp,
-                const py::object& timeLimit, const py::object& progress) {
+                const py::object& timeLimit, const std::string& integrator, int maxBounces,
+                const py::object& progress) {
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   const ShadingVariantInfo& variant = variantOf(registry, shading);
   RenderSettings settings;
+  settings.integrator = integratorOf(integrator);
+  settings.maxBounces = maxBounces;
   settings.spp = spp;
   settings.threads = threads;
   settings.seed = seed;
@@ -310,7 +322,8 @@ void bindCommands(py::module_& m) {
         py::arg("aovs") = py::tuple(), py::arg("threads") = 0, py::arg("seed") = 0,
         py::arg("one_sided") = false, py::arg("cull") = py::none(),
         py::arg("noise_threshold") = 0.0, py::arg("min_spp") = 0,
-        py::arg("time_limit") = py::none(), py::arg("progress") = py::none(),
+        py::arg("time_limit") = py::none(), py::arg("integrator") = "direct",
+        py::arg("max_bounces") = kDefaultMaxBounces, py::arg("progress") = py::none(),
         "Renders the scene and returns a dict of float32 (H, W, C) arrays, row 0 at the top:\n"
         "'color' (H, W, 3) linear RGB, 'alpha' (H, W, 1), and each AOV asked for by name:\n"
         "'normal', 'geometric_normal', 'position', 'albedo', 'variance' (H, W, 3), 'depth',\n"
@@ -321,7 +334,10 @@ void bindCommands(py::module_& m) {
         "(Cycles' Noise Threshold; 0: off); min_spp: samples before the first test (0:\n"
         "Cycles' rule from the threshold); time_limit: seconds of tracing after which no new\n"
         "round of samples starts (None: none; the image is then not reproducible);\n"
-        "resolution: (width, height), None for the camera's; shading: a shading variant by\n"
+        "integrator: 'path' (path tracing, global illumination) or 'direct' (direct light\n"
+        "only); max_bounces: bounces of a path after the camera's hit (0: direct light alone;\n"
+        "12, Cycles' default); resolution: (width, height), None for the camera's; shading: a "
+        "shading variant by\n"
         "name; threads: 0 for every core; one_sided: shade back faces with their outward\n"
         "normal; cull: a space by name, as `render --cull` takes, in which primary rays skip\n"
         "back faces. The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt\n"

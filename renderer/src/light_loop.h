@@ -144,7 +144,7 @@ template <typename Frame, typename ToLight, typename ToEmitter>
 glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, const Frame& frame,
                       LightVisibility& visibility, const ToLight& toLight,
                       const ToEmitter& toEmitter) {
-  const PreparedMaterial material = materialAt(context, point);
+  const PreparedMaterial material = emittedAt(context, point);
   if (material.type == MaterialType::kPbr)
     return shadeMetallicRoughness(context, point, material, frame, visibility, toLight, toEmitter);
   glm::vec3 color = material.emission;

@@ -3,6 +3,7 @@
 #include <covariant/geometry/brdf_sampling.h>
 #include <covariant/renderer/sobol_sampler.h>
 
+#include "bounce_sampling.h"
 #include "lighting.h"
 #include "sample_hash.h"
 #include "surface_hit.h"
@@ -13,24 +14,6 @@
 namespace covariant {
 
 namespace {
-
-// A direction drawn from the material's lobes around the unit world normal n, seen from the unit
-// v: the specular lobe with probability pSpecular (Blinn-Phong half vectors, GGX visible
-// normals), else the cosine lobe. Zero where the drawn lobe makes no direction (a half vector
-// facing away from v, a view below the surface for GGX), as brdf_sampling.h's pdfs count it.
-glm::vec3 brdfDirection(const PreparedMaterial& m, const SurfacePoint& point, const glm::vec3& n,
-                        const glm::vec3& v, float pSpecular, const glm::vec2& u, float lobe) {
-  if (!(lobe < pSpecular)) return fromLocal(n, cosineHemisphereDirection(u));
-  glm::vec3 t, b;
-  orthonormalBasis(n, t, b);
-  const glm::vec3 vLocal(glm::dot(v, t), glm::dot(v, b), glm::dot(v, n));
-  if (!(vLocal.z > 0.f)) return glm::vec3(0.f);
-  const glm::vec3 h = m.type == MaterialType::kPbr
-                          ? ggxVisibleNormal(metallicRoughnessAt(m, point).alpha, vLocal, u)
-                          : blinnPhongHalfVector(m.shininess, u);
-  if (!(glm::dot(vLocal, h) > 0.f)) return glm::vec3(0.f);
-  return fromLocal(n, reflectAbout(vLocal, h));
-}
 
 // The ray from the surface point along `direction`, stepped off the surface; false where the
 // direction enters the surface (behind its geometric normal, which faces the viewer): surfaces are
@@ -84,7 +67,7 @@ void LightSampler::brdfSample(const SurfacePoint& point, const SampleOrigin& ori
   if (m.type == MaterialType::kPbr && m.unlit) return;
   // The direction sampling frame is built around the unit normal, read as a vector by name.
   const glm::vec3 n = normalize(referenceNormal(context_, point)).asVector();
-  const glm::vec3 v = glm::normalize(context_.eye - point.pWorld);
+  const glm::vec3 v = glm::normalize(point.from - point.pWorld);
   const glm::vec3 l =
       brdfDirection(m, point, n, v, specularProbability(m, point), glm::vec2(u), float(lobe));
   if (!(glm::dot(l, l) > 0.f)) return;
@@ -117,14 +100,16 @@ void LightSampler::missEnvironment(const SampleOrigin& origin, const glm::dvec3&
 
 void LightSampler::draw(const SurfacePoint& point, const SampleOrigin& origin, EmitterSamples& out,
                         std::uint64_t& rays) const {
-  const glm::dvec2 choices = sobolSample2D(origin.sequence, kLightChoiceDimension, origin.index);
+  // Each vertex of a path draws its own numbers (sobol_sampler.h: atDepth).
+  const auto draw2D = [&](std::uint32_t dimension) {
+    return sobolSample2D(origin.sequence, atDepth(dimension, point.depth), origin.index);
+  };
+  const glm::dvec2 choices = draw2D(kLightChoiceDimension);
   out = EmitterSamples{};
   if (techniques_ != LightTechniques::kBrdfOnly && !lights_.empty())
-    lightSample(origin, sobolSample2D(origin.sequence, kEmitterPointDimension, origin.index),
-                choices.x, out.light, rays);
+    lightSample(origin, draw2D(kEmitterPointDimension), choices.x, out.light, rays);
   if (techniques_ != LightTechniques::kLightOnly)
-    brdfSample(point, origin, sobolSample2D(origin.sequence, kBrdfDirectionDimension, origin.index),
-               choices.y, out.brdf, rays);
+    brdfSample(point, origin, draw2D(kBrdfDirectionDimension), choices.y, out.brdf, rays);
   out.light.weighted = out.brdf.weighted = techniques_ == LightTechniques::kMis;
 }
 

@@ -54,6 +54,18 @@ inline PreparedMaterial materialAt(const ShadingContext& context, const SurfaceP
   return material;
 }
 
+// materialAt, with the emission of a sampled light (an emitting mesh, area_lights.h) left out
+// from the first bounce of a path on: next-event estimation at the previous vertex counted it.
+inline PreparedMaterial emittedAt(const ShadingContext& context, const SurfacePoint& point) {
+  PreparedMaterial material = materialAt(context, point);
+  if (point.depth > 0 && context.sampledLights) {
+    const Instance& instance = context.scene->instances[point.instance];
+    if (context.scene->prototypes[instance.prototype].kind == PrototypeKind::kTriangles)
+      material.emission = glm::vec3(0.f);
+  }
+  return material;
+}
+
 // The probability that the BRDF technique draws from the specular lobe (brdf_sampling.h): by the
 // lobes' weights, 0 for diffuse materials. A material property, the same in every space.
 inline float specularProbability(const PreparedMaterial& m, const SurfacePoint& point) {

@@ -41,10 +41,28 @@ void checkNoiseSettings(const RenderSettings& settings) {
 
 }  // namespace
 
+std::string_view toString(Integrator integrator) {
+  return integrator == Integrator::kPath ? "path" : "direct";
+}
+
+std::optional<Integrator> parseIntegrator(std::string_view name) {
+  for (Integrator integrator : kAllIntegrators)
+    if (toString(integrator) == name) return integrator;
+  return std::nullopt;
+}
+
+std::vector<std::string> integratorNames() {
+  std::vector<std::string> names;
+  for (Integrator integrator : kAllIntegrators) names.emplace_back(toString(integrator));
+  return names;
+}
+
 void checkRenderSettings(const RenderSettings& settings) {
   checkRange("spp", settings.spp, 1, kMaxSamplesPerPixel, "samples per pixel");
   checkRange("threads", settings.threads, 0, kMaxThreads, "the thread count (0: all cores)");
   checkNoiseSettings(settings);
+  checkRange("maxBounces", settings.maxBounces, 0, kMaxBounces,
+             "the maximum bounces (0: direct light alone)");
   checkRange("tileSize", settings.tileSize, 1, kMaxImageSide, "the tile size");
   if ((settings.width == 0) != (settings.height == 0))
     throw SettingError(settings.width == 0 ? "width" : "height",

@@ -198,7 +198,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
       settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter(),
       coverageFilter(*t.scene, *t.transforms, RayKind::kCamera));
   const HitFilter shadowFilter = coverageFilter(*t.scene, *t.transforms, RayKind::kShadow);
-  const HitFilter lightFilter = context.sampledLights
+  const HitFilter lightFilter = context.sampledLights || settings_.integrator == Integrator::kPath
                                     ? coverageFilter(*t.scene, *t.transforms, RayKind::kCamera)
                                     : HitFilter();
   const TraceJob job{*t.scene,

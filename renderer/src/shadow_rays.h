@@ -15,6 +15,13 @@
 
 namespace covariant {
 
+// How far a ray from a surface point at p starts off the surface: relative to the largest world
+// coordinate, so that it outgrows the rounding of the hit point.
+inline float shadowRayEpsilon(const glm::vec3& p) {
+  const glm::vec3 a = glm::abs(p);
+  return 1e-4f * std::max(1.f, std::max(a.x, std::max(a.y, a.z)));
+}
+
 // Shadow rays from one surface point, and its samples of the sampled lights, traced on first use
 // and remembered for the other variants.
 class ShadowRays final : public LightVisibility {
@@ -47,8 +54,7 @@ class ShadowRays final : public LightVisibility {
     uv_ = uv;
     facing_ = facing;
     ng_ = ngWorld;
-    const glm::vec3 a = glm::abs(point.pWorld);
-    epsilon_ = 1e-4f * std::max(1.f, std::max(a.x, std::max(a.y, a.z)));
+    epsilon_ = shadowRayEpsilon(point.pWorld);
     started_ = false;
     std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
   }

@@ -89,6 +89,7 @@ SurfacePoint surfaceGeometry(const Scene& scene, const std::vector<InstanceTrans
   const InstanceTransforms& m = transforms[hit.instance];
   const Prototype& prototype = scene.prototypes[scene.instances[hit.instance].prototype];
   point.pWorld = ray.origin + hit.t * ray.direction;
+  point.from = ray.origin;
   point.pObject = objectFromWorldPoint(m.objectFromWorld, m.translation, point.pWorld);
   point.ngObject = hit.ngObject;
   point.nObject = hit.ngObject;

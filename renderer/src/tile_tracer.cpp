@@ -21,6 +21,9 @@ TileTracer::TileTracer(const TraceJob& job)
                               : std::nullopt),
       shadows_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
                job.shadowFilter, sampler_ ? &*sampler_ : nullptr),
+      paths_(job.settings.integrator == Integrator::kPath
+                 ? std::make_optional<PathTracer>(job, sampler_ ? &*sampler_ : nullptr)
+                 : std::nullopt),
       sum_(job.shaders.size() * kPacket),
       half_(samplesInRounds(job.settings) ? sum_.size() : 0),
       squares_(job.settings.aovs & kAovVariance ? sum_.size() : 0),
@@ -163,24 +166,6 @@ void TileTracer::add(std::size_t v, int k, int s, const glm::vec3& colour) {
   if (!squares_.empty()) squares_[at] += glm::dvec3(colour) * glm::dvec3(colour);
 }
 
-// The environment's direction for sample s of the pixel, from its own Sobol dimension pair, for
-// the side of the surface whose unit world normal is `lit`, and its radiance over pi pdf: the
-// Monte Carlo weight in the unit the light loop shades with.
-EnvironmentSample TileTracer::environmentSample(const PixelSample& pixel, int s,
-                                                const glm::vec3& lit) const {
-  const EnvironmentLight* environment = job_.context.environment.get();
-  if (!environment) return {};
-  const EnvironmentLight::Sample e = environment->sample(
-      sobolSample2D(pixelSequence(job_.settings.seed, pixelIndex(pixel.i, pixel.j)),
-                    kEnvironmentDimension, static_cast<std::uint32_t>(s)),
-      glm::normalize(glm::dvec3(lit)));
-  // BRDF rays that miss see the environment: they take its light alone, or share it by MIS.
-  const LightTechniques techniques = job_.settings.lightTechniques;
-  if (!(e.pdf > 0.0) || techniques == LightTechniques::kBrdfOnly) return {};
-  return {glm::vec3(e.direction), glm::vec3(e.radiance / (glm::pi<double>() * e.pdf)),
-          static_cast<float>(e.pdf), techniques == LightTechniques::kMis};
-}
-
 void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& pixel) {
   ++covered_[k];
   const Hit hit = refinedHit(job_.scene, rays_[k], hits_[k]);
@@ -188,13 +173,18 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
   const Normal3f ngWorld = normalWorldFromObject(job_.transforms[hit.instance], point.ngObject);
   const float facing =
       job_.settings.twoSided ? faceTheViewer(point, ngWorld, rays_[k].direction) : 1.f;
-  const std::uint64_t sequence =
-      sampler_ ? pixelSequence(job_.settings.seed, pixelIndex(pixel.i, pixel.j)) : 0;
-  shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing, sampleKeys_[k], sequence,
-                 static_cast<std::uint32_t>(s),
-                 environmentSample(pixel, s, (ngWorld * facing).asVector()));
-  for (std::size_t v = 0; v < job_.shaders.size(); ++v)
-    add(v, k, s, job_.shaders[v]->shade(point, shadows_));
+  const std::uint64_t sequence = pixelSequence(job_.settings.seed, pixelIndex(pixel.i, pixel.j));
+  const std::uint32_t index = static_cast<std::uint32_t>(s);
+  const Normal3f lit = ngWorld * facing;
+  shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing, sampleKeys_[k], sequence, index,
+                 environmentSample(job_.context.environment.get(), job_.settings.lightTechniques,
+                                   sequence, index, 0, lit.asVector()));
+  for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
+    glm::vec3 colour = job_.shaders[v]->shade(point, shadows_);
+    if (paths_)
+      colour += paths_->indirect(*job_.shaders[v], point, lit, sampleKeys_[k], sequence, index);
+    add(v, k, s, colour);
+  }
   if (job_.records)
     sampleHits_[sample] =
         recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);

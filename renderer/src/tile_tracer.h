@@ -11,6 +11,7 @@
 #include <covariant/renderer/shading_variant.h>
 
 #include "adaptive_sampling.h"
+#include "path_tracer.h"
 #include "shadow_rays.h"
 #include "surface_hit.h"
 
@@ -31,8 +32,9 @@ struct TraceJob {
   const RenderSettings& settings;  // spp, seed, aovs, packets, twoSided, cancel
   const HitFilter* filter;         // camera rays; null: none
   const HitFilter* shadowFilter;   // shadow rays; null: none
-  const HitFilter* lightFilter;    // the BRDF technique's rays towards emitters; null: none
-  const AreaLights* areaLights;    // null: the scene has no sampled lights
+  // The BRDF technique's rays towards emitters and a path's continuation rays; null: none.
+  const HitFilter* lightFilter;
+  const AreaLights* areaLights;  // null: the scene has no sampled lights
   glm::vec3 background;
   const EnvironmentLight* missEnvironment;  // what camera rays that miss see; null: background
   std::vector<Image*>& images;              // one per shader
@@ -51,7 +53,8 @@ class TileTracer {
   // Writes the pixels of `rect` from the sums in `film`, with their AOVs.
   void writeFilm(const TileGrid::Rect& rect, const AdaptiveFilm& film);
   std::uint64_t primaryRays() const { return primary_; }
-  std::uint64_t shadowRays() const { return shadow_; }
+  std::uint64_t shadowRays() const { return shadow_ + (paths_ ? paths_->shadowRays() : 0); }
+  std::uint64_t bounceRays() const { return paths_ ? paths_->bounceRays() : 0; }
 
  private:
   static constexpr int kPacket = EmbreeScene::kPacketSize;
@@ -79,7 +82,6 @@ class TileTracer {
   void shadeHit(int k, int s, std::size_t sample, const PixelSample& pixel);
   void add(std::size_t v, int k, int s, const glm::vec3& colour);
   void loadSums(const Block& block, const AdaptiveFilm& film, const int* index);
-  EnvironmentSample environmentSample(const PixelSample& pixel, int s, const glm::vec3& lit) const;
   void traceCentres(const Block& block, bool reuseSample);
   void writePixels(const Block& block);
   void writeVariance(int k, float* out, std::size_t v) const;
@@ -89,7 +91,8 @@ class TileTracer {
   std::vector<signed char> cache_;
   std::optional<LightSampler> sampler_;  // with sampled lights only
   ShadowRays shadows_;
-  std::vector<glm::vec3> sum_;  // per variant, per pixel of the block
+  std::optional<PathTracer> paths_;  // with the path integrator only
+  std::vector<glm::vec3> sum_;       // per variant, per pixel of the block
   // The half buffer of adaptive sampling and the squares of the variance AOV, when kept.
   std::vector<glm::vec3> half_;
   std::vector<glm::dvec3> squares_;

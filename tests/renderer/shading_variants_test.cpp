@@ -81,6 +81,7 @@ Fixture makeFixture(const std::vector<glm::dmat3>& matrices, std::mt19937_64& rn
       const glm::dvec3 pObject = randomUnitVector(rng);
       p.pObject = glm::vec3(pObject);
       p.pWorld = glm::vec3(m.applyPoint(pObject));
+      p.from = glm::vec3(eye);
       p.nObject = Normal3f(glm::vec3(glm::normalize(pObject + 0.3 * randomUnitVector(rng))));
       p.ngObject = p.nObject;
       f.points.push_back(p);

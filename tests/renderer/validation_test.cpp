@@ -63,6 +63,9 @@ ShadingVariantInfo scaledWorld(const std::string& name, float factor, bool flatt
     glm::vec3 shade(const SurfacePoint& p, LightVisibility& v) const override {
       return inner->shade(p, v) * factor;
     }
+    BounceSample sampleBounce(const SurfacePoint& p, const BounceRandom& u) const override {
+      return inner->sampleBounce(p, u);
+    }
   };
   world.name = name;
   world.agreement = Agreement::kAlways;

@@ -1,6 +1,7 @@
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
 
 #include <vector>
@@ -22,15 +23,22 @@ class AdjointShading final : public ShadingVariant {
   }
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    Normal3f n = mapNormal(normalMatrices_[point.instance], point.nObject);
-    if (point.normalMapped())
-      n = worldMappedNormal(linearOf(context_.scene->instances[point.instance].worldFromObject),
-                            point, n);
-    const EuclideanFrame<float> frame(n, context_.eye - point.pWorld);
+    const EuclideanFrame<float> frame(normal(point), point.from - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
   }
 
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    return euclideanBounce(context_, point, normal(point), point.from - point.pWorld, u);
+  }
+
  private:
+  Normal3f normal(const SurfacePoint& point) const {
+    const Normal3f n = mapNormal(normalMatrices_[point.instance], point.nObject);
+    if (!point.normalMapped()) return n;
+    return worldMappedNormal(linearOf(context_.scene->instances[point.instance].worldFromObject),
+                             point, n);
+  }
+
   const ShadingContext& context_;
   std::vector<glm::mat3> normalMatrices_;  // sign(det A) cof(A), from the double-precision A
 };

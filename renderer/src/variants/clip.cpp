@@ -1,5 +1,6 @@
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
 
 #include <vector>
@@ -47,6 +48,12 @@ class ClipShading final : public ShadingVariant {
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
                                   nWorld, glm::dvec3(context_.eye - point.pWorld));
     return shadeWorldLights(context_, point, frame, visibility);
+  }
+
+  // World's construction until this variant draws in its own space (docs/design.md).
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    return euclideanBounce(context_, point, referenceNormal(context_, point),
+                           point.from - point.pWorld, u);
   }
 
  private:

@@ -3,7 +3,9 @@
 #include <covariant/geometry/punctual_light.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
+#include "mapped_normal.h"
 
 #include <algorithm>
 #include <vector>
@@ -85,6 +87,12 @@ class ModelShading final : public ShadingVariant {
         [&](const EmitterSample& sample, glm::dvec3& l, float& lightPdf) {
           toEmitter(frame, p, m, point.instance, sample, l, lightPdf);
         });
+  }
+
+  // World's construction until this variant draws in its own space (docs/design.md).
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    return euclideanBounce(context_, point, referenceNormal(context_, point),
+                           point.from - point.pWorld, u);
   }
 
  private:

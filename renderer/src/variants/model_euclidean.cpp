@@ -2,6 +2,7 @@
 #include <covariant/geometry/punctual_light.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
 
 #include <vector>
@@ -43,12 +44,7 @@ class ModelEuclideanShading final : public ShadingVariant {
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
     const glm::vec3* lights = &lights_[point.instance * lightCount_];
-    // A normal map perturbs the object-space normal with the mesh's own tangent frame, Euclidean.
-    const Normal3f n = point.normalMapped()
-                           ? perturbedNormal(point.nObject, glm::vec3(point.tObject),
-                                             point.tObject.w, point.mapNormal)
-                           : point.nObject;
-    const EuclideanFrame<float> frame(n, eyes_[point.instance] - point.pObject);
+    const EuclideanFrame<float> frame(normal(point), toFrom(point));
     return shadeLights(
         context_, point, frame, visibility,
         [&](std::size_t k, glm::vec3& l, float& falloff) {
@@ -85,7 +81,31 @@ class ModelEuclideanShading final : public ShadingVariant {
         });
   }
 
+  // Drawn around the modeling-space normal with Euclidean norms there, then moved out by A: the
+  // direction and its weight are off exactly where the cosines are.
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    BounceSample b = euclideanBounce(context_, point, normal(point), toFrom(point), u);
+    if (b.present)
+      b.direction =
+          glm::normalize(context_.scene->instances[point.instance].worldFromObject.A * b.direction);
+    return b;
+  }
+
  private:
+  // A normal map perturbs the object-space normal with the mesh's own tangent frame, Euclidean.
+  static Normal3f normal(const SurfacePoint& point) {
+    return point.normalMapped() ? perturbedNormal(point.nObject, glm::vec3(point.tObject),
+                                                  point.tObject.w, point.mapNormal)
+                                : point.nObject;
+  }
+
+  // The view vector in modeling space: towards the eye, or the previous vertex of a path.
+  glm::vec3 toFrom(const SurfacePoint& point) const {
+    if (point.depth == 0) return eyes_[point.instance] - point.pObject;
+    const InstanceTransforms& m = (*context_.transforms)[point.instance];
+    return objectFromWorldPoint(m.objectFromWorld, m.translation, point.from) - point.pObject;
+  }
+
   const ShadingContext& context_;
   std::size_t lightCount_;
   std::vector<glm::vec3> eyes_;  // per instance, A^{-1}(eye - t)

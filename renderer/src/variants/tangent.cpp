@@ -1,6 +1,7 @@
 #include <covariant/geometry/normal.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
 
 #include "mapped_normal.h"
@@ -17,14 +18,22 @@ class TangentShading final : public ShadingVariant {
   explicit TangentShading(const ShadingContext& context) : context_(context) {}
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const glm::mat3 A = linearOf(context_.scene->instances[point.instance].worldFromObject);
-    Normal3f n = mapLikeTangent(A, point.nObject);  // the wrong map, on purpose
-    if (point.normalMapped()) n = worldMappedNormal(A, point, n);
-    const EuclideanFrame<float> frame(n, context_.eye - point.pWorld);
+    const EuclideanFrame<float> frame(normal(point), point.from - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
   }
 
+  // Its paths go on around its own (wrong) normal too.
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    return euclideanBounce(context_, point, normal(point), point.from - point.pWorld, u);
+  }
+
  private:
+  Normal3f normal(const SurfacePoint& point) const {
+    const glm::mat3 A = linearOf(context_.scene->instances[point.instance].worldFromObject);
+    const Normal3f n = mapLikeTangent(A, point.nObject);  // the wrong map, on purpose
+    return point.normalMapped() ? worldMappedNormal(A, point, n) : n;
+  }
+
   const ShadingContext& context_;
 };
 

@@ -1,5 +1,6 @@
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
 
 #include "mapped_normal.h"
@@ -15,9 +16,13 @@ class WorldShading final : public ShadingVariant {
   explicit WorldShading(const ShadingContext& context) : context_(context) {}
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const EuclideanFrame<float> frame(referenceNormal(context_, point),
-                                      context_.eye - point.pWorld);
+    const EuclideanFrame<float> frame(referenceNormal(context_, point), point.from - point.pWorld);
     return shadeWorldLights(context_, point, frame, visibility);
+  }
+
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    return euclideanBounce(context_, point, referenceNormal(context_, point),
+                           point.from - point.pWorld, u);
   }
 
  private:

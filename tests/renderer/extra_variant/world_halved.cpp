@@ -3,6 +3,7 @@
 // that line. Half of world's light: expected to differ from world, and it does.
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
+#include "bounce_sampling.h"
 #include "light_loop.h"
 
 namespace covariant {
@@ -14,13 +15,21 @@ class WorldHalved final : public ShadingVariant {
   explicit WorldHalved(const ShadingContext& context) : context_(context) {}
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    const EuclideanFrame<float> frame(mapNormalWithInverse(m.objectFromWorld, point.nObject),
-                                      context_.eye - point.pWorld);
+    const EuclideanFrame<float> frame(normal(point), point.from - point.pWorld);
     return 0.5f * shadeWorldLights(context_, point, frame, visibility);
   }
 
+  // Paths go on as world's, drawn around the same normal (bounce_sampling.h).
+  BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
+    return euclideanBounce(context_, point, normal(point), point.from - point.pWorld, u);
+  }
+
  private:
+  Normal3f normal(const SurfacePoint& point) const {
+    return mapNormalWithInverse((*context_.transforms)[point.instance].objectFromWorld,
+                                point.nObject);
+  }
+
   const ShadingContext& context_;
 };
 

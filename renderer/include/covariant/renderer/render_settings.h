@@ -13,6 +13,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace covariant {
@@ -31,6 +34,13 @@ constexpr double kMaxNoiseThreshold = 1.0;
 // Which techniques light a surface point from sampled lights (emitting meshes): both, weighted by
 // multiple importance sampling, or one alone (to compare them; each is unbiased by itself).
 enum class LightTechniques { kMis, kLightOnly, kBrdfOnly };
+// Direct light alone, or unidirectional path tracing with next-event estimation at every vertex
+// (docs/design.md, "Path tracing").
+enum class Integrator { kDirect, kPath };
+constexpr Integrator kAllIntegrators[] = {Integrator::kDirect, Integrator::kPath};
+std::string_view toString(Integrator integrator);  // "direct", "path"
+std::optional<Integrator> parseIntegrator(std::string_view name);
+std::vector<std::string> integratorNames();
 
 struct RenderSettings {
   // 0 with height 0: the camera's resolution; else a size imageSizeProblem accepts.
@@ -49,7 +59,9 @@ struct RenderSettings {
   // they start on the flat triangle, as before (for comparisons).
   bool smoothShadowStart = true;
   LightTechniques lightTechniques = LightTechniques::kMis;
-  int tileSize = 16;  // 1..kMaxImageSide
+  Integrator integrator = Integrator::kDirect;
+  int maxBounces = kDefaultMaxBounces;  // 0..kMaxBounces, for the path integrator
+  int tileSize = 16;                    // 1..kMaxImageSide
   // Primary rays through Embree packets of 4x4 neighbouring pixels (rtcIntersect16), or one by
   // one. Packets win on coherent views and lose when instances are a few pixels wide (figures:
   // docs/design.md, "Benchmarks").

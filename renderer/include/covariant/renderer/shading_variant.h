@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <glm/glm.hpp>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -66,11 +67,17 @@ ShadingContext makeShadingContext(const Scene& scene,
                                   const std::vector<InstanceTransforms>& transforms,
                                   const glm::vec3& eye, const glm::mat4& clipFromWorld);
 
-// One primary hit, in the object space Embree reports it in, plus the world hit point.
+// One hit of a path, in the object space Embree reports it in, plus the world hit point.
 struct SurfacePoint {
   std::uint32_t instance = 0;
   std::uint32_t primitive = 0;  // triangle index in the prototype (baking keeps the order)
   glm::vec3 pWorld{0.f};
+  // Where the ray that found the point started (the camera's eye for the camera's hit): the
+  // variants take their view vector from it, so that a bounce is seen from the previous vertex.
+  glm::vec3 from{0.f};
+  // 0 for the camera's hit, k for the k-th bounce of a path (path_tracer.h): from depth 1 on,
+  // shade() leaves out the emission of sampled lights, which next-event estimation counted.
+  int depth = 0;
   glm::vec3 pObject{0.f};  // A^{-1} (p_w - t)
   Normal3f nObject;        // shading normal: interpolated vertex normal, or ngObject; not unit
   Normal3f ngObject;       // geometric normal, outward, not unit
@@ -158,12 +165,35 @@ class LightVisibility {
   EnvironmentSample environment_;
 };
 
+// The random numbers of one bounce of a path, from the pixel's Sobol sequence at the vertex's
+// depth (sobol_sampler.h): the direction within the lobe, the lobe, and Russian roulette's.
+struct BounceRandom {
+  glm::dvec2 direction{0.0};
+  double lobe = 0.0;
+  double survive = 0.0;
+};
+
+// A variant's continuation of a path from a surface point, drawn in its own space.
+struct BounceSample {
+  bool present = false;       // false: the path ends here (no lobe, below the horizon)
+  glm::dvec3 direction{0.0};  // the unit WORLD direction of the next ray
+  glm::vec3 weight{0.f};      // f cos / pdf, computed in the variant's own space
+  float pdf = 0.f;            // solid-angle density of the direction
+  // How close the sample came to a decision boundary (lobe choice |lobe - pSpecular|, the
+  // sampling frame's seam, the horizon): validate counts a fork below its tolerance as a tie.
+  double margin = std::numeric_limits<double>::infinity();
+};
+
 // One way of computing the same lighting. Built per render from the ShadingContext, so it can
 // precompute per-instance data (the metric, Q = C V M ...) in its constructor.
 class ShadingVariant {
  public:
   virtual ~ShadingVariant() = default;
+  // The point's emission and direct light (next-event estimation, docs/design.md).
   virtual glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const = 0;
+  // The direction a path goes on in from the point, drawn from the material's lobes in the
+  // variant's own space with the numbers `u` (path_tracer.h).
+  virtual BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const = 0;
 };
 
 enum class Agreement {

@@ -20,7 +20,18 @@ enum SampleDimension : std::uint32_t {
   kEmitterPointDimension = 2,   // the point on an emitter's triangle
   kBrdfDirectionDimension = 3,  // the direction within the chosen lobe
   kLightChoiceDimension = 4,    // x: which light (emitter triangle), y: which lobe
+  // A path's continuation from a vertex (path_tracer.h):
+  kBounceDirectionDimension = 5,  // the direction within the chosen lobe
+  kBounceLobeDimension = 6,       // x: which lobe, y: Russian roulette
 };
+
+// Every vertex of a path draws from its own copy of the pairs after the pixel offset: those of
+// the vertex at depth d lie d kDimensionsPerDepth further on (the camera's hit, depth 0, as is).
+constexpr std::uint32_t kDimensionsPerDepth = 6;
+
+inline std::uint32_t atDepth(std::uint32_t dimension, int depth) {
+  return dimension + kDimensionsPerDepth * static_cast<std::uint32_t>(depth);
+}
 
 // The sequence of one pixel: a hash of the render's seed and the pixel's index, so that the
 // image does not depend on the thread count or tile order.

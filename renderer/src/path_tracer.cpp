@@ -1,0 +1,102 @@
+#include "path_tracer.h"
+
+#include <covariant/renderer/sobol_sampler.h>
+
+#include "sample_hash.h"
+#include "surface_hit.h"
+#include "tile_tracer.h"
+
+#include <algorithm>
+#include <glm/gtc/constants.hpp>
+
+namespace covariant {
+
+BounceRandom bounceRandom(std::uint64_t sequence, std::uint32_t index, int depth) {
+  const glm::dvec2 choices = sobolSample2D(sequence, atDepth(kBounceLobeDimension, depth), index);
+  return {sobolSample2D(sequence, atDepth(kBounceDirectionDimension, depth), index), choices.x,
+          choices.y};
+}
+
+std::uint64_t vertexKey(std::uint64_t sample, int depth) {
+  return depth == 0 ? sample : splitmix64(sample ^ splitmix64(~std::uint64_t(depth)));
+}
+
+EnvironmentSample environmentSample(const EnvironmentLight* environment, LightTechniques techniques,
+                                    std::uint64_t sequence, std::uint32_t index, int depth,
+                                    const glm::vec3& lit) {
+  if (!environment) return {};
+  const EnvironmentLight::Sample e =
+      environment->sample(sobolSample2D(sequence, atDepth(kEnvironmentDimension, depth), index),
+                          glm::normalize(glm::dvec3(lit)));
+  // BRDF rays that miss see the environment: they take its light alone, or share it by MIS.
+  if (!(e.pdf > 0.0) || techniques == LightTechniques::kBrdfOnly) return {};
+  return {glm::vec3(e.direction), glm::vec3(e.radiance / (glm::pi<double>() * e.pdf)),
+          static_cast<float>(e.pdf), techniques == LightTechniques::kMis};
+}
+
+bool survivesRoulette(glm::vec3& throughput, int bounce, double u) {
+  const float m = std::max(throughput.x, std::max(throughput.y, throughput.z));
+  if (bounce < kRouletteStart || m >= 1.f) return true;
+  if (!(u < double(m))) return false;  // also m <= 0 or NaN
+  throughput /= m;
+  return true;
+}
+
+PathTracer::PathTracer(const TraceJob& job, const LightSampler* sampler)
+    : job_(job),
+      cache_(job.context.lights.size()),
+      visibility_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
+                  job.shadowFilter, sampler) {}
+
+glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint& point,
+                               const Normal3f& ng, std::uint64_t key, std::uint64_t sequence,
+                               std::uint32_t index, PathRecord* record) {
+  glm::vec3 radiance(0.f), throughput(1.f);
+  Vertex at{point, Hit{}, ng, 1.f};
+  if (record) record->bounces.clear();
+  for (int depth = 1; depth <= job_.settings.maxBounces; ++depth) {
+    const BounceRandom u = bounceRandom(sequence, index, depth - 1);
+    const BounceSample b = variant.sampleBounce(at.point, u);
+    PathBounce* r = record ? &record->bounces.emplace_back() : nullptr;
+    if (r) r->margin = b.margin;
+    // Surfaces are opaque to the light they reflect: no continuation into the surface.
+    bool goesOn = b.present && dot(at.lit(), glm::vec3(b.direction)) > 0.f;
+    if (goesOn) throughput *= b.weight;
+    goesOn = goesOn && survivesRoulette(throughput, depth, u.survive) && advance(b, key, depth, at);
+    if (!goesOn) {
+      if (r) r->ended = true;
+      break;
+    }
+    if (r) {
+      r->instance = at.hit.instance;
+      r->primitive = at.hit.primitive;
+    }
+    visibility_.reset(
+        at.point, {at.hit.u, at.hit.v}, at.ngWorld, at.facing, vertexKey(key, depth), sequence,
+        index,
+        environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
+                          index, depth, at.lit().asVector()));
+    radiance += throughput * variant.shade(at.point, visibility_);
+  }
+  return radiance;
+}
+
+bool PathTracer::advance(const BounceSample& b, std::uint64_t key, int depth, Vertex& at) {
+  Ray ray;
+  ray.origin = at.point.pWorld + at.lit().asVector() * shadowRayEpsilon(at.point.pWorld);
+  ray.direction = glm::vec3(b.direction);
+  ray.key = rayKey(vertexKey(key, depth), 0);
+  ++bounce_;
+  const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
+  const Hit hit = filter ? job_.embree.intersect(ray, *filter) : job_.embree.intersect(ray);
+  if (!hit.valid()) return false;  // the environment: next-event estimation counted it
+  at.hit = refinedHit(job_.scene, ray, hit);
+  at.point = surfacePoint(job_.scene, job_.transforms, ray, at.hit, PixelSample{});
+  at.point.depth = depth;
+  at.ngWorld = normalWorldFromObject(job_.transforms[hit.instance], at.point.ngObject);
+  // Two-sided as the camera's hit: a back face is shaded as a front facing the other way.
+  at.facing = job_.settings.twoSided ? faceTheViewer(at.point, at.ngWorld, ray.direction) : 1.f;
+  return true;
+}
+
+}  // namespace covariant
