@@ -46,20 +46,24 @@ struct CyclesScene {
   int repetitions;
 };
 
-// One way of computing light: covariant's integrator and Cycles' bounce limit.
-struct Integrator {
-  const char* name;
+// One row of a scene: covariant's integrator and its bounce limit, Cycles' every bounce limit.
+struct LightRow {
+  Integrator integrator;
   int bounces;
 };
+
+// The path-traced rows' bounces: Cycles' default diffuse and glossy limit (its total is 12).
+constexpr int kPathRowBounces = 4;
 
 struct CyclesSizes {
   std::vector<CyclesScene> scenes;
   int size, spp;
-  std::vector<Integrator> integrators;
+  std::vector<LightRow> integrators;
 };
 
 CyclesSizes cyclesSizes(const BenchOptions& options) {
-  const std::vector<Integrator> integrators = {{"direct", 0}};
+  const std::vector<LightRow> integrators = {{Integrator::kDirect, 0},
+                                             {Integrator::kPath, kPathRowBounces}};
   if (options.quick) return {{{1000, false, 2}, {1000, true, 1}}, 128, 4, integrators};
   return {{{10000, false, 3}, {1000000, true, 3}}, 1024, 4, integrators};
 }
@@ -89,8 +93,10 @@ Scene covariantScene(const CyclesJob& job, const CyclesScene& s) {
 }
 
 RenderSettings covariantSettings(const CyclesSizes& s, const BenchOptions& options,
-                                 const Integrator&) {
+                                 const LightRow& row) {
   RenderSettings settings;
+  settings.integrator = row.integrator;
+  settings.maxBounces = row.bounces;
   settings.width = settings.height = s.size;
   settings.spp = s.spp;
   settings.threads = options.threads;
@@ -161,9 +167,9 @@ void printScene(const BenchOptions& options, const CyclesSizes& s, const CyclesS
     std::fprintf(options.out,
                  "  %s, %d bounces\n    %-18s %10.3f  [%.3f, %.3f]\n"
                  "    %-18s %10.3f  [%.3f, %.3f]\n    %-18s %10.2fx [%.2f, %.2f]\n",
-                 s.integrators[i].name, s.integrators[i].bounces, "Cycles", theirs.median,
-                 theirs.min, theirs.max, "covariant", ours.median, ours.min, ours.max,
-                 "covariant/Cycles", ratio.median, ratio.min, ratio.max);
+                 toString(s.integrators[i].integrator).data(), s.integrators[i].bounces, "Cycles",
+                 theirs.median, theirs.min, theirs.max, "covariant", ours.median, ours.min,
+                 ours.max, "covariant/Cycles", ratio.median, ratio.min, ratio.max);
   }
   std::fprintf(options.out, "  peak resident set: Blender %s, covariant %s\n",
                formatBytes(a.blenderRss).c_str(),
@@ -175,7 +181,7 @@ nlohmann::ordered_json sceneJson(const CyclesSizes& s, const CyclesScene& c, con
   for (std::size_t i = 0; i < s.integrators.size(); ++i) {
     const Spread theirs = summarize(a.rows[i].theirs), ours = summarize(a.rows[i].ours),
                  ratio = summarize(a.rows[i].ratios);
-    rows.push_back({{"integrator", s.integrators[i].name},
+    rows.push_back({{"integrator", toString(s.integrators[i].integrator)},
                     {"max_bounces", s.integrators[i].bounces},
                     {"cycles_msamples_per_second", theirs.median},
                     {"covariant_msamples_per_second", ours.median},
@@ -232,7 +238,7 @@ nlohmann::ordered_json benchCycles(const BenchOptions& options) {
   job.script = job.folder / "render.py";
   job.gltf = job.folder / "grid.gltf";
   job.spp = s.spp, job.size = s.size, job.threads = options.threads;
-  for (const Integrator& i : s.integrators) job.bounces.push_back(i.bounces);
+  for (const LightRow& row : s.integrators) job.bounces.push_back(row.bounces);
   writeCyclesScript(job);
 
   nlohmann::ordered_json scenes = nlohmann::ordered_json::array();
