@@ -10,7 +10,8 @@ if(NOT COVARIANT_BUILD_TESTS)
   return()
 endif()
 set(blender_tests blender.install_addon blender.addon_zip blender.conversion
-  blender.normals_match_cycles blender.light_units blender.pbr_matches_cycles)
+  blender.normals_match_cycles blender.light_units blender.pbr_matches_cycles
+  blender.gi_matches_cycles)
 find_program(COVARIANT_BLENDER blender)
 if(NOT COVARIANT_BLENDER OR NOT TARGET covariant_python OR COVARIANT_SANITIZE)
   if(NOT COVARIANT_BLENDER)
@@ -66,3 +67,9 @@ add_test(NAME blender.pbr_matches_cycles COMMAND ${CMAKE_COMMAND} -E env ${blend
   ${COVARIANT_BLENDER} -b --factory-startup --python-exit-code 1
   --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/pbr_compare.py -- --out ${work}/pbr)
 set_tests_properties(blender.pbr_matches_cycles PROPERTIES TIMEOUT 300 DEPENDS covariant_python)
+# The path tracer against Cycles' on a Lambertian box where light bounces: direct, path-traced and
+# bounced light per region (tests/gi_compare.py, docs/gi-vs-cycles.md).
+add_test(NAME blender.gi_matches_cycles COMMAND ${CMAKE_COMMAND} -E env ${blender_environment}
+  ${COVARIANT_BLENDER} -b --factory-startup --python-exit-code 1
+  --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/gi_compare.py -- --out ${work}/gi --scale 0.5)
+set_tests_properties(blender.gi_matches_cycles PROPERTIES TIMEOUT 300 DEPENDS covariant_python)

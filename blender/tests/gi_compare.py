@@ -1,23 +1,26 @@
-"""covariant's path tracer against Cycles' on a glTF scene where light bounces; run as
+"""covariant's path tracer against Cycles' on a scene where light bounces; run by ctest
+(blender.gi_matches_cycles, at --scale 0.5) as
 
   PYTHONPATH=build/release/python blender -b --factory-startup --python-exit-code 1 \
       --python blender/tests/gi_compare.py -- --out FOLDER [--spp N] [--bounces N] [--scale S] \
       [--figure docs/gi-vs-cycles.png]
 
-The scene (gi_scene below) is a box open to the camera: a white floor and back wall, a red wall
-lit by a sun from the right, a green wall in the sun's shadow, a white sphere and a white satin
-sphere; no world (black), so that every bit of light on the green wall and under the spheres has
-bounced. Each renderer renders it twice, direct light only (covariant's `direct` integrator,
-Cycles' max_bounces 0) and path traced (covariant's `path` with --max-bounces N, every Cycles
-bounce limit N), with the same camera, size, samples, a 1 px box pixel filter, no denoiser, no
-clamping, in linear radiance. Per region (each object's pixels in both renders, away from its
-silhouette; the floor also split into its left and right halves) it prints the ratio of the mean
-radiances covariant/Cycles of the direct images, of the path-traced ones and of what bouncing
-adds (path minus direct): the last one is the global illumination alone, whose ratio does not
-depend on how the two direct images differ (docs/pbr-vs-cycles.md: Cycles' Principled diffuse
-is Disney's, without glTF's 1 - F weight).
+The scene (OBJECTS) is a box open to the camera: a white floor and back wall, a red wall lit by a
+sun from the right, a green wall in the sun's shade, two white spheres; no world (black), so that
+all the light on the green wall, and all the light under the spheres, has bounced. Cycles gets it
+as glTF through Blender's importer, its Principled BSDFs replaced by Lambertian Diffuse BSDFs of
+the base colours; covariant gets the same objects, matrices, camera and sun in its own format with
+"diffuse" (Lambertian) materials: both compute one integral, whatever their BRDF models do (those
+are compared in pbr_compare.py). Each renderer renders it twice, direct light only (covariant's
+`direct` integrator, Cycles' max_bounces 0) and path traced (covariant's `path` with
+--max-bounces N, every Cycles bounce limit N), with the same size and samples, a 1 px box pixel
+filter, no denoiser, no clamping, in linear radiance. Per region (each object's pixels in both
+renders, away from its silhouette; the floor also split into its halves) it prints and checks the
+ratio of the mean radiances covariant/Cycles of the direct images, of the path-traced ones and of
+the light bouncing adds (path minus direct).
 """
 import argparse
+import json
 import math
 import os
 import sys
@@ -25,6 +28,7 @@ import sys
 import numpy
 
 numpy.bool = numpy.bool_  # Blender 3.4's glTF importer on Debian's numpy 1.24
+import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -35,13 +39,18 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from cycles_import import import_gltf_for_cycles  # noqa: E402
 
 SIZE = (240, 180)  # at scale 1
-NAMES = ["floor", "back wall", "red wall", "green wall", "sphere", "satin sphere"]
+# covariant/Cycles per region. Both are Lambertian with the same albedos, so both direct images are
+# one estimate of one integral: within DIRECT_TOLERANCE (the small sphere's tessellations differ:
+# 1.3%); the path-traced ones within PATH_TOLERANCE; the bounced light alone, a difference of two
+# noisy images, within BOUNCED_TOLERANCE (at the test's 16 samples the worst region is off by 2.9%,
+# at 64 by 0.9%).
+DIRECT_TOLERANCE, PATH_TOLERANCE, BOUNCED_TOLERANCE = 0.025, 0.025, 0.06
 
 
 def arguments():
     parser = argparse.ArgumentParser()
     parser.add_argument("--out", required=True, help="folder for the scene and the renders")
-    parser.add_argument("--spp", type=int, default=64)
+    parser.add_argument("--spp", type=int, default=16)
     parser.add_argument("--bounces", type=int, default=4)
     parser.add_argument("--scale", type=float, default=1.0, help="of the image's size")
     parser.add_argument("--figure", help="write the side-by-side figure (PNG) here")
@@ -57,37 +66,76 @@ def turn(axis, degrees):
     return q
 
 
-def gi_scene(folder):
+def matrix(node):
+    """A node's T R S as a 4x4 matrix."""
+    x, y, z, w = node.get("rotation", [0.0, 0.0, 0.0, 1.0])
+    r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    m = np.eye(4)
+    m[:3, :3] = r * np.array(node.get("scale", [1.0, 1.0, 1.0]))
+    m[:3, 3] = node.get("translation", [0.0, 0.0, 0.0])
+    return m
+
+
+# The box: per object its glTF node, its colour and its shape. "quad" is pbr_scenes.quad(2) (the
+# xy square facing +z), which is covariant's "plane" (the xz square [-1, 1]^2 facing +y) turned
+# by 90 degrees about x and scaled by 2.
+HALF = 2.0
+OBJECTS = [
+    ("floor", "white", "quad", {"rotation": turn("x", -90)}),
+    ("back wall", "white", "quad", {"translation": [0, 2, -2]}),
+    ("red wall", "red", "quad", {"translation": [-2, 2, 0], "rotation": turn("y", 90)}),
+    ("green wall", "green", "quad", {"translation": [2, 2, 0], "rotation": turn("y", -90)}),
+    ("sphere", "white", "sphere", {"translation": [-0.7, 0.7, -0.3], "scale": [0.7] * 3}),
+    ("small sphere", "white", "sphere", {"translation": [0.9, 0.5, 0.6], "scale": [0.5] * 3}),
+]
+NAMES = [name for name, *_ in OBJECTS]
+COLORS = {"white": (0.8, 0.8, 0.8), "red": (0.8, 0.1, 0.08), "green": (0.1, 0.7, 0.12)}
+EYE, YFOV = (0.0, 1.6, 7.5), 40.0
+SUN_LUX, SUN_DIRECTION = 3.0, (-0.6, -1.0, -0.5)  # from the upper right, in front
+QUAD_FROM_PLANE = matrix({"rotation": turn("x", 90), "scale": [HALF] * 3})
+
+
+def gltf_scene(folder):
+    """The box as glTF, for Cycles (Blender's importer)."""
     g = pbr_scenes.Gltf()
-
-    def material(name, color, roughness=1.0):
-        return g.material({"name": name, "doubleSided": True, "pbrMetallicRoughness": {
-            "baseColorFactor": [*color, 1.0], "metallicFactor": 0.0,
-            "roughnessFactor": roughness}})
-
-    white, red, green = (material("white", (0.8, 0.8, 0.8)), material("red", (0.8, 0.1, 0.08)),
-                         material("green", (0.1, 0.7, 0.12)))
-    satin = material("satin", (0.8, 0.8, 0.8), 0.35)
-    quads = {k: g.mesh(*pbr_scenes.quad(2.0), m) for k, m in
-             (("white", white), ("red", red), ("green", green))}
-    g.node({"name": "floor", "mesh": quads["white"], "rotation": turn("x", -90)})
-    g.node({"name": "back wall", "mesh": quads["white"], "translation": [0, 2, -2]})
-    g.node({"name": "red wall", "mesh": quads["red"], "translation": [-2, 2, 0],
-            "rotation": turn("y", 90)})
-    g.node({"name": "green wall", "mesh": quads["green"], "translation": [2, 2, 0],
-            "rotation": turn("y", -90)})
-    sphere = pbr_scenes.uv_sphere()
-    g.node({"name": "sphere", "mesh": g.mesh(*sphere, white), "translation": [-0.7, 0.7, -0.3],
-            "scale": [0.7, 0.7, 0.7]})
-    g.node({"name": "satin sphere", "mesh": g.mesh(*sphere, satin),
-            "translation": [0.9, 0.5, 0.6], "scale": [0.5, 0.5, 0.5]})
-    g.camera((0.0, 1.6, 7.5), 40.0, SIZE[0] / SIZE[1])
-    # The sun from the upper right, in front: it lights the red wall, the green one is in shade.
-    g.light({"type": "directional", "intensity": 3.0, "name": "sun"},
-            {"name": "sun", "rotation": pbr_scenes.rotation_to((-0.6, -1.0, -0.5))})
-    os.makedirs(folder, exist_ok=True)
+    materials = {k: g.material({"name": k, "doubleSided": True, "pbrMetallicRoughness": {
+        "baseColorFactor": [*c, 1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+        for k, c in COLORS.items()}
+    meshes = {}
+    for name, color, shape, node in OBJECTS:
+        if (shape, color) not in meshes:
+            data = pbr_scenes.quad(HALF) if shape == "quad" else pbr_scenes.uv_sphere()
+            meshes[shape, color] = g.mesh(*data, materials[color])
+        g.node({"name": name, "mesh": meshes[shape, color], **node})
+    g.camera(EYE, YFOV, SIZE[0] / SIZE[1])
+    g.light({"type": "directional", "intensity": SUN_LUX, "name": "sun"},
+            {"name": "sun", "rotation": pbr_scenes.rotation_to(SUN_DIRECTION)})
     path = os.path.join(folder, "gi.gltf")
     g.write(path)
+    return path
+
+
+def json_scene(folder, size):
+    """The same box in covariant's scene format, with Lambertian ("diffuse") materials."""
+    instances = []
+    for name, color, shape, node in OBJECTS:
+        m = matrix(node) @ (QUAD_FROM_PLANE if shape == "quad" else np.eye(4))
+        instances.append({"name": name, "mesh": "plane" if shape == "quad" else "ball",
+                          "material": color, "transform": {"matrix": m[:3].ravel().tolist()}})
+    scene = {
+        "camera": {"eye": list(EYE), "look_at": [EYE[0], EYE[1], EYE[2] - 1.0],
+                   "fov_y_deg": YFOV, "resolution": list(size)},
+        # glTF's lux over covariant's unit of pi lux (docs/scene-format.md, Lights).
+        "lights": [{"type": "directional", "direction": list(SUN_DIRECTION),
+                    "intensity": SUN_LUX / math.pi}],
+        "materials": {k: {"type": "diffuse", "albedo": list(c)} for k, c in COLORS.items()},
+        "meshes": {"plane": {"shape": "plane"}, "ball": {"shape": "sphere"}},
+        "instances": instances}
+    path = os.path.join(folder, "gi.json")
+    with open(path, "w") as f:
+        json.dump(scene, f, indent=1)
     return path
 
 
@@ -107,8 +155,22 @@ def render_covariant(path, size, spp, bounces):
     return images, ids
 
 
+def lambertian(material):
+    """The imported Principled BSDF replaced by a Diffuse BSDF (roughness 0: Lambert's) of its
+    base colour, covariant's "diffuse" material."""
+    tree = material.node_tree
+    principled = next(n for n in tree.nodes if n.type == "BSDF_PRINCIPLED")
+    output = next(n for n in tree.nodes if n.type == "OUTPUT_MATERIAL")
+    diffuse = tree.nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = principled.inputs["Base Color"].default_value
+    diffuse.inputs["Roughness"].default_value = 0.0
+    tree.links.new(diffuse.outputs["BSDF"], output.inputs["Surface"])
+
+
 def render_cycles(path, size, spp, bounces, folder):
     scene = import_gltf_for_cycles(path)
+    for material in bpy.data.materials:
+        lambertian(material)
     for obj in scene.objects:
         obj.pass_index = NAMES.index(obj.name) + 1 if obj.name in NAMES else 0
     scene.render.resolution_x, scene.render.resolution_y = size
@@ -171,16 +233,40 @@ def print_rows(table):
         print(f"  {name:<20} {count:6d}  {direct:7.4f}  {path:7.4f}  {bounced:7.4f}  {share:6.1%}")
 
 
+def check(table):
+    """Every region within the tolerances, the green wall (in the sun's shade) lit by bounced light
+    alone in both; False, with what failed printed, otherwise."""
+    ok = len(table) == len(NAMES) + 2
+    for name, _count, direct, path, bounced, share in table:
+        unlit = name == "green wall"
+        good = (abs(direct - 1.0) <= DIRECT_TOLERANCE or (unlit and share > 0.999)) and \
+            abs(path - 1.0) <= PATH_TOLERANCE and abs(bounced - 1.0) <= BOUNCED_TOLERANCE
+        if not good:
+            print(f"FAIL: {name}: direct {direct:.4f}, path {path:.4f}, bounced {bounced:.4f}, "
+                  f"bounced share {share:.1%}")
+        ok &= good
+    print(("ok" if ok else "FAIL") + f": {len(table)} regions: direct within "
+          f"{DIRECT_TOLERANCE:.1%}, path traced within {PATH_TOLERANCE:.1%}, bounced light within "
+          f"{BOUNCED_TOLERANCE:.0%}")
+    return ok
+
+
 def main():
     args = arguments()
-    path = gi_scene(os.path.join(args.out, "scene"))
+    folder = os.path.join(args.out, "scene")
+    os.makedirs(folder, exist_ok=True)
     size = tuple(int(round(s * args.scale)) for s in SIZE)
-    ours, ours_ids = render_covariant(path, size, args.spp, args.bounces)
-    theirs, cycles_ids = render_cycles(path, size, args.spp, args.bounces, args.out)
+    ours, ours_ids = render_covariant(json_scene(folder, size), size, args.spp, args.bounces)
+    theirs, cycles_ids = render_cycles(gltf_scene(folder), size, args.spp, args.bounces,
+                                       args.out)
     print(f"gi: {size[0]}x{size[1]}, {args.spp} spp, {args.bounces} bounces")
-    print_rows(rows(ours, theirs, regions(ours_ids, cycles_ids)))
+    table = rows(ours, theirs, regions(ours_ids, cycles_ids))
+    print_rows(table)
+    ok = check(table)
     if args.figure:  # direct light above, path traced below
         compare.write_figure(args.figure, list(zip(ours, theirs)))
+    if not ok:
+        sys.exit(1)
 
 
 main()
