@@ -52,7 +52,7 @@ struct RenderOptions {
   double timeLimit = 0.0;
   bool timeLimitGiven = false;
   // Path tracing by default: a user who asks for a picture wants its indirect light too.
-  std::string integrator = "direct";
+  std::string integrator = "path";
   int maxBounces = kDefaultMaxBounces;
 };
 

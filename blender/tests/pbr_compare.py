@@ -98,7 +98,8 @@ def save_png(path, pixels):
 def render_covariant(path, size, spp):
     import covariant
     scene = covariant.load(path)
-    out = covariant.render(scene, spp=spp, resolution=size, aovs=("instance",))
+    out = covariant.render(scene, spp=spp, resolution=size, aovs=("instance",),
+                           integrator="direct")  # Cycles renders direct light alone here
     names = [i.get("name", "") for i in covariant.info(scene, instances=True)["instance_list"]]
     ids = np.zeros(out["instance"].shape[:2], np.int32)
     for k, name in enumerate(names):

@@ -352,7 +352,7 @@ RenderStats TileExchange::combine(RenderStats local) {
   if (!cluster_.distributed()) return local;
   struct Row {
     std::int64_t tiles, threads, busyNanoseconds;
-    std::uint64_t bytesSent, raysPrimary, raysShadow, samplesTaken, pixelsSampled;
+    std::uint64_t bytesSent, raysPrimary, raysShadow, raysBounce, samplesTaken, pixelsSampled;
   };
   const Row mine{tiles_,
                  threads_,
@@ -360,6 +360,7 @@ RenderStats TileExchange::combine(RenderStats local) {
                  cluster_.transport().bytesSent(),
                  local.raysPrimary,
                  local.raysShadow,
+                 local.raysBounce,
                  local.samplesTaken,
                  local.pixelsSampled};
   const std::vector<std::string> rows =
@@ -370,6 +371,7 @@ RenderStats TileExchange::combine(RenderStats local) {
     if (r > 0) {
       local.raysPrimary += row.raysPrimary;
       local.raysShadow += row.raysShadow;
+      local.raysBounce += row.raysBounce;
       local.samplesTaken += row.samplesTaken;
       local.pixelsSampled += row.pixelsSampled;
     }

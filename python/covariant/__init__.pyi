@@ -115,7 +115,7 @@ def render(
     noise_threshold: float = 0.0,
     min_spp: int = 0,
     time_limit: Optional[float] = None,
-    integrator: str = "direct",
+    integrator: str = "path",
     max_bounces: int = 12,
     progress: Progress = None,
 ) -> Dict[str, npt.NDArray[np.float32]]:

@@ -322,7 +322,7 @@ void bindCommands(py::module_& m) {
         py::arg("aovs") = py::tuple(), py::arg("threads") = 0, py::arg("seed") = 0,
         py::arg("one_sided") = false, py::arg("cull") = py::none(),
         py::arg("noise_threshold") = 0.0, py::arg("min_spp") = 0,
-        py::arg("time_limit") = py::none(), py::arg("integrator") = "direct",
+        py::arg("time_limit") = py::none(), py::arg("integrator") = "path",
         py::arg("max_bounces") = kDefaultMaxBounces, py::arg("progress") = py::none(),
         "Renders the scene and returns a dict of float32 (H, W, C) arrays, row 0 at the top:\n"
         "'color' (H, W, 3) linear RGB, 'alpha' (H, W, 1), and each AOV asked for by name:\n"

@@ -218,7 +218,8 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      records};
 
   const TileGrid grid{width_, height_, std::max(1, settings_.tileSize)};
-  std::atomic<std::uint64_t> primaryTotal{0}, shadowTotal{0}, samplesTotal{0}, pixelsTotal{0};
+  std::atomic<std::uint64_t> primaryTotal{0}, shadowTotal{0}, bounceTotal{0}, samplesTotal{0},
+      pixelsTotal{0};
   std::atomic<int> tilesDone{0};
   std::atomic<bool> cancelled{false};
   auto tileFinished = [&] {
@@ -238,6 +239,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
     if (!complete) cancelled = true;
     primaryTotal += tracer.primaryRays();
     shadowTotal += tracer.shadowRays();
+    bounceTotal += tracer.bounceRays();
     samplesTotal += samplesInRounds(settings_) ? samples : pixels * std::uint64_t(settings_.spp);
     pixelsTotal += pixels;
     return complete;
@@ -260,6 +262,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
         isCancelled);
     primaryTotal += counts.primary;
     shadowTotal += counts.shadow;
+    bounceTotal += counts.bounce;
     samplesTotal += counts.samples;
     pixelsTotal += std::uint64_t(grid.width) * std::uint64_t(grid.height);
   } else {
@@ -272,6 +275,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
   if (isCancelled()) throw RenderCancelled();
   stats_.raysPrimary += primaryTotal;
   stats_.raysShadow += shadowTotal;
+  stats_.raysBounce += bounceTotal;
   stats_.samplesTaken += samplesTotal;
   stats_.pixelsSampled += pixelsTotal;
 }

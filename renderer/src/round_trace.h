@@ -14,11 +14,12 @@
 namespace covariant {
 
 struct RoundCounts {
-  std::atomic<std::uint64_t> primary{0}, shadow{0};
+  std::atomic<std::uint64_t> primary{0}, shadow{0}, bounce{0};
   std::uint64_t samples = 0;  // camera samples taken over every pixel, once the rounds are done
   void add(const TileTracer& tracer) {
     primary += tracer.primaryRays();
     shadow += tracer.shadowRays();
+    bounce += tracer.bounceRays();
   }
 };
 

@@ -32,6 +32,7 @@ std::string renderStatsJson(const RenderStats& stats) {
   if (stats.inRounds) j["spp_mean"] = stats.meanSamplesPerPixel();  // spp is then the cap
   j["rays_primary"] = stats.raysPrimary;
   j["rays_shadow"] = stats.raysShadow;
+  j["rays_bounce"] = stats.raysBounce;
   j["build_seconds"] = stats.buildSeconds;
   j["render_seconds"] = stats.renderSeconds;
   j["mrays_per_second"] = stats.mraysPerSecond();

@@ -79,11 +79,12 @@ TEST(Cli, ShowcaseIsTheDefaultSceneAndRendersAtItsOwnResolution) {
                         "P.Y", "P.Z", "instance"})
     EXPECT_GE(image.channelIndex(c), 0) << c;
   const auto j = nlohmann::json::parse(test::slurp(stats));
-  for (const char* key : {"width", "height", "spp", "rays_primary", "rays_shadow", "build_seconds",
-                          "render_seconds", "mrays_per_second", "instances", "prototypes",
-                          "triangles_unique", "triangles_instanced", "peak_rss_bytes"})
+  for (const char* key :
+       {"width", "height", "spp", "rays_primary", "rays_shadow", "rays_bounce", "build_seconds",
+        "render_seconds", "mrays_per_second", "instances", "prototypes", "triangles_unique",
+        "triangles_instanced", "peak_rss_bytes"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 13u);
+  EXPECT_EQ(j.size(), 14u);
   EXPECT_EQ(j["width"], image.width);
   EXPECT_EQ(j["rays_primary"].get<long>(), long(image.width) * image.height);
   EXPECT_GT(j["rays_shadow"].get<long>(), 0);

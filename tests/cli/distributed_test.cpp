@@ -241,6 +241,8 @@ TEST_F(Distributed, StatsCountEveryRank) {
   EXPECT_FALSE(one.contains("ranks"));
   EXPECT_EQ(three["rays_primary"], one["rays_primary"]);
   EXPECT_EQ(three["rays_shadow"], one["rays_shadow"]);
+  EXPECT_EQ(three["rays_bounce"], one["rays_bounce"]);
+  EXPECT_GT(one["rays_bounce"].get<long>(), 0) << "render path-traces by default";
   ASSERT_EQ(three["ranks"], 3);
   ASSERT_EQ(three["per_rank"].size(), 3u);
   int tiles = 0;

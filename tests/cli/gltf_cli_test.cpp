@@ -167,7 +167,8 @@ TEST(GltfCli, MirroredNodeIsLitExactlyLikeItsTwin) {
   const fs::path out = scratch.path / "twins.exr";
   const auto r =
       runCli("render " + quoted(model) + " -o " + quoted(out) +
-                 " --resolution 128x128 --spp 1 --aov normal,geometric-normal,instance --quiet",
+                 " --resolution 128x128 --spp 1 --aov normal,geometric-normal,instance --quiet"
+                 " --integrator direct",  // exactly alike under direct light
              scratch.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const Image image = readImage(out.string());

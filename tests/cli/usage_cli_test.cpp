@@ -60,12 +60,36 @@ TEST(UsageCli, EveryUsageErrorIsOneErrorLine) {
   }
 }
 
+TEST(UsageCli, BadIntegratorOptionsAreOneErrorLineNamingTheOption) {
+  ScratchFolder scratch("usage_integrator");
+  const std::string render = "render '" + kShowcase + "' --resolution 8x6 --quiet -o x.png ";
+  for (const auto& [args, option] : {std::pair{"--max-bounces -1", "--max-bounces"},
+                                     {"--max-bounces 1025", "--max-bounces"},
+                                     {"--max-bounces 99999999999", "--max-bounces"},
+                                     {"--max-bounces many", "--max-bounces"},
+                                     {"--integrator photon", "--integrator"},
+                                     {"--integrator", "--integrator"}}) {
+    const auto r = runIn(scratch.path, render + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(option), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(scratch.path / "x.png")) << args;
+  }
+  EXPECT_NE(runIn(scratch.path, render + "--integrator pth").err.find("did you mean 'path'"),
+            std::string::npos);
+  for (const char* args :
+       {"--integrator direct", "--integrator path --max-bounces 0", "--max-bounces 1024"})
+    EXPECT_EQ(runIn(scratch.path, render + args).code, 0) << args;
+}
+
 TEST(UsageCli, HelpShowsEveryDefaultAndTheRegistriesNames) {
   ScratchFolder scratch("usage_help");
   const std::string render = runCli("render --help", scratch.path).out;
   for (const char* shown :
        {"--spp INT=16", "--threads INT=0", "--seed UINT:UINT64=0", "--shading TEXT=world",
-        "default: the camera's resolution", "(JSON, or glTF"})
+        "--integrator TEXT=path", "--max-bounces INT=12", "default: the camera's resolution",
+        "(JSON, or glTF"})
     EXPECT_NE(render.find(shown), std::string::npos) << shown << "\n" << render;
   const ShadingRegistry registry = ShadingRegistry::builtIn();
   for (const ShadingVariantInfo& variant : registry.all())

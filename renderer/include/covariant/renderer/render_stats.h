@@ -17,6 +17,7 @@ struct RenderStats {
   bool inRounds = false;
   std::uint64_t raysPrimary = 0;
   std::uint64_t raysShadow = 0;
+  std::uint64_t raysBounce = 0;  // a path's continuation rays (the path integrator)
   double buildSeconds = 0.0;
   double renderSeconds = 0.0;
   std::size_t instances = 0, prototypes = 0;
@@ -27,7 +28,8 @@ struct RenderStats {
     return pixelsSampled > 0 ? double(samplesTaken) / double(pixelsSampled) : 0.0;
   }
   double mraysPerSecond() const {
-    return renderSeconds > 0 ? double(raysPrimary + raysShadow) / renderSeconds / 1e6 : 0.0;
+    return renderSeconds > 0 ? double(raysPrimary + raysShadow + raysBounce) / renderSeconds / 1e6
+                             : 0.0;
   }
   // Busy thread time over the thread time the ranks had while rank 0 rendered: 1 when no thread
   // ever waited for a tile or for the network.
