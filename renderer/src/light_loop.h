@@ -224,7 +224,7 @@ template <typename Frame, typename ToLight, typename ToDirection, typename ToEmi
 glm::vec3 shadeLights(const ShadingContext& context, const SurfacePoint& point, const Frame& frame,
                       LightVisibility& visibility, const ToLight& toLight,
                       const ToDirection& toDirection, const ToEmitter& toEmitter) {
-  const PreparedMaterial material = materialAt(context, point);
+  const PreparedMaterial material = emittedAt(context, point);
   if (!context.sampledLights) {
     const LightVectors<ToLight, NoLightVectors, NoLightVectors> lights{toLight, {}, {}};
     if (material.type == MaterialType::kPbr)
