@@ -12,6 +12,7 @@ covariant_add_test(geometry_test
   brdf_sampling_test.cpp
   equirectangular_test.cpp
   hemisphere_test.cpp
+  sampling_frame_test.cpp
   LIBS covariant_geometry)
 
 # `A * n` for a normal is a compile error (normal.h): GCC says "no match for 'operator*'", Clang

@@ -1,14 +1,15 @@
 #pragma once
 
 // Sampling the BRDFs of brdf.h and lighting.h, one function per equation, float or double as
-// brdf.h. Directions are drawn in a local frame with the shading normal on +z (orthonormalBasis
-// turns them into the caller's space); every pdf is written in the cosines n.l, n.h, v.h and n.v
+// brdf.h. Directions are drawn in a local frame with the shading normal on +z (sampling_frame.h
+// lays them out in the caller's space); every pdf is written in the cosines n.l, n.h, v.h and n.v
 // that each shading space computes its own way, so that a variant evaluates the pdf of a world
 // sample in its own space exactly as it evaluates the BRDF.
 
 #include <covariant/geometry/brdf.h>
 #include <covariant/geometry/luminance.h>
 #include <covariant/geometry/normal_matrix.h>
+#include <covariant/geometry/sampling_frame.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,23 +18,11 @@
 
 namespace covariant {
 
-// Two unit vectors t, b with (t, b, n) a right-handed orthonormal frame, for a unit n (Duff et
-// al., "Building an Orthonormal Basis, Revisited", JCGT 2017): no branch on n but its z sign.
-template <typename T>
-void orthonormalBasis(const Vec3T<T>& n, Vec3T<T>& t, Vec3T<T>& b) {
-  const T sign = std::copysign(T(1), n.z);
-  const T a = T(-1) / (sign + n.z);
-  const T c = n.x * n.y * a;
-  t = Vec3T<T>(T(1) + sign * n.x * n.x * a, sign * c, -sign * n.x);
-  b = Vec3T<T>(c, sign + n.y * n.y * a, -n.y);
-}
-
-// The local direction d (z along n) in the frame's space: d.x t + d.y b + d.z n.
+// The local direction d (z along n) in the world frame of the unit n (sampling_frame.h):
+// d.x t + d.y b + d.z n.
 template <typename T>
 Vec3T<T> fromLocal(const Vec3T<T>& n, const Vec3T<T>& d) {
-  Vec3T<T> t, b;
-  orthonormalBasis(n, t, b);
-  return d.x * t + d.y * b + d.z * n;
+  return fromSamplingFrame(worldSamplingFrame(n), d);
 }
 
 // A uniform point of the unit disk, polar map: r = sqrt(u0), phi = 2 pi u1.
