@@ -7,6 +7,8 @@
 
 #include <covariant/cluster/cluster.h>
 #include <covariant/renderer/render_limits.h>
+#include <covariant/renderer/render_settings.h>
+#include <covariant/renderer/setting_error.h>
 #include <covariant/util/report_output.h>
 #include "commands.h"
 #include "common_options.h"
@@ -23,9 +25,21 @@ struct ValidateCliOptions {
   std::string resolution;
 };
 
+// --max-bounces by the renderer's rule, under the option's name.
+void checkMaxBounces(int maxBounces) {
+  RenderSettings settings;
+  settings.maxBounces = maxBounces;
+  try {
+    checkRenderSettings(settings);
+  } catch (const SettingError& e) {
+    throw InputError("--max-bounces", std::string(e.what()).substr(e.location().size() + 2));
+  }
+}
+
 int runValidate(ValidateCliOptions& options, Cluster& cluster) {
   checkSamplesPerPixel(options.validate.spp);  // under the option names, before any work
   checkThreadCount(options.validate.threads);
+  checkMaxBounces(options.validate.maxBounces);
   if (!options.resolution.empty())
     parseResolution(options.resolution, options.validate.width, options.validate.height);
   ProgressBar progress("validating", !options.validate.quiet);
@@ -67,6 +81,7 @@ void addValidateCommand(CLI::App& app, CommandAction& run, std::string commandLi
       ->capture_default_str()
       ->check(numberProblem, "");
   addSppOption(*command, v.spp);
+  addIntegratorOptions(*command, v.integrator, v.maxBounces);
   addThreadsOption(*command, v.threads);
   addResolutionOption(*command, options->resolution);
   command->add_flag("--quiet", v.quiet, "Print results only: the table, no progress bar");

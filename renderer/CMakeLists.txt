@@ -33,6 +33,7 @@ covariant_add_library(covariant_renderer renderer
   src/light_sampler.cpp
   src/bounce_sampling.cpp
   src/path_tracer.cpp
+  src/path_forks.cpp
   src/scene_info.cpp
   src/memory_budget.cpp
   src/culling.cpp

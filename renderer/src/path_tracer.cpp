@@ -1,5 +1,6 @@
 #include "path_tracer.h"
 
+#include <covariant/renderer/hit_records.h>
 #include <covariant/renderer/sobol_sampler.h>
 
 #include "sample_hash.h"
@@ -10,6 +11,20 @@
 #include <glm/gtc/constants.hpp>
 
 namespace covariant {
+
+namespace {
+
+// Whether a continuation ray hit a vertex where a rounding of its direction may find another
+// surface or triangle: at a grazing angle, or next to a triangle's edge.
+bool onTie(const Scene& scene, const Hit& hit, const Normal3f& ngWorld,
+           const glm::vec3& direction) {
+  if (std::abs(dot(normalize(ngWorld), direction)) < kGrazingCosine) return true;
+  const Instance& instance = scene.instances[hit.instance];
+  if (scene.prototypes[instance.prototype].kind != PrototypeKind::kTriangles) return false;
+  return std::min(std::min(hit.u, hit.v), 1.f - hit.u - hit.v) < kEdgeBarycentric;
+}
+
+}  // namespace
 
 BounceRandom bounceRandom(std::uint64_t sequence, std::uint32_t index, int depth) {
   const glm::dvec2 choices = sobolSample2D(sequence, atDepth(kBounceLobeDimension, depth), index);
@@ -70,6 +85,7 @@ glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint
     if (r) {
       r->instance = at.hit.instance;
       r->primitive = at.hit.primitive;
+      r->grazing = onTie(job_.scene, at.hit, at.ngWorld, glm::vec3(b.direction));
     }
     visibility_.reset(
         at.point, {at.hit.u, at.hit.v}, at.ngWorld, at.facing, vertexKey(key, depth), sequence,

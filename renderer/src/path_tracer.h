@@ -28,6 +28,9 @@ struct PathBounce {
   double margin = std::numeric_limits<double>::infinity();  // the BounceSample's
   bool ended = false;  // the path ended at this bounce: no lobe, roulette, a miss
   std::uint32_t instance = 0, primitive = 0;  // the vertex it found, unless ended
+  // The vertex was found at a grazing angle (kGrazingCosine) or within kEdgeBarycentric of its
+  // triangle's edge, where rounding of the direction decides which surface or triangle it is.
+  bool grazing = false;
 };
 
 // The bounces of one variant's path from one camera sample, first bounce first.

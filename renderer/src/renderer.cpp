@@ -8,6 +8,7 @@
 #include <covariant/util/input_error.h>
 
 #include "coverage_filter.h"
+#include "path_forks.h"
 #include "round_trace.h"
 #include "tile_loop.h"
 #include "tile_tracer.h"
@@ -101,6 +102,23 @@ Renderer::Traced& Renderer::traced(bool flattened) {
   return *slot;
 }
 
+namespace {
+
+// validate's comparison of paths, where it asked for one (TraceHitRecords::paths) and paths are
+// traced.
+std::optional<PathForkTally> makePathForkTally(
+    TraceHitRecords* records, const std::vector<const ShadingVariantInfo*>& variants,
+    const RenderSettings& settings, int width, int height) {
+  if (!records || !records->paths.reference || settings.integrator != Integrator::kPath)
+    return std::nullopt;
+  requireMemory(pathForkBytes(width, height, settings.spp, settings.maxBounces),
+                "the reference's paths of every sample");
+  return std::make_optional<PathForkTally>(records->paths, variants, width, height, settings.spp,
+                                           settings.maxBounces);
+}
+
+}  // namespace
+
 std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>& variants,
                                     TraceHitRecords* records) {
   std::vector<std::string> channels = {"R", "G", "B", "A"};
@@ -131,13 +149,17 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
                           ? 1
                           : 0);
   int group = 0;
+  std::optional<PathForkTally> tally =
+      makePathForkTally(records, variants, settings_, width_, height_);
   for (bool flattened : {false, true}) {
     std::vector<const ShadingVariantInfo*> selected;
     std::vector<Image*> targets;
+    TracePaths paths{tally ? &*tally : nullptr, {}};
     for (std::size_t v = 0; v < variants.size(); ++v)
       if (variants[v]->tracesFlattenedScene == flattened) {
         selected.push_back(variants[v]);
         targets.push_back(&images[v]);
+        paths.variants.push_back(v);
       }
     if (selected.empty()) continue;
     Traced& t = traced(flattened);
@@ -148,12 +170,14 @@ std::vector<Image> Renderer::render(const std::vector<const ShadingVariantInfo*>
       *hits = HitRecords(width_, height_, settings_.spp, t.scene->lights.size());
     }
     const auto traceStart = std::chrono::steady_clock::now();
-    trace(t, selected, targets, hits, double(group) / groups, 1.0 / groups);
+    trace(t, selected, targets, hits, tally ? &paths : nullptr, double(group) / groups,
+          1.0 / groups);
     renderSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - traceStart).count();
     ++group;
   }
   stats_.renderSeconds += renderSeconds;
+  if (tally) tally->finish();
   return images;
 }
 
@@ -184,8 +208,8 @@ void renderScheduledTiles(TileSchedule& schedule, const TilePass& pass, int thre
 }  // namespace
 
 void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& variants,
-                     std::vector<Image*>& images, HitRecords* records, double progressBase,
-                     double progressShare) {
+                     std::vector<Image*>& images, HitRecords* records, const TracePaths* paths,
+                     double progressBase, double progressShare) {
   const PinholeCamera camera(scene_.camera, width_, height_);
   const glm::mat4 clipFromWorld(camera.clipFromView() * camera.viewFromWorld());
   ShadingContext context =
@@ -215,7 +239,8 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      glm::vec3(scene_.background.value_or(glm::dvec3(0.0))),
                      scene_.background ? nullptr : context.environment.get(),
                      images,
-                     records};
+                     records,
+                     paths};
 
   const TileGrid grid{width_, height_, std::max(1, settings_.tileSize)};
   std::atomic<std::uint64_t> primaryTotal{0}, shadowTotal{0}, samplesTotal{0}, pixelsTotal{0};

@@ -90,6 +90,15 @@ constexpr EquationText kEquations[] = {
     {28, 30, "viewing space: the eye is the origin, the test reads π_w"},
     {31, 32, "V = [B s; 0 1], V M"},
     {33, 33, "clipping-space plane (C V M)⁻ᵀ π"},
+    {34, 34,
+     "the sampling frame t = e_x + s a n_x (n + s e_z), b = s e_y + a n_y (n + s e_z), "
+     "s = sign(n_z), a = −1 / (s + n_z)"},
+    {35, 35,
+     "the sampling frame in modeling space: axes A⁻¹ e_i, normal G⁻¹ n / |n|_G⁻¹; A maps "
+     "it onto the world frame"},
+    {36, 36,
+     "the sampling frame in clipping space: axes C V e_i, covectors (C V)⁻ᵀ e_i; "
+     "(C V)⁻¹ maps it onto the world frame"},
 };
 
 }  // namespace

@@ -24,6 +24,7 @@ TileTracer::TileTracer(const TraceJob& job)
       paths_(job.settings.integrator == Integrator::kPath
                  ? std::make_optional<PathTracer>(job, sampler_ ? &*sampler_ : nullptr)
                  : std::nullopt),
+      pathRecords_(job.paths ? job.shaders.size() : 0),
       sum_(job.shaders.size() * kPacket),
       half_(samplesInRounds(job.settings) ? sum_.size() : 0),
       squares_(job.settings.aovs & kAovVariance ? sum_.size() : 0),
@@ -182,12 +183,30 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
   for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
     glm::vec3 colour = job_.shaders[v]->shade(point, shadows_);
     if (paths_)
-      colour += paths_->indirect(*job_.shaders[v], point, lit, sampleKeys_[k], sequence, index);
+      colour += paths_->indirect(*job_.shaders[v], point, lit, sampleKeys_[k], sequence, index,
+                                 job_.paths ? &pathRecords_[v] : nullptr);
     add(v, k, s, colour);
+  }
+  if (job_.paths) {
+    PathBounce camera;
+    camera.instance = hit.instance;
+    camera.primitive = hit.primitive;
+    camera.grazing =
+        std::abs(dot(normalize(ngWorld), glm::normalize(rays_[k].direction))) < kGrazingCosine;
+    tallyPaths(pixel, s, camera);
   }
   if (job_.records)
     sampleHits_[sample] =
         recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
+}
+
+// The sample's paths into validate's comparison, the reference's first (path_forks.h).
+void TileTracer::tallyPaths(const PixelSample& pixel, int s, const PathBounce& camera) {
+  const TracePaths& paths = *job_.paths;
+  for (const bool reference : {true, false})
+    for (std::size_t v = 0; v < pathRecords_.size(); ++v)
+      if (paths.tally->isReference(paths.variants[v]) == reference)
+        paths.tally->add(paths.variants[v], pixel.i, pixel.j, s, camera, pathRecords_[v]);
 }
 
 void TileTracer::traceCentres(const Block& block, bool reuseSample) {

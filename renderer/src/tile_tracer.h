@@ -11,6 +11,7 @@
 #include <covariant/renderer/shading_variant.h>
 
 #include "adaptive_sampling.h"
+#include "path_forks.h"
 #include "path_tracer.h"
 #include "shadow_rays.h"
 #include "surface_hit.h"
@@ -39,6 +40,7 @@ struct TraceJob {
   const EnvironmentLight* missEnvironment;  // what camera rays that miss see; null: background
   std::vector<Image*>& images;              // one per shader
   HitRecords* records;                      // null: not recorded
+  const TracePaths* paths;                  // null: paths not compared (path_forks.h)
 };
 
 class TileTracer {
@@ -81,6 +83,7 @@ class TileTracer {
   void shadeSample(const Block& block, int s);
   void shadeHit(int k, int s, std::size_t sample, const PixelSample& pixel);
   void add(std::size_t v, int k, int s, const glm::vec3& colour);
+  void tallyPaths(const PixelSample& pixel, int s, const PathBounce& camera);
   void loadSums(const Block& block, const AdaptiveFilm& film, const int* index);
   void traceCentres(const Block& block, bool reuseSample);
   void writePixels(const Block& block);
@@ -91,8 +94,9 @@ class TileTracer {
   std::vector<signed char> cache_;
   std::optional<LightSampler> sampler_;  // with sampled lights only
   ShadowRays shadows_;
-  std::optional<PathTracer> paths_;  // with the path integrator only
-  std::vector<glm::vec3> sum_;       // per variant, per pixel of the block
+  std::optional<PathTracer> paths_;      // with the path integrator only
+  std::vector<PathRecord> pathRecords_;  // per variant, the sample's path, when compared
+  std::vector<glm::vec3> sum_;           // per variant, per pixel of the block
   // The half buffer of adaptive sampling and the squares of the variance AOV, when kept.
   std::vector<glm::vec3> half_;
   std::vector<glm::dvec3> squares_;

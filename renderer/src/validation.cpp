@@ -91,9 +91,11 @@ std::string differ(unsigned long long pixels) {
 void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo& transforms,
            const std::string& reference) {
   const auto over = static_cast<unsigned long long>(c.pixelsOverTolerance);
-  const std::string ties = c.geometricTies ? " (" + formatCount(c.geometricTies, "pixel") +
-                                                 " of geometric ties left out)"
-                                           : std::string();
+  std::string ties = c.geometricTies ? " (" + formatCount(c.geometricTies, "pixel") +
+                                           " of geometric ties left out)"
+                                     : std::string();
+  if (c.pathTies)
+    ties += " (" + formatCount(c.pathTies, "pixel") + " of paths forked at ties left out)";
   if (!c.expectedEqual) {
     c.status = VariantStatus::kMeasured;
     c.reason = formatted(
@@ -129,6 +131,12 @@ double defaultTolerance(double brightest, double shininess, double condition, st
           " + 1) + " + compact(kToleranceConditionFactor) + " min(cond " + compact(condition) +
           ", " + compact(kToleranceConditionCap) + ")))";
   return std::max(1.0, brightest) * (kDefaultRelativeTolerance + rounding);
+}
+
+double pathTieMargin(double condition) {
+  constexpr double eps = std::numeric_limits<float>::epsilon();
+  return kDefaultRelativeTolerance +
+         eps * kToleranceConditionFactor * std::min(condition, kToleranceConditionCap);
 }
 
 const char* toString(VariantStatus status) {
@@ -213,6 +221,10 @@ VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registr
   // and the reference's records say which instances a failing pixel shows.
   RenderSettings render = settings.render;
   render.aovs = 0;
+  if (render.integrator == Integrator::kPath) {
+    renders.records.paths.reference = renders.reference;
+    renders.records.paths.tieMargin = pathTieMargin(describeScene(scene).worstConditionNumber);
+  }
   Renderer renderer(scene, render);
   renders.images = renderer.render(renders.variants, &renders.records);
   renders.stats = renderer.stats();
@@ -234,11 +246,41 @@ ValidationReport reportHeader(const Scene& scene, const ValidationSettings& sett
   report.spp = report.stats.spp;
   report.seed = settings.render.seed;
   report.threads = renders.threads;
+  report.integrator = settings.render.integrator;
+  if (report.integrator == Integrator::kPath) {
+    report.maxBounces = settings.render.maxBounces;
+    report.tieMargin = renders.records.paths.tieMargin;
+  }
   for (std::size_t v = 0; v < renders.variants.size(); ++v) {
     report.imageNames.push_back(renders.variants[v]->name);
     report.images.push_back(std::move(renders.images[v]));
   }
   return report;
+}
+
+// --integrator path: the pixels over the tolerance whose forked paths all forked at ties are left
+// out as ties (VariantComparison::pathTies), and the variant's forks per bounce taken over.
+void leaveOutTiedPaths(VariantComparison& c, const PathForks& paths, std::size_t v,
+                       const Image& reference, const Image& variant, double tolerance,
+                       std::vector<std::uint8_t>& ties, std::vector<std::uint8_t>& over) {
+  const std::vector<std::uint8_t>& tied = paths.tiedPixels[v];
+  std::vector<std::uint8_t> merged =
+      ties.empty() ? std::vector<std::uint8_t>(tied.size(), 0) : ties;
+  std::uint64_t added = 0;
+  for (std::size_t p = 0; p < tied.size(); ++p)
+    if (tied[p] && over[p] && !merged[p]) {
+      merged[p] = 1;
+      ++added;
+    }
+  const std::vector<BounceForks> forks = paths.bounces[v];
+  if (added > 0) {
+    const std::uint64_t geometric = c.geometricTies;
+    c = compareImages(reference, variant, tolerance, merged, &over);
+    c.geometricTies = geometric;
+    c.pathTies = added;
+    ties = std::move(merged);
+  }
+  c.forks = forks;
 }
 
 }  // namespace
@@ -270,6 +312,9 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
                            renders.records.of(info.tracesFlattenedScene));
     std::vector<std::uint8_t> over;
     VariantComparison c = compareImages(world, report.images[v], report.tolerance, ties, &over);
+    if (!renders.records.paths.bounces.empty())
+      leaveOutTiedPaths(c, renders.records.paths, v, world, report.images[v], report.tolerance,
+                        ties, over);
     if (c.pixelsOverTolerance > 0)
       locateDifferences(c, scene, renders.records.of(reference.tracesFlattenedScene), world,
                         report.images[v], over);
@@ -316,6 +361,15 @@ void placesJson(nlohmann::ordered_json& v, const VariantComparison& c) {
                                 {"x", r.x}, {"y", r.y}, {"width", r.width}, {"height", r.height}};
 }
 
+// --integrator path: the variant's forks per bounce and its pixels of tied paths.
+void pathsJson(nlohmann::ordered_json& v, const VariantComparison& c) {
+  v["path_ties"] = c.pathTies;
+  nlohmann::ordered_json forks = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < c.forks.size(); ++k)
+    forks.push_back({{"bounce", k}, {"forks", c.forks[k].forks}, {"ties", c.forks[k].ties}});
+  v["forks"] = std::move(forks);
+}
+
 }  // namespace
 
 std::string validationJson(const ValidationReport& report) {
@@ -330,6 +384,11 @@ std::string validationJson(const ValidationReport& report) {
   j["spp"] = report.spp;
   j["seed"] = report.seed;
   j["threads"] = report.threads;
+  j["integrator"] = std::string(toString(report.integrator));
+  if (report.integrator == Integrator::kPath) {
+    j["max_bounces"] = report.maxBounces;
+    j["tie_margin"] = report.tieMargin;
+  }
   const LibraryVersions versions = libraryVersions();
   j["versions"] = {{"covariant", versions.covariant},
                    {"embree", versions.embree},
@@ -354,6 +413,7 @@ std::string validationJson(const ValidationReport& report) {
     v["status"] = toString(c.status);
     v["reason"] = c.reason;
     placesJson(v, c);
+    if (report.integrator == Integrator::kPath) pathsJson(v, c);
     variants.push_back(std::move(v));
   }
   j["variants"] = std::move(variants);
@@ -394,6 +454,28 @@ std::string failurePlaces(const VariantComparison& c) {
   return text;
 }
 
+// --integrator path: per variant, the camera samples whose path first leaves the reference's at
+// each bounce, its ties in parentheses, and its pixels of tied paths.
+std::string forkTable(const ValidationReport& report) {
+  std::string text =
+      formatted("paths: samples whose path first leaves %s's at bounce k (ties), tie margin %.3g\n",
+                report.reference.c_str(), report.tieMargin);
+  text += formatted("%-16s", "variant");
+  for (int k = 0; k <= report.maxBounces; ++k)
+    text += formatted(" %16s", formatted("bounce %d", k).c_str());
+  text += formatted(" %12s\n", "tied pixels");
+  for (const VariantComparison& c : report.variants) {
+    text += formatted("%-16s", c.name.c_str());
+    for (const BounceForks& f : c.forks) {
+      const std::string cell = formatted("%llu (%llu)", static_cast<unsigned long long>(f.forks),
+                                         static_cast<unsigned long long>(f.ties));
+      text += formatted(" %16s", cell.c_str());
+    }
+    text += formatted(" %12llu\n", static_cast<unsigned long long>(c.pathTies));
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string validationTable(const ValidationReport& report) {
@@ -422,6 +504,7 @@ std::string validationTable(const ValidationReport& report) {
                   static_cast<unsigned long long>(c.geometricTies), toString(c.status));
     text += line;
   }
+  if (report.integrator == Integrator::kPath) text += forkTable(report);
   for (const VariantComparison& c : report.variants)
     if (c.status == VariantStatus::kFail) text += failurePlaces(c);
   text += report.pass ? "PASS: every variant expected equal agrees with " + report.reference + "\n"

@@ -87,6 +87,8 @@ ValidationSettings settingsOf(const ValidateOptions& options) {
   settings.render.threads = options.threads;
   settings.render.width = options.width;
   settings.render.height = options.height;
+  settings.render.integrator = *parseIntegrator(options.integrator);  // checked by its option
+  settings.render.maxBounces = options.maxBounces;
   settings.render.progress = options.progress;
   settings.render.cancel = options.cancel;
   return settings;
@@ -120,6 +122,10 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
                        Cluster& cluster, std::FILE* out) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance))
     throw InputError("--tolerance", "tolerance must be a finite number >= 0 (0: the default)");
+  // The paths' comparison keeps every sample's reference path in the process that traced it.
+  if (cluster.distributed() && options.integrator == "path")
+    throw InputError("--integrator",
+                     "validate compares the variants' paths in one process: run it without mpirun");
 
   // Under mpirun every rank loads the scene from rank 0's bytes and renders the tiles it is
   // handed; rank 0 alone holds the complete images, compares them and writes (distributed.md).

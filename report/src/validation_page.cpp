@@ -184,6 +184,10 @@ std::string runTable(const ValidationPage& page) {
   row("SHA-256", r.sceneSha256.empty() ? "not computed" : code(r.sceneSha256));
   row("resolution", std::to_string(r.width) + " &times; " + std::to_string(r.height));
   row("samples per pixel", std::to_string(r.spp));
+  row("integrator", r.integrator == Integrator::kPath
+                        ? "path: every variant traces its own paths, up to " +
+                              formatCount(std::uint64_t(r.maxBounces), "bounce")
+                        : std::string("direct light"));
   row("seed", std::to_string(r.seed));
   row("tolerance",
       number(r.tolerance) +
@@ -329,6 +333,34 @@ std::string variantTable(const ValidationPage& page) {
          "in the baked scene than in the instanced one, or grazed a surface, so float rounding " +
          "of the geometry, not the shading, decides it.</p>\n";
 }
+// --integrator path: where each variant's paths leave the reference's, bounce by bounce.
+std::string pathForks(const ValidationPage& page) {
+  const ValidationReport& r = *page.report;
+  if (r.integrator != Integrator::kPath) return {};
+  std::string html =
+      "<h2>Paths</h2>\n<p>Every variant draws each bounce's direction in its own space from the "
+      "same random numbers, and the renderer traces the world ray it gives. A cell counts the "
+      "camera samples whose path first leaves <code>" +
+      escaped(r.reference) +
+      "</code>'s at that bounce (another instance or triangle, or one path ended), and in "
+      "parentheses the ties among them: a decision of the sample (lobe, sampling frame's seam, "
+      "horizon) within " +
+      number(r.tieMargin) +
+      " of its boundary, or a vertex found grazing or on a triangle's edge. Bounce 0 is the "
+      "camera's hit. Tied pixels are pixels over the tolerance whose forked paths all forked at "
+      "ties; they are left out of the comparison.</p>\n<table id=\"paths\">\n<thead><tr><th>"
+      "variant</th>";
+  for (int k = 0; k <= r.maxBounces; ++k) html += "<th>bounce " + std::to_string(k) + "</th>";
+  html += "<th>tied pixels</th></tr></thead>\n<tbody>\n";
+  for (const VariantComparison& c : r.variants) {
+    html += "<tr><td><code>" + escaped(c.name) + "</code></td>";
+    for (const BounceForks& f : c.forks)
+      html += cell(std::to_string(f.forks) + " (" + std::to_string(f.ties) + ")", true);
+    html += cell(std::to_string(c.pathTies), true) + "</tr>\n";
+  }
+  return html + "</tbody>\n</table>\n";
+}
+
 std::string colourBar(const ReportImages& images, double tolerance) {
   std::string ticks;
   const double decades = kHeatMapDecadesBelow + kHeatMapDecadesAbove;
@@ -540,8 +572,8 @@ std::string validationPageHtml(const ValidationPage& page) {
          escaped(sceneName(*page.report)) + "</title>\n" + kStyle + "</head>\n<body>\n<h1>" +
          "covariant validation: " + escaped(sceneName(*page.report)) + "</h1>\n" + opening(page) +
          verdict(*page.report) + terms(page) + runTable(page) + transformClasses(page) +
-         variantTable(page) + failures(page, images) + pictures(page, images) + culling(page) +
-         instanceTable(page) + "</body>\n</html>\n";
+         variantTable(page) + pathForks(page) + failures(page, images) + pictures(page, images) +
+         culling(page) + instanceTable(page) + "</body>\n</html>\n";
 }
 
 std::string utcNow() {

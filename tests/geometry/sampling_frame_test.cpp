@@ -1,9 +1,10 @@
 // Property tests of the sampling frame (sampling_frame.h): the world frame is Duff's orthonormal
-// right-handed basis; for seeded random matrices of every class, with and without mirror, and
-// ill-conditioned ones up to cond 1e5, the frame built in modeling space with the metric maps by A
-// onto the world frame, and the frame built in clipping space by (C V)^{-1}, within a bound of
-// eps cond; a view vector has the same local coordinates in each, and so a BRDF sample drawn from
-// the same random numbers (cosine, GGX visible normals, Blinn-Phong) is the same world direction.
+// right-handed basis, with its seam away from common normals; for seeded random matrices of every
+// class, with and without mirror, and ill-conditioned ones up to cond 1e5, the frame built in
+// modeling space with the metric maps by A onto the world frame, and the frame built in clipping
+// space by (C V)^{-1}, within a bound of eps cond; a view vector has the same local coordinates in
+// each, and so a BRDF sample drawn from the same random numbers (cosine, GGX visible normals,
+// Blinn-Phong) is the same world direction.
 
 #include <covariant/geometry/brdf_sampling.h>
 #include <covariant/geometry/normal_matrix.h>
@@ -87,7 +88,7 @@ NormalPair randomNormal(std::mt19937_64& rng, const glm::dmat3& A, double seam) 
   for (;;) {
     const Normal3d nu(randomUnitVector(rng) * std::exp(randomUniform(rng, -3.0, 3.0)));
     const glm::dvec3 world = glm::normalize(mapNormal(inverseTranspose(A), nu).asVector());
-    if (std::abs(world.z) > seam) return {nu, world};
+    if (std::abs(glm::dot(world, samplingAxes<double>()[2])) > seam) return {nu, world};
   }
 }
 
@@ -98,22 +99,38 @@ SamplingFrame<glm::dvec3> modelFrame(const glm::dmat3& A, const Normal3d& nu) {
 }
 
 TEST(SamplingFrame, TheWorldFrameIsRightHandedAndOrthonormal) {
+  const glm::dmat3 f = samplingAxes<double>();
+  EXPECT_LT(test::maxAbsDifference(glm::transpose(f) * f, glm::dmat3(1.0)), 4 * kEps);
+  EXPECT_NEAR(glm::determinant(f), 1.0, 4 * kEps);
   std::mt19937_64 rng(test::testSeed());
   for (int i = 0; i < 10000; ++i) {
     glm::dvec3 n = randomUnitVector(rng);
-    if (i % 4 == 0) n = glm::normalize(glm::dvec3(n.x, n.y, n.z * 1e-9));         // at the seam
-    if (i % 4 == 1) n = glm::normalize(glm::dvec3(n.x * 1e-9, n.y * 1e-9, n.z));  // at a pole
-    const SamplingFrame<glm::dvec3> f = worldSamplingFrame(n);
+    if (i % 4 == 0) n = glm::normalize(n - (1 - 1e-9) * glm::dot(n, f[2]) * f[2]);    // seam
+    if (i % 4 == 1) n = glm::normalize(f[2] + 1e-9 * n) * (i % 8 == 1 ? 1.0 : -1.0);  // poles
+    if (i % 4 == 2 && i % 3 == 0) n = glm::dvec3(i % 5 == 0, i % 5 == 1, i % 5 > 1) * 1.0;
+    const SamplingFrame<glm::dvec3> frame = worldSamplingFrame(n);
     SCOPED_TRACE(describe(n));
-    EXPECT_NEAR(glm::length(f.t), 1.0, 8 * kEps);
-    EXPECT_NEAR(glm::length(f.b), 1.0, 8 * kEps);
-    EXPECT_NEAR(glm::dot(f.t, f.b), 0.0, 8 * kEps);
-    EXPECT_NEAR(glm::dot(f.t, n), 0.0, 8 * kEps);
-    EXPECT_NEAR(glm::dot(f.b, n), 0.0, 8 * kEps);
-    EXPECT_LT(maxDifference(glm::cross(f.t, f.b), n), 8 * kEps);
-    EXPECT_EQ(f.seam, std::abs(n.z));
+    EXPECT_NEAR(glm::length(frame.t), 1.0, 8 * kEps);
+    EXPECT_NEAR(glm::length(frame.b), 1.0, 8 * kEps);
+    EXPECT_NEAR(glm::dot(frame.t, frame.b), 0.0, 8 * kEps);
+    EXPECT_NEAR(glm::dot(frame.t, n), 0.0, 8 * kEps);
+    EXPECT_NEAR(glm::dot(frame.b, n), 0.0, 8 * kEps);
+    EXPECT_LT(maxDifference(glm::cross(frame.t, frame.b), n), 8 * kEps);
+    EXPECT_NEAR(frame.seam, std::abs(glm::dot(n, f[2])), 4 * kEps);
     if (HasFailure()) return;
   }
+}
+
+// No axis-aligned, 45-degree or cube-diagonal normal, which scenes are full of, lies near the
+// frame's seam.
+TEST(SamplingFrame, CommonNormalsAreFarFromTheSeam) {
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        const glm::dvec3 n = glm::normalize(glm::dvec3(x, y, z));
+        EXPECT_GT(worldSamplingFrame(n).seam, 0.16) << describe(n);
+      }
 }
 
 // Rounding bounds, in units of inverseError(A), about 3 times the worst ratio measured with the

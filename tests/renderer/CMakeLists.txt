@@ -32,6 +32,7 @@ covariant_add_test(renderer_test
   adaptive_sampling_test.cpp
   area_light_test.cpp
   environment_light_test.cpp
+  path_validation_test.cpp
   LIBS covariant_renderer covariant_report covariant_bench covariant_app)
 # White-box tests see the renderer's own headers (renderer/src) too.
 target_include_directories(renderer_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)

@@ -158,9 +158,10 @@ TEST(ShadingVariants, RegistryHoldsTheSpecVariantsInOrder) {
     EXPECT_FALSE(info.description.empty()) << info.name;
     EXPECT_EQ(info.description.find('\n'), std::string::npos) << info.name;
     EXPECT_FALSE(info.equations.empty()) << info.name;
-    for (int equation : info.equations) EXPECT_TRUE(equation >= 1 && equation <= 33) << info.name;
+    for (int equation : info.equations)
+      EXPECT_FALSE(equationFormula(equation).empty()) << info.name;
   }
-  EXPECT_EQ(equationList(registry.get("model")), "eq. 15, 16, 17, 18, 19");
+  EXPECT_EQ(equationList(registry.get("model")), "eq. 15, 16, 17, 18, 19, 34, 35");
   EXPECT_EQ(toString(registry.get("tangent").agreement), "similarities only");
   EXPECT_THROW(registry.get("no-such-variant"), std::out_of_range);
 }

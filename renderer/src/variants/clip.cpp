@@ -1,7 +1,8 @@
+#include <covariant/geometry/sampling_frame.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
-#include "bounce_sampling.h"
 #include "light_loop.h"
+#include "space_bounce.h"
 
 #include <vector>
 
@@ -22,7 +23,9 @@ namespace {
 class ClipShading final : public ShadingVariant {
  public:
   explicit ClipShading(const ShadingContext& context)
-      : context_(context), clipFromWorld_(glm::dmat4(context.clipFromWorld)) {
+      : context_(context),
+        clipFromWorld_(glm::dmat4(context.clipFromWorld)),
+        worldFromClip_(glm::inverse(glm::dmat4(context.clipFromWorld))) {
     // Q is built from the same (float) C V that maps the lights, so that Q^{-T} and C V are
     // exact inverses of each other up to double rounding.
     const glm::dmat4 clipFromWorld(context.clipFromWorld);
@@ -33,32 +36,53 @@ class ClipShading final : public ShadingVariant {
   }
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
-    const InstanceTransforms& m = (*context_.transforms)[point.instance];
-    Normal3d nObject(point.nObject);
-    Normal3d nWorld = mapNormal(glm::dmat3(m.normalMatrix()), nObject);
-    if (point.normalMapped()) {
-      // The tangent frame is all norms and cross products, which clipping space has none of: it
-      // is built with the world norms clip normalises with, and its normal pulled back to the
-      // covector A^T n'_w (the normal map of A^{-1}, whose inverse is A), which then maps by
-      // Q^{-T} as any normal does.
-      const glm::dmat3& A = context_.scene->instances[point.instance].worldFromObject.A;
-      nWorld = worldMappedNormal(A, point, nWorld);
-      nObject = mapNormalWithInverse(A, nWorld);
-    }
+    Normal3d nObject, nWorld;
+    normals(point, nObject, nWorld);
     const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
-                                  nWorld, glm::dvec3(context_.eye - point.pWorld));
+                                  nWorld, glm::dvec3(point.from - point.pWorld));
     return shadeWorldLights(context_, point, frame, visibility);
   }
 
-  // World's construction until this variant draws in its own space (docs/design.md).
+  // Drawn in clipping space (docs/design.md, "Every bounce in every space"): the world sampling
+  // frame built from C V's columns and the clip normal covector (eq. 36), the view's local
+  // coordinates from the frame's covectors, the direction a combination of clip vectors mapped
+  // back with (C V)^{-1}, its cosines in clipping space as shade()'s.
   BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
-    return euclideanBounce(context_, point, referenceNormal(context_, point),
-                           point.from - point.pWorld, u);
+    Normal3d nObject, nWorld;
+    normals(point, nObject, nWorld);
+    const glm::dvec3 v = glm::normalize(glm::dvec3(point.from - point.pWorld));
+    const ClipFrame<double> frame(normalClipFromObject_[point.instance], clipFromWorld_, nObject,
+                                  nWorld, v);
+    const ClipSamplingFrame<double> axes =
+        clipSamplingFrame(clipFromWorld_, worldFromClip_, frame.normal());
+    const glm::dvec3 vLocal = toClipSamplingFrame(axes, clipFromWorld_ * v);
+    return bounceInSpace(
+        context_, point, frame, vLocal, axes.frame.seam, u,
+        [&](const glm::dvec3& local, glm::dvec3& l, glm::dvec3& world) {
+          world = glm::normalize(glm::dvec3(worldFromClip_ * fromSamplingFrame(axes.frame, local)));
+          l = world;  // ClipFrame maps it to clipping space with C V
+        });
   }
 
  private:
+  // The object-space normal covector and its world normal (unit or not), as shade() takes them.
+  void normals(const SurfacePoint& point, Normal3d& nObject, Normal3d& nWorld) const {
+    const InstanceTransforms& m = (*context_.transforms)[point.instance];
+    nObject = Normal3d(point.nObject);
+    nWorld = mapNormal(glm::dmat3(m.normalMatrix()), nObject);
+    if (!point.normalMapped()) return;
+    // The tangent frame is all norms and cross products, which clipping space has none of: it
+    // is built with the world norms clip normalises with, and its normal pulled back to the
+    // covector A^T n'_w (the normal map of A^{-1}, whose inverse is A), which then maps by
+    // Q^{-T} as any normal does.
+    const glm::dmat3& A = context_.scene->instances[point.instance].worldFromObject.A;
+    nWorld = worldMappedNormal(A, point, nWorld);
+    nObject = mapNormalWithInverse(A, nWorld);
+  }
+
   const ShadingContext& context_;
   glm::dmat3x4 clipFromWorld_;                      // C V on directions
+  glm::dmat4 worldFromClip_;                        // (C V)^{-1}
   std::vector<glm::dmat3x4> normalClipFromObject_;  // Q^{-T} on covectors (n, 0)
 };
 
@@ -66,7 +90,7 @@ class ClipShading final : public ShadingVariant {
 
 ShadingVariantInfo clipShading() {
   return makeShadingVariantInfo<ClipShading>(
-      "clip", "numerator in clipping space with Q^{-T} and Q = C V M, world norms", {21},
+      "clip", "numerator in clipping space with Q^{-T} and Q = C V M, world norms", {21, 34, 36},
       Agreement::kAlways);
 }
 

@@ -1,11 +1,12 @@
 #include <covariant/geometry/light_sampling.h>
 #include <covariant/geometry/normal_map.h>
 #include <covariant/geometry/punctual_light.h>
+#include <covariant/geometry/sampling_frame.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
-#include "bounce_sampling.h"
 #include "light_loop.h"
 #include "mapped_normal.h"
+#include "space_bounce.h"
 
 #include <algorithm>
 #include <vector>
@@ -72,7 +73,8 @@ class ModelShading final : public ShadingVariant {
     // world error, as would any float object-space vector (docs/design.md).
     const glm::dvec3 p =
         objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(point.pWorld));
-    const RiemannianFrame<double> frame(m.factor, m.inverseFactorT, normal(m, point), m.eye - p);
+    const RiemannianFrame<double> frame(m.factor, m.inverseFactorT, normal(m, point),
+                                        toFrom(m, point, p));
     return shadeLights(
         context_, point, frame, visibility,
         [&](std::size_t k, glm::dvec3& l, float& falloff) {
@@ -89,14 +91,38 @@ class ModelShading final : public ShadingVariant {
         });
   }
 
-  // World's construction until this variant draws in its own space (docs/design.md).
+  // Drawn in modeling space (docs/design.md, "Every bounce in every space"): the world sampling
+  // frame built with the metric (eq. 35), the view's local coordinates from G inner products,
+  // the local direction laid out in that frame and its cosines through the metric; A maps the
+  // direction to world only for the ray.
   BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
-    return euclideanBounce(context_, point, referenceNormal(context_, point),
-                           point.from - point.pWorld, u);
+    const PerInstance& m = perInstance_[point.instance];
+    const glm::dvec3 p =
+        objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(point.pWorld));
+    const Normal3d nu = normal(m, point);
+    const glm::dvec3 v = toFrom(m, point, p);
+    const RiemannianFrame<double> frame(m.factor, m.inverseFactorT, nu, v);
+    const SamplingFrame<glm::dvec3> axes =
+        metricSamplingFrame(m.inverseFactorT, m.objectFromWorld, nu);
+    const glm::dvec3 vLocal =
+        toMetricSamplingFrame(m.factor, axes, v / std::sqrt(frame.lengthSquared(v)));
+    const glm::dmat3& A = context_.scene->instances[point.instance].worldFromObject.A;
+    return bounceInSpace(context_, point, frame, vLocal, axes.seam, u,
+                         [&](const glm::dvec3& local, glm::dvec3& l, glm::dvec3& world) {
+                           const glm::dvec3 d = fromSamplingFrame(axes, local);
+                           l = d / std::sqrt(frame.lengthSquared(d));  // unit in G
+                           world = glm::normalize(A * d);
+                         });
   }
 
  private:
   struct PerInstance;
+
+  // The view vector in modeling space, towards the eye or a path's previous vertex.
+  static glm::dvec3 toFrom(const PerInstance& m, const SurfacePoint& point, const glm::dvec3& p) {
+    if (point.depth == 0) return m.eye - p;
+    return objectFromWorldPoint(m.objectFromWorld, m.translation, glm::dvec3(point.from)) - p;
+  }
 
   // The shading normal covector: n_m, or with a normal map the perturbed covector A^T n'_w,
   // computed through the metric (normal_map.h).
@@ -178,7 +204,7 @@ ShadingVariantInfo modelShading() {
       "model",
       "lights and view moved into modeling space with A^{-1}; norms from the metric G = A^T A = "
       "R^T R",
-      {15, 16, 17, 18, 19}, Agreement::kAlways);
+      {15, 16, 17, 18, 19, 34, 35}, Agreement::kAlways);
 }
 
 }  // namespace covariant

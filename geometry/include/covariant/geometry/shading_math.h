@@ -153,6 +153,8 @@ class ClipFrame {
   T cosine(const Vec3T<T>& l) const { return glm::dot(nClip_, clipFromWorld_ * l); }
   T halfCosine(const Vec3T<T>& l) const { return cosine(glm::normalize(l + v_)); }
   T viewCosine() const { return cosine(v_); }
+  // Q^{-T} (n_m, 0) / |n_w|: the unit normal's covector in clipping space (sampling_frame.h).
+  const Vec4T<T>& normal() const { return nClip_; }
   // The numerator n.h in clipping space, the world norm |l + v| for the rest.
   void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
     const Vec3T<T> h = l + v_;

@@ -19,6 +19,9 @@ namespace covariant {
 // cosine: at 0.05 (within 2.9 degrees of grazing) that is a 20-fold amplification, and on the
 // scenes in scenes/ every flattened-vs-instanced difference above 2e-5 came from hits below it.
 inline constexpr float kGrazingCosine = 0.05f;
+// A path's vertex this close to its triangle's edge (in barycentric coordinates) is a tie too: a
+// direction rounded another way in another space may find the neighbouring triangle.
+inline constexpr float kEdgeBarycentric = 1e-4f;
 
 // One sample's hit. A miss is instance kMissed.
 struct SampleHit {
@@ -93,10 +96,34 @@ SampleHit recordSample(const ShadingContext& context, const SurfacePoint& point,
 // either trace. These are ties decided by float rounding of the geometry, not shading results.
 std::vector<std::uint8_t> geometricTies(const HitRecords& a, const HitRecords& b);
 
+// Of the camera samples of one variant, those whose path first leaves the reference's at one
+// bounce (0: the camera's hit, which only a variant tracing other geometry can see differ):
+// another instance or triangle there, or one path ended and the other did not; and of them the
+// ties, where some decision of a sample up to that bounce came within the tie margin
+// (BounceSample::margin) or a vertex was found at a grazing angle or at a triangle's edge.
+struct BounceForks {
+  std::uint64_t forks = 0;
+  std::uint64_t ties = 0;
+};
+
+// `validate --integrator path`: each variant's path from every camera sample compared with the
+// reference's, bounce by bounce. Set `reference` (and `tieMargin`) to have Renderer::render
+// fill the rest; the reference must trace the instanced scene (it is traced first).
+struct PathForks {
+  const ShadingVariantInfo* reference = nullptr;  // null: paths are not compared
+  double tieMargin = 0.0;
+  // Per variant of the render (its order), per bounce 0..maxBounces.
+  std::vector<std::vector<BounceForks>> bounces;
+  // Per variant, per pixel (j * width + i): 1 where some sample's path forked at a tie and none
+  // forked otherwise, so that the pixel's difference comes from tied paths alone.
+  std::vector<std::vector<std::uint8_t>> tiedPixels;
+};
+
 // The records of the traces of one Renderer::render call; a trace not made stays empty.
 struct TraceHitRecords {
   HitRecords instanced, flattened;
   HitRecords& of(bool flattenedTrace) { return flattenedTrace ? flattened : instanced; }
+  PathForks paths;
 };
 
 }  // namespace covariant

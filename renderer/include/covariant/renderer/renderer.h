@@ -12,6 +12,8 @@
 
 namespace covariant {
 
+struct TracePaths;  // path_forks.h
+
 // Renders a Scene with Embree instances. One trace serves several shading variants: each image
 // of render() comes from the same rays, samples and shadow tests; variants that trace the
 // flattened (baked) scene get their own trace over the same samples.
@@ -41,9 +43,10 @@ class Renderer {
  private:
   struct Traced;  // an Embree scene with its Scene and per-instance transforms
   Traced& traced(bool flattened);
+  // `paths`: null, or the trace's share of the comparison of paths (TraceHitRecords::paths).
   void trace(Traced& traced, const std::vector<const ShadingVariantInfo*>& variants,
-             std::vector<Image*>& images, HitRecords* records, double progressBase,
-             double progressShare);
+             std::vector<Image*>& images, HitRecords* records, const TracePaths* paths,
+             double progressBase, double progressShare);
 
   void prepare();  // what both constructors do once the scene is in place
 

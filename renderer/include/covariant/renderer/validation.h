@@ -45,6 +45,12 @@ inline constexpr double kToleranceConditionCap = 1e3;
 // the one-line why ("max(1, B 1.59) x (1e-4 + eps (8 (s 500 + 1) + 4 min(cond 1e7, 1e3)))").
 double defaultTolerance(double brightest, double shininess, double condition, std::string& basis);
 
+// --integrator path: a decision of a path's sample (BounceSample::margin) closer to its boundary
+// than 1e-4 + 4 eps min(cond, 1e3) may go the other way in another space, and a fork there is
+// a tie: the world variant draws in float, whose frame and cosines are off by a few eps times the
+// conditioning of the normal's map (the default tolerance's term, without the brightness).
+double pathTieMargin(double condition);
+
 // The side of VariantComparison::worstRegion, in pixels: large enough to show an instance's
 // edge and its neighbourhood, small enough to see single pixels when zoomed.
 inline constexpr int kWorstRegionSide = 32;
@@ -99,6 +105,12 @@ struct VariantComparison {
   // decided by float rounding in the two traces, not a shading error.
   std::uint64_t geometricTies = 0;
   std::vector<std::uint8_t> ties;  // per pixel, 1 for a tie; empty when it shares the trace
+  // --integrator path: per bounce 0..max bounces, the camera samples whose path first left the
+  // reference's there, and the ties among them (hit_records.h, BounceForks); and the pixels over
+  // the tolerance left out because every path of theirs that forked forked at a tie (in `ties`
+  // too, not in geometricTies).
+  std::vector<BounceForks> forks;
+  std::uint64_t pathTies = 0;
   // Pixels (outside ties) where some channel's difference is NaN or infinite (one image has a
   // NaN or an infinity the other does not): counted in pixelsOverTolerance too.
   std::uint64_t nonFinitePixels = 0;
@@ -116,6 +128,9 @@ struct VariantComparison {
 struct ValidationReport {
   std::string scene;
   std::string reference;
+  Integrator integrator = Integrator::kDirect;
+  int maxBounces = 0;      // --integrator path's
+  double tieMargin = 0.0;  // --integrator path: a fork's margin below it is a tie (pathTieMargin)
   double tolerance = 0.0;
   std::string toleranceBasis;  // why that tolerance, one line: the bound and its inputs
   bool pass = true;            // the verdict: no variant has status kFail

@@ -20,6 +20,10 @@ struct ValidateOptions {
   std::string report;      // empty: no HTML report
   double tolerance = 0.0;  // 0: derived per scene (defaultTolerance, validation.h)
   int spp = kValidationSamplesPerPixel;
+  // Direct light, as render's --integrator direct, or every variant's own paths (docs/design.md,
+  // "Every bounce in every space"), with --max-bounces.
+  std::string integrator = "direct";
+  int maxBounces = kDefaultMaxBounces;
   int threads = 0;
   int width = 0, height = 0;  // 0: the camera's resolution
   bool quiet = false;         // results only: the table, no summary line

@@ -1,0 +1,102 @@
+#include "path_forks.h"
+
+#include <covariant/renderer/setting_error.h>
+
+#include <algorithm>
+
+namespace covariant {
+
+namespace {
+
+bool sameVertex(const PathBounce& a, const PathBounce& b) {
+  if (a.ended || b.ended) return a.ended == b.ended;
+  return a.instance == b.instance && a.primitive == b.primitive;
+}
+
+// The bounces of a path, the camera's hit first, `length` of them (ended ones after its end).
+void layOut(const PathBounce& camera, const PathRecord& record, PathBounce* out, int length) {
+  out[0] = camera;
+  for (int k = 1; k < length; ++k) {
+    const std::size_t b = std::size_t(k - 1);
+    if (b < record.bounces.size()) {
+      out[k] = record.bounces[b];
+    } else {
+      out[k] = PathBounce{};
+      out[k].ended = true;
+    }
+  }
+}
+
+}  // namespace
+
+int firstFork(const PathBounce* a, const PathBounce* b, int length, double tieMargin, bool& tie) {
+  tie = false;
+  for (int k = 0; k < length; ++k) {
+    // The reference's decisions alone: a variant's own near a boundary it drew wrongly is no tie.
+    tie = tie || a[k].margin < tieMargin || a[k].grazing;
+    if (!sameVertex(a[k], b[k])) {
+      tie = tie || k == 0;  // another camera hit: a geometric tie of two traces (hit_records.h)
+      return k;
+    }
+    if (a[k].ended) return -1;
+  }
+  return -1;
+}
+
+std::uint64_t pathForkBytes(int width, int height, int spp, int maxBounces) {
+  return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(spp) *
+         std::uint64_t(maxBounces + 1) * sizeof(PathBounce);
+}
+
+PathForkTally::PathForkTally(PathForks& forks,
+                             const std::vector<const ShadingVariantInfo*>& variants, int width,
+                             int height, int spp, int maxBounces)
+    : forks_(forks),
+      reference_(std::size_t(std::find(variants.begin(), variants.end(), forks.reference) -
+                             variants.begin())),
+      width_(width),
+      spp_(spp),
+      length_(maxBounces + 1),
+      variants_(variants.size()) {
+  if (reference_ == variants.size() || forks.reference->tracesFlattenedScene)
+    throw SettingError("paths.reference",
+                       "the paths' reference must be a rendered variant of the instanced scene");
+  // A sample whose camera ray missed in the reference's trace: ended at the camera.
+  PathBounce missed;
+  missed.ended = true;
+  kept_.assign(std::size_t(width) * height * spp * length_, missed);
+  const std::size_t counters = variants_ * length_ * 2;
+  counts_ = std::make_unique<std::atomic<std::uint64_t>[]>(counters);
+  for (std::size_t c = 0; c < counters; ++c) counts_[c] = 0;
+  forks_.bounces.assign(variants_, std::vector<BounceForks>(length_));
+  forks_.tiedPixels.assign(variants_, std::vector<std::uint8_t>(std::size_t(width) * height, 0));
+}
+
+void PathForkTally::add(std::size_t variant, int i, int j, int s, const PathBounce& camera,
+                        const PathRecord& record) {
+  PathBounce* kept = kept_.data() + slot(i, j, s);
+  if (variant == reference_) return layOut(camera, record, kept, length_);
+  std::vector<PathBounce> path(length_);
+  layOut(camera, record, path.data(), length_);
+  bool tie = false;
+  const int fork = firstFork(kept, path.data(), length_, forks_.tieMargin, tie);
+  // 1: forked at ties only so far; 2: forked otherwise (the pixel is compared as it is).
+  std::uint8_t& pixel = forks_.tiedPixels[variant][std::size_t(j) * width_ + i];
+  if (fork < 0) return;
+  const std::size_t c = (variant * length_ + std::size_t(fork)) * 2;
+  counts_[c].fetch_add(1, std::memory_order_relaxed);
+  if (tie) counts_[c + 1].fetch_add(1, std::memory_order_relaxed);
+  pixel = tie && pixel != 2 ? 1 : 2;
+}
+
+void PathForkTally::finish() {
+  for (std::size_t v = 0; v < variants_; ++v) {
+    for (int k = 0; k < length_; ++k) {
+      const std::size_t c = (v * length_ + std::size_t(k)) * 2;
+      forks_.bounces[v][k] = {counts_[c].load(), counts_[c + 1].load()};
+    }
+    for (std::uint8_t& pixel : forks_.tiedPixels[v]) pixel = pixel == 1 ? 1 : 0;
+  }
+}
+
+}  // namespace covariant
