@@ -19,10 +19,11 @@ glm::vec3 brdfDirection(const PreparedMaterial& m, const SurfacePoint& point, co
 }
 
 BounceSample euclideanBounce(const ShadingContext& context, const SurfacePoint& point,
-                             const Normal3f& normal, const glm::vec3& toFrom,
-                             const BounceRandom& u) {
+                             const Normal3f& normal, const glm::vec3& toFrom, const BounceRandom& u,
+                             const glm::mat3& worldAxes) {
   const EuclideanFrame<float> frame(normal, toFrom);
-  const SamplingFrame<glm::vec3> axes = worldSamplingFrame(normalize(normal).asVector());
+  const SamplingFrame<glm::vec3> axes =
+      euclideanSamplingFrame(worldAxes, normalize(normal).asVector());
   const glm::vec3 vLocal = toEuclideanSamplingFrame(axes, glm::normalize(toFrom));
   return bounceInSpace(context, point, frame, vLocal, axes.seam, u,
                        [&](const glm::vec3& local, glm::vec3& l, glm::dvec3& direction) {

@@ -4,6 +4,7 @@
 // light (light_sampler.h) and for the continuation of a path (path_tracer.h).
 
 #include <covariant/geometry/normal.h>
+#include <covariant/geometry/sampling_frame.h>
 #include <covariant/renderer/shading_variant.h>
 
 #include <glm/glm.hpp>
@@ -23,8 +24,10 @@ glm::vec3 brdfDirection(const PreparedMaterial& m, const SurfacePoint& point, co
 // (not unit), seen along `toFrom` (towards SurfacePoint::from, in that space): the direction in
 // that space (the caller maps it to world), its weight f cos / pdf and density from that space's
 // cosines, and the margin to the lobe choice, the horizon and the frame's seam.
+// `axes`: the world axes the sampling frame is built against (sampling_frame.h) as vectors of
+// that space, the columns of samplingAxes() in world space.
 BounceSample euclideanBounce(const ShadingContext& context, const SurfacePoint& point,
-                             const Normal3f& normal, const glm::vec3& toFrom,
-                             const BounceRandom& u);
+                             const Normal3f& normal, const glm::vec3& toFrom, const BounceRandom& u,
+                             const glm::mat3& axes = samplingAxes<float>());
 
 }  // namespace covariant

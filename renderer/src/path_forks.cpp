@@ -13,6 +13,11 @@ bool sameVertex(const PathBounce& a, const PathBounce& b) {
   return a.instance == b.instance && a.primitive == b.primitive;
 }
 
+// The same vertex lit by other lights: a shadow edge its shadow rays decided by rounding.
+bool litOtherwise(const PathBounce& a, const PathBounce& b) {
+  return !a.ended && a.lit != b.lit;
+}
+
 // The bounces of a path, the camera's hit first, `length` of them (ended ones after its end).
 void layOut(const PathBounce& camera, const PathRecord& record, PathBounce* out, int length) {
   out[0] = camera;
@@ -36,6 +41,10 @@ int firstFork(const PathBounce* a, const PathBounce* b, int length, double tieMa
     tie = tie || a[k].margin < tieMargin || a[k].grazing;
     if (!sameVertex(a[k], b[k])) {
       tie = tie || k == 0;  // another camera hit: a geometric tie of two traces (hit_records.h)
+      return k;
+    }
+    if (litOtherwise(a[k], b[k])) {
+      tie = true;
       return k;
     }
     if (a[k].ended) return -1;

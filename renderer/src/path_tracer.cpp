@@ -24,6 +24,18 @@ bool onTie(const Scene& scene, const Hit& hit, const Normal3f& ngWorld,
   return std::min(std::min(hit.u, hit.v), 1.f - hit.u - hit.v) < kEdgeBarycentric;
 }
 
+// PathBounce::lit of a vertex shaded with `visibility`.
+std::uint64_t litSignature(const ShadingContext& context, const SurfacePoint& point,
+                           LightVisibility& visibility) {
+  std::vector<std::uint64_t> words(litWordsFor(context.lights.size()));
+  recordSample(context, point, visibility, words.data());
+  std::uint64_t hash = 0;
+  for (const std::uint64_t w : words) hash = splitmix64(hash ^ w);
+  if (!context.sampledLights) return hash;
+  const EmitterSamples& e = visibility.emitterSamples();
+  return splitmix64(hash ^ (e.light.present ? 1u : 0u) ^ (e.brdf.present ? 2u : 0u));
+}
+
 }  // namespace
 
 BounceRandom bounceRandom(std::uint64_t sequence, std::uint32_t index, int depth) {
@@ -93,6 +105,7 @@ glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
     radiance += throughput * variant.shade(at.point, visibility_);
+    if (r) r->lit = litSignature(job_.context, at.point, visibility_);
   }
   return radiance;
 }

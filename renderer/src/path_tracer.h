@@ -31,6 +31,9 @@ struct PathBounce {
   // The vertex was found at a grazing angle (kGrazingCosine) or within kEdgeBarycentric of its
   // triangle's edge, where rounding of the direction decides which surface or triangle it is.
   bool grazing = false;
+  // The lights that lit the vertex (recordSample's set, and which emitter samples arrived), as a
+  // hash: the same vertex lit otherwise is a shadow edge decided by rounding, a tie.
+  std::uint64_t lit = 0;
 };
 
 // The bounces of one variant's path from one camera sample, first bounce first.

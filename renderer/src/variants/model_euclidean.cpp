@@ -1,5 +1,6 @@
 #include <covariant/geometry/normal_map.h>
 #include <covariant/geometry/punctual_light.h>
+#include <covariant/geometry/sampling_frame.h>
 #include <covariant/geometry/shading_math.h>
 #include <covariant/renderer/shading_variant.h>
 #include "bounce_sampling.h"
@@ -24,10 +25,15 @@ class ModelEuclideanShading final : public ShadingVariant {
       : context_(context), lightCount_(context.lights.size()) {
     const std::vector<Instance>& instances = context.scene->instances;
     eyes_.resize(instances.size());
+    axes_.resize(instances.size());
     lights_.resize(instances.size() * lightCount_);
     for (std::size_t i = 0; i < instances.size(); ++i) {
       const Affine& worldFromObject = instances[i].worldFromObject;
       const glm::dmat3 objectFromWorld = glm::inverse(worldFromObject.A);
+      // The world axes moved in and normalised with the Euclidean norm (eq. 35 without the
+      // metric): the world frame for a similarity, a skewed one otherwise.
+      const glm::dmat3 axes = objectFromWorld * samplingAxes<double>();
+      for (int c = 0; c < 3; ++c) axes_[i][c] = glm::vec3(glm::normalize(axes[c]));
       eyes_[i] = glm::vec3(
           objectFromWorldPoint(objectFromWorld, worldFromObject.t, glm::dvec3(context.eye)));
       for (std::size_t k = 0; k < lightCount_; ++k) {
@@ -84,7 +90,8 @@ class ModelEuclideanShading final : public ShadingVariant {
   // Drawn around the modeling-space normal with Euclidean norms there, then moved out by A: the
   // direction and its weight are off exactly where the cosines are.
   BounceSample sampleBounce(const SurfacePoint& point, const BounceRandom& u) const override {
-    BounceSample b = euclideanBounce(context_, point, normal(point), toFrom(point), u);
+    BounceSample b =
+        euclideanBounce(context_, point, normal(point), toFrom(point), u, axes_[point.instance]);
     if (b.present)
       b.direction =
           glm::normalize(context_.scene->instances[point.instance].worldFromObject.A * b.direction);
@@ -109,6 +116,7 @@ class ModelEuclideanShading final : public ShadingVariant {
   const ShadingContext& context_;
   std::size_t lightCount_;
   std::vector<glm::vec3> eyes_;  // per instance, A^{-1}(eye - t)
+  std::vector<glm::mat3> axes_;  // per instance, the sampling frame's axes A^{-1} f_i, unit
   // Per instance, per light: directional, A^{-1} l_w normalised in modeling space; point and
   // spot, A^{-1}(p - t); ambient, unused.
   std::vector<glm::vec3> lights_;

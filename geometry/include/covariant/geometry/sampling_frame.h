@@ -52,12 +52,17 @@ Mat3T<T> samplingAxes() {
   return Mat3T<T>(Vec3T<T>(5, 44, 8), Vec3T<T>(-20, -5, 40), Vec3T<T>(40, -8, 19)) / T(45);
 }
 
+// eq. 34 in a Euclidean space whose axes f_i are the columns of `axes`, for a unit n: c_i = n.f_i.
+template <typename T>
+SamplingFrame<Vec3T<T>> euclideanSamplingFrame(const Mat3T<T>& axes, const Vec3T<T>& n) {
+  return samplingFrame(glm::transpose(axes) * n, n, axes[0], axes[1], axes[2]);
+}
+
 // The world frame of a unit world normal: eq. 34 with the axes f_i, the one every world-space
 // variant (and the shared light techniques) draw their directions in.
 template <typename T>
 SamplingFrame<Vec3T<T>> worldSamplingFrame(const Vec3T<T>& n) {
-  const Mat3T<T> f = samplingAxes<T>();
-  return samplingFrame(glm::transpose(f) * n, n, f[0], f[1], f[2]);
+  return euclideanSamplingFrame(samplingAxes<T>(), n);
 }
 
 // The world frame's t and b, for callers that hold only these.
