@@ -85,7 +85,8 @@ void PathForkTally::add(std::size_t variant, int i, int j, int s, const PathBoun
                         const PathRecord& record) {
   PathBounce* kept = kept_.data() + slot(i, j, s);
   if (variant == reference_) return layOut(camera, record, kept, length_);
-  std::vector<PathBounce> path(length_);
+  thread_local std::vector<PathBounce> path;  // no allocation per sample
+  path.resize(std::size_t(length_));
   layOut(camera, record, path.data(), length_);
   bool tie = false;
   const int fork = firstFork(kept, path.data(), length_, forks_.tieMargin, tie);
