@@ -148,13 +148,16 @@ def validate(
     tolerance: Optional[float] = None,
     report: Optional[str] = None,
     progress: Progress = None,
+    integrator: str = "direct",
+    max_bounces: int = 12,
 ) -> dict:
     """Renders the scene with every shading variant over the same rays, compares each to
     'world' and returns the report as a dict, the same as `covariant validate --json`
     (its 'pass' is the verdict). tolerance: the largest difference per channel that
     counts as equal (None: 1e-4 of the brightest value). report: a path to write the
-    self-contained HTML page to, checked before rendering. Interrupts and progress as in
-    render()."""
+    self-contained HTML page to, checked before rendering. integrator: 'direct', or
+    'path': every variant traces its own paths, up to max_bounces, and each variant's
+    'forks' count where they leave world's. Interrupts and progress as in render()."""
 
 def info(scene: Scene, *, instances: bool = False) -> dict:
     """The scene's description as a dict, the same as `covariant info --json`: counts,

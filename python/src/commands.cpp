@@ -199,11 +199,13 @@ std::string sceneName(const Scene& scene) {
 
 py::dict validate(SceneObject& scene, const py::object& resolution, int spp, int threads,
                   std::uint64_t seed, const py::object& tolerance, const py::object& page,
-                  const py::object& progress) {
+                  const py::object& progress, const std::string& integrator, int maxBounces) {
   ValidationSettings settings;
   settings.render.spp = spp;
   settings.render.threads = threads;
   settings.render.seed = seed;
+  settings.render.integrator = integratorOf(integrator);
+  settings.render.maxBounces = maxBounces;
   setResolution(resolution, settings.render);
   checkSettings(settings.render);
   if (!tolerance.is_none()) settings.tolerance = tolerance.cast<double>();
@@ -346,13 +348,15 @@ void bindCommands(py::module_& m) {
   m.def("validate", &validate, py::arg("scene"), py::kw_only(), py::arg("resolution") = py::none(),
         py::arg("spp") = 1, py::arg("threads") = 0, py::arg("seed") = 0,
         py::arg("tolerance") = py::none(), py::arg("report") = py::none(),
-        py::arg("progress") = py::none(),
+        py::arg("progress") = py::none(), py::arg("integrator") = "direct",
+        py::arg("max_bounces") = kDefaultMaxBounces,
         "Renders the scene with every shading variant over the same rays, compares each to\n"
         "'world' and returns the report as a dict, the same as `covariant validate --json`\n"
         "(its 'pass' is the verdict). tolerance: the largest difference per channel that\n"
         "counts as equal (None: 1e-4 of the brightest value). report: a path to write the\n"
-        "self-contained HTML page to, checked before rendering. Interrupts and progress as in\n"
-        "render().");
+        "self-contained HTML page to, checked before rendering. integrator: 'direct', or\n"
+        "'path': every variant traces its own paths, up to max_bounces, and each variant's\n"
+        "'forks' count where they leave world's. Interrupts and progress as in render().");
   m.def("info", &info, py::arg("scene"), py::kw_only(), py::arg("instances") = false,
         "The scene's description as a dict, the same as `covariant info --json`: counts,\n"
         "transform classes, bounds, camera; with instances=True one entry per instance too.");

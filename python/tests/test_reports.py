@@ -63,6 +63,19 @@ def test_validate_of_a_scene_from_arrays_passes():
     assert transforms["mirror"] == 1
 
 
+def test_validate_compares_the_variants_paths():
+    report = covariant.validate(covariant.load(str(EXAMPLES / "shear.json")), resolution=(48, 36),
+                                integrator="path", max_bounces=2)
+    assert report["pass"] is True
+    assert report["integrator"] == "path" and report["max_bounces"] == 2
+    for variant in report["variants"]:
+        assert [f["bounce"] for f in variant["forks"]] == [0, 1, 2]
+        untied = sum(f["forks"] - f["ties"] for f in variant["forks"])
+        assert (untied == 0) == (variant["expected"] == "equal"), variant["name"]
+    with pytest.raises(covariant.InputError):
+        covariant.validate(arrays_scene(), integrator="paths")
+
+
 def test_no_page_is_written_when_validate_fails_its_arguments(tmp_path):
     page = tmp_path / "page.html"
     with pytest.raises(covariant.InputError):
