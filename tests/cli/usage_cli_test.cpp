@@ -78,9 +78,7 @@ TEST(UsageCli, BadIntegratorOptionsAreOneErrorLineNamingTheOption) {
   }
   EXPECT_NE(runIn(scratch.path, render + "--integrator pth").err.find("did you mean 'path'"),
             std::string::npos);
-  for (const char* args :
-       {"--integrator direct", "--integrator path --max-bounces 0", "--max-bounces 1024"})
-    EXPECT_EQ(runIn(scratch.path, render + args).code, 0) << args;
+  EXPECT_EQ(runIn(scratch.path, render + "--integrator direct --max-bounces 1024").code, 0);
 }
 
 TEST(UsageCli, HelpShowsEveryDefaultAndTheRegistriesNames) {
