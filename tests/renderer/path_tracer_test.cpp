@@ -125,6 +125,28 @@ TEST(PathTracer, AClosedFurnaceShowsTheGeometricSumOfItsBounces) {
   EXPECT_LT(e.error, 0.01 * emission / (1.0 - albedo));
 }
 
+// A black cube cut out by its alpha (mask, alpha 0) inside the furnace is not there for any ray:
+// camera, shadow, BRDF-technique and continuation rays all take the camera's alpha test.
+TEST(PathTracer, ContinuationRaysPassThroughCutOuts) {
+  const Scene open = furnace(0.5, 0.5);
+  Scene holed = open;
+  Material hole;
+  hole.albedo = glm::dvec3(0.0);
+  hole.alpha = 0.0;
+  hole.alphaMode = AlphaMode::kMask;
+  holed.materials.push_back(hole);
+  test::addInstance(holed, 0, Affine{glm::dmat3(0.2), {0.2, 0.15, 0.5}}, 1);
+  const Image expected = renderWorld(open, pathSettings(4, 3));
+  const Image got = renderWorld(holed, pathSettings(4, 3));
+  ASSERT_EQ(got.pixels.size(), expected.pixels.size());
+  for (std::size_t p = 0; p < got.pixels.size(); ++p)
+    ASSERT_NEAR(got.pixels[p], expected.pixels[p], 1e-5f) << "value " << p;
+  // Opaque, the black cube absorbs what reaches it.
+  holed.materials.back().alphaMode = AlphaMode::kOpaque;
+  EXPECT_LT(overCoveredPixels(renderWorld(holed, pathSettings(4, 3)), 1).mean,
+            overCoveredPixels(expected, 1).mean - 0.01);
+}
+
 // Every vertex adds light >= 0 and a bounce more changes nothing before it (each depth draws
 // its own numbers), so the image at k + 1 bounces is >= the image at k in every pixel, exactly;
 // and with albedo < 1 the increments shrink.
