@@ -1,10 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# covariant_test_code(target): under the sanitizers the test code itself is compiled at -O0,
+# still instrumented: a large GoogleTest file compiles about 8 times faster than at -O2 and 4 times
+# faster than at -O1, and the libraries it tests keep the build's -O1.
+function(covariant_test_code target)
+  if(COVARIANT_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 # covariant_add_test(name source... LIBS lib...): one GoogleTest binary, tests discovered by ctest.
 function(covariant_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  covariant_test_code(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main covariant_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE

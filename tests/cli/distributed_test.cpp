@@ -105,16 +105,15 @@ TEST_F(Distributed, RenderIsTheSameAsOneProcess) {
       expectSamePixels(single, distributed);
     }
   }
+  // The PNG: 200x150 has partial tiles in both directions; the showcase's own 800x600 took
+  // three quarters of the test's time under the sanitizers.
   const fs::path scene = kScenes / "showcase.json", single = scratch.path / "single.png";
-  ASSERT_EQ(
-      run(0, "render " + quoted(scene) + " --spp 16 --quiet -o " + quoted(single), scratch.path)
-          .code,
-      0);
+  const std::string png = " --spp 16 --resolution 200x150 --quiet -o ";
+  ASSERT_EQ(run(0, "render " + quoted(scene) + png + quoted(single), scratch.path).code, 0);
   for (int ranks : {2, 3}) {
     const fs::path distributed = scratch.path / ("ranks" + std::to_string(ranks) + ".png");
     const CliResult r =
-        run(ranks, "render " + quoted(scene) + " --spp 16 --quiet -o " + quoted(distributed),
-            scratch.path);
+        run(ranks, "render " + quoted(scene) + png + quoted(distributed), scratch.path);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(test::slurp(distributed), test::slurp(single)) << ranks << " ranks";
   }

@@ -10,6 +10,7 @@ add_test(NAME gltf_validator.install COMMAND ${PROJECT_SOURCE_DIR}/scripts/insta
 set_tests_properties(gltf_validator.install PROPERTIES FIXTURES_SETUP gltf_validator TIMEOUT 300)
 
 add_executable(gltf_validator_test gltf_validator_test.cpp)
+covariant_test_code(gltf_validator_test)
 target_link_libraries(gltf_validator_test PRIVATE covariant_scenes nlohmann_json::nlohmann_json
   GTest::gtest_main covariant_warnings)
 target_include_directories(gltf_validator_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
