@@ -175,11 +175,10 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
   const std::uint32_t index = static_cast<std::uint32_t>(s);
   const Normal3f lit = ngWorld * facing;
   shadows_.reset(point, {hit.u, hit.v}, ngWorld, facing, sampleKeys_[k], sequence, index,
-                 job_.context.environment
-                     ? environmentSample(job_.context.environment.get(),
-                                         job_.settings.lightTechniques, sequence, index, 0,
-                                         lit.asVector())
-                     : EnvironmentSample{});
+                 job_.context.environment ? environmentSample(job_.context.environment.get(),
+                                                              job_.settings.lightTechniques,
+                                                              sequence, index, 0, lit.asVector())
+                                          : EnvironmentSample{});
   for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
     glm::vec3 colour = job_.shaders[v]->shade(point, shadows_);
     if (paths_)
