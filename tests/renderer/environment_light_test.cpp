@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "agreement.h"
+#include "covered_pixels.h"
 
 #include <cmath>
 #include <cstring>
@@ -296,21 +297,6 @@ Scene planeUnder(const Light& light, double albedo, int size = 48, bool anisotro
   return scene;
 }
 
-// The mean of channel c over the pixels that every sample hit.
-double meanOverSurface(const Image& image, int c, int* count = nullptr) {
-  double sum = 0.0;
-  int n = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const float* px = image.at(x, y);
-      if (px[3] != 1.f) continue;
-      sum += double(px[c]);
-      ++n;
-    }
-  if (count) *count = n;
-  return n ? sum / n : 0.0;
-}
-
 // Nothing hides the plane's lit side, whose cosine-weighted hemisphere integrates to pi in any
 // right metric: every variant reflects albedo L under similarities, and those that must agree
 // with `world` do under anisotropic transforms too (there `tangent`'s normals and
@@ -326,9 +312,9 @@ TEST(EnvironmentRender, ALambertianPlaneUnderAUniformEnvironmentReflectsAlbedoTi
     for (const ShadingVariantInfo& variant : registry().all()) {
       SCOPED_TRACE(variant.name + (anisotropic ? ", anisotropic" : ", similarities"));
       const Image image = renderer.render(variant);
-      int pixels = 0;
-      const double mean = meanOverSurface(image, 0, &pixels);
-      EXPECT_GT(pixels, 300);
+      const test::CoveredPixels surface = test::coveredPixels(image, 0);
+      const double mean = surface.mean;
+      EXPECT_GT(surface.count, 300);
       if (!anisotropic || variant.agreement == Agreement::kAlways) {
         EXPECT_NEAR(mean, expected, 0.01 * expected);
       }
@@ -362,7 +348,7 @@ TEST(EnvironmentRender, ASingleBrightTexelConvergesToItsDirectionalLightEquivale
   const ShadingVariantInfo& world = registry().get("world");
   const Scene lit = planeUnder(environment(image, rotation), albedo);
   const Image fromTexel = Renderer(lit, settings).render(world);
-  EXPECT_NEAR(meanOverSurface(fromTexel, 1), expected, 0.005 * expected);
+  EXPECT_NEAR(test::coveredPixels(fromTexel, 1).mean, expected, 0.005 * expected);
 
   // The directional light from the turned texel's centre, of the same irradiance.
   const glm::dvec3 c = texelDirection(*image, tx, ty);

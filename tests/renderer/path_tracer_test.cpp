@@ -16,6 +16,7 @@
 #include <cmath>
 #include <vector>
 
+#include "covered_pixels.h"
 #include "test_scenes.h"
 
 namespace covariant {
@@ -35,28 +36,6 @@ RenderSettings pathSettings(int spp, int maxBounces, std::uint64_t seed = 0) {
 Image renderWorld(const Scene& scene, const RenderSettings& settings) {
   Renderer renderer(scene, settings);
   return renderer.render(*ShadingRegistry::builtIn().find("world"));
-}
-
-// The mean of channel c over the pixels every sample of which hit a surface, and its standard
-// error from the pixels' spread (pixels draw independent samples).
-struct Estimate {
-  double mean = 0.0, error = 0.0;
-};
-
-Estimate overCoveredPixels(const Image& image, int c) {
-  double sum = 0.0, squares = 0.0;
-  int n = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const float* px = image.at(x, y);
-      if (px[3] != 1.f) continue;
-      sum += double(px[c]);
-      squares += double(px[c]) * double(px[c]);
-      ++n;
-    }
-  if (n < 2) return {};
-  const double mean = sum / n;
-  return {mean, std::sqrt(std::max(0.0, squares / n - mean * mean) / (n - 1))};
 }
 
 // A sheared analytic sphere (an ellipsoid: convex, so nothing it reflects comes back to it) of
@@ -82,7 +61,7 @@ TEST(PathTracer, AConvexLambertianBodyUnderAUniformSkyShowsAlbedoTimesRadiance) 
   const double albedo = 0.6, radiance = 0.8;
   const Image image = renderWorld(ellipsoidUnderSky(albedo, radiance), pathSettings(16, 6));
   for (int c = 0; c < 3; ++c) {
-    const Estimate e = overCoveredPixels(image, c);
+    const test::CoveredPixels e = test::coveredPixels(image, c);
     EXPECT_NEAR(e.mean, albedo * radiance, kZ * e.error + 1e-6) << "channel " << c;
     EXPECT_LT(e.error, 0.01);  // the test has power: 1% of the value
   }
@@ -115,12 +94,14 @@ TEST(PathTracer, AClosedFurnaceShowsTheGeometricSumOfItsBounces) {
   const double albedo = 0.5, emission = 0.5;
   const Scene scene = furnace(albedo, emission);
   for (int bounces : {0, 1, 3}) {
-    const Estimate e = overCoveredPixels(renderWorld(scene, pathSettings(8, bounces)), 1);
+    const test::CoveredPixels e =
+        test::coveredPixels(renderWorld(scene, pathSettings(8, bounces)), 1);
     EXPECT_NEAR(e.mean, truncatedFurnace(albedo, emission, bounces), kZ * e.error + 1e-6)
         << bounces << " bounces";
   }
   // Without a practical limit, Russian roulette ends the paths: Le / (1 - rho), unbiased.
-  const Estimate e = overCoveredPixels(renderWorld(scene, pathSettings(8, kMaxBounces)), 1);
+  const test::CoveredPixels e =
+      test::coveredPixels(renderWorld(scene, pathSettings(8, kMaxBounces)), 1);
   EXPECT_NEAR(e.mean, emission / (1.0 - albedo), kZ * e.error + 1e-6);
   EXPECT_LT(e.error, 0.01 * emission / (1.0 - albedo));
 }
@@ -143,8 +124,8 @@ TEST(PathTracer, ContinuationRaysPassThroughCutOuts) {
     ASSERT_NEAR(got.pixels[p], expected.pixels[p], 1e-5f) << "value " << p;
   // Opaque, the black cube absorbs what reaches it.
   holed.materials.back().alphaMode = AlphaMode::kOpaque;
-  EXPECT_LT(overCoveredPixels(renderWorld(holed, pathSettings(4, 3)), 1).mean,
-            overCoveredPixels(expected, 1).mean - 0.01);
+  EXPECT_LT(test::coveredPixels(renderWorld(holed, pathSettings(4, 3)), 1).mean,
+            test::coveredPixels(expected, 1).mean - 0.01);
 }
 
 // Every vertex adds light >= 0 and a bounce more changes nothing before it (each depth draws
