@@ -3,11 +3,22 @@
 // The verdict most validate tests assert: the run passes, and every variant expected equal to
 // the reference is within the tolerance on every pixel it compares.
 
+#include <covariant/renderer/shading_registry.h>
 #include <covariant/renderer/validation.h>
+#include <covariant/scenes/scene_loader.h>
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace covariant::test {
+
+// validate on scenes/examples/`example` with every built-in variant.
+inline ValidationReport validateExample(const std::string& example,
+                                        const ValidationSettings& settings) {
+  const Scene scene = loadScene(std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/" + example);
+  return validateShading(scene, ShadingRegistry::builtIn(), settings);
+}
 
 inline void expectAgreement(const ValidationReport& report) {
   EXPECT_TRUE(report.pass);

@@ -251,13 +251,11 @@ TEST(AreaLights, ShearedAndMirroredEmittersLightAsTheirBakedCopies) {
 // The example's emitters are a sheared, mirrored quad and a small sphere; its receivers are
 // diffuse, phong and pbr under anisotropic and mirrored matrices.
 TEST(AreaLights, ValidatePassesOnTheAreaLitExampleScene) {
-  const Scene scene =
-      loadScene(std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/area_light.json");
   ValidationSettings settings;
   settings.render.width = 96;
   settings.render.height = 60;
   settings.render.spp = 4;
-  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), settings);
+  const ValidationReport report = test::validateExample("area_light.json", settings);
   test::expectExampleVerdict(report, "the naive variants still differ under area lights");
 }
 

@@ -416,13 +416,11 @@ TEST(EnvironmentRender, TheImageIsTheSameForEveryThreadCount) {
 }
 
 TEST(EnvironmentRender, ValidatePassesOnTheEnvironmentExampleScene) {
-  const Scene scene =
-      loadScene(std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/environment.json");
   ValidationSettings settings;
   settings.render.width = 96;
   settings.render.height = 60;
   settings.render.spp = 8;
-  const ValidationReport report = validateShading(scene, registry(), settings);
+  const ValidationReport report = test::validateExample("environment.json", settings);
   test::expectExampleVerdict(report, "the naive variants still differ");
 }
 

@@ -22,14 +22,13 @@ namespace {
 constexpr int kBounces = 2;
 
 ValidationReport validatePaths(const std::string& example) {
-  const Scene scene = loadScene(std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/" + example);
   ValidationSettings settings;
   settings.render.width = 64;
   settings.render.height = 48;
   settings.render.spp = 2;
   settings.render.integrator = Integrator::kPath;
   settings.render.maxBounces = kBounces;
-  return validateShading(scene, ShadingRegistry::builtIn(), settings);
+  return test::validateExample(example, settings);
 }
 
 // The forks of a variant that are not ties, bounce by bounce.
@@ -75,11 +74,10 @@ TEST(PathValidation, AgreeingVariantsTraceWorldsPathsUnderGgxAndAreaLights) {
 
 // The direct integrator compares no paths: the report has none.
 TEST(PathValidation, TheDirectIntegratorHasNoForks) {
-  const Scene scene = loadScene(std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/shear.json");
   ValidationSettings settings;
   settings.render.width = 32;
   settings.render.height = 24;
-  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), settings);
+  const ValidationReport report = test::validateExample("shear.json", settings);
   EXPECT_EQ(report.integrator, Integrator::kDirect);
   for (const VariantComparison& c : report.variants) EXPECT_TRUE(c.forks.empty()) << c.name;
 }

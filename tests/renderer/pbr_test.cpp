@@ -133,11 +133,10 @@ TEST(PhysicalLights, ASpotLightFallsOffBetweenItsConesInEveryVariant) {
 }
 
 TEST(Validation, PassesOnThePbrExampleScene) {
-  const Scene scene = loadScene(std::string(COVARIANT_SOURCE_DIR) + "/scenes/examples/pbr.json");
   ValidationSettings settings;
   settings.render.width = 120;
   settings.render.height = 75;
-  const ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), settings);
+  const ValidationReport report = test::validateExample("pbr.json", settings);
   test::expectExampleVerdict(report, "the naive variants still differ under the GGX lobe");
 }
 
