@@ -1,10 +1,12 @@
-// Micro-benchmarks: normal matrices per instance, the per-hit normal mapping, shading per sample.
+// Micro-benchmarks: normal matrices per instance, the per-hit normal mapping, the sampler, shading
+// per sample.
 
 #include <covariant/geometry/normal_matrix.h>
 #include <covariant/renderer/camera.h>
 #include <covariant/renderer/culling.h>
 #include <covariant/renderer/instance_transforms.h>
 #include <covariant/renderer/shading_registry.h>
+#include <covariant/renderer/sobol_sampler.h>
 #include <covariant/scenes/instance_grid.h>
 #include "shadow_start.h"
 #include "surface_points.h"
@@ -167,6 +169,29 @@ nlohmann::ordered_json benchHitTransform(const BenchOptions& options) {
           {"spread", toJson(spread)},
           {"smooth_shadow_start_ns", smooth.median},
           {"smooth_shadow_start_spread", toJson(smooth)}};
+}
+
+nlohmann::ordered_json benchSampler(const BenchOptions& options) {
+  // The draws of path-traced pixels in random order: each its pixel's sequence, a dimension pair
+  // of one of the first five vertices and a sample index below 1024.
+  constexpr std::uint32_t kDimensions = atDepth(kBounceLobeDimension, 4) + 1;
+  std::mt19937_64 rng(9);
+  std::vector<std::uint64_t> sequences(kBatch);
+  std::vector<std::uint32_t> dimensions(kBatch), indices(kBatch);
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    sequences[i] = pixelSequence(0, rng() % (1024 * 1024));
+    dimensions[i] = static_cast<std::uint32_t>(rng() % kDimensions);
+    indices[i] = static_cast<std::uint32_t>(rng() % 1024);
+  }
+  std::vector<glm::dvec2> out(kBatch);
+  const std::vector<MicroCase> cases = {batchCase("sobol_sample_2d", out, [&](std::size_t i) {
+    return sobolSample2D(sequences[i], dimensions[i], indices[i]);
+  })};
+  const Spread spread = runMicroBenchmarks(cases, options.quick).front();
+  if (options.print)
+    printRows(options.out, "sampler", "ns per 2D sample, sobolSample2D", {"sobol_sample_2d"},
+              {spread});
+  return {{"ns_per_sample", spread.median}, {"spread", toJson(spread)}};
 }
 
 namespace {

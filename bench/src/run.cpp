@@ -38,6 +38,8 @@ const std::vector<Section>& benchSections() {
                            Report& r) { r["normal_matrix"] = benchNormalMatrix(o); }},
       {"hit_transform", [](const Scene&, const BenchOptions& o,
                            Report& r) { r["hit_transform"] = benchHitTransform(o); }},
+      {"sampler",
+       [](const Scene&, const BenchOptions& o, Report& r) { r["sampler"] = benchSampler(o); }},
       {"shading",
        [](const Scene&, const BenchOptions& o, Report& r) {
          r["shading"] = benchShading(o);

@@ -47,6 +47,7 @@ TEST(BenchCli, QuickRunWritesEverySection) {
   }
   EXPECT_EQ(methods, (std::vector<std::string>{"inverse-4x4", "inverse-3x3", "adjoint", "rigid"}));
   EXPECT_GT(j.at("hit_transform").at("ns_per_hit").get<double>(), 0.0);
+  EXPECT_GT(j.at("sampler").at("ns_per_sample").get<double>(), 0.0);
 
   std::vector<std::string> spaces, registered;
   for (const auto& row : j.at("shading")) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The sections of `covariant bench` (README: normal_matrix, hit_transform, shading with
+// The sections of `covariant bench` (README: normal_matrix, hit_transform, sampler, shading with
 // shading_ggx, culling,
 // traversal, threads, scaling,
 // scaling_ratios, embree_viewer, cycles), each returning its JSON and printing its table.
@@ -22,6 +22,8 @@ struct BenchOptions {
 
 nlohmann::ordered_json benchNormalMatrix(const BenchOptions& options);
 nlohmann::ordered_json benchHitTransform(const BenchOptions& options);
+// ns per Owen-scrambled Sobol 2D sample (sobolSample2D) over the draws of path-traced pixels.
+nlohmann::ordered_json benchSampler(const BenchOptions& options);
 nlohmann::ordered_json benchShading(const BenchOptions& options);
 // The same points shaded with the glTF metallic-roughness BRDF (GGX) instead of Blinn-Phong.
 nlohmann::ordered_json benchShadingGgx(const BenchOptions& options);

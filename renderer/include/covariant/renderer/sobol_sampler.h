@@ -29,7 +29,7 @@ enum SampleDimension : std::uint32_t {
 // the vertex at depth d lie d kDimensionsPerDepth further on (the camera's hit, depth 0, as is).
 constexpr std::uint32_t kDimensionsPerDepth = 6;
 
-inline std::uint32_t atDepth(std::uint32_t dimension, int depth) {
+constexpr std::uint32_t atDepth(std::uint32_t dimension, int depth) {
   return dimension + kDimensionsPerDepth * static_cast<std::uint32_t>(depth);
 }
 
