@@ -4,8 +4,11 @@
 
 #include <bitset>
 #include <cmath>
+#include <random>
 #include <set>
 #include <vector>
+
+#include "sample_hash.h"
 
 namespace covariant {
 namespace {
@@ -82,6 +85,57 @@ TEST(SobolSampler, DeterministicAndDecorrelated) {
       const glm::dvec2 p = sobolSample2D(pixel, d, s);
       ASSERT_TRUE(p.x >= 0.0 && p.x < 1.0 && p.y >= 0.0 && p.y < 1.0);
     }
+}
+
+// Burley's construction as written in the paper, one step per definition: bit reversal bit by
+// bit, Owen scrambling as reversed Laine-Karras hashing, Sobol's second dimension from its
+// direction numbers. The sampler computes the same values with fewer operations.
+std::uint32_t reversedBitByBit(std::uint32_t x) {
+  std::uint32_t r = 0;
+  for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+  return r;
+}
+
+std::uint32_t owenScrambled(std::uint32_t x, std::uint32_t seed) {
+  x = reversedBitByBit(x) + seed;
+  for (std::uint32_t m : {0x6C50B47Cu, 0xB82F1E52u, 0xC7AFE638u, 0x8D22F6E6u}) x ^= x * m;
+  return reversedBitByBit(x);
+}
+
+std::uint32_t sobolSecondDimension(std::uint32_t index) {
+  std::uint32_t result = 0, v = 1u << 31;
+  for (int bit = 0; bit < 32; ++bit, v ^= v >> 1)
+    if ((index >> bit) & 1u) result ^= v;
+  return result;
+}
+
+glm::dvec2 burleySample(std::uint64_t seed, std::uint32_t dimension, std::uint32_t index) {
+  const std::uint64_t key = seed ^ (std::uint64_t(dimension) * 0xD1B54A32D192ED03ull);
+  const auto scrambleSeed = [key](std::uint64_t k) {
+    const std::uint64_t h = splitmix64(key + k);
+    return static_cast<std::uint32_t>(h ^ (h >> 32));
+  };
+  const std::uint32_t shuffled = owenScrambled(index, scrambleSeed(0));
+  return {owenScrambled(reversedBitByBit(shuffled), scrambleSeed(1)) * 0x1.0p-32,
+          owenScrambled(sobolSecondDimension(shuffled), scrambleSeed(2)) * 0x1.0p-32};
+}
+
+// Every value exactly as the definition gives it: random sequences, dimensions and indices up to
+// 2^32 - 1, and every index below 4096 of one pixel.
+TEST(SobolSampler, EqualsBurleysConstructionBitForBit) {
+  std::mt19937_64 rng(21);
+  for (int k = 0; k < 100000; ++k) {
+    const std::uint64_t seed = rng();
+    const auto dimension = static_cast<std::uint32_t>(rng() % 64);
+    const auto index = static_cast<std::uint32_t>(rng());
+    ASSERT_EQ(sobolSample2D(seed, dimension, index), burleySample(seed, dimension, index))
+        << "seed " << seed << " dimension " << dimension << " index " << index;
+  }
+  const std::uint64_t pixel = pixelSequence(7, 12);
+  for (std::uint32_t index = 0; index < 4096; ++index)
+    ASSERT_EQ(sobolSample2D(pixel, kPixelOffsetDimension, index),
+              burleySample(pixel, kPixelOffsetDimension, index))
+        << "index " << index;
 }
 
 }  // namespace
