@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace covariant {
 
@@ -213,10 +215,7 @@ void TileExchange::handleRequest(int source, int pass) {
       waitingRequests_.emplace_back(source, pass);
       return;
     }
-    if (pass == pass_ && active_ && !stop_) {
-      tile = next_++;
-      if (tile >= current_.grid.count()) tile = -1;
-    }
+    if (pass == pass_ && active_ && !stop_) tile = takeTile(source);
   }
   cluster_.transport().post(source, kAssign, ints({pass, tile}));
 }
@@ -254,6 +253,7 @@ void TileExchange::handleResult(int source, const std::string& bytes) {
   if (current_.records)
     current_.records->unpackRect(r.x0, r.y0, r.x1, r.y1, bytes.data() + 8 + floatBytes,
                                  recordBytes);
+  owners_[static_cast<std::size_t>(tile)] = source;
   ++completed_;
   if (current_.tileFinished) current_.tileFinished();
   changed_.notify_all();
@@ -281,6 +281,15 @@ void TileExchange::fail(Failure failure) {
 
 void TileExchange::beginPass(const TilePass& pass) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  const std::vector<int> previous = std::exchange(owners_, std::vector<int>());
+  if (cluster_.root()) {
+    owners_.assign(static_cast<std::size_t>(pass.grid.count()), 0);
+    ownTiles_.assign(pass.keepRanks ? static_cast<std::size_t>(cluster_.size()) : 0, {});
+    if (pass.keepRanks && previous.size() != owners_.size())
+      throw std::logic_error("TilePass::keepRanks after a pass of another grid");
+    for (int tile = 0; pass.keepRanks && tile < pass.grid.count(); ++tile)
+      ownTiles_[static_cast<std::size_t>(previous[tile])].push_back(tile);
+  }
   ++pass_;
   current_ = pass;
   active_ = true;
@@ -295,9 +304,10 @@ void TileExchange::beginPass(const TilePass& pass) {
 int TileExchange::nextTile() {
   int tile = -1;
   if (cluster_.root()) {
+    const std::lock_guard<std::mutex> lock(mutex_);
     if (stop_) return -1;
-    tile = next_++;
-    if (tile >= current_.grid.count()) return -1;
+    tile = takeTile(0);
+    if (tile < 0) return -1;
   } else {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock,
@@ -310,6 +320,19 @@ int TileExchange::nextTile() {
   return tile;
 }
 
+// Rank 0, holding the mutex: the next tile of the pass for `rank`, -1 when none is left for it.
+int TileExchange::takeTile(int rank) {
+  if (current_.keepRanks) {
+    std::deque<int>& own = ownTiles_[static_cast<std::size_t>(rank)];
+    if (own.empty()) return -1;
+    const int tile = own.front();
+    own.pop_front();
+    return tile;
+  }
+  const int tile = next_++;
+  return tile < current_.grid.count() ? tile : -1;
+}
+
 void TileExchange::tileDone(int index) {
   busyNanoseconds_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
                           std::chrono::steady_clock::now() - tileStart)
@@ -317,6 +340,7 @@ void TileExchange::tileDone(int index) {
   ++tiles_;
   if (cluster_.root()) {
     const std::lock_guard<std::mutex> lock(mutex_);
+    owners_[static_cast<std::size_t>(index)] = 0;
     ++completed_;
     changed_.notify_all();
     return;
@@ -380,6 +404,46 @@ RenderStats TileExchange::combine(RenderStats local) {
                                     row.bytesSent});
   }
   return local;
+}
+
+namespace {
+
+// Every count of `forks`, then every tied pixel, as bytes (the same layout on every rank).
+std::string packForks(const PathForks& forks) {
+  std::string out;
+  for (const std::vector<BounceForks>& variant : forks.bounces)
+    out.append(reinterpret_cast<const char*>(variant.data()), variant.size() * sizeof(BounceForks));
+  for (const std::vector<std::uint8_t>& pixels : forks.tiedPixels)
+    out.append(reinterpret_cast<const char*>(pixels.data()), pixels.size());
+  return out;
+}
+
+// Adds another rank's packed forks to `forks`: false if `bytes` has another layout.
+bool addForks(PathForks& forks, const std::string& bytes) {
+  if (bytes.size() != packForks(forks).size()) return false;
+  const char* in = bytes.data();
+  for (std::vector<BounceForks>& variant : forks.bounces)
+    for (BounceForks& counts : variant) {
+      BounceForks other;
+      std::memcpy(&other, in, sizeof other);
+      in += sizeof other;
+      counts.forks += other.forks;
+      counts.ties += other.ties;
+    }
+  // A variant's pixel is traced by one rank: the others hold 0 there.
+  for (std::vector<std::uint8_t>& pixels : forks.tiedPixels)
+    for (std::uint8_t& pixel : pixels) pixel = std::max(pixel, static_cast<std::uint8_t>(*in++));
+  return true;
+}
+
+}  // namespace
+
+void TileExchange::combine(PathForks& forks) {
+  if (!cluster_.distributed() || forks.bounces.empty()) return;
+  const std::vector<std::string> rows = cluster_.transport().gather(packForks(forks));
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    if (!addForks(forks, rows[r]))
+      throw ClusterStop(Failure{3, "error: rank " + std::to_string(r) + " sent malformed forks"});
 }
 
 }  // namespace covariant

@@ -276,7 +276,11 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
   };
 
   if (TileSchedule* schedule = settings_.tiles) {
-    renderScheduledTiles(*schedule, TilePass{grid, images, tileFinished, records},
+    // A trace without the paths' reference compares with the paths an earlier trace kept.
+    const bool keepRanks =
+        paths && std::none_of(paths->variants.begin(), paths->variants.end(),
+                              [&](std::size_t v) { return paths->tally->isReference(v); });
+    renderScheduledTiles(*schedule, TilePass{grid, images, tileFinished, records, keepRanks},
                          settings_.threads, renderTile, isCancelled);
   } else if (samplesInRounds(settings_)) {
     RoundCounts counts;

@@ -122,11 +122,6 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
                        Cluster& cluster, std::FILE* out) {
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance))
     throw InputError("--tolerance", "tolerance must be a finite number >= 0 (0: the default)");
-  // The paths' comparison keeps every sample's reference path in the process that traced it.
-  if (cluster.distributed() && options.integrator == "path")
-    throw InputError("--integrator",
-                     "validate compares the variants' paths in one process: run it without mpirun");
-
   // Under mpirun every rank loads the scene from rank 0's bytes and renders the tiles it is
   // handed; rank 0 alone holds the complete images, compares them and writes (distributed.md).
   const Scene scene = cluster.loadScene(options.scene, loadLimitsForAvailableMemory(),
@@ -141,7 +136,8 @@ int runValidateCommand(const ValidateOptions& options, const ShadingRegistry& re
   VariantRenders renders;
   exchange.run([&] { renders = renderVariants(scene, registry, settings); });
   renders.stats = exchange.combine(std::move(renders.stats));
-  if (!cluster.root()) return 0;  // its images hold only the tiles it rendered
+  exchange.combine(renders.records.paths);  // each rank compared the paths of its own tiles
+  if (!cluster.root()) return 0;            // its images hold only the tiles it rendered
   ValidationReport report = compareVariants(scene, settings, std::move(renders));
   report.sceneSha256 = sceneSha256;
 

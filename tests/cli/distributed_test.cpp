@@ -196,6 +196,61 @@ TEST_F(Distributed, ValidateIsTheSameAsOneProcess) {
   }
 }
 
+// validate --integrator path on 2 and 3 ranks: each rank compares the paths of the tiles it
+// rendered, and the flattened trace hands every tile to the rank that kept its reference paths
+// (otherwise `flattened` would fork at the camera on that tile). The counts add up to one
+// process's: the same JSON (forks per bounce, path_ties), text table, page's "Paths" table and
+// images.
+TEST_F(Distributed, PathValidateIsTheSameAsOneProcess) {
+  ScratchFolder scratch("distributed_path_validate");
+  const fs::path scene = kScenes / "showcase.json";
+  auto name = [](int ranks) { return "ranks" + std::to_string(ranks); };
+  // The table printed after the first line (which has the times and the ranks).
+  auto validate = [&](int ranks, const std::string& threads) {
+    const CliResult r = run(ranks,
+                            "validate " + quoted(scene) +
+                                " --integrator path --max-bounces 3 --spp 4 --resolution 48x32"
+                                " --threads " +
+                                threads + " --out-dir " + quoted(scratch.path / name(ranks)) +
+                                " --json " + quoted(scratch.path / (name(ranks) + ".json")) +
+                                " --report " + quoted(scratch.path / (name(ranks) + ".html")),
+                            scratch.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.out.substr(std::min(r.out.size(), r.out.find('\n')));
+  };
+  auto report = [&](int ranks) {
+    auto j = nlohmann::json::parse(test::slurp(scratch.path / (name(ranks) + ".json")));
+    j.erase("threads");  // the threads of one rank
+    return j;
+  };
+  auto pathsTable = [&](int ranks) {
+    const std::string page = test::slurp(scratch.path / (name(ranks) + ".html"));
+    const std::size_t begin = page.find("<table id=\"paths\">");
+    return begin == std::string::npos ? std::string()
+                                      : page.substr(begin, page.find("</table>", begin) - begin);
+  };
+  const std::string table = validate(0, "2");
+  const nlohmann::json one = report(0);
+  ASSERT_FALSE(pathsTable(0).empty());
+  std::uint64_t naiveForks = 0;  // so that the sums are not all zero
+  for (const auto& variant : one.at("variants"))
+    if (variant.at("name") == "tangent")
+      for (const auto& bounce : variant.at("forks")) naiveForks += bounce.at("forks").get<int>();
+  EXPECT_GT(naiveForks, 100u);
+  const std::vector<std::string> files = folderListing(scratch.path / name(0));
+  for (const auto& [ranks, threads] : {std::pair{2, "1"}, std::pair{3, "2"}}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    EXPECT_EQ(validate(ranks, threads), table);
+    EXPECT_EQ(report(ranks), one);
+    EXPECT_EQ(pathsTable(ranks), pathsTable(0));
+    ASSERT_EQ(folderListing(scratch.path / name(ranks)), files);
+    for (const std::string& file : files)
+      EXPECT_EQ(test::slurp(scratch.path / name(ranks) / file),
+                test::slurp(scratch.path / name(0) / file))
+          << file;
+  }
+}
+
 // No shared file system: rank 1 starts in an empty folder, where neither the scene nor its OBJ
 // mesh exists under the relative path both ranks are given, and renders the same bytes.
 TEST_F(Distributed, RankNeedsNoFiles) {

@@ -35,6 +35,9 @@ class TileExchange final : public TileSchedule {
   void run(const std::function<void()>& work);
   // On rank 0, the whole run's statistics: rays summed, one RankStats per rank. Collective.
   RenderStats combine(RenderStats local);
+  // On rank 0, validate's path forks of every rank: each rank counted those of the tiles it
+  // rendered, so the counts add up and each tied pixel comes from one rank. Collective.
+  void combine(PathForks& forks);
 
   void beginPass(const TilePass& pass) override;
   int nextTile() override;
@@ -51,6 +54,7 @@ class TileExchange final : public TileSchedule {
   void fail(Failure failure);
   bool finishedHere();
   std::string packTile(int index) const;
+  int takeTile(int rank);
 
   Cluster& cluster_;
   int depth_ = 2;  // requests a rank keeps in flight: 8 per thread + 1 (distributed.md)
@@ -66,6 +70,8 @@ class TileExchange final : public TileSchedule {
   std::atomic<int> next_{0};                          // rank 0: the next tile to hand out
   int completed_ = 0;                                 // rank 0: tiles of the pass in the images
   std::vector<std::pair<int, int>> waitingRequests_;  // rank 0: (rank, pass) not begun yet
+  std::vector<int> owners_;                           // rank 0: who rendered each tile
+  std::vector<std::deque<int>> ownTiles_;  // rank 0, TilePass::keepRanks: each rank's tiles left
 
   // Other ranks: tiles assigned but not started, requests unanswered, finished tiles to send.
   std::deque<int> assigned_;

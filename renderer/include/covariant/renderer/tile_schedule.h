@@ -33,6 +33,9 @@ struct TilePass {
   std::vector<Image*> images;          // what the pass writes, in the same order on every process
   std::function<void()> tileFinished;  // counts one tile towards the progress; thread-safe
   HitRecords* records = nullptr;       // the pass's hit records, when asked for: sent with the tile
+  // Every tile to the process that rendered it in the pass before: that process keeps what the
+  // tile is compared with (validate's reference paths of every sample, path_forks.h).
+  bool keepRanks = false;
 };
 
 class TileSchedule {
