@@ -10,6 +10,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "child_process.h"
@@ -119,33 +121,48 @@ TEST_F(Distributed, RenderIsTheSameAsOneProcess) {
   }
 }
 
-// Adaptive sampling on 2 ranks: each tile decided alone with its halo stops its pixels after the
-// same samples as the whole image in one process.
+// Adaptive path tracing on 1, 2 and 3 ranks of 1 or 2 threads: each tile decided alone with its
+// halo stops its pixels after the same samples as the whole image in one process, through several
+// bounces (the global-illumination example: walls that light each other, a sky).
 TEST_F(Distributed, AdaptiveRenderIsTheSameAsOneProcess) {
   ScratchFolder scratch("distributed_adaptive");
-  const std::string common =
-      " --spp 128 --noise-threshold 0.01 --resolution 48x36 --quiet "
-      "--aov samples,variance";
-  const fs::path scene = kScenes / "showcase.json", single = scratch.path / "single.exr",
+  const fs::path single = scratch.path / "single.exr",
                  distributed = scratch.path / "distributed.exr";
   const fs::path singleStats = scratch.path / "single.json",
                  distributedStats = scratch.path / "distributed.json";
-  CliResult r = run(0,
-                    "render " + quoted(scene) + " -o " + quoted(single) + common + " --stats " +
-                        quoted(singleStats),
+  using Runs = std::vector<std::pair<int, std::string>>;
+  for (const auto& [scene, threshold, runs] :
+       {std::tuple{kScenes / "global_illumination.json", "0.05",
+                   Runs{{1, "2"}, {2, "1"}, {3, "2"}}},
+        std::tuple{kScenes / "showcase.json", "0.01", Runs{{3, "2"}}}}) {
+    SCOPED_TRACE(scene.string());
+    const std::string common = " --integrator path --max-bounces 6 --spp 128 --noise-threshold " +
+                               std::string(threshold) +
+                               " --resolution 48x36 --quiet --aov samples,variance,albedo";
+    CliResult r = run(0,
+                      "render " + quoted(scene) + " -o " + quoted(single) + common + " --stats " +
+                          quoted(singleStats),
+                      scratch.path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto stats = nlohmann::json::parse(test::slurp(singleStats));
+    EXPECT_LT(stats.at("spp_mean").get<double>(), 120.0) << "adaptive sampling stopped nothing";
+    EXPECT_GT(stats.at("rays_bounce").get<long>(), 0);
+    for (const auto& [ranks, threads] : runs) {
+      SCOPED_TRACE(std::to_string(ranks) + " ranks of " + threads + " threads");
+      r = run(ranks,
+              "render " + quoted(scene) + " -o " + quoted(distributed) + common + " --threads " +
+                  threads + " --stats " + quoted(distributedStats),
+              scratch.path);
+      ASSERT_EQ(r.code, 0) << r.err;
+      expectSamePixels(single, distributed);
+      // Each rank counts the samples of its own tiles' pixels, not of their halos.
+      EXPECT_EQ(nlohmann::json::parse(test::slurp(distributedStats)).at("spp_mean"),
+                stats.at("spp_mean"));
+    }
+  }
+  const fs::path scene = kScenes / "showcase.json";
+  CliResult r = run(2, "render " + quoted(scene) + " -o " + quoted(distributed) + " --time-limit 9",
                     scratch.path);
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = run(2,
-          "render " + quoted(scene) + " -o " + quoted(distributed) + common +
-              " --threads 1 --stats " + quoted(distributedStats),
-          scratch.path);
-  ASSERT_EQ(r.code, 0) << r.err;
-  expectSamePixels(single, distributed);
-  // Each rank counts the samples of its own tiles' pixels, not of their halos.
-  EXPECT_EQ(nlohmann::json::parse(test::slurp(distributedStats)).at("spp_mean"),
-            nlohmann::json::parse(test::slurp(singleStats)).at("spp_mean"));
-  r = run(2, "render " + quoted(scene) + " -o " + quoted(distributed) + " --time-limit 9",
-          scratch.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error: --time-limit: a time limit needs a single process"),
             std::string::npos)

@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
 
 #include "adaptive_sampling.h"
+#include "every_tile.h"
 #include "test_scenes.h"
 
 namespace covariant {
@@ -89,22 +89,6 @@ TEST(AdaptiveSampling, RoundsThatNeverStopAreTheFixedRender) {
   EXPECT_EQ(renderSphere(rounds).pixels, renderSphere(adaptive(40, 0.0)).pixels);
 }
 
-// Hands out every tile in order, as a distributed run's rank does with its share.
-class EveryTile : public TileSchedule {
- public:
-  void beginPass(const TilePass& pass) override { count_ = pass.grid.count(); }
-  int nextTile() override {
-    const int tile = next_++;
-    return tile < count_ ? tile : -1;
-  }
-  void tileDone(int) override {}
-  void endPass() override { next_ = 0; }
-
- private:
-  int count_ = 0;
-  std::atomic<int> next_{0};
-};
-
 TEST(AdaptiveSampling, SameImageForAnyThreadsTilesAndSchedule) {
   RenderSettings settings = adaptive(128, 0.01);
   settings.aovs = kAovSamples | kAovVariance;
@@ -114,7 +98,7 @@ TEST(AdaptiveSampling, SameImageForAnyThreadsTilesAndSchedule) {
     settings.threads = 2;
     settings.tileSize = tile;
     EXPECT_EQ(renderSphere(settings).pixels, reference.pixels) << "tile " << tile;
-    EveryTile schedule;
+    test::EveryTile schedule;
     settings.tiles = &schedule;
     EXPECT_EQ(renderSphere(settings).pixels, reference.pixels) << "scheduled, tile " << tile;
     settings.tiles = nullptr;

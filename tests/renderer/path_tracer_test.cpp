@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "covered_pixels.h"
+#include "every_tile.h"
 #include "test_scenes.h"
 
 namespace covariant {
@@ -233,12 +234,29 @@ TEST(PathTracer, TheImageIsTheSameWhateverTheThreadsTilesOrAdaptiveRounds) {
   EXPECT_EQ(one.pixels, renderWorld(scene, settings).pixels);
   settings.tileSize = 5;
   EXPECT_EQ(one.pixels, renderWorld(scene, settings).pixels);
+  // Adaptive rounds that stop some pixels (tested after 16 samples, the cap 64), also with each
+  // tile rendered alone with its halo, as a rank of `mpirun` renders it (every_tile.h).
+  settings = pathSettings(64, 5, 7);
   settings.noiseThreshold = 0.05;
   settings.minSamples = 4;
-  const Image adaptive = renderWorld(scene, settings);
+  settings.aovs = kAovSamples;
   settings.threads = 1;
-  settings.tileSize = 16;
-  EXPECT_EQ(adaptive.pixels, renderWorld(scene, settings).pixels);
+  const Image adaptive = renderWorld(scene, settings);
+  const std::size_t samples = adaptive.channelIndex("samples");
+  int stopped = 0;
+  for (int j = 0; j < adaptive.height; ++j)
+    for (int i = 0; i < adaptive.width; ++i) stopped += adaptive.at(i, j)[samples] < 64.f ? 1 : 0;
+  EXPECT_GT(stopped, 0);
+  EXPECT_LT(stopped, adaptive.width * adaptive.height);
+  settings.threads = 2;
+  test::EveryTile schedule;
+  for (int tile : {16, 5}) {
+    settings.tileSize = tile;
+    settings.tiles = nullptr;
+    EXPECT_EQ(adaptive.pixels, renderWorld(scene, settings).pixels) << "tile " << tile;
+    settings.tiles = &schedule;
+    EXPECT_EQ(adaptive.pixels, renderWorld(scene, settings).pixels) << "scheduled, tile " << tile;
+  }
 }
 
 TEST(PathTracer, BadBounceCountsAreRefusedByName) {
