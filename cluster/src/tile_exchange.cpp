@@ -418,9 +418,8 @@ std::string packForks(const PathForks& forks) {
   return out;
 }
 
-// Adds another rank's packed forks to `forks`: false if `bytes` has another layout.
-bool addForks(PathForks& forks, const std::string& bytes) {
-  if (bytes.size() != packForks(forks).size()) return false;
+// Adds another rank's packed forks (packForks' layout) to `forks`.
+void addForks(PathForks& forks, const std::string& bytes) {
   const char* in = bytes.data();
   for (std::vector<BounceForks>& variant : forks.bounces)
     for (BounceForks& counts : variant) {
@@ -433,17 +432,19 @@ bool addForks(PathForks& forks, const std::string& bytes) {
   // A variant's pixel is traced by one rank: the others hold 0 there.
   for (std::vector<std::uint8_t>& pixels : forks.tiedPixels)
     for (std::uint8_t& pixel : pixels) pixel = std::max(pixel, static_cast<std::uint8_t>(*in++));
-  return true;
 }
 
 }  // namespace
 
 void TileExchange::combine(PathForks& forks) {
   if (!cluster_.distributed() || forks.bounces.empty()) return;
-  const std::vector<std::string> rows = cluster_.transport().gather(packForks(forks));
-  for (std::size_t r = 1; r < rows.size(); ++r)
-    if (!addForks(forks, rows[r]))
+  const std::string mine = packForks(forks);
+  const std::vector<std::string> rows = cluster_.transport().gather(mine);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r].size() != mine.size())
       throw ClusterStop(Failure{3, "error: rank " + std::to_string(r) + " sent malformed forks"});
+    addForks(forks, rows[r]);
+  }
 }
 
 }  // namespace covariant
