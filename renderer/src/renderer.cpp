@@ -222,10 +222,9 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
   const HitFilter filter = bothFilters(
       settings_.primaryFilter ? settings_.primaryFilter(*t.scene, *t.transforms) : HitFilter(),
       coverageFilter(*t.scene, *t.transforms, RayKind::kCamera));
+  // BRDF-technique and bounce rays see what shadow rays see (alpha, both sides of a single-sided
+  // surface), so that the two techniques of direct light agree on what occludes.
   const HitFilter shadowFilter = coverageFilter(*t.scene, *t.transforms, RayKind::kShadow);
-  const HitFilter lightFilter = context.sampledLights || settings_.integrator == Integrator::kPath
-                                    ? coverageFilter(*t.scene, *t.transforms, RayKind::kCamera)
-                                    : HitFilter();
   const TraceJob job{*t.scene,
                      *t.transforms,
                      *t.embree,
@@ -235,7 +234,7 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      settings_,
                      filter ? &filter : nullptr,
                      shadowFilter ? &shadowFilter : nullptr,
-                     lightFilter ? &lightFilter : nullptr,
+                     shadowFilter ? &shadowFilter : nullptr,
                      context.sampledLights ? &areaLights : nullptr,  // and the environment
                      glm::vec3(scene_.background.value_or(glm::dvec3(0.0))),
                      scene_.background ? nullptr : context.environment.get(),

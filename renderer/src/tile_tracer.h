@@ -33,7 +33,8 @@ struct TraceJob {
   const RenderSettings& settings;  // spp, seed, aovs, packets, twoSided, cancel
   const HitFilter* filter;         // camera rays; null: none
   const HitFilter* shadowFilter;   // shadow rays; null: none
-  // The BRDF technique's rays towards emitters and a path's continuation rays; null: none.
+  // The BRDF technique's rays towards emitters and a path's continuation rays (the shadow rays'
+  // filter: renderer.cpp); null: none.
   const HitFilter* lightFilter;
   const AreaLights* areaLights;  // null: the scene has no sampled lights
   glm::vec3 background;

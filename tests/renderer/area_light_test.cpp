@@ -205,6 +205,25 @@ TEST(AreaLights, TheEnvironmentIsOneMoreSampledLightInTheMis) {
   }
 }
 
+// A single-sided occluder between the plate and the emitter, facing the plate with the eye
+// behind it: camera rays see through it (glTF's back-face culling), but it occludes the light
+// from both sides, for the light technique's shadow rays and the BRDF technique's rays alike, so
+// that both techniques see the same shadow.
+TEST(AreaLights, ASingleSidedOccluderShadowsBothTechniquesAlike) {
+  Scene scene = plateScene(glossyPlate(MaterialType::kPbr));
+  addEmitter(scene, makePlane(), Affine{glm::dmat3(0.7), {0.3, 1.2, 0.8}}, glm::dvec3(2.0));
+  Material cutOut;
+  cutOut.albedo = glm::dvec3(0.0);
+  cutOut.doubleSided = false;
+  scene.materials.push_back(cutOut);
+  glm::dmat3 facingDown(0.8);
+  facingDown[1][1] = -0.8;  // its front (+y of makePlane) faces the plate, its back the eye
+  test::addInstance(scene, test::addPrototype(scene, "occluder", makePlane()),
+                    Affine{facingDown, {0.3, 0.6, 0.8}},
+                    static_cast<std::uint32_t>(scene.materials.size() - 1));
+  expectTechniquesAgree(scene);
+}
+
 // An emitter whose emission texture is white on its left half and black on its right lights as
 // an untextured emitter of the left half alone.
 TEST(AreaLights, TexturedEmissionLightsAsItsTexture) {
