@@ -45,8 +45,8 @@ glm::vec3 shadeEmitters(const Frame& frame, LightVisibility& visibility, const T
 template <typename Frame, typename Vector>
 float phongTechniquePdf(const Frame& frame, const Vector& l, const PreparedMaterial& m,
                         float pSpecular, float cosNL, float& cosNH) {
-  decltype(frame.viewCosine()) nh(0), vh(0);
-  if (pSpecular > 0.f) frame.halfCosines(l, nh, vh);
+  decltype(frame.viewCosine()) nh(0), sin2(0), vh(0);
+  if (pSpecular > 0.f) frame.halfCosines(l, nh, sin2, vh);
   cosNH = static_cast<float>(nh);
   return phongPdf(m, pSpecular, cosNL, cosNH, static_cast<float>(vh));
 }
@@ -103,29 +103,31 @@ template <bool Sampled, typename Frame, typename Lights>
     const bool environment = toLightK<Sampled>(light, k, visibility, lights, l, falloff);
     const float cosNL = static_cast<float>(frame.cosine(l));
     if (!(cosNL > 0.f) || !visibility.visible(k)) continue;
-    decltype(frame.viewCosine()) cosNH, cosVH;
-    frame.halfCosines(l, cosNH, cosVH);
+    decltype(frame.viewCosine()) cosNH, sin2NH, cosVH;
+    frame.halfCosines(l, cosNH, sin2NH, cosVH);
     const float nh = static_cast<float>(cosNH), vh = static_cast<float>(cosVH);
-    const glm::vec3 piFCos = metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, vh);
+    const float sin2 = static_cast<float>(sin2NH);
+    const glm::vec3 piFCos = metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, sin2, vh);
     color += environment ? environmentTerm(piFCos, visibility,
                                            [&] {
                                              return metallicRoughnessPdf(
                                                  brdf, specularProbability(material, point), cosNL,
-                                                 cosNV, nh, vh);
+                                                 cosNV, nh, sin2, vh);
                                            })
                          : piFCos * incident(light, falloff);
   }
   if constexpr (Sampled) {
     const float pSpecular = specularProbability(material, point);
-    color += shadeEmitters(frame, visibility, lights.toEmitter,
-                           [&](const auto& l, float cosNL, float& pdf) {
-                             decltype(frame.viewCosine()) cosNH, cosVH;
-                             frame.halfCosines(l, cosNH, cosVH);
-                             const float nh = static_cast<float>(cosNH);
-                             const float vh = static_cast<float>(cosVH);
-                             pdf = metallicRoughnessPdf(brdf, pSpecular, cosNL, cosNV, nh, vh);
-                             return metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, vh);
-                           });
+    color += shadeEmitters(
+        frame, visibility, lights.toEmitter, [&](const auto& l, float cosNL, float& pdf) {
+          decltype(frame.viewCosine()) cosNH, sin2NH, cosVH;
+          frame.halfCosines(l, cosNH, sin2NH, cosVH);
+          const float nh = static_cast<float>(cosNH);
+          const float sin2 = static_cast<float>(sin2NH);
+          const float vh = static_cast<float>(cosVH);
+          pdf = metallicRoughnessPdf(brdf, pSpecular, cosNL, cosNV, nh, sin2, vh);
+          return metallicRoughnessReflectance(brdf, cosNL, cosNV, nh, sin2, vh);
+        });
   }
   return color;
 }

@@ -40,8 +40,8 @@ inline MetallicRoughness<float> metallicRoughnessAt(const PreparedMaterial& m,
 // The glTF BRDF times the cosine, in the unit of lighting.h's diffuse and phong: lights carry
 // irradiance in units of pi lux (scene.h, kLuxPerLightIntensity), so f cos(n, l) is scaled by pi.
 inline glm::vec3 metallicRoughnessReflectance(const MetallicRoughness<float>& m, float cosNL,
-                                              float cosNV, float cosNH, float cosVH) {
-  return metallicRoughnessBrdf(m, cosNL, cosNV, cosNH, cosVH) * (glm::pi<float>() * cosNL);
+                                              float cosNV, float cosNH, float sin2NH, float cosVH) {
+  return metallicRoughnessBrdf(m, cosNL, cosNV, cosNH, sin2NH, cosVH) * (glm::pi<float>() * cosNL);
 }
 
 // The instance's material at a point: its albedo times the point's colour (vertex colour and
@@ -86,8 +86,8 @@ inline float phongPdf(const PreparedMaterial& m, float pSpecular, float cosNL, f
 
 // The same for the metallic-roughness material: GGX visible normals, and the cosine lobe.
 inline float metallicRoughnessPdf(const MetallicRoughness<float>& m, float pSpecular, float cosNL,
-                                  float cosNV, float cosNH, float cosVH) {
-  return lobeMixturePdf(pSpecular, ggxVisibleNormalPdf(m.alpha, cosNV, cosNH, cosVH),
+                                  float cosNV, float cosNH, float sin2NH, float cosVH) {
+  return lobeMixturePdf(pSpecular, ggxVisibleNormalPdf(m.alpha, cosNV, cosNH, sin2NH, cosVH),
                         cosineHemispherePdf(cosNL));
 }
 

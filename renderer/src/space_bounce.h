@@ -48,11 +48,12 @@ glm::vec3 reflectedTowards(const PreparedMaterial& m, const SurfacePoint& point,
   }
   const MetallicRoughness<float> brdf = metallicRoughnessAt(m, point);
   const float cosNV = static_cast<float>(frame.viewCosine());
-  decltype(frame.viewCosine()) nh, vh;
-  frame.halfCosines(l, nh, vh);
-  const float cosNH = static_cast<float>(nh), cosVH = static_cast<float>(vh);
-  pdf = metallicRoughnessPdf(brdf, pSpecular, cosNL, cosNV, cosNH, cosVH);
-  return metallicRoughnessReflectance(brdf, cosNL, cosNV, cosNH, cosVH);
+  decltype(frame.viewCosine()) nh, sin2, vh;
+  frame.halfCosines(l, nh, sin2, vh);
+  const float cosNH = static_cast<float>(nh), sin2NH = static_cast<float>(sin2);
+  const float cosVH = static_cast<float>(vh);
+  pdf = metallicRoughnessPdf(brdf, pSpecular, cosNL, cosNV, cosNH, sin2NH, cosVH);
+  return metallicRoughnessReflectance(brdf, cosNL, cosNV, cosNH, sin2NH, cosVH);
 }
 
 // The continuation of a path from `point`, drawn in a space: `frame` answers the space's cosines,

@@ -38,14 +38,15 @@ double sphereIntegral(const std::function<double(const dvec3&)>& g, int n = 500)
   return sum * (2.0 / n) * (2.0 * pi / (2 * n));
 }
 
-// The cosines of l and v about +z: n.l, n.v, n.h, v.h, as a shading variant computes them.
+// The cosines of l and v about +z: n.l, n.v, n.h, sin^2(n, h), v.h, as a shading variant
+// computes them.
 struct Cosines {
-  double nl, nv, nh, vh;
+  double nl, nv, nh, sin2nh, vh;
 };
 Cosines cosines(const dvec3& l, const dvec3& v) {
   const dvec3 h = l + v;
   const double length = glm::length(h);
-  return {l.z, v.z, h.z / length, halfVectorCosine(length)};
+  return {l.z, v.z, h.z / length, sineSquaredFromCosine(h.z / length), halfVectorCosine(length)};
 }
 
 // One lobe: a sampler of world directions (zero: no sample) and its pdf.
@@ -63,7 +64,7 @@ Lobe ggxLobe(double alpha) {
       [alpha](const dvec3& v, dvec2 u) { return reflectAbout(v, ggxVisibleNormal(alpha, v, u)); },
       [alpha](const dvec3& l, const dvec3& v) {
         const Cosines c = cosines(l, v);
-        return ggxVisibleNormalPdf(alpha, c.nv, c.nh, c.vh);
+        return ggxVisibleNormalPdf(alpha, c.nv, c.nh, c.sin2nh, c.vh);
       }};
 }
 Lobe phongLobe(double shininess) {
@@ -141,7 +142,7 @@ TEST(BrdfSampling, EstimatorOfTheAlbedoEqualsItsQuadrature) {
         const dvec3 v = viewAt(0.6);
         const auto fcos = [&](const dvec3& l) {
           const Cosines c = cosines(l, v);
-          return metallicRoughnessBrdf(m, c.nl, c.nv, c.nh, c.vh).g * std::max(0.0, c.nl);
+          return metallicRoughnessBrdf(m, c.nl, c.nv, c.nh, c.sin2nh, c.vh).g * std::max(0.0, c.nl);
         };
         const double p = metallicRoughnessSpecularProbability(m);
         const Lobe specular = ggxLobe(m.alpha), diffuse = cosineLobe();

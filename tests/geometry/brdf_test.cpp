@@ -47,6 +47,7 @@ dvec3 implementedBrdf(dvec3 n, dvec3 l, dvec3 v, dvec3 baseColor, double metalli
   const MetallicRoughness<double> m = metallicRoughness(baseColor, metallic, roughness);
   const dvec3 h = glm::normalize(l + v);
   return metallicRoughnessBrdf(m, glm::dot(n, l), glm::dot(n, v), glm::dot(n, h),
+                               sineSquaredFromCosine(glm::dot(n, h)),
                                halfVectorCosine(glm::length(l + v)));
 }
 
@@ -84,22 +85,22 @@ TEST(MetallicRoughnessBrdf, KnownValuesOfTheLobes) {
   // Normal incidence and reflection, l = v = n: D = 1 / (pi alpha^2), each visibility factor
   // 1 / (1 + 1) (sqrt(alpha^2 + 1 - alpha^2) = 1), Schlick weight 0.
   const double alpha = 0.25;
-  EXPECT_NEAR(ggxDistribution(alpha, 1.0), 1.0 / (glm::pi<double>() * alpha * alpha), 1e-12);
+  EXPECT_NEAR(ggxDistribution(alpha, 1.0, 0.0), 1.0 / (glm::pi<double>() * alpha * alpha), 1e-12);
   EXPECT_NEAR(smithJointVisibility(alpha, 1.0, 1.0, 1.0), 0.25, 1e-15);
   EXPECT_EQ(schlickWeight(1.0), 0.0);
   EXPECT_EQ(schlickWeight(0.0), 1.0);
-  EXPECT_EQ(ggxDistribution(alpha, -0.1), 0.0) << "chi+(n.h)";
+  EXPECT_EQ(ggxDistribution(alpha, -0.1, 0.99), 0.0) << "chi+(n.h)";
   EXPECT_EQ(smithVisibilityFactor(alpha, 0.5, 0.0), 0.0) << "chi+(h.x)";
   EXPECT_EQ(ggxAlpha(0.5), 0.25);
   EXPECT_EQ(ggxAlpha(0.0), kMinGgxAlpha<double>) << "alpha = 0 is never evaluated";
   // A metal has no diffuse lobe; a dielectric's f0 is 0.04.
   const MetallicRoughness<double> metal = metallicRoughness(dvec3(0.9, 0.6, 0.2), 1.0, 0.5);
-  const double specular = specularBrdf(0.25, 1.0, 1.0, 1.0, 1.0);
-  EXPECT_NEAR(metallicRoughnessBrdf(metal, 1.0, 1.0, 1.0, 1.0).y, 0.6 * specular, 1e-12);
+  const double specular = specularBrdf(0.25, 1.0, 1.0, 1.0, 0.0, 1.0);
+  EXPECT_NEAR(metallicRoughnessBrdf(metal, 1.0, 1.0, 1.0, 0.0, 1.0).y, 0.6 * specular, 1e-12);
   const MetallicRoughness<double> white = metallicRoughness(dvec3(1.0), 0.0, 0.5);
-  EXPECT_NEAR(metallicRoughnessBrdf(white, 1.0, 1.0, 1.0, 1.0).x,
+  EXPECT_NEAR(metallicRoughnessBrdf(white, 1.0, 1.0, 1.0, 0.0, 1.0).x,
               0.96 / glm::pi<double>() + 0.04 * specular, 1e-12);
-  EXPECT_EQ(metallicRoughnessBrdf(white, -0.2, 1.0, 1.0, 1.0), dvec3(0.0)) << "l below";
+  EXPECT_EQ(metallicRoughnessBrdf(white, -0.2, 1.0, 1.0, 0.0, 1.0), dvec3(0.0)) << "l below";
 }
 
 TEST(MetallicRoughnessBrdf, IsReciprocal) {

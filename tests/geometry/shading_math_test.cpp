@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -57,15 +58,15 @@ glm::dmat4 clipFromWorld() {
 template <typename T>
 struct Cosines {
   T nl = 0, nh = 0;
-  // The metallic-roughness BRDF's (brdf.h): n.v, and n.h and v.h from halfCosines.
-  T nv = 0, nhOfPair = 0, vh = 0;
+  // The metallic-roughness BRDF's (brdf.h): n.v, and n.h, sin^2(n, h) and v.h from halfCosines.
+  T nv = 0, nhOfPair = 0, sin2nh = 0, vh = 0;
 };
 
 // Every cosine a frame answers for the unit light vector l (in the frame's own norm).
 template <typename T, typename Frame>
 Cosines<T> cosinesOf(const Frame& frame, const Vec3T<T>& l) {
   Cosines<T> c{frame.cosine(l), frame.halfCosine(l), frame.viewCosine()};
-  frame.halfCosines(l, c.nhOfPair, c.vh);
+  frame.halfCosines(l, c.nhOfPair, c.sin2nh, c.vh);
   return c;
 }
 
@@ -324,7 +325,7 @@ TEST(ShadingMath, TheMetricGivesWorldLengthsAndDistances) {
 // metallic and roughness fixed, so that the lobe is sharp enough to magnify cosine errors.
 double brdfOf(const Cosines<double>& c) {
   const MetallicRoughness<double> m = metallicRoughness(glm::dvec3(0.9, 0.6, 0.3), 0.5, 0.3);
-  return metallicRoughnessBrdf(m, c.nl, c.nv, c.nhOfPair, c.vh).y * std::max(c.nl, 0.0);
+  return metallicRoughnessBrdf(m, c.nl, c.nv, c.nhOfPair, c.sin2nh, c.vh).y * std::max(c.nl, 0.0);
 }
 
 TEST(ShadingMath, ModelAndClipReproduceTheBrdfsCosinesInDouble) {
@@ -346,6 +347,47 @@ TEST(ShadingMath, ModelAndClipReproduceTheBrdfsCosinesInDouble) {
       EXPECT_NEAR(brdfOf(space), brdfOf(reference), 1e3 * bound * std::max(1.0, brdfOf(reference)));
     }
   });
+}
+
+// The GGX peak of a near-mirror (roughness 0.05 and the clamp's 0.032: alpha 0.0025 and 1e-3),
+// evaluated in float from the world frame's cosines, as `world` evaluates it: D from the frame's
+// sin^2(n, h) (the chord |n - h|) stays near D in double from the same float vectors
+// over the lobe (half angles up to 3 alpha) to 16 eps 2 / alpha, where D from 1 - cos^2 of the
+// float cosine (what ggxDistribution took before) is off by percents.
+TEST(ShadingMath, TheFloatWorldFrameResolvesTheGgxPeakOfANearMirror) {
+  std::mt19937_64 rng(testSeed() + 7);
+  for (const float alpha : {0.0025f, 0.001f}) {
+    double worst = 0.0, worstOfCosine = 0.0;
+    for (int i = 0; i < 2000; ++i) {
+      const glm::dvec3 n = randomUnitVector(rng), v0 = randomUnitVector(rng);
+      const glm::dvec3 v = glm::dot(n, v0) > 0.0 ? v0 : -v0;
+      // A half vector at angle theta from n, and l the mirror of v about it.
+      const glm::dvec3 side = glm::normalize(glm::cross(n, randomUnitVector(rng)));
+      const double theta = randomUniform(rng, 0.0, 3.0 * alpha);
+      const glm::dvec3 h = std::cos(theta) * n + std::sin(theta) * side;
+      const glm::dvec3 l = 2.0 * glm::dot(v, h) * h - v;
+      if (!(glm::dot(n, l) > 0.05) || !(glm::dot(n, v) > 0.05)) continue;
+      const glm::vec3 nf(n), vf(v), lf(l);
+      float cosNH, sin2NH, cosVH;
+      EuclideanFrame<float>(Normal3f(nf), vf).halfCosines(lf, cosNH, sin2NH, cosVH);
+      // The reference from the same float vectors, in double: sin^2 from the cross product.
+      const glm::dvec3 nd = glm::normalize(glm::dvec3(nf)), vd = glm::normalize(glm::dvec3(vf));
+      const glm::dvec3 hd = glm::normalize(glm::normalize(glm::dvec3(lf)) + vd);
+      const glm::dvec3 cross = glm::cross(nd, hd);
+      const double exact = ggxDistribution(double(alpha), glm::dot(nd, hd), glm::dot(cross, cross));
+      const auto relative = [&](float d) { return std::abs(double(d) / exact - 1.0); };
+      worst = std::max(worst, relative(ggxDistribution(alpha, cosNH, sin2NH)));
+      worstOfCosine = std::max(
+          worstOfCosine, relative(ggxDistribution(alpha, cosNH, sineSquaredFromCosine(cosNH))));
+    }
+    // d ln D / d theta is at most 2 / alpha (at theta ~ alpha): a few eps of angle, magnified.
+    const double bound = 16.0 * std::numeric_limits<float>::epsilon() * 2.0 / alpha;
+    EXPECT_LT(worst, bound) << "alpha " << alpha;
+    EXPECT_GT(worstOfCosine, 10.0 * bound)
+        << "alpha " << alpha << ": the cancellation the chord avoids";
+    std::printf("alpha %g: worst relative error of D %.3g (bound %.3g), from 1 - cos^2 %.3g\n",
+                alpha, worst, bound, worstOfCosine);
+  }
 }
 
 }  // namespace

@@ -21,13 +21,14 @@ namespace {
 
 constexpr int kBounces = 2;
 
-ValidationReport validatePaths(const std::string& example) {
+ValidationReport validatePaths(const std::string& example, int width = 64, int height = 48,
+                               int bounces = kBounces) {
   ValidationSettings settings;
-  settings.render.width = 64;
-  settings.render.height = 48;
+  settings.render.width = width;
+  settings.render.height = height;
   settings.render.spp = 2;
   settings.render.integrator = Integrator::kPath;
-  settings.render.maxBounces = kBounces;
+  settings.render.maxBounces = bounces;
   return test::validateExample(example, settings);
 }
 
@@ -43,14 +44,13 @@ std::vector<std::uint64_t> untiedForks(const VariantComparison& c) {
 void expectPathVerdict(const ValidationReport& report) {
   test::expectExampleVerdict(report, "the naive variants still differ with indirect light");
   EXPECT_EQ(report.integrator, Integrator::kPath);
-  EXPECT_EQ(report.maxBounces, kBounces);
   EXPECT_GT(report.tieMargin, 0.0);
   for (const VariantComparison& c : report.variants) {
     SCOPED_TRACE(c.name);
-    ASSERT_EQ(c.forks.size(), std::size_t(kBounces + 1));
+    ASSERT_EQ(c.forks.size(), std::size_t(report.maxBounces + 1));
     const std::vector<std::uint64_t> untied = untiedForks(c);
     if (c.expectedEqual) {
-      for (int k = 0; k <= kBounces; ++k) EXPECT_EQ(untied[k], 0u) << "bounce " << k;
+      for (int k = 0; k <= report.maxBounces; ++k) EXPECT_EQ(untied[k], 0u) << "bounce " << k;
     } else {
       EXPECT_EQ(c.forks[0].forks, 0u);  // the camera's hit is shared
       EXPECT_GT(untied[1], 0u) << "a naive variant's first bounce goes elsewhere";
@@ -70,6 +70,15 @@ TEST(PathValidation, AgreeingVariantsTraceWorldsPathsOnTheShowcase) {
 TEST(PathValidation, AgreeingVariantsTraceWorldsPathsUnderGgxAndAreaLights) {
   expectPathVerdict(validatePaths("pbr.json"));
   expectPathVerdict(validatePaths("area_light.json"));
+}
+
+// pbr.json at the size where one pixel of the near-mirror ceramic sphere (GGX alpha 0.0025) failed
+// for every agreeing variant (2.2 off, tolerance 0.014): world's float D, from 1 - cos^2 of a
+// float cosine, now from sin^2(n, h) without cancellation (brdf.h, ggxDistribution).
+TEST(PathValidation, TheFloatReferenceResolvesTheGgxPeakOfANearMirror) {
+  const ValidationReport report = validatePaths("pbr.json", 96, 72, 3);
+  EXPECT_EQ(report.maxBounces, 3);
+  expectPathVerdict(report);
 }
 
 // The direct integrator compares no paths: the report has none.

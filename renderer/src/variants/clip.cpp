@@ -30,9 +30,12 @@ class ClipShading final : public ShadingVariant {
     // exact inverses of each other up to double rounding.
     const glm::dmat4 clipFromWorld(context.clipFromWorld);
     normalClipFromObject_.reserve(context.scene->instances.size());
-    for (const Instance& instance : context.scene->instances)
+    normalWorldFromObject_.reserve(context.scene->instances.size());
+    for (const Instance& instance : context.scene->instances) {
       normalClipFromObject_.push_back(
           normalClipFromObject(clipFromWorld, instance.worldFromObject.toMat4()));
+      normalWorldFromObject_.push_back(inverseTranspose(instance.worldFromObject.A));
+    }
   }
 
   glm::vec3 shade(const SurfacePoint& point, LightVisibility& visibility) const override {
@@ -67,9 +70,8 @@ class ClipShading final : public ShadingVariant {
  private:
   // The object-space normal covector and its world normal (unit or not), as shade() takes them.
   void normals(const SurfacePoint& point, Normal3d& nObject, Normal3d& nWorld) const {
-    const InstanceTransforms& m = (*context_.transforms)[point.instance];
     nObject = Normal3d(point.nObject);
-    nWorld = mapNormal(glm::dmat3(m.normalMatrix()), nObject);
+    nWorld = mapNormal(normalWorldFromObject_[point.instance], nObject);
     if (!point.normalMapped()) return;
     // The tangent frame is all norms and cross products, which clipping space has none of: it
     // is built with the world norms clip normalises with, and its normal pulled back to the
@@ -84,6 +86,10 @@ class ClipShading final : public ShadingVariant {
   glm::dmat3x4 clipFromWorld_;                      // C V on directions
   glm::dmat4 worldFromClip_;                        // (C V)^{-1}
   std::vector<glm::dmat3x4> normalClipFromObject_;  // Q^{-T} on covectors (n, 0)
+  // A^{-T} in double: the world norm |A^{-T} n_m| that unit cosines divide by. The float record's
+  // put a relative error ~eps cond on every cosine, which sin^2(n, h) = 1 - cos^2 turns into
+  // 2 eps cond absolute: 0.3 % of a GGX peak at roughness 0.05 (pbr.json's ceramic).
+  std::vector<glm::dmat3> normalWorldFromObject_;
 };
 
 }  // namespace

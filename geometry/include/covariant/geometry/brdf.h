@@ -1,7 +1,8 @@
 #pragma once
 
 // The glTF 2.0 metallic-roughness BRDF of the specification's Appendix B, one function per
-// equation, written in terms of the four cosines n.l, n.v, n.h and v.h and nothing else, so that
+// equation, written in terms of the four cosines n.l, n.v, n.h and v.h and nothing else (with
+// sin^2(n, h), the fifth number GGX needs near its peak: ggxDistribution), so that
 // each shading space computes those numbers its own way (world vectors, the metric G in modeling
 // space, clipping space) and then runs this very code. Templated on the scalar: the renderer
 // runs it in float, the tests in double. The Smith masking-shadowing function is the separable
@@ -31,12 +32,16 @@ T ggxAlpha(T roughness) {
   return alpha > kMinGgxAlpha<T> ? alpha : kMinGgxAlpha<T>;
 }
 
-// Trowbridge-Reitz/GGX: D = alpha^2 chi+(n.h) / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2).
+// Trowbridge-Reitz/GGX: D = alpha^2 chi+(n.h) / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2), with the
+// denominator's bracket written as the same number sin^2 + alpha^2 cos^2 of the angle (n, h):
+// near the peak of a smooth lobe sin^2 is ~alpha^2 (6e-6 at roughness 0.05), which 1 - cos^2 from
+// a float cosine resolves only to float's eps (4 % of D there); each space passes sin2NH
+// computed without that cancellation (sineSquaredFromChord, sineSquaredFromCosine).
 template <typename T>
-T ggxDistribution(T alpha, T cosNH) {
+T ggxDistribution(T alpha, T cosNH, T sin2NH) {
   if (!(cosNH > T(0))) return T(0);
   const T a2 = alpha * alpha;
-  const T d = cosNH * cosNH * (a2 - T(1)) + T(1);
+  const T d = sin2NH + a2 * cosNH * cosNH;
   return a2 / (glm::pi<T>() * d * d);
 }
 
@@ -83,8 +88,8 @@ Vec3T<T> diffuseBrdf(const Vec3T<T>& color) {
 
 // specular_brdf(alpha) = V D.
 template <typename T>
-T specularBrdf(T alpha, T cosNL, T cosNV, T cosNH, T cosVH) {
-  return smithJointVisibility(alpha, cosNL, cosNV, cosVH) * ggxDistribution(alpha, cosNH);
+T specularBrdf(T alpha, T cosNL, T cosNV, T cosNH, T sin2NH, T cosVH) {
+  return smithJointVisibility(alpha, cosNL, cosNV, cosVH) * ggxDistribution(alpha, cosNH, sin2NH);
 }
 
 // dielectric_brdf = fresnel_mix(ior 1.5, base = diffuse_brdf(baseColor), layer = specular_brdf):
@@ -118,10 +123,11 @@ MetallicRoughness<T> metallicRoughness(const Vec3T<T>& baseColor, T metallic, T 
 // zero where l is below the surface. A view below the shading normal (n.v < 0 near the
 // silhouettes of smooth meshes) enters as |n.v|, as the specification writes it.
 template <typename T>
-Vec3T<T> metallicRoughnessBrdf(const MetallicRoughness<T>& m, T cosNL, T cosNV, T cosNH, T cosVH) {
+Vec3T<T> metallicRoughnessBrdf(const MetallicRoughness<T>& m, T cosNL, T cosNV, T cosNH, T sin2NH,
+                               T cosVH) {
   if (!(cosNL > T(0))) return Vec3T<T>(T(0));
   const T weight = schlickWeight(cosVH);
-  const T specular = specularBrdf(m.alpha, cosNL, cosNV, cosNH, cosVH);
+  const T specular = specularBrdf(m.alpha, cosNL, cosNV, cosNH, sin2NH, cosVH);
   return glm::mix(dielectricBrdf(diffuseBrdf(m.baseColor), specular, weight),
                   metalBrdf(m.baseColor, specular, weight), m.metallic);
 }
@@ -140,6 +146,23 @@ Vec3T<T> metallicRoughnessAmbient(const MetallicRoughness<T>& m) {
 template <typename T>
 T halfVectorCosine(T lengthOfLPlusV) {
   return lengthOfLPlusV * T(0.5);
+}
+
+// sin^2 of the angle between two unit vectors from the square c2 of their chord |a - b|:
+// 1 - cos = c2 / 2, so sin^2 = (1 - cos)(1 + cos) = c2 (1 - c2 / 4). Near cos = 1 the chord's
+// components carry the rounding of a and b (eps each, absolute), not that of 1 - cos: sin^2 is
+// then good to ~eps / sin relative instead of eps / sin^2. Also right for a and b a few eps off
+// unit length (their lengths' difference enters squared).
+template <typename T>
+T sineSquaredFromChord(T chordSquared) {
+  return chordSquared * (T(1) - T(0.25) * chordSquared);
+}
+
+// sin^2 = (1 - cos)(1 + cos) from a cosine: relative error eps(T) / (1 - cos), for the spaces
+// whose cosines are double (eps 1e-16: 2e-11 at sin^2 = 6e-6) and cannot form the chord.
+template <typename T>
+T sineSquaredFromCosine(T cosine) {
+  return (T(1) - cosine) * (T(1) + cosine);
 }
 
 }  // namespace covariant

@@ -72,11 +72,12 @@ Vec3T<T> reflectAbout(const Vec3T<T>& v, const Vec3T<T>& h) {
 
 // The pdf in solid angle of l = reflect(v, h) with h from ggxVisibleNormal: D_v(h) / (4 v.h),
 // D_v(h) = G1(v) max(0, v.h) D(h) / (n.v). With G1(v) = 2 (n.v) Lambda-factor (brdf.h's
-// smithVisibilityFactor) this is smithVisibilityFactor(v) D(h) / 2, in the four cosines alone.
+// smithVisibilityFactor) this is smithVisibilityFactor(v) D(h) / 2, in the cosines (and sin^2(n,
+// h)) alone.
 template <typename T>
-T ggxVisibleNormalPdf(T alpha, T cosNV, T cosNH, T cosVH) {
+T ggxVisibleNormalPdf(T alpha, T cosNV, T cosNH, T sin2NH, T cosVH) {
   if (!(cosNV > T(0)) || !(cosVH > T(0))) return T(0);
-  return smithVisibilityFactor(alpha, cosNV, cosVH) * ggxDistribution(alpha, cosNH) / T(2);
+  return smithVisibilityFactor(alpha, cosNV, cosVH) * ggxDistribution(alpha, cosNH, sin2NH) / T(2);
 }
 
 // A Blinn-Phong half vector with density (s + 1) / (2 pi) (n.h)^s over the hemisphere of h:

@@ -6,7 +6,7 @@
 // answers, per light, the two cosines of lighting.h's reflectance(): cos(n, l) and cos(n, h) with
 // the Blinn half vector h. `l` is always the unit vector towards the light, unit in the frame's
 // own norm. For the metallic-roughness BRDF (brdf.h) a frame also answers cos(n, v) and, in one
-// call, cos(n, h) and cos(v, h) = |l + v| / 2.
+// call, cos(n, h), sin^2(n, h) (without cancellation: ggxDistribution) and cos(v, h) = |l + v| / 2.
 
 #include <covariant/geometry/brdf.h>
 #include <covariant/geometry/normal.h>
@@ -55,10 +55,13 @@ class EuclideanFrame {
   T cosine(const Vec3T<T>& l) const { return dot(n_, l); }
   T halfCosine(const Vec3T<T>& l) const { return dot(n_, glm::normalize(l + v_)); }
   T viewCosine() const { return dot(n_, v_); }
-  void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
+  // sin^2(n, h) from the chord |n - h| of the unit vectors, in T: world space's float.
+  void halfCosines(const Vec3T<T>& l, T& cosNH, T& sin2NH, T& cosVH) const {
     const Vec3T<T> h = l + v_;
     const T length = glm::length(h);
+    const Vec3T<T> chord = n_.asVector() - h / length;
     cosNH = dot(n_, h) / length;
+    sin2NH = sineSquaredFromChord(glm::dot(chord, chord));
     cosVH = halfVectorCosine(length);
   }
 
@@ -121,10 +124,12 @@ class RiemannianFrame {
   }
   // n_m.v_m: a covector on a vector, the world cosine without a metric (eq. 15).
   T viewCosine() const { return cosine(v_); }
-  void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
+  // sin^2(n, h) from the cosine: n is a covector, h a vector, and `model` computes in double.
+  void halfCosines(const Vec3T<T>& l, T& cosNH, T& sin2NH, T& cosVH) const {
     const Vec3T<T> h = l + v_;
     const T length = std::sqrt(lengthSquared(h));  // |l + v|_G
     cosNH = cosine(h) / length;
+    sin2NH = sineSquaredFromCosine(cosNH);
     cosVH = halfVectorCosine(length);
   }
 
@@ -155,11 +160,13 @@ class ClipFrame {
   T viewCosine() const { return cosine(v_); }
   // Q^{-T} (n_m, 0) / |n_w|: the unit normal's covector in clipping space (sampling_frame.h).
   const Vec4T<T>& normal() const { return nClip_; }
-  // The numerator n.h in clipping space, the world norm |l + v| for the rest.
-  void halfCosines(const Vec3T<T>& l, T& cosNH, T& cosVH) const {
+  // The numerator n.h in clipping space, the world norm |l + v| for the rest; sin^2(n, h) from
+  // the cosine (computed in double).
+  void halfCosines(const Vec3T<T>& l, T& cosNH, T& sin2NH, T& cosVH) const {
     const Vec3T<T> h = l + v_;
     const T length = glm::length(h);
     cosNH = cosine(h) / length;
+    sin2NH = sineSquaredFromCosine(cosNH);
     cosVH = halfVectorCosine(length);
   }
 
