@@ -121,7 +121,8 @@ void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo
 
 }  // namespace
 
-double defaultTolerance(double brightest, double shininess, double condition, std::string& basis) {
+double defaultTolerance(double brightest, double shininess, double condition, int vertices,
+                        std::string& basis) {
   constexpr double eps = std::numeric_limits<float>::epsilon();
   const double rounding =
       eps * (kToleranceShininessFactor * (shininess + 1.0) +
@@ -130,7 +131,8 @@ double defaultTolerance(double brightest, double shininess, double condition, st
           " + eps (" + compact(kToleranceShininessFactor) + " (s " + compact(shininess) +
           " + 1) + " + compact(kToleranceConditionFactor) + " min(cond " + compact(condition) +
           ", " + compact(kToleranceConditionCap) + ")))";
-  return std::max(1.0, brightest) * (kDefaultRelativeTolerance + rounding);
+  if (vertices > 1) basis = std::to_string(vertices) + " vertices x " + basis;
+  return std::max(1, vertices) * std::max(1.0, brightest) * (kDefaultRelativeTolerance + rounding);
 }
 
 double pathTieMargin(double condition) {
@@ -297,9 +299,12 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
     report.tolerance = settings.tolerance;
     report.toleranceBasis = "given (--tolerance)";
   } else {
+    // Paths carry the rounding of every vertex (defaultTolerance); direct light, of one.
+    const int vertices =
+        report.integrator == Integrator::kPath ? settings.render.maxBounces + 1 : 1;
     report.tolerance =
         defaultTolerance(peakOf(world), highestShininess(scene),
-                         report.transforms.worstConditionNumber, report.toleranceBasis);
+                         report.transforms.worstConditionNumber, vertices, report.toleranceBasis);
   }
   const bool allSimilarity = report.transforms.allSimilarity();
   for (std::size_t v = 0; v < renders.variants.size(); ++v) {

@@ -81,6 +81,18 @@ TEST(PathValidation, TheFloatReferenceResolvesTheGgxPeakOfANearMirror) {
   expectPathVerdict(report);
 }
 
+// normal_alpha.json at the size where flattened failed on one pixel with no fork (4.4e-4 against
+// the one-shade tolerance 3.3e-4): a path's pixel carries the rounding of every vertex, and the
+// default tolerance under path tracing is the one-shade bound times the vertices a path may have.
+TEST(PathValidation, TheToleranceOfPathsBoundsTheRoundingOfEveryVertex) {
+  const ValidationReport report = validatePaths("normal_alpha.json", 160, 120, 3);
+  EXPECT_EQ(report.toleranceBasis.rfind("4 vertices x max(1, B ", 0), 0u) << report.toleranceBasis;
+  expectPathVerdict(report);
+  std::string basis;
+  EXPECT_DOUBLE_EQ(defaultTolerance(2.0, 60.0, 6.0, 4, basis),
+                   4.0 * defaultTolerance(2.0, 60.0, 6.0, 1, basis));
+}
+
 // The direct integrator compares no paths: the report has none.
 TEST(PathValidation, TheDirectIntegratorHasNoForks) {
   ValidationSettings settings;

@@ -168,7 +168,7 @@ TEST(Validation, DefaultToleranceFollowsTheImageRange) {
   ValidationReport report = validateShading(scene, ShadingRegistry::builtIn(), {});
   std::string basis;
   // Brightest channel below 1, phong shininess 40, similarities (condition number 1).
-  EXPECT_DOUBLE_EQ(report.tolerance, defaultTolerance(0.5, 40.0, 1.0, basis));
+  EXPECT_DOUBLE_EQ(report.tolerance, defaultTolerance(0.5, 40.0, 1.0, 1, basis));
   EXPECT_NE(report.toleranceBasis.find("(s 40 + 1) + 4 min(cond 1, 1e3)"), std::string::npos)
       << report.toleranceBasis;
   EXPECT_LT(report.tolerance, 2.0 * kDefaultRelativeTolerance);

@@ -34,16 +34,23 @@ namespace covariant {
 //  - max(1, B): float's spacing grows with the value.
 // On the 60-scene family of tests/renderer/validation_family_test.cpp (cond 10 to 1e7, shininess
 // 10 to 500) the worst agreeing variant stays below 0.41 of it, and model-euclidean at least 544
-// times over it.
+// times over it. Under --integrator path it is multiplied by the vertices a path may have (max
+// bounces + 1): a pixel L = sum_k T_k E_k (throughput T_k, the light E_k shaded at vertex k) whose
+// every shade and bounce weight rounds by at most r relative is off by at most
+// sum_k (k + 1) r T_k E_k <= (max bounces + 1) r L, since vertex k's contribution carries the
+// rounding of its own shade and of the k bounce weights before it.
 inline constexpr double kDefaultRelativeTolerance = 1e-4;  // the floor of the default
 inline constexpr double kToleranceShininessFactor = 8.0;
 inline constexpr double kToleranceConditionFactor = 4.0;
 inline constexpr double kToleranceConditionCap = 1e3;
 
 // The default tolerance of a scene whose world image's brightest channel is `brightest`, whose
-// highest phong shininess is `shininess` and worst condition number `condition`; `basis` gets
-// the one-line why ("max(1, B 1.59) x (1e-4 + eps (8 (s 500 + 1) + 4 min(cond 1e7, 1e3)))").
-double defaultTolerance(double brightest, double shininess, double condition, std::string& basis);
+// highest phong shininess is `shininess` and worst condition number `condition`, for paths of at
+// most `vertices` vertices (1: direct light); `basis` gets the one-line why
+// ("max(1, B 1.59) x (1e-4 + eps (8 (s 500 + 1) + 4 min(cond 1e7, 1e3)))", prefixed with
+// "4 vertices x " for paths).
+double defaultTolerance(double brightest, double shininess, double condition, int vertices,
+                        std::string& basis);
 
 // --integrator path: a decision of a path's sample (BounceSample::margin) closer to its boundary
 // than 1e-4 + 4 eps min(cond, 1e3) may go the other way in another space, and a fork there is
