@@ -3,6 +3,7 @@
 #include <covariant/renderer/setting_error.h>
 
 #include <algorithm>
+#include <glm/glm.hpp>
 
 namespace covariant {
 
@@ -16,6 +17,16 @@ bool sameVertex(const PathBounce& a, const PathBounce& b) {
 // The same vertex lit by other lights: a shadow edge its shadow rays decided by rounding.
 bool litOtherwise(const PathBounce& a, const PathBounce& b) {
   return !a.ended && a.lit != b.lit;
+}
+
+// Two continuation rays from the same vertex whose directions agree to within `margin` (the tie
+// margin: the rounding of world's frame) and found other vertices where that rounding decides, one
+// of them at a grazing angle or a triangle's edge: a geometric tie, as two traces' camera rays
+// that saw other triangles are (hit_records.h). A naive variant's ray goes elsewhere: no tie.
+bool sameRayAtABoundary(const PathBounce& a, const PathBounce& b, double margin) {
+  if (!(a.grazing || b.grazing)) return false;
+  const glm::vec3 d = glm::abs(a.direction - b.direction);
+  return double(std::max(d.x, std::max(d.y, d.z))) < margin;
 }
 
 // The bounces of a path, the camera's hit first, `length` of them (ended ones after its end).
@@ -40,7 +51,9 @@ int firstFork(const PathBounce* a, const PathBounce* b, int length, double tieMa
     // The reference's decisions alone: a variant's own near a boundary it drew wrongly is no tie.
     tie = tie || a[k].margin < tieMargin || a[k].grazing;
     if (!sameVertex(a[k], b[k])) {
-      tie = tie || k == 0;  // another camera hit: a geometric tie of two traces (hit_records.h)
+      // Another camera hit: a geometric tie of two traces (hit_records.h); a continuation ray
+      // a rounding away from the reference's at a boundary, likewise.
+      tie = tie || k == 0 || sameRayAtABoundary(a[k], b[k], tieMargin);
       return k;
     }
     if (litOtherwise(a[k], b[k])) {

@@ -20,7 +20,8 @@ namespace covariant {
 // bounces long (the camera's hit first, then PathRecord's): another instance or triangle, or one
 // ended there and the other did not; -1 where they never part. `tie`: whether a margin of `a` (the
 // reference) up to that bounce was below `tieMargin`, or a vertex of `a` grazed or lay on a
-// triangle's edge, or the camera's hits differ (two traces).
+// triangle's edge, or the camera's hits differ (two traces), or at the fork the two rays'
+// directions agree to within `tieMargin` and either found its vertex grazing or on an edge.
 int firstFork(const PathBounce* a, const PathBounce* b, int length, double tieMargin, bool& tie);
 
 // The bytes a PathForkTally of these dimensions keeps: every sample's reference path.

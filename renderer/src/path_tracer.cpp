@@ -85,7 +85,10 @@ glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint
     const BounceRandom u = bounceRandom(sequence, index, depth - 1);
     const BounceSample b = variant.sampleBounce(at.point, u);
     PathBounce* r = record ? &record->bounces.emplace_back() : nullptr;
-    if (r) r->margin = b.margin;
+    if (r) {
+      r->margin = b.margin;
+      r->direction = glm::vec3(b.direction);
+    }
     // Surfaces are opaque to the light they reflect: no continuation into the surface.
     bool goesOn = b.present && dot(at.lit(), glm::vec3(b.direction)) > 0.f;
     if (goesOn) throughput *= b.weight;

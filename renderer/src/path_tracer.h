@@ -16,6 +16,7 @@
 #include "shadow_rays.h"
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <limits>
 #include <vector>
 
@@ -26,14 +27,17 @@ struct TraceJob;  // tile_tracer.h
 // One bounce of a path as validate compares paths between variants.
 struct PathBounce {
   double margin = std::numeric_limits<double>::infinity();  // the BounceSample's
-  bool ended = false;  // the path ended at this bounce: no lobe, roulette, a miss
-  std::uint32_t instance = 0, primitive = 0;  // the vertex it found, unless ended
-  // The vertex was found at a grazing angle (kGrazingCosine) or within kEdgeBarycentric of its
-  // triangle's edge, where rounding of the direction decides which surface or triangle it is.
-  bool grazing = false;
   // The lights that lit the vertex (recordSample's set, and which emitter samples arrived), as a
   // hash: the same vertex lit otherwise is a shadow edge decided by rounding, a tie.
   std::uint64_t lit = 0;
+  std::uint32_t instance = 0, primitive = 0;  // the vertex it found, unless ended
+  // The unit world direction of the continuation ray (BounceSample::direction; zero without a
+  // lobe): two rays a rounding apart that found other vertices at a boundary are a tie.
+  glm::vec3 direction{0.f};
+  bool ended = false;  // the path ended at this bounce: no lobe, roulette, a miss
+  // The vertex was found at a grazing angle (kGrazingCosine) or within kEdgeBarycentric of its
+  // triangle's edge, where rounding of the direction decides which surface or triangle it is.
+  bool grazing = false;
 };
 
 // The bounces of one variant's path from one camera sample, first bounce first.

@@ -149,5 +149,24 @@ TEST(PathValidation, ATieIsADecisionOfTheReferenceNearItsBoundary) {
   EXPECT_TRUE(tie) << "a grazing vertex on the way";
 }
 
+// The variant's ray found its vertex at a grazing angle (or a triangle's edge) where the
+// reference's found another: a tie when the two rays are one up to rounding, not when the
+// variant's went elsewhere.
+TEST(PathValidation, TwoRaysARoundingApartThatPartAtABoundaryAreATie) {
+  bool tie = true;
+  PathBounce reference[] = {vertex(0, 1), vertex(2, 337)};
+  PathBounce variant[] = {vertex(0, 1), vertex(2, 541)};
+  reference[1].direction = glm::vec3(0.6f, 0.8f, 0.f);
+  variant[1].direction = reference[1].direction + glm::vec3(3e-7f, -2e-7f, 0.f);
+  EXPECT_EQ(firstFork(reference, variant, 2, 1e-4, tie), 1);
+  EXPECT_FALSE(tie) << "neither vertex at a boundary";
+  variant[1].grazing = true;
+  EXPECT_EQ(firstFork(reference, variant, 2, 1e-4, tie), 1);
+  EXPECT_TRUE(tie) << "the same ray up to rounding, grazing in the variant";
+  variant[1].direction = glm::vec3(0.8f, 0.6f, 0.f);
+  EXPECT_EQ(firstFork(reference, variant, 2, 1e-4, tie), 1);
+  EXPECT_FALSE(tie) << "a ray that went elsewhere is no tie, grazing or not";
+}
+
 }  // namespace
 }  // namespace covariant
