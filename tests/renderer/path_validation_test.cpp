@@ -21,13 +21,14 @@ namespace {
 
 constexpr int kBounces = 2;
 
-ValidationReport validatePaths(const std::string& example) {
+ValidationReport validatePaths(const std::string& example, int width = 64, int height = 48,
+                               int bounces = kBounces) {
   ValidationSettings settings;
-  settings.render.width = 64;
-  settings.render.height = 48;
+  settings.render.width = width;
+  settings.render.height = height;
   settings.render.spp = 2;
   settings.render.integrator = Integrator::kPath;
-  settings.render.maxBounces = kBounces;
+  settings.render.maxBounces = bounces;
   return test::validateExample(example, settings);
 }
 
@@ -43,14 +44,13 @@ std::vector<std::uint64_t> untiedForks(const VariantComparison& c) {
 void expectPathVerdict(const ValidationReport& report) {
   test::expectExampleVerdict(report, "the naive variants still differ with indirect light");
   EXPECT_EQ(report.integrator, Integrator::kPath);
-  EXPECT_EQ(report.maxBounces, kBounces);
   EXPECT_GT(report.tieMargin, 0.0);
   for (const VariantComparison& c : report.variants) {
     SCOPED_TRACE(c.name);
-    ASSERT_EQ(c.forks.size(), std::size_t(kBounces + 1));
+    ASSERT_EQ(c.forks.size(), std::size_t(report.maxBounces + 1));
     const std::vector<std::uint64_t> untied = untiedForks(c);
     if (c.expectedEqual) {
-      for (int k = 0; k <= kBounces; ++k) EXPECT_EQ(untied[k], 0u) << "bounce " << k;
+      for (int k = 0; k <= report.maxBounces; ++k) EXPECT_EQ(untied[k], 0u) << "bounce " << k;
     } else {
       EXPECT_EQ(c.forks[0].forks, 0u);  // the camera's hit is shared
       EXPECT_GT(untied[1], 0u) << "a naive variant's first bounce goes elsewhere";
@@ -70,6 +70,27 @@ TEST(PathValidation, AgreeingVariantsTraceWorldsPathsOnTheShowcase) {
 TEST(PathValidation, AgreeingVariantsTraceWorldsPathsUnderGgxAndAreaLights) {
   expectPathVerdict(validatePaths("pbr.json"));
   expectPathVerdict(validatePaths("area_light.json"));
+}
+
+// pbr.json at the size where one pixel of the near-mirror ceramic sphere (GGX alpha 0.0025) failed
+// for every agreeing variant (2.2 off, tolerance 0.014): world's float D, from 1 - cos^2 of a
+// float cosine, now from sin^2(n, h) without cancellation (brdf.h, ggxDistribution).
+TEST(PathValidation, TheFloatReferenceResolvesTheGgxPeakOfANearMirror) {
+  const ValidationReport report = validatePaths("pbr.json", 96, 72, 3);
+  EXPECT_EQ(report.maxBounces, 3);
+  expectPathVerdict(report);
+}
+
+// normal_alpha.json at the size where flattened failed on one pixel with no fork (4.4e-4 against
+// the one-shade tolerance 3.3e-4): a path's pixel carries the rounding of every vertex, and the
+// default tolerance under path tracing is the one-shade bound times the vertices a path may have.
+TEST(PathValidation, TheToleranceOfPathsBoundsTheRoundingOfEveryVertex) {
+  const ValidationReport report = validatePaths("normal_alpha.json", 160, 120, 3);
+  EXPECT_EQ(report.toleranceBasis.rfind("4 vertices x max(1, B ", 0), 0u) << report.toleranceBasis;
+  expectPathVerdict(report);
+  std::string basis;
+  EXPECT_DOUBLE_EQ(defaultTolerance(2.0, 60.0, 6.0, 4, basis),
+                   4.0 * defaultTolerance(2.0, 60.0, 6.0, 1, basis));
 }
 
 // The direct integrator compares no paths: the report has none.
@@ -126,6 +147,25 @@ TEST(PathValidation, ATieIsADecisionOfTheReferenceNearItsBoundary) {
   grazed[1].grazing = true;
   EXPECT_EQ(firstFork(grazed, fork, 3, 1e-4, tie), 2);
   EXPECT_TRUE(tie) << "a grazing vertex on the way";
+}
+
+// The variant's ray found its vertex at a grazing angle (or a triangle's edge) where the
+// reference's found another: a tie when the two rays are one up to rounding, not when the
+// variant's went elsewhere.
+TEST(PathValidation, TwoRaysARoundingApartThatPartAtABoundaryAreATie) {
+  bool tie = true;
+  PathBounce reference[] = {vertex(0, 1), vertex(2, 337)};
+  PathBounce variant[] = {vertex(0, 1), vertex(2, 541)};
+  reference[1].direction = glm::vec3(0.6f, 0.8f, 0.f);
+  variant[1].direction = reference[1].direction + glm::vec3(3e-7f, -2e-7f, 0.f);
+  EXPECT_EQ(firstFork(reference, variant, 2, 1e-4, tie), 1);
+  EXPECT_FALSE(tie) << "neither vertex at a boundary";
+  variant[1].grazing = true;
+  EXPECT_EQ(firstFork(reference, variant, 2, 1e-4, tie), 1);
+  EXPECT_TRUE(tie) << "the same ray up to rounding, grazing in the variant";
+  variant[1].direction = glm::vec3(0.8f, 0.6f, 0.f);
+  EXPECT_EQ(firstFork(reference, variant, 2, 1e-4, tie), 1);
+  EXPECT_FALSE(tie) << "a ray that went elsewhere is no tie, grazing or not";
 }
 
 }  // namespace
