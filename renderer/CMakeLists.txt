@@ -9,6 +9,7 @@ covariant_add_library(covariant_renderer renderer
   src/environment_light.cpp
   src/shading_registry.cpp
   src/validation.cpp
+  src/perturbed_variant.cpp
   src/difference_locations.cpp
   src/hit_records.cpp
   src/difference_heat_map.cpp

@@ -12,12 +12,14 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "difference_locations.h"
 #include "image_buf.h"
+#include "perturbed_variant.h"
 
 namespace covariant {
 
@@ -96,6 +98,9 @@ void judge(VariantComparison& c, const ShadingVariantInfo& info, const SceneInfo
                                      : std::string();
   if (c.pathTies)
     ties += " (" + formatCount(c.pathTies, "pixel") + " of paths forked at ties left out)";
+  if (c.sensitivityTies)
+    ties += " (" + formatCount(c.sensitivityTies, "pixel") + " within " + reference +
+            "'s own path sensitivity left out)";
   if (!c.expectedEqual) {
     c.status = VariantStatus::kMeasured;
     c.reason = formatted(
@@ -227,8 +232,25 @@ VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registr
     renders.records.paths.reference = renders.reference;
     renders.records.paths.tieMargin = pathTieMargin(describeScene(scene).worstConditionNumber);
   }
+  // The perturbed references are traced with the others (the same samples, tiles and ranks) and
+  // then set apart: they are no variant of the report.
+  std::vector<const ShadingVariantInfo*> traced = renders.variants;
+  std::vector<ShadingVariantInfo> perturbed;
+  if (render.integrator == Integrator::kPath) {
+    renders.perturbation = renders.records.paths.tieMargin;
+    for (int s = 1; s <= kSensitivityRenders; ++s)
+      perturbed.push_back(perturbedVariantInfo(*renders.reference, renders.perturbation, s));
+    for (const ShadingVariantInfo& info : perturbed) traced.push_back(&info);
+  }
   Renderer renderer(scene, render);
-  renders.images = renderer.render(renders.variants, &renders.records);
+  renders.images = renderer.render(traced, &renders.records);
+  const std::size_t kept = renders.variants.size();
+  std::move(renders.images.begin() + kept, renders.images.end(),
+            std::back_inserter(renders.perturbed));
+  renders.images.resize(kept);
+  PathForks& paths = renders.records.paths;
+  if (paths.bounces.size() > kept) paths.bounces.resize(kept);
+  if (paths.tiedPixels.size() > kept) paths.tiedPixels.resize(kept);
   renders.stats = renderer.stats();
   renders.threads = render.threads > 0 ? render.threads : tbb::this_task_arena::max_concurrency();
   return renders;
@@ -252,6 +274,7 @@ ValidationReport reportHeader(const Scene& scene, const ValidationSettings& sett
   if (report.integrator == Integrator::kPath) {
     report.maxBounces = settings.render.maxBounces;
     report.tieMargin = renders.records.paths.tieMargin;
+    report.sensitivityAngle = renders.perturbation;
   }
   for (std::size_t v = 0; v < renders.variants.size(); ++v) {
     report.imageNames.push_back(renders.variants[v]->name);
@@ -260,29 +283,70 @@ ValidationReport reportHeader(const Scene& scene, const ValidationSettings& sett
   return report;
 }
 
+// Adds the pixels over the tolerance that `excused` accepts to `ties` and compares again, the
+// tie counts kept; returns how many were added.
+template <class Excused>
+std::uint64_t leaveOut(VariantComparison& c, const Image& reference, const Image& variant,
+                       double tolerance, std::vector<std::uint8_t>& ties,
+                       std::vector<std::uint8_t>& over, Excused excused) {
+  std::vector<std::uint8_t> merged =
+      ties.empty() ? std::vector<std::uint8_t>(over.size(), 0) : ties;
+  std::uint64_t added = 0;
+  for (std::size_t p = 0; p < over.size(); ++p)
+    if (over[p] && !merged[p] && excused(p)) {
+      merged[p] = 1;
+      ++added;
+    }
+  if (added == 0) return 0;
+  const VariantComparison before = c;
+  c = compareImages(reference, variant, tolerance, merged, &over);
+  c.geometricTies = before.geometricTies;
+  c.pathTies = before.pathTies;
+  c.sensitivityTies = before.sensitivityTies;
+  c.forks = before.forks;
+  ties = std::move(merged);
+  return added;
+}
+
 // --integrator path: the pixels over the tolerance whose forked paths all forked at ties are left
 // out as ties (VariantComparison::pathTies), and the variant's forks per bounce taken over.
 void leaveOutTiedPaths(VariantComparison& c, const PathForks& paths, std::size_t v,
                        const Image& reference, const Image& variant, double tolerance,
                        std::vector<std::uint8_t>& ties, std::vector<std::uint8_t>& over) {
   const std::vector<std::uint8_t>& tied = paths.tiedPixels[v];
-  std::vector<std::uint8_t> merged =
-      ties.empty() ? std::vector<std::uint8_t>(tied.size(), 0) : ties;
-  std::uint64_t added = 0;
-  for (std::size_t p = 0; p < tied.size(); ++p)
-    if (tied[p] && over[p] && !merged[p]) {
-      merged[p] = 1;
-      ++added;
-    }
-  const std::vector<BounceForks> forks = paths.bounces[v];
-  if (added > 0) {
-    const std::uint64_t geometric = c.geometricTies;
-    c = compareImages(reference, variant, tolerance, merged, &over);
-    c.geometricTies = geometric;
-    c.pathTies = added;
-    ties = std::move(merged);
+  c.forks = paths.bounces[v];
+  c.pathTies = leaveOut(c, reference, variant, tolerance, ties, over,
+                        [&](std::size_t p) { return tied[p] != 0; });
+}
+
+// The largest RGB difference of two images at pixel `p`; NaN where one is not finite.
+double pixelDifference(const Image& a, const Image& b, std::size_t p) {
+  const std::size_t channels = a.channelCount();
+  double largest = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double d = std::abs(double(a.pixels[p * channels + k]) - double(b.pixels[p * channels + k]));
+    if (!std::isfinite(d)) return std::numeric_limits<double>::quiet_NaN();
+    largest = std::max(largest, d);
   }
-  c.forks = forks;
+  return largest;
+}
+
+// --integrator path: a pixel over the tolerance whose difference from the reference is within
+// the tolerance of the largest difference the perturbed references show there is left out
+// (VariantComparison::sensitivityTies): the reference itself moves that much under a rounding of
+// its directions ("The sensitivity of a path", docs/design.md).
+void leaveOutSensitivePixels(VariantComparison& c, const std::vector<Image>& perturbed,
+                             const Image& reference, const Image& variant, double tolerance,
+                             std::vector<std::uint8_t>& ties, std::vector<std::uint8_t>& over) {
+  c.sensitivityTies = leaveOut(c, reference, variant, tolerance, ties, over, [&](std::size_t p) {
+    double spread = 0.0;
+    for (const Image& w : perturbed) {
+      const double d = pixelDifference(w, reference, p);
+      if (std::isfinite(d)) spread = std::max(spread, d);
+    }
+    const double d = pixelDifference(variant, reference, p);
+    return std::isfinite(d) && d <= spread + tolerance;
+  });
 }
 
 }  // namespace
@@ -320,6 +384,9 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
     if (!renders.records.paths.bounces.empty())
       leaveOutTiedPaths(c, renders.records.paths, v, world, report.images[v], report.tolerance,
                         ties, over);
+    if (!renders.perturbed.empty())
+      leaveOutSensitivePixels(c, renders.perturbed, world, report.images[v], report.tolerance, ties,
+                              over);
     if (c.pixelsOverTolerance > 0)
       locateDifferences(c, scene, renders.records.of(reference.tracesFlattenedScene), world,
                         report.images[v], over);
@@ -369,6 +436,7 @@ void placesJson(nlohmann::ordered_json& v, const VariantComparison& c) {
 // --integrator path: the variant's forks per bounce and its pixels of tied paths.
 void pathsJson(nlohmann::ordered_json& v, const VariantComparison& c) {
   v["path_ties"] = c.pathTies;
+  v["path_sensitivity_ties"] = c.sensitivityTies;
   nlohmann::ordered_json forks = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < c.forks.size(); ++k)
     forks.push_back({{"bounce", k}, {"forks", c.forks[k].forks}, {"ties", c.forks[k].ties}});
@@ -393,6 +461,7 @@ std::string validationJson(const ValidationReport& report) {
   if (report.integrator == Integrator::kPath) {
     j["max_bounces"] = report.maxBounces;
     j["tie_margin"] = report.tieMargin;
+    j["sensitivity_angle"] = report.sensitivityAngle;
   }
   const LibraryVersions versions = libraryVersions();
   j["versions"] = {{"covariant", versions.covariant},
@@ -468,7 +537,7 @@ std::string forkTable(const ValidationReport& report) {
   text += formatted("%-16s", "variant");
   for (int k = 0; k <= report.maxBounces; ++k)
     text += formatted(" %16s", formatted("bounce %d", k).c_str());
-  text += formatted(" %12s\n", "tied pixels");
+  text += formatted(" %12s %10s\n", "tied pixels", "sensitive");
   for (const VariantComparison& c : report.variants) {
     text += formatted("%-16s", c.name.c_str());
     for (const BounceForks& f : c.forks) {
@@ -476,8 +545,14 @@ std::string forkTable(const ValidationReport& report) {
                                          static_cast<unsigned long long>(f.ties));
       text += formatted(" %16s", cell.c_str());
     }
-    text += formatted(" %12llu\n", static_cast<unsigned long long>(c.pathTies));
+    text += formatted(" %12llu %10llu\n", static_cast<unsigned long long>(c.pathTies),
+                      static_cast<unsigned long long>(c.sensitivityTies));
   }
+  text += formatted(
+      "sensitive: pixels over the tolerance that differ from %s by no more than %s, with every "
+      "bounce direction turned by %.3g, differs from itself (%d renders)\n",
+      report.reference.c_str(), report.reference.c_str(), report.sensitivityAngle,
+      kSensitivityRenders);
   return text;
 }
 

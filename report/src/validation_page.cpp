@@ -348,15 +348,23 @@ std::string pathForks(const ValidationPage& page) {
       number(r.tieMargin) +
       " of its boundary, or a vertex found grazing or on a triangle's edge. Bounce 0 is the "
       "camera's hit. Tied pixels are pixels over the tolerance whose forked paths all forked at "
-      "ties; they are left out of the comparison.</p>\n<table id=\"paths\">\n<thead><tr><th>"
+      "ties; they are left out of the comparison. Sensitive pixels are pixels over the "
+      "tolerance that differ from <code>" +
+      escaped(r.reference) + "</code> by no more than <code>" + escaped(r.reference) +
+      "</code> differs from itself, within the tolerance, when every bounce direction of its "
+      "paths is turned by " +
+      number(r.sensitivityAngle) +
+      " (the rounding of a direction): they are left out too.</p>\n<table id=\"paths\">\n"
+      "<thead><tr><th>"
       "variant</th>";
   for (int k = 0; k <= r.maxBounces; ++k) html += "<th>bounce " + std::to_string(k) + "</th>";
-  html += "<th>tied pixels</th></tr></thead>\n<tbody>\n";
+  html += "<th>tied pixels</th><th>sensitive pixels</th></tr></thead>\n<tbody>\n";
   for (const VariantComparison& c : r.variants) {
     html += "<tr><td><code>" + escaped(c.name) + "</code></td>";
     for (const BounceForks& f : c.forks)
       html += cell(std::to_string(f.forks) + " (" + std::to_string(f.ties) + ")", true);
-    html += cell(std::to_string(c.pathTies), true) + "</tr>\n";
+    html += cell(std::to_string(c.pathTies), true) + cell(std::to_string(c.sensitivityTies), true) +
+            "</tr>\n";
   }
   return html + "</tbody>\n</table>\n";
 }

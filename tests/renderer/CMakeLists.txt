@@ -33,6 +33,7 @@ covariant_add_test(renderer_test
   area_light_test.cpp
   environment_light_test.cpp
   path_validation_test.cpp
+  path_sensitivity_test.cpp
   path_tracer_test.cpp
   LIBS covariant_renderer covariant_report covariant_bench covariant_app)
 # White-box tests see the renderer's own headers (renderer/src) too.

@@ -118,6 +118,10 @@ struct VariantComparison {
   // too, not in geometricTies).
   std::vector<BounceForks> forks;
   std::uint64_t pathTies = 0;
+  // --integrator path: the pixels over the tolerance left out because the variant differs from
+  // the reference by no more than the reference differs from itself with every bounce direction
+  // turned by the tie margin (VariantRenders::perturbed; in `ties` too).
+  std::uint64_t sensitivityTies = 0;
   // Pixels (outside ties) where some channel's difference is NaN or infinite (one image has a
   // NaN or an infinity the other does not): counted in pixelsOverTolerance too.
   std::uint64_t nonFinitePixels = 0;
@@ -136,7 +140,8 @@ struct ValidationReport {
   std::string scene;
   std::string reference;
   Integrator integrator = Integrator::kDirect;
-  int maxBounces = 0;      // --integrator path's
+  int maxBounces = 0;             // --integrator path's
+  double sensitivityAngle = 0.0;  // --integrator path: VariantRenders::perturbation
   double tieMargin = 0.0;  // --integrator path: a fork's margin below it is a tie (pathTieMargin)
   double tolerance = 0.0;
   std::string toleranceBasis;  // why that tolerance, one line: the bound and its inputs
@@ -176,6 +181,10 @@ struct VariantRenders {
   std::vector<const ShadingVariantInfo*> variants;  // registry order, the reference included
   std::vector<Image> images;                        // same order
   TraceHitRecords records;                          // empty unless two traces were made
+  // --integrator path: the reference rendered kSensitivityRenders more times in the same trace,
+  // each bounce direction turned by `perturbation` radians (perturbed_variant.h); else empty.
+  std::vector<Image> perturbed;
+  double perturbation = 0.0;
   RenderStats stats;
   int threads = 0;  // worker threads used (the setting resolved: never 0)
 };
@@ -200,6 +209,8 @@ ValidationReport validateShading(const Scene& scene, const ShadingRegistry& regi
 // the table.
 inline constexpr std::size_t kJsonInstancesListed = 100;
 inline constexpr std::size_t kTableInstancesListed = 5;
+// --integrator path: the perturbed renders of the reference that measure its sensitivity.
+inline constexpr int kSensitivityRenders = 2;
 
 // The `validate --json` report (README). psnr_db is null where the images are identical (infinite
 // PSNR).
