@@ -324,7 +324,8 @@ double pixelDifference(const Image& a, const Image& b, std::size_t p) {
   const std::size_t channels = a.channelCount();
   double largest = 0.0;
   for (std::size_t k = 0; k < 3; ++k) {
-    const double d = std::abs(double(a.pixels[p * channels + k]) - double(b.pixels[p * channels + k]));
+    const double d =
+        std::abs(double(a.pixels[p * channels + k]) - double(b.pixels[p * channels + k]));
     if (!std::isfinite(d)) return std::numeric_limits<double>::quiet_NaN();
     largest = std::max(largest, d);
   }
