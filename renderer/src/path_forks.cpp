@@ -23,10 +23,15 @@ bool litOtherwise(const PathBounce& a, const PathBounce& b) {
 // margin: the rounding of world's frame) and found other vertices where that rounding decides, one
 // of them at a grazing angle or a triangle's edge: a geometric tie, as two traces' camera rays
 // that saw other triangles are (hit_records.h). A naive variant's ray goes elsewhere: no tie.
+// The largest component of the difference of the two rays' directions.
+float directionDifference(const PathBounce& a, const PathBounce& b) {
+  const glm::vec3 d = glm::abs(a.direction - b.direction);
+  return std::max(d.x, std::max(d.y, d.z));
+}
+
 bool sameRayAtABoundary(const PathBounce& a, const PathBounce& b, double margin) {
   if (!(a.grazing || b.grazing)) return false;
-  const glm::vec3 d = glm::abs(a.direction - b.direction);
-  return double(std::max(d.x, std::max(d.y, d.z))) < margin;
+  return double(directionDifference(a, b)) < margin;
 }
 
 // The bounces of a path, the camera's hit first, `length` of them (ended ones after its end).
@@ -67,7 +72,7 @@ int firstFork(const PathBounce* a, const PathBounce* b, int length, double tieMa
 
 std::uint64_t pathForkBytes(int width, int height, int spp, int maxBounces) {
   return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(spp) *
-         std::uint64_t(maxBounces + 1) * sizeof(PathBounce);
+         (std::uint64_t(maxBounces + 1) * (sizeof(PathBounce) + sizeof(float)) + 1);
 }
 
 PathForkTally::PathForkTally(PathForks& forks,
@@ -87,6 +92,11 @@ PathForkTally::PathForkTally(PathForks& forks,
   PathBounce missed;
   missed.ended = true;
   kept_.assign(std::size_t(width) * height * spp * length_, missed);
+  for (const ShadingVariantInfo* info : forks.perturbed)
+    perturbed_.push_back(
+        std::size_t(std::find(variants.begin(), variants.end(), info) - variants.begin()));
+  left_.assign(std::size_t(width) * height * spp, std::uint8_t(length_));
+  spread_.assign(kept_.size(), 0.f);
   const std::size_t counters = variants_ * length_ * 2;
   counts_ = std::make_unique<std::atomic<std::uint64_t>[]>(counters);
   for (std::size_t c = 0; c < counters; ++c) counts_[c] = 0;
@@ -103,13 +113,29 @@ void PathForkTally::add(std::size_t variant, int i, int j, int s, const PathBoun
   layOut(camera, record, path.data(), length_);
   bool tie = false;
   const int fork = firstFork(kept, path.data(), length_, forks_.tieMargin, tie);
-  // 1: forked at ties only so far; 2: forked otherwise (the pixel is compared as it is).
+  std::uint8_t& left = left_[slot(i, j, s) / std::size_t(length_)];
+  float* spread = spread_.data() + slot(i, j, s);
+  if (isPerturbed(variant)) {
+    if (fork >= 0) left = std::min(left, std::uint8_t(fork));
+    for (int k = 1; k < length_ && !path[std::size_t(k)].ended && !kept[k].ended; ++k)
+      spread[k] = std::max(spread[k], directionDifference(kept[k], path[std::size_t(k)]));
+    return;
+  }
+  // 1: forked at ties only so far; 3: at ties or where a perturbed reference had left already;
+  // 2: forked otherwise (the pixel is compared as it is).
   std::uint8_t& pixel = forks_.tiedPixels[variant][std::size_t(j) * width_ + i];
   if (fork < 0) return;
   const std::size_t c = (variant * length_ + std::size_t(fork)) * 2;
   counts_[c].fetch_add(1, std::memory_order_relaxed);
   if (tie) counts_[c + 1].fetch_add(1, std::memory_order_relaxed);
-  pixel = tie && pixel != 2 ? 1 : 2;
+  // Sensitive: a perturbed path had left the reference's by then, and the variant's ray is no
+  // further from the reference's than a perturbed one's is at that bounce.
+  const bool sensitive = !tie && fork > 0 && left <= fork && !path[std::size_t(fork)].ended &&
+                         directionDifference(kept[fork], path[std::size_t(fork)]) <= spread[fork];
+  if (pixel == 2 || !(tie || sensitive))
+    pixel = 2;
+  else
+    pixel = sensitive || pixel == 3 ? 3 : 1;
 }
 
 void PathForkTally::finish() {
@@ -118,7 +144,7 @@ void PathForkTally::finish() {
       const std::size_t c = (v * length_ + std::size_t(k)) * 2;
       forks_.bounces[v][k] = {counts_[c].load(), counts_[c + 1].load()};
     }
-    for (std::uint8_t& pixel : forks_.tiedPixels[v]) pixel = pixel == 1 ? 1 : 0;
+    for (std::uint8_t& pixel : forks_.tiedPixels[v]) pixel = pixel == 2 ? 0 : pixel;
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "path_tracer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -42,15 +43,26 @@ class PathForkTally {
   // Moves the counts into the result.
   void finish();
   bool isReference(std::size_t variant) const { return variant == reference_; }
+  // The order a sample's paths must be added in: the reference's, the perturbed references',
+  // then the others'.
+  int order(std::size_t variant) const {
+    return variant == reference_ ? 0 : isPerturbed(variant) ? 1 : 2;
+  }
 
  private:
   std::size_t slot(int i, int j, int s) const {
     return ((std::size_t(j) * width_ + i) * spp_ + s) * length_;
   }
+  bool isPerturbed(std::size_t variant) const {
+    return std::find(perturbed_.begin(), perturbed_.end(), variant) != perturbed_.end();
+  }
   PathForks& forks_;
   std::size_t reference_;
   int width_, spp_, length_;
-  std::vector<PathBounce> kept_;                          // the reference's, length_ per sample
+  std::vector<PathBounce> kept_;        // the reference's, length_ per sample
+  std::vector<std::size_t> perturbed_;  // the perturbed references' indices
+  std::vector<float> spread_;       // per sample and bounce: the perturbed rays' largest difference
+  std::vector<std::uint8_t> left_;  // per sample: the first bounce a perturbed path left at
   std::unique_ptr<std::atomic<std::uint64_t>[]> counts_;  // [variant][bounce][fork, tie]
   std::size_t variants_;
 };

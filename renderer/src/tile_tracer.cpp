@@ -199,12 +199,12 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
         recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
 }
 
-// The sample's paths into validate's comparison, the reference's first (path_forks.h).
+// The sample's paths into validate's comparison, in the tally's order (path_forks.h).
 void TileTracer::tallyPaths(const PixelSample& pixel, int s, const PathBounce& camera) {
   const TracePaths& paths = *job_.paths;
-  for (const bool reference : {true, false})
+  for (const int order : {0, 1, 2})
     for (std::size_t v = 0; v < pathRecords_.size(); ++v)
-      if (paths.tally->isReference(paths.variants[v]) == reference)
+      if (paths.tally->order(paths.variants[v]) == order)
         paths.tally->add(paths.variants[v], pixel.i, pixel.j, s, camera, pathRecords_[v]);
 }
 

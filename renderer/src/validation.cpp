@@ -241,6 +241,7 @@ VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registr
     for (int s = 1; s <= kSensitivityRenders; ++s)
       perturbed.push_back(perturbedVariantInfo(*renders.reference, renders.perturbation, s));
     for (const ShadingVariantInfo& info : perturbed) traced.push_back(&info);
+    renders.records.paths.perturbed.assign(traced.end() - kSensitivityRenders, traced.end());
   }
   Renderer renderer(scene, render);
   renders.images = renderer.render(traced, &renders.records);
@@ -251,6 +252,7 @@ VariantRenders renderVariants(const Scene& scene, const ShadingRegistry& registr
   PathForks& paths = renders.records.paths;
   if (paths.bounces.size() > kept) paths.bounces.resize(kept);
   if (paths.tiedPixels.size() > kept) paths.tiedPixels.resize(kept);
+  paths.perturbed.clear();  // they pointed into `perturbed`
   renders.stats = renderer.stats();
   renders.threads = render.threads > 0 ? render.threads : tbb::this_task_arena::max_concurrency();
   return renders;
@@ -316,7 +318,7 @@ void leaveOutTiedPaths(VariantComparison& c, const PathForks& paths, std::size_t
   const std::vector<std::uint8_t>& tied = paths.tiedPixels[v];
   c.forks = paths.bounces[v];
   c.pathTies = leaveOut(c, reference, variant, tolerance, ties, over,
-                        [&](std::size_t p) { return tied[p] != 0; });
+                        [&](std::size_t p) { return tied[p] == 1; });
 }
 
 // The largest RGB difference of two images at pixel `p`; NaN where one is not finite.
@@ -332,14 +334,18 @@ double pixelDifference(const Image& a, const Image& b, std::size_t p) {
   return largest;
 }
 
-// --integrator path: a pixel over the tolerance whose difference from the reference is within
-// the tolerance of the largest difference the perturbed references show there is left out
-// (VariantComparison::sensitivityTies): the reference itself moves that much under a rounding of
-// its directions ("The sensitivity of a path", docs/design.md).
+// --integrator path: a pixel over the tolerance is left out (VariantComparison::sensitivityTies)
+// where its difference from the reference is within the tolerance of the largest difference the
+// perturbed references show there, or where each of its forked paths forked at a tie or where a
+// perturbed reference's path had already left the reference's (`tied` 3): the reference itself
+// moves that much under a rounding of its directions ("The sensitivity of a path",
+// docs/design.md).
 void leaveOutSensitivePixels(VariantComparison& c, const std::vector<Image>& perturbed,
-                             const Image& reference, const Image& variant, double tolerance,
+                             const std::vector<std::uint8_t>& tied, const Image& reference,
+                             const Image& variant, double tolerance,
                              std::vector<std::uint8_t>& ties, std::vector<std::uint8_t>& over) {
   c.sensitivityTies = leaveOut(c, reference, variant, tolerance, ties, over, [&](std::size_t p) {
+    if (tied[p] == 3) return true;
     double spread = 0.0;
     for (const Image& w : perturbed) {
       const double d = pixelDifference(w, reference, p);
@@ -386,8 +392,8 @@ ValidationReport compareVariants(const Scene& scene, const ValidationSettings& s
       leaveOutTiedPaths(c, renders.records.paths, v, world, report.images[v], report.tolerance,
                         ties, over);
     if (!renders.perturbed.empty())
-      leaveOutSensitivePixels(c, renders.perturbed, world, report.images[v], report.tolerance, ties,
-                              over);
+      leaveOutSensitivePixels(c, renders.perturbed, renders.records.paths.tiedPixels[v], world,
+                              report.images[v], report.tolerance, ties, over);
     if (c.pixelsOverTolerance > 0)
       locateDifferences(c, scene, renders.records.of(reference.tracesFlattenedScene), world,
                         report.images[v], over);

@@ -8,11 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "agreement.h"
+#include "path_forks.h"
 #include "perturbed_variant.h"
 
 #include <cmath>
 #include <glm/glm.hpp>
 #include <string>
+#include <vector>
 
 namespace covariant {
 namespace {
@@ -53,6 +55,50 @@ TEST(PathSensitivity, PathsDivergingOnABumpMapAreTiesOfTheReferencesOwnSensitivi
     if (c.expectedEqual) excused += c.sensitivityTies;
   EXPECT_GT(excused, 0u) << "without the criterion this run fails";
   expectNaiveNotExcused(report);
+}
+
+// The same at 200 x 150: one path of model and clip forked at bounce 6 (its ray 4e-3 from
+// world's after five bumpy bounces, 0.42 off), untied, where world's perturbed paths had left
+// world's already with rays further off: a fork of path sensitivity.
+TEST(PathSensitivity, AForkWhereTheReferencesOwnPathsHadLeftIsSensitive) {
+  const ValidationReport report = validateAtItsSize("normal_alpha.json", 12, 200, 150);
+  test::expectExampleVerdict(report, "the naive variants still differ with indirect light");
+  for (const VariantComparison& c : report.variants)
+    if (c.name == "model") EXPECT_EQ(c.sensitivityTies, 1u);
+  expectNaiveNotExcused(report);
+}
+
+PathBounce at(std::uint32_t instance, glm::vec3 direction) {
+  PathBounce b;
+  b.instance = instance;
+  b.direction = direction;
+  return b;
+}
+
+// The tally's rule on hand-made paths: world, a perturbed world and two variants forking at
+// bounce 2, one a little off world's ray and one far off.
+TEST(PathSensitivity, AForkIsSensitiveOnlyWithARayNoFurtherOffThanAPerturbedOnes) {
+  ShadingVariantInfo world, perturbed, close, far;
+  PathForks forks;
+  forks.reference = &world;
+  forks.perturbed = {&perturbed};
+  forks.tieMargin = 1e-4;
+  PathForkTally tally(forks, {&world, &perturbed, &close, &far}, 2, 1, 1, 2);
+  const glm::vec3 x(1.f, 0.f, 0.f), y(0.f, 1.f, 0.f);
+  auto path = [](std::vector<PathBounce> bounces) { return PathRecord{std::move(bounces)}; };
+  const PathBounce camera = at(0, x);
+  for (int i = 0; i < 2; ++i) {
+    tally.add(0, i, 0, 0, camera, path({at(1, x), at(2, y)}));
+    // Pixel 0: the perturbed path left at bounce 2 with a ray 0.1 off; pixel 1: it stayed.
+    tally.add(1, i, 0, 0, camera, path({at(1, x), at(i == 0 ? 5 : 2, y + glm::vec3(0.1f))}));
+    tally.add(2, i, 0, 0, camera, path({at(1, x), at(3, y + glm::vec3(0.01f))}));
+    tally.add(3, i, 0, 0, camera, path({at(1, x), at(4, y + glm::vec3(0.5f))}));
+  }
+  tally.finish();
+  EXPECT_EQ(forks.tiedPixels[2], (std::vector<std::uint8_t>{3, 0})) << "sensitive where it left";
+  EXPECT_EQ(forks.tiedPixels[3], (std::vector<std::uint8_t>{0, 0})) << "a ray further off";
+  EXPECT_EQ(forks.bounces[2][2].forks, 2u);
+  EXPECT_EQ(forks.bounces[2][2].ties, 0u) << "counted as forks, not as ties of the tie rule";
 }
 
 TEST(PathSensitivity, TheNaiveVariantsAreNotExcusedOnTheShowcase) {

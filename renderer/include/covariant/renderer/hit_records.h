@@ -120,10 +120,15 @@ struct BounceForks {
 struct PathForks {
   const ShadingVariantInfo* reference = nullptr;  // null: paths are not compared
   double tieMargin = 0.0;
+  // The reference turned by a rounding (validation.h, VariantRenders::perturbed): a variant's
+  // fork at a bounce where one of their paths had already left the reference's is sensitive.
+  std::vector<const ShadingVariantInfo*> perturbed;
   // Per variant of the render (its order), per bounce 0..maxBounces.
   std::vector<std::vector<BounceForks>> bounces;
   // Per variant, per pixel (j * width + i): 1 where some sample's path forked at a tie and none
-  // forked otherwise, so that the pixel's difference comes from tied paths alone.
+  // forked otherwise, so that the pixel's difference comes from tied paths alone; 3 where some
+  // forked where a perturbed reference's path had left the reference's already (and none forked
+  // otherwise).
   std::vector<std::vector<std::uint8_t>> tiedPixels;
 };
 
