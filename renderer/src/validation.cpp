@@ -557,9 +557,10 @@ std::string forkTable(const ValidationReport& report) {
   }
   text += formatted(
       "sensitive: pixels over the tolerance that differ from %s by no more than %s, with every "
-      "bounce direction turned by %.3g, differs from itself (%d renders)\n",
+      "bounce direction turned by %.3g, differs from itself (%d renders), or whose paths forked "
+      "where a turned path had left %s's already with a ray further off\n",
       report.reference.c_str(), report.reference.c_str(), report.sensitivityAngle,
-      kSensitivityRenders);
+      kSensitivityRenders, report.reference.c_str());
   return text;
 }
 

@@ -354,7 +354,9 @@ std::string pathForks(const ValidationPage& page) {
       "</code> differs from itself, within the tolerance, when every bounce direction of its "
       "paths is turned by " +
       number(r.sensitivityAngle) +
-      " (the rounding of a direction): they are left out too.</p>\n<table id=\"paths\">\n"
+      " (the rounding of a direction), or whose paths forked where such a turned path had left "
+      "the reference's already with a ray further off than the variant's: they are left out "
+      "too.</p>\n<table id=\"paths\">\n"
       "<thead><tr><th>"
       "variant</th>";
   for (int k = 0; k <= r.maxBounces; ++k) html += "<th>bounce " + std::to_string(k) + "</th>";
