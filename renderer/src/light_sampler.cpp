@@ -76,7 +76,11 @@ void LightSampler::brdfSample(const SurfacePoint& point, const SampleOrigin& ori
   ray.key = rayKey(origin.key, 2 + context_.lights.size());
   ++rays;
   const Hit hit = rayFilter_ ? embree_.intersect(ray, *rayFilter_) : embree_.intersect(ray);
-  if (!hit.valid()) return missEnvironment(origin, glm::dvec3(ray.direction), out);
+  if (!hit.valid()) return missEnvironment(origin.ng, glm::dvec3(ray.direction), out);
+  hitEmitter(hit, out);
+}
+
+void LightSampler::hitEmitter(const Hit& hit, EmitterSample& out) const {
   const AreaLights::Point p = lights_.at(hit.instance, hit.primitive, {hit.u, hit.v});
   if (!(p.areaPdf > 0.f)) return;
   out.position = p.position;
@@ -86,7 +90,7 @@ void LightSampler::brdfSample(const SurfacePoint& point, const SampleOrigin& ori
   out.present = glm::dot(out.radiance, out.radiance) > 0.f;
 }
 
-void LightSampler::missEnvironment(const SampleOrigin& origin, const glm::dvec3& direction,
+void LightSampler::missEnvironment(const Normal3f& lit, const glm::dvec3& direction,
                                    EmitterSample& out) const {
   const EnvironmentLight* environment = context_.environment.get();
   if (!environment) return;
@@ -94,12 +98,23 @@ void LightSampler::missEnvironment(const SampleOrigin& origin, const glm::dvec3&
   out.position = direction;
   out.radiance = glm::vec3(environment->radiance(direction));
   // The density of the environment's own sample (tile_tracer.cpp) for the side lit.
-  out.lightPdf = static_cast<float>(environment->pdf(direction, glm::dvec3(origin.ng.asVector())));
+  out.lightPdf = static_cast<float>(environment->pdf(direction, glm::dvec3(lit.asVector())));
   out.present = glm::dot(out.radiance, out.radiance) > 0.f;
 }
 
+EmitterSample LightSampler::continuationSample(const Hit& hit, const glm::dvec3& direction,
+                                               const Normal3f& lit) const {
+  EmitterSample out;
+  out.technique = EmitterSample::Technique::kBrdf;
+  if (hit.valid())
+    hitEmitter(hit, out);
+  else
+    missEnvironment(lit, direction, out);
+  return out;
+}
+
 void LightSampler::draw(const SurfacePoint& point, const SampleOrigin& origin, EmitterSamples& out,
-                        std::uint64_t& rays) const {
+                        std::uint64_t& rays, const EmitterSample* brdf) const {
   // Each vertex of a path draws its own numbers (sobol_sampler.h: atDepth).
   const auto draw2D = [&](std::uint32_t dimension) {
     return sobolSample2D(origin.sequence, atDepth(dimension, point.depth), origin.index);
@@ -108,7 +123,9 @@ void LightSampler::draw(const SurfacePoint& point, const SampleOrigin& origin, E
   out = EmitterSamples{};
   if (techniques_ != LightTechniques::kBrdfOnly && !lights_.empty())
     lightSample(origin, draw2D(kEmitterPointDimension), choices.x, out.light, rays);
-  if (techniques_ != LightTechniques::kLightOnly)
+  if (techniques_ != LightTechniques::kLightOnly && brdf)
+    out.brdf = *brdf;
+  else if (techniques_ != LightTechniques::kLightOnly)
     brdfSample(point, origin, draw2D(kBrdfDirectionDimension), choices.y, out.brdf, rays);
   out.light.weighted = out.brdf.weighted = techniques_ == LightTechniques::kMis;
 }

@@ -43,9 +43,19 @@ class LightSampler {
         shadowFilter_(shadowFilter),
         techniques_(techniques) {}
 
-  // The point's two samples; `rays` counts the rays traced.
+  // The point's two samples; `rays` counts the rays traced. `brdf` (null: none): the BRDF
+  // technique's sample from a ray the caller traced (continuationSample), taken instead of
+  // drawing and tracing one.
   void draw(const SurfacePoint& point, const SampleOrigin& origin, EmitterSamples& out,
-            std::uint64_t& rays) const;
+            std::uint64_t& rays, const EmitterSample* brdf = nullptr) const;
+
+  // The BRDF technique's sample of a path's continuation from a vertex whose unit world
+  // geometric normal on the shaded side is `lit`: the ray along the unit world `direction` found
+  // `hit` (invalid: nothing, the environment). A path tracer's continuation is drawn from the
+  // BRDF technique's density (space_bounce.h: the same lobes, pSpecular and pdfs as the light
+  // loop's), so its ray is that technique's sample and needs no ray of its own.
+  EmitterSample continuationSample(const Hit& hit, const glm::dvec3& direction,
+                                   const Normal3f& lit) const;
 
  private:
   void lightSample(const SampleOrigin& origin, const glm::dvec2& u, double select,
@@ -54,8 +64,9 @@ class LightSampler {
                   double lobe, EmitterSample& out, std::uint64_t& rays) const;
   glm::vec3 radianceAt(const AreaLights::Point& p) const;
   // A BRDF ray that hit nothing: the environment's radiance and density that way, if any.
-  void missEnvironment(const SampleOrigin& origin, const glm::dvec3& direction,
-                       EmitterSample& out) const;
+  void missEnvironment(const Normal3f& lit, const glm::dvec3& direction, EmitterSample& out) const;
+  // A BRDF ray that hit `hit`: the emitter's point there, if it is one.
+  void hitEmitter(const Hit& hit, EmitterSample& out) const;
 
   const EmbreeScene& embree_;
   const ShadingContext& context_;

@@ -73,59 +73,88 @@ PathTracer::PathTracer(const TraceJob& job, const LightSampler* sampler)
     : job_(job),
       cache_(job.context.lights.size()),
       visibility_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
-                  job.shadowFilter, sampler) {}
+                  job.shadowFilter, sampler),
+      sampler_(sampler),
+      brdfFromContinuation_(sampler &&
+                            job.settings.lightTechniques != LightTechniques::kLightOnly) {}
+
+PathTracer::Step PathTracer::step(const ShadingVariant& variant, const Vertex& at,
+                                  std::uint64_t sequence, std::uint32_t index, int depth,
+                                  glm::vec3 throughput) const {
+  const BounceRandom u = bounceRandom(sequence, index, depth);
+  Step out;
+  out.bounce = variant.sampleBounce(at.point, u);
+  // Surfaces are opaque to the light they reflect: no continuation into the surface.
+  if (!out.bounce.present || !(dot(at.lit(), glm::vec3(out.bounce.direction)) > 0.f)) return out;
+  out.throughput = throughput * out.bounce.weight;
+  out.continues =
+      depth < job_.settings.maxBounces && survivesRoulette(out.throughput, depth + 1, u.survive);
+  // From depth 1 on the continuation is also the BRDF technique's sample of the vertex's
+  // next-event estimation, traced whether or not the path goes on.
+  out.traced = out.continues || (depth > 0 && brdfFromContinuation_);
+  return out;
+}
 
 glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint& point,
                                const Normal3f& ng, std::uint64_t key, std::uint64_t sequence,
                                std::uint32_t index, PathRecord* record) {
-  glm::vec3 radiance(0.f), throughput(1.f);
+  glm::vec3 radiance(0.f);
   Vertex at{point, Hit{}, ng, 1.f};
   if (record) record->bounces.clear();
+  if (job_.settings.maxBounces < 1) return radiance;
+  Step next = step(variant, at, sequence, index, 0, glm::vec3(1.f));
+  Ray ray;
+  Hit hit = next.traced ? trace(next.bounce, key, 0, at, ray) : Hit{};
   for (int depth = 1; depth <= job_.settings.maxBounces; ++depth) {
-    const BounceRandom u = bounceRandom(sequence, index, depth - 1);
-    const BounceSample b = variant.sampleBounce(at.point, u);
     PathBounce* r = record ? &record->bounces.emplace_back() : nullptr;
-    if (r) r->margin = b.margin;
-    // Surfaces are opaque to the light they reflect: no continuation into the surface.
-    bool goesOn = b.present && dot(at.lit(), glm::vec3(b.direction)) > 0.f;
-    if (goesOn) throughput *= b.weight;
-    goesOn = goesOn && survivesRoulette(throughput, depth, u.survive) && advance(b, key, depth, at);
-    if (!goesOn) {
+    if (r) r->margin = next.bounce.margin;
+    if (!next.continues || !hit.valid()) {  // no lobe, roulette, or the environment
       if (r) r->ended = true;
       break;
     }
+    moveTo(ray, hit, depth, at);
     if (r) {
       r->instance = at.hit.instance;
       r->primitive = at.hit.primitive;
-      r->grazing = onTie(job_.scene, at.hit, at.ngWorld, glm::vec3(b.direction));
+      r->grazing = onTie(job_.scene, at.hit, at.ngWorld, glm::vec3(next.bounce.direction));
     }
+    const glm::vec3 throughput = next.throughput;
+    next = step(variant, at, sequence, index, depth, throughput);
+    hit = next.traced ? trace(next.bounce, key, depth, at, ray) : Hit{};
     visibility_.reset(
         at.point, {at.hit.u, at.hit.v}, at.ngWorld, at.facing, vertexKey(key, depth), sequence,
         index,
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
+    EmitterSample brdf;
+    if (brdfFromContinuation_) {
+      if (next.traced) brdf = sampler_->continuationSample(hit, ray.direction, at.lit());
+      visibility_.takeBrdfSample(&brdf);
+    }
     radiance += throughput * variant.shade(at.point, visibility_);
     if (r) r->lit = litSignature(job_.context, at.point, visibility_);
   }
   return radiance;
 }
 
-bool PathTracer::advance(const BounceSample& b, std::uint64_t key, int depth, Vertex& at) {
-  Ray ray;
+Hit PathTracer::trace(const BounceSample& b, std::uint64_t key, int depth, const Vertex& at,
+                      Ray& ray) {
+  ray = Ray{};
   ray.origin = at.point.pWorld + at.lit().asVector() * shadowRayEpsilon(at.point.pWorld);
   ray.direction = glm::vec3(b.direction);
-  ray.key = rayKey(vertexKey(key, depth), 0);
+  ray.key = rayKey(vertexKey(key, depth + 1), 0);  // the key of the vertex it finds
   ++bounce_;
   const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
-  const Hit hit = filter ? job_.embree.intersect(ray, *filter) : job_.embree.intersect(ray);
-  if (!hit.valid()) return false;  // the environment: next-event estimation counted it
+  return filter ? job_.embree.intersect(ray, *filter) : job_.embree.intersect(ray);
+}
+
+void PathTracer::moveTo(const Ray& ray, const Hit& hit, int depth, Vertex& at) const {
   at.hit = refinedHit(job_.scene, ray, hit);
   at.point = surfacePoint(job_.scene, job_.transforms, ray, at.hit, PixelSample{});
   at.point.depth = depth;
   at.ngWorld = normalWorldFromObject(job_.transforms[hit.instance], at.point.ngObject);
   // Two-sided as the camera's hit: a back face is shaded as a front facing the other way.
   at.facing = job_.settings.twoSided ? faceTheViewer(at.point, at.ngWorld, ray.direction) : 1.f;
-  return true;
 }
 
 }  // namespace covariant

@@ -3,9 +3,12 @@
 // Unidirectional path tracing (docs/design.md, "Path tracing"). The camera's hit is shaded as the
 // direct integrator shades it; from there each variant traces its own path: it draws the
 // continuation in its own space (ShadingVariant::sampleBounce), the world ray is traced, and the
-// next vertex is shaded by the same variant with next-event estimation (shade()). A continuation
-// ray carries indirect light only: the emitters and the environment it reaches were counted by
-// next-event estimation at the vertex it left. Every number comes from the pixel's Sobol sequence
+// next vertex is shaded by the same variant with next-event estimation (shade()). From the first
+// bounce on, the continuation drawn at a vertex is also its BRDF technique's sample for multiple
+// importance sampling (its density is that technique's: the same lobes, pSpecular and pdfs,
+// space_bounce.h), so it is traced once, before the vertex is shaded, and the emitter or the
+// environment it reaches is weighted there against their light samples; past that it carries
+// indirect light only. Every number comes from the pixel's Sobol sequence
 // at the vertex's depth (sobol_sampler.h), so a path does not depend on threads, tiles or ranks.
 
 #include <covariant/renderer/embree_scene.h>
@@ -86,14 +89,30 @@ class PathTracer {
     float facing = 1.f;
     Normal3f lit() const { return ngWorld * facing; }  // on the shaded side
   };
-  // Traces the continuation `b` from `at` and moves `at` to the vertex it finds; false where it
-  // finds none (the path then ends).
-  bool advance(const BounceSample& b, std::uint64_t key, int depth, Vertex& at);
+  // The continuation drawn from a vertex: the variant's sample, the path's throughput past it
+  // (roulette's division included), whether the path goes on, and whether its ray is traced.
+  struct Step {
+    BounceSample bounce;
+    glm::vec3 throughput{0.f};
+    bool continues = false, traced = false;
+  };
+  // The continuation from `at`, the vertex at `depth`, reached with `throughput`.
+  Step step(const ShadingVariant& variant, const Vertex& at, std::uint64_t sequence,
+            std::uint32_t index, int depth, glm::vec3 throughput) const;
+  // Traces the continuation `b` from `at`, the vertex at `depth`, as `ray`: what it hits (invalid:
+  // nothing).
+  Hit trace(const BounceSample& b, std::uint64_t key, int depth, const Vertex& at, Ray& ray);
+  // Moves `at` to the vertex at `depth` that `ray` found at `hit`.
+  void moveTo(const Ray& ray, const Hit& hit, int depth, Vertex& at) const;
 
   const TraceJob& job_;
   std::vector<signed char> cache_;
   std::uint64_t shadow_ = 0, bounce_ = 0;
   ShadowRays visibility_;
+  const LightSampler* sampler_;
+  // Whether the vertices' BRDF-technique samples are their continuations (step): where there
+  // are sampled lights and the BRDF technique is one of the light techniques.
+  const bool brdfFromContinuation_;
 };
 
 }  // namespace covariant

@@ -56,6 +56,7 @@ class ShadowRays final : public LightVisibility {
     ng_ = ngWorld;
     epsilon_ = shadowRayEpsilon(point.pWorld);
     started_ = false;
+    brdf_ = nullptr;
     std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
   }
 
@@ -86,12 +87,16 @@ class ShadowRays final : public LightVisibility {
     return result;
   }
 
+  // The point's BRDF-technique sample, from a ray the caller traced (a path's continuation,
+  // LightSampler::continuationSample), kept until the next reset; null: the sampler traces one.
+  void takeBrdfSample(const EmitterSample* brdf) { brdf_ = brdf; }
+
   const EmitterSamples& emitterSamples() override {
     if (!drawn_ && sampler_) {
       start();
       sampler_->draw(*point_,
                      SampleOrigin{start_, ng_ * facing_, epsilon_, sequence_, index_, sample_},
-                     samples_, counter_);
+                     samples_, counter_, brdf_);
     }
     drawn_ = true;
     return samples_;
@@ -118,6 +123,7 @@ class ShadowRays final : public LightVisibility {
   std::uint64_t sample_ = 0, sequence_ = 0;
   std::uint32_t index_ = 0;
   bool drawn_ = false;
+  const EmitterSample* brdf_ = nullptr;
   EmitterSamples samples_;
   glm::vec2 uv_{0.f};
   float facing_ = 1.f;

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "covered_pixels.h"
@@ -212,6 +213,62 @@ TEST(PathTracer, IndependentLowSampleImagesAverageToTheHighSampleImage) {
       const double error = std::sqrt(variance) / pixels;
       EXPECT_NEAR(mean, highMean, kZ * error) << "quarter " << quarter << " channel " << c;
       EXPECT_LT(error, 0.05 * highMean) << "the test has power";
+    }
+  }
+}
+
+// The room lit by an environment brighter towards one side and its emitting panel alone, so that
+// both sampled lights reach every vertex of a path by both techniques.
+Scene roomUnderSky(int width, int height) {
+  Scene scene = room(width, height);
+  scene.lights.clear();
+  auto image = std::make_shared<EnvironmentImage>();
+  image->width = 16;
+  image->height = 8;
+  for (int y = 0; y < image->height; ++y)
+    for (int x = 0; x < image->width; ++x)
+      image->texels.push_back(glm::vec3(0.5f + 0.2f * float(x), 1.f, 1.f - 0.1f * float(y)));
+  Light sky;
+  sky.type = LightType::kEnvironment;
+  sky.image = image;
+  scene.lights.push_back(sky);
+  return scene;
+}
+
+// a - b in the colour channels, a's alpha kept.
+Image difference(Image a, const Image& b) {
+  for (std::size_t p = 0; p < a.pixels.size(); ++p)
+    if (p % a.channelCount() != 3) a.pixels[p] -= b.pixels[p];
+  return a;
+}
+
+// The light that bounced: the path image less the camera's hit shaded alone, which is the same
+// bytes in both (no bounces is the direct image), so that its noise cancels.
+Image bouncedLight(const Scene& scene, RenderSettings settings) {
+  const Image path = renderWorld(scene, settings);
+  settings.maxBounces = 0;
+  return difference(path, renderWorld(scene, settings));
+}
+
+// From the first bounce on, a vertex's continuation is its BRDF technique's sample of the
+// environment and the emitters, weighted by MIS against their light samples: a wrong weight or
+// density there would bias the bounced light of MIS against that of either technique alone. The
+// mean over the covered pixels of the difference, against its standard error from the pixels'
+// spread (pixels draw independent samples).
+TEST(PathTracer, TheContinuationIsTheBrdfTechniqueOfEveryVertex) {
+  const Scene scene = roomUnderSky(32, 24);
+  RenderSettings settings = pathSettings(128, 3, 5);
+  const Image mis = bouncedLight(scene, settings);
+  for (LightTechniques alone : {LightTechniques::kLightOnly, LightTechniques::kBrdfOnly}) {
+    settings.lightTechniques = alone;
+    settings.seed = 6;  // independent of the MIS image's samples
+    const Image other = bouncedLight(scene, settings);
+    for (int c = 0; c < 3; ++c) {
+      const double bounced = test::coveredPixels(mis, c).mean;
+      const test::CoveredPixels d = test::coveredPixels(difference(mis, other), c);
+      EXPECT_NEAR(d.mean, 0.0, kZ * d.error) << "technique " << int(alone) << " channel " << c;
+      // The test has power: a bias of a sixth of the bounced light would show.
+      EXPECT_LT(kZ * d.error, bounced / 6.0) << "technique " << int(alone);
     }
   }
 }
