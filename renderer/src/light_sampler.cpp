@@ -123,11 +123,15 @@ void LightSampler::draw(const SurfacePoint& point, const SampleOrigin& origin, E
   out = EmitterSamples{};
   if (techniques_ != LightTechniques::kBrdfOnly && !lights_.empty())
     lightSample(origin, draw2D(kEmitterPointDimension), choices.x, out.light, rays);
-  if (techniques_ != LightTechniques::kLightOnly && brdf)
-    out.brdf = *brdf;
-  else if (techniques_ != LightTechniques::kLightOnly)
+  if (techniques_ != LightTechniques::kLightOnly && !brdf)
     brdfSample(point, origin, draw2D(kBrdfDirectionDimension), choices.y, out.brdf, rays);
   out.light.weighted = out.brdf.weighted = techniques_ == LightTechniques::kMis;
+  if (brdf) useBrdfSample(*brdf, out.brdf);
+}
+
+void LightSampler::useBrdfSample(const EmitterSample& given, EmitterSample& out) const {
+  out = techniques_ == LightTechniques::kLightOnly ? EmitterSample{} : given;
+  out.weighted = techniques_ == LightTechniques::kMis;
 }
 
 }  // namespace covariant

@@ -57,6 +57,9 @@ class LightSampler {
   EmitterSample continuationSample(const Hit& hit, const glm::dvec3& direction,
                                    const Normal3f& lit) const;
 
+  // `out` (a point's BRDF-technique sample) set to `given`, as the light techniques take it.
+  void useBrdfSample(const EmitterSample& given, EmitterSample& out) const;
+
  private:
   void lightSample(const SampleOrigin& origin, const glm::dvec2& u, double select,
                    EmitterSample& out, std::uint64_t& rays) const;

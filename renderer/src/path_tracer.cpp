@@ -78,74 +78,75 @@ PathTracer::PathTracer(const TraceJob& job, const LightSampler* sampler)
       brdfFromContinuation_(sampler &&
                             job.settings.lightTechniques != LightTechniques::kLightOnly) {}
 
-PathTracer::Step PathTracer::step(const ShadingVariant& variant, const Vertex& at,
-                                  std::uint64_t sequence, std::uint32_t index, int depth,
-                                  glm::vec3 throughput) const {
+PathTracer::Continuation PathTracer::leave(const ShadingVariant& variant, const Vertex& at,
+                                           std::uint64_t key, std::uint64_t sequence,
+                                           std::uint32_t index, int depth,
+                                           const glm::vec3& throughput) {
   const BounceRandom u = bounceRandom(sequence, index, depth);
-  Step out;
+  Continuation out;
   out.bounce = variant.sampleBounce(at.point, u);
   // Surfaces are opaque to the light they reflect: no continuation into the surface.
   if (!out.bounce.present || !(dot(at.lit(), glm::vec3(out.bounce.direction)) > 0.f)) return out;
   out.throughput = throughput * out.bounce.weight;
   out.continues =
       depth < job_.settings.maxBounces && survivesRoulette(out.throughput, depth + 1, u.survive);
-  // From depth 1 on the continuation is also the BRDF technique's sample of the vertex's
-  // next-event estimation, traced whether or not the path goes on.
-  out.traced = out.continues || (depth > 0 && brdfFromContinuation_);
+  // The continuation is also the BRDF technique's sample of the vertex's next-event
+  // estimation, traced whether or not the path goes on.
+  out.traced = out.continues || brdfFromContinuation_;
+  if (!out.traced) return out;
+  out.ray.origin = at.point.pWorld + at.lit().asVector() * shadowRayEpsilon(at.point.pWorld);
+  out.ray.direction = glm::vec3(out.bounce.direction);
+  out.ray.key = rayKey(vertexKey(key, depth + 1), 0);  // the key of the vertex it finds
+  ++bounce_;
+  const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
+  out.hit = filter ? job_.embree.intersect(out.ray, *filter) : job_.embree.intersect(out.ray);
   return out;
 }
 
+std::optional<PathTracer::Continuation> PathTracer::fromCamera(
+    const ShadingVariant& variant, const SurfacePoint& point, const Normal3f& ng, std::uint64_t key,
+    std::uint64_t sequence, std::uint32_t index) {
+  if (job_.settings.maxBounces < 1) return std::nullopt;
+  return leave(variant, Vertex{point, Hit{}, ng, 1.f}, key, sequence, index, 0, glm::vec3(1.f));
+}
+
+EmitterSample PathTracer::brdfSample(const Continuation& c, const Normal3f& lit) const {
+  if (!c.traced) return {};
+  return sampler_->continuationSample(c.hit, c.ray.direction, lit);
+}
+
 glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint& point,
-                               const Normal3f& ng, std::uint64_t key, std::uint64_t sequence,
-                               std::uint32_t index, PathRecord* record) {
+                               const Normal3f& ng, Continuation next, std::uint64_t key,
+                               std::uint64_t sequence, std::uint32_t index, PathRecord* record) {
   glm::vec3 radiance(0.f);
   Vertex at{point, Hit{}, ng, 1.f};
   if (record) record->bounces.clear();
-  if (job_.settings.maxBounces < 1) return radiance;
-  Step next = step(variant, at, sequence, index, 0, glm::vec3(1.f));
-  Ray ray;
-  Hit hit = next.traced ? trace(next.bounce, key, 0, at, ray) : Hit{};
   for (int depth = 1; depth <= job_.settings.maxBounces; ++depth) {
     PathBounce* r = record ? &record->bounces.emplace_back() : nullptr;
     if (r) r->margin = next.bounce.margin;
-    if (!next.continues || !hit.valid()) {  // no lobe, roulette, or the environment
+    if (!next.continues || !next.hit.valid()) {  // no lobe, roulette, or the environment
       if (r) r->ended = true;
       break;
     }
-    moveTo(ray, hit, depth, at);
+    moveTo(next.ray, next.hit, depth, at);
     if (r) {
       r->instance = at.hit.instance;
       r->primitive = at.hit.primitive;
       r->grazing = onTie(job_.scene, at.hit, at.ngWorld, glm::vec3(next.bounce.direction));
     }
     const glm::vec3 throughput = next.throughput;
-    next = step(variant, at, sequence, index, depth, throughput);
-    hit = next.traced ? trace(next.bounce, key, depth, at, ray) : Hit{};
+    next = leave(variant, at, key, sequence, index, depth, throughput);
     visibility_.reset(
         at.point, {at.hit.u, at.hit.v}, at.ngWorld, at.facing, vertexKey(key, depth), sequence,
         index,
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
-    EmitterSample brdf;
-    if (brdfFromContinuation_) {
-      if (next.traced) brdf = sampler_->continuationSample(hit, ray.direction, at.lit());
-      visibility_.takeBrdfSample(&brdf);
-    }
+    const EmitterSample brdf = brdfFromContinuation_ ? brdfSample(next, at.lit()) : EmitterSample{};
+    if (brdfFromContinuation_) visibility_.takeBrdfSample(&brdf);
     radiance += throughput * variant.shade(at.point, visibility_);
     if (r) r->lit = litSignature(job_.context, at.point, visibility_);
   }
   return radiance;
-}
-
-Hit PathTracer::trace(const BounceSample& b, std::uint64_t key, int depth, const Vertex& at,
-                      Ray& ray) {
-  ray = Ray{};
-  ray.origin = at.point.pWorld + at.lit().asVector() * shadowRayEpsilon(at.point.pWorld);
-  ray.direction = glm::vec3(b.direction);
-  ray.key = rayKey(vertexKey(key, depth + 1), 0);  // the key of the vertex it finds
-  ++bounce_;
-  const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
-  return filter ? job_.embree.intersect(ray, *filter) : job_.embree.intersect(ray);
 }
 
 void PathTracer::moveTo(const Ray& ray, const Hit& hit, int depth, Vertex& at) const {

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace covariant {
@@ -68,13 +69,37 @@ class PathTracer {
   // `sampler`: the tile's light sampler, null without sampled lights.
   PathTracer(const TraceJob& job, const LightSampler* sampler);
 
-  // The light the path of `variant` from the camera's hit `point` (facing the viewer, with its
-  // unit world geometric normal `ng` on the shaded side) brings back from its bounces: the
-  // indirect light of the pixel sample `index` of the pixel whose sequence is `sequence`, whose
-  // key is `key`. `record` (null: none) gets the path's bounces.
+  // The continuation drawn from a vertex: the variant's sample, the path's throughput past it
+  // (roulette's division included), whether the path goes on, and whether its ray was traced
+  // (`ray`, which found `hit`, invalid where nothing).
+  struct Continuation {
+    BounceSample bounce;
+    glm::vec3 throughput{0.f};
+    bool continues = false, traced = false;
+    Ray ray;
+    Hit hit;
+  };
+
+  // The continuation of `variant`'s path from the camera's hit `point` (facing the viewer, with
+  // its unit world geometric normal `ng` on the shaded side), for the pixel sample `index` of the
+  // pixel whose sequence is `sequence`, whose key is `key`; none without bounces.
+  std::optional<Continuation> fromCamera(const ShadingVariant& variant, const SurfacePoint& point,
+                                         const Normal3f& ng, std::uint64_t key,
+                                         std::uint64_t sequence, std::uint32_t index);
+
+  // Whether a vertex's continuation is its BRDF-technique sample (brdfSample): where there are
+  // sampled lights and the BRDF technique is one of the light techniques.
+  bool brdfFromContinuation() const { return brdfFromContinuation_; }
+  // The BRDF-technique sample that continuation `c` from a vertex lit on the side of its unit
+  // world normal `lit` is (nothing where it was not traced).
+  EmitterSample brdfSample(const Continuation& c, const Normal3f& lit) const;
+
+  // The light the path of `variant` from the camera's hit `point`, whose continuation is
+  // `first` (fromCamera), brings back from its bounces: the pixel sample's indirect light.
+  // `record` (null: none) gets the path's bounces.
   glm::vec3 indirect(const ShadingVariant& variant, const SurfacePoint& point, const Normal3f& ng,
-                     std::uint64_t key, std::uint64_t sequence, std::uint32_t index,
-                     PathRecord* record = nullptr);
+                     Continuation first, std::uint64_t key, std::uint64_t sequence,
+                     std::uint32_t index, PathRecord* record = nullptr);
 
   std::uint64_t shadowRays() const { return shadow_; }
   std::uint64_t bounceRays() const { return bounce_; }
@@ -89,19 +114,11 @@ class PathTracer {
     float facing = 1.f;
     Normal3f lit() const { return ngWorld * facing; }  // on the shaded side
   };
-  // The continuation drawn from a vertex: the variant's sample, the path's throughput past it
-  // (roulette's division included), whether the path goes on, and whether its ray is traced.
-  struct Step {
-    BounceSample bounce;
-    glm::vec3 throughput{0.f};
-    bool continues = false, traced = false;
-  };
-  // The continuation from `at`, the vertex at `depth`, reached with `throughput`.
-  Step step(const ShadingVariant& variant, const Vertex& at, std::uint64_t sequence,
-            std::uint32_t index, int depth, glm::vec3 throughput) const;
-  // Traces the continuation `b` from `at`, the vertex at `depth`, as `ray`: what it hits (invalid:
-  // nothing).
-  Hit trace(const BounceSample& b, std::uint64_t key, int depth, const Vertex& at, Ray& ray);
+  // The continuation from `at`, the vertex at `depth`, reached with `throughput`, traced where
+  // the path goes on or it is the vertex's BRDF-technique sample.
+  Continuation leave(const ShadingVariant& variant, const Vertex& at, std::uint64_t key,
+                     std::uint64_t sequence, std::uint32_t index, int depth,
+                     const glm::vec3& throughput);
   // Moves `at` to the vertex at `depth` that `ray` found at `hit`.
   void moveTo(const Ray& ray, const Hit& hit, int depth, Vertex& at) const;
 

@@ -89,7 +89,11 @@ class ShadowRays final : public LightVisibility {
 
   // The point's BRDF-technique sample, from a ray the caller traced (a path's continuation,
   // LightSampler::continuationSample), kept until the next reset; null: the sampler traces one.
-  void takeBrdfSample(const EmitterSample* brdf) { brdf_ = brdf; }
+  // Each variant's path gives its own: the light sample and the shadow rays stay shared.
+  void takeBrdfSample(const EmitterSample* brdf) {
+    brdf_ = brdf;
+    if (drawn_ && sampler_ && brdf) sampler_->useBrdfSample(*brdf, samples_.brdf);
+  }
 
   const EmitterSamples& emitterSamples() override {
     if (!drawn_ && sampler_) {

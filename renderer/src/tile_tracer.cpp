@@ -180,11 +180,10 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
                                                               sequence, index, 0, lit.asVector())
                                           : EnvironmentSample{});
   for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
-    glm::vec3 colour = job_.shaders[v]->shade(point, shadows_);
-    if (paths_)
-      colour += paths_->indirect(*job_.shaders[v], point, lit, sampleKeys_[k], sequence, index,
-                                 job_.paths ? &pathRecords_[v] : nullptr);
-    add(v, k, s, colour);
+    add(v, k, s, shadeVariant(v, point, lit, sampleKeys_[k], sequence, index));
+    if (job_.records && paths_ && v == 0)  // each variant's own BRDF sample: the first's
+      sampleHits_[sample] =
+          recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
   }
   if (job_.paths) {
     PathBounce camera;
@@ -194,9 +193,25 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
         std::abs(dot(normalize(ngWorld), glm::normalize(rays_[k].direction))) < kGrazingCosine;
     tallyPaths(pixel, s, camera);
   }
-  if (job_.records)
+  if (job_.records && !paths_)
     sampleHits_[sample] =
         recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
+}
+
+glm::vec3 TileTracer::shadeVariant(std::size_t v, const SurfacePoint& point, const Normal3f& lit,
+                                   std::uint64_t key, std::uint64_t sequence, std::uint32_t index) {
+  const ShadingVariant& variant = *job_.shaders[v];
+  if (!paths_) return variant.shade(point, shadows_);
+  // The path's first continuation is the BRDF-technique sample of the camera's hit too.
+  const std::optional<PathTracer::Continuation> first =
+      paths_->fromCamera(variant, point, lit, key, sequence, index);
+  const EmitterSample brdf =
+      first && paths_->brdfFromContinuation() ? paths_->brdfSample(*first, lit) : EmitterSample{};
+  if (first && paths_->brdfFromContinuation()) shadows_.takeBrdfSample(&brdf);
+  const glm::vec3 direct = variant.shade(point, shadows_);
+  if (!first) return direct;
+  return direct + paths_->indirect(variant, point, lit, *first, key, sequence, index,
+                                   job_.paths ? &pathRecords_[v] : nullptr);
 }
 
 // The sample's paths into validate's comparison, the reference's first (path_forks.h).

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "covered_pixels.h"
@@ -131,11 +132,13 @@ TEST(PathTracer, ContinuationRaysPassThroughCutOuts) {
 
 // Every vertex adds light >= 0 and a bounce more changes nothing before it (each depth draws
 // its own numbers), so the image at k + 1 bounces is >= the image at k in every pixel, exactly;
-// and with albedo < 1 the increments shrink.
+// and with albedo < 1 the increments shrink. From one bounce on: without bounces (the direct
+// image) the camera's hit traces a BRDF-technique ray of its own, with one it takes its path's
+// first continuation for it.
 TEST(PathTracer, ABounceMoreNeverDarkensAPixelAndAddsLessThanTheOneBefore) {
   const Scene scene = furnace(0.6, 0.5);
   std::vector<Image> images;
-  for (int bounces = 0; bounces <= 4; ++bounces)
+  for (int bounces = 1; bounces <= 5; ++bounces)
     images.push_back(renderWorld(scene, pathSettings(4, bounces)));
   double previous = std::numeric_limits<double>::infinity();
   for (std::size_t k = 1; k < images.size(); ++k) {
@@ -242,34 +245,42 @@ Image difference(Image a, const Image& b) {
   return a;
 }
 
-// The light that bounced: the path image less the camera's hit shaded alone, which is the same
-// bytes in both (no bounces is the direct image), so that its noise cancels.
-Image bouncedLight(const Scene& scene, RenderSettings settings) {
+// The light of the vertices past the first bounce: the path image less the one of a bounce, whose
+// camera's hit and first vertex are shaded with the same numbers (the same bytes), so that
+// their noise cancels.
+Image lightPastTheFirstBounce(const Scene& scene, RenderSettings settings) {
   const Image path = renderWorld(scene, settings);
-  settings.maxBounces = 0;
+  settings.maxBounces = 1;
   return difference(path, renderWorld(scene, settings));
 }
 
-// From the first bounce on, a vertex's continuation is its BRDF technique's sample of the
-// environment and the emitters, weighted by MIS against their light samples: a wrong weight or
-// density there would bias the bounced light of MIS against that of either technique alone. The
-// mean over the covered pixels of the difference, against its standard error from the pixels'
-// spread (pixels draw independent samples).
+// `a` against `b` in each channel: the mean over the covered pixels of the difference within
+// kZ standard errors (from the pixels' spread: pixels draw independent samples), which are
+// below 1/`power` of a's mean, so that the test can fail.
+void expectSameMean(const Image& a, const Image& b, double power, const std::string& what) {
+  for (int c = 0; c < 3; ++c) {
+    const test::CoveredPixels d = test::coveredPixels(difference(a, b), c);
+    EXPECT_NEAR(d.mean, 0.0, kZ * d.error) << what << " channel " << c;
+    EXPECT_LT(kZ * d.error, test::coveredPixels(a, c).mean / power) << what << " channel " << c;
+  }
+}
+
+// A vertex's continuation is its BRDF technique's sample of the environment and the emitters
+// (the camera's hit's too), weighted by MIS against their light samples: a wrong weight or
+// density would bias the MIS image against that of either technique alone, at the camera's hit
+// (a bias of 1/20 of the image would show) and at the vertices past the first bounce (1/5 of
+// their light).
 TEST(PathTracer, TheContinuationIsTheBrdfTechniqueOfEveryVertex) {
   const Scene scene = roomUnderSky(32, 24);
-  RenderSettings settings = pathSettings(128, 3, 5);
-  const Image mis = bouncedLight(scene, settings);
+  RenderSettings settings = pathSettings(256, 4, 5);
+  const Image mis = renderWorld(scene, settings);
+  const Image misPast = lightPastTheFirstBounce(scene, settings);
   for (LightTechniques alone : {LightTechniques::kLightOnly, LightTechniques::kBrdfOnly}) {
     settings.lightTechniques = alone;
     settings.seed = 6;  // independent of the MIS image's samples
-    const Image other = bouncedLight(scene, settings);
-    for (int c = 0; c < 3; ++c) {
-      const double bounced = test::coveredPixels(mis, c).mean;
-      const test::CoveredPixels d = test::coveredPixels(difference(mis, other), c);
-      EXPECT_NEAR(d.mean, 0.0, kZ * d.error) << "technique " << int(alone) << " channel " << c;
-      // The test has power: a bias of a sixth of the bounced light would show.
-      EXPECT_LT(kZ * d.error, bounced / 6.0) << "technique " << int(alone);
-    }
+    const std::string what = alone == LightTechniques::kLightOnly ? "light" : "brdf";
+    expectSameMean(mis, renderWorld(scene, settings), 20.0, what);
+    expectSameMean(misPast, lightPastTheFirstBounce(scene, settings), 5.0, what + ", past");
   }
 }
 
