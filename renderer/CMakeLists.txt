@@ -31,7 +31,6 @@ covariant_add_library(covariant_renderer renderer
   src/shadow_start.cpp
   src/area_lights.cpp
   src/light_sampler.cpp
-  src/light_selection.cpp
   src/bounce_sampling.cpp
   src/path_tracer.cpp
   src/path_forks.cpp

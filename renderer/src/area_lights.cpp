@@ -27,7 +27,7 @@ void worldCorners(const Instance& instance, const TriangleMesh& mesh, std::uint3
 
 AreaLights::AreaLights(const Scene& scene) : scene_(scene) {
   std::vector<float> power;
-  double total = 0.0, totalArea = 0.0;
+  double total = 0.0;
   for (std::uint32_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
     const Material& material = scene.materials[instance.material];
@@ -44,16 +44,13 @@ AreaLights::AreaLights(const Scene& scene) : scene_(scene) {
       const double a = triangleArea(p[0], p[1], p[2]);
       areas[t] = static_cast<float>(a);
       area += a;
-      estimate_.centre += (a * lum / 3.0) * (p[0] + p[1] + p[2]);
     }
-    totalArea += area;
     if (!(area > 0.0)) continue;
     emitters_.push_back({i, static_cast<float>(lum), PiecewiseConstant1D(std::move(areas))});
     power.push_back(static_cast<float>(area * lum));
     total += area * lum;
   }
   if (emitters_.empty()) return;
-  estimate_ = {total, estimate_.centre / total, total / totalArea};
   power_ = PiecewiseConstant1D(power);
   // p_A = (A_i lum_i / total) (1 / A_i): the same at every point of an emitter.
   for (Emitter& e : emitters_) e.areaPdf = static_cast<float>(double(e.areaPdf) / total);

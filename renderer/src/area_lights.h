@@ -26,14 +26,6 @@ class AreaLights {
     float areaPdf = 0.f;    // selection probability over world area
   };
 
-  // What the emitters bring, for choosing among lights (light_selection.h): their luminous
-  // power (world area times emission luminance, summed), its centre and their mean luminance.
-  struct Estimate {
-    double power = 0.0;
-    glm::dvec3 centre{0.0};
-    double radiance = 0.0;
-  };
-
   explicit AreaLights(const Scene& scene);
 
   bool empty() const { return emitters_.empty(); }
@@ -43,7 +35,6 @@ class AreaLights {
   // The world point and normal of (instance, primitive) at barycentrics (u, v), as sample()
   // returns them; the density is the light's at that point, 0 for an instance that emits nothing.
   Point at(std::uint32_t instance, std::uint32_t primitive, const glm::vec2& barycentrics) const;
-  const Estimate& estimate() const { return estimate_; }
 
  private:
   struct Emitter {
@@ -57,7 +48,6 @@ class AreaLights {
   const Scene& scene_;
   std::vector<Emitter> emitters_;  // by instance index
   PiecewiseConstant1D power_;      // over emitters_
-  Estimate estimate_;
 };
 
 }  // namespace covariant

@@ -113,7 +113,7 @@ template <bool Sampled, typename Frame, typename Lights>
                                                  brdf, specularProbability(material, point), cosNL,
                                                  cosNV, nh, vh);
                                            })
-                         : piFCos * incident(light, falloff * visibility.lightScale());
+                         : piFCos * incident(light, falloff);
   }
   if constexpr (Sampled) {
     const float pSpecular = specularProbability(material, point);
@@ -173,7 +173,7 @@ glm::vec3 shadePhongLights(const ShadingContext& context, const SurfacePoint& po
                                                  frame, l, material,
                                                  specularProbability(material, point), cosNL, nh);
                                            })
-                         : piFCos * incident(light, falloff * visibility.lightScale());
+                         : piFCos * incident(light, falloff);
   }
   if constexpr (Sampled)
     color += shadePhongEmitters(point, material, frame, visibility, lights.toEmitter);

@@ -114,17 +114,15 @@ EmitterSample LightSampler::continuationSample(const Hit& hit, const glm::dvec3&
 }
 
 void LightSampler::draw(const SurfacePoint& point, const SampleOrigin& origin, EmitterSamples& out,
-                        std::uint64_t& rays, const EmitterSample* brdf, float selection) const {
+                        std::uint64_t& rays, const EmitterSample* brdf) const {
   // Each vertex of a path draws its own numbers (sobol_sampler.h: atDepth).
   const auto draw2D = [&](std::uint32_t dimension) {
     return sobolSample2D(origin.sequence, atDepth(dimension, point.depth), origin.index);
   };
   const glm::dvec2 choices = draw2D(kLightChoiceDimension);
   out = EmitterSamples{};
-  if (techniques_ != LightTechniques::kBrdfOnly && !lights_.empty() && selection > 0.f) {
+  if (techniques_ != LightTechniques::kBrdfOnly && !lights_.empty())
     lightSample(origin, draw2D(kEmitterPointDimension), choices.x, out.light, rays);
-    out.light.lightPdf *= selection;
-  }
   if (techniques_ != LightTechniques::kLightOnly && !brdf)
     brdfSample(point, origin, draw2D(kBrdfDirectionDimension), choices.y, out.brdf, rays);
   out.light.weighted = out.brdf.weighted = techniques_ == LightTechniques::kMis;

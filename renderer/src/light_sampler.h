@@ -46,10 +46,8 @@ class LightSampler {
   // The point's two samples; `rays` counts the rays traced. `brdf` (null: none): the BRDF
   // technique's sample from a ray the caller traced (continuationSample), taken instead of
   // drawing and tracing one.
-  // `selection`: the probability that the point samples the emitters (light_selection.h; 0: it
-  // samples another light), which the light sample's density is multiplied by.
   void draw(const SurfacePoint& point, const SampleOrigin& origin, EmitterSamples& out,
-            std::uint64_t& rays, const EmitterSample* brdf = nullptr, float selection = 1.f) const;
+            std::uint64_t& rays, const EmitterSample* brdf = nullptr) const;
 
   // The BRDF technique's sample of a path's continuation from a vertex whose unit world
   // geometric normal on the shaded side is `lit`: the ray along the unit world `direction` found

@@ -75,7 +75,6 @@ PathTracer::PathTracer(const TraceJob& job, const LightSampler* sampler)
       visibility_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
                   job.shadowFilter, sampler),
       sampler_(sampler),
-      selection_(job.context, job.areaLights, job.settings.lightTechniques),
       brdfFromContinuation_(sampler &&
                             job.settings.lightTechniques != LightTechniques::kLightOnly) {}
 
@@ -111,14 +110,6 @@ std::optional<PathTracer::Continuation> PathTracer::fromCamera(
   return leave(variant, Vertex{point, Hit{}, ng, 1.f}, key, sequence, index, 0, glm::vec3(1.f));
 }
 
-void PathTracer::selectLight(ShadowRays& visibility, const glm::vec3& p, const Normal3f& lit,
-                             std::uint64_t sequence, std::uint32_t index, int depth) const {
-  if (!selection_.chooses()) return;
-  // The light choice's second number: in a path the BRDF technique's lobe is the continuation's.
-  const double u = sobolSample2D(sequence, atDepth(kLightChoiceDimension, depth), index).y;
-  visibility.select(selection_.choose(p, normalize(lit).asVector(), u));
-}
-
 EmitterSample PathTracer::brdfSample(const Continuation& c, const Normal3f& lit) const {
   if (!c.traced) return {};
   return sampler_->continuationSample(c.hit, c.ray.direction, lit);
@@ -150,7 +141,6 @@ glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint
         index,
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
-    selectLight(visibility_, at.point.pWorld, at.lit(), sequence, index, depth);
     const EmitterSample brdf = brdfFromContinuation_ ? brdfSample(next, at.lit()) : EmitterSample{};
     if (brdfFromContinuation_) visibility_.takeBrdfSample(&brdf);
     radiance += throughput * variant.shade(at.point, visibility_);

@@ -16,7 +16,6 @@
 #include <covariant/renderer/shading_variant.h>
 
 #include "light_sampler.h"
-#include "light_selection.h"
 #include "shadow_rays.h"
 
 #include <cstdint>
@@ -88,12 +87,6 @@ class PathTracer {
                                          const Normal3f& ng, std::uint64_t key,
                                          std::uint64_t sequence, std::uint32_t index);
 
-  // Where the vertex at `depth` of sample `index` of the pixel's `sequence` at world point `p`
-  // (`lit`: its unit world geometric normal on the lit side) samples one light, `visibility` (reset
-  // for it) gets its choice (light_selection.h).
-  void selectLight(ShadowRays& visibility, const glm::vec3& p, const Normal3f& lit,
-                   std::uint64_t sequence, std::uint32_t index, int depth) const;
-
   // Whether a vertex's continuation is its BRDF-technique sample (brdfSample): where there are
   // sampled lights and the BRDF technique is one of the light techniques.
   bool brdfFromContinuation() const { return brdfFromContinuation_; }
@@ -134,7 +127,6 @@ class PathTracer {
   std::uint64_t shadow_ = 0, bounce_ = 0;
   ShadowRays visibility_;
   const LightSampler* sampler_;
-  const LightSelection selection_;
   // Whether the vertices' BRDF-technique samples are their continuations (step): where there
   // are sampled lights and the BRDF technique is one of the light techniques.
   const bool brdfFromContinuation_;

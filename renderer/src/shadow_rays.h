@@ -5,14 +5,12 @@
 #include <covariant/renderer/embree_scene.h>
 #include <covariant/renderer/shading_variant.h>
 #include "light_sampler.h"
-#include "light_selection.h"
 #include "shadow_start.h"
 
 #include "sample_hash.h"
 
 #include <algorithm>
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 namespace covariant {
@@ -59,25 +57,7 @@ class ShadowRays final : public LightVisibility {
     epsilon_ = shadowRayEpsilon(point.pWorld);
     started_ = false;
     brdf_ = nullptr;
-    choice_.reset();
-    lightScale_ = 1.f;
     std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
-  }
-
-  // After reset: the point samples the one light `choice` chose (light_selection.h), the others
-  // are not visible, and the light's sample is divided by the probability of its choice (the
-  // environment's and the emitters' through their densities, as multiple importance sampling
-  // weighs them).
-  void select(const LightChoice& choice) {
-    choice_ = choice;
-    for (std::size_t k = 0; k < cache_.size(); ++k)
-      if (k != choice.light) cache_[k] = 0;
-    lightScale_ = 1.f / choice.probability;
-    if (choice.light < cache_.size() &&
-        context_.lights[choice.light].type == LightType::kEnvironment) {
-      environment_.radiance /= choice.probability;
-      environment_.pdf *= choice.probability;
-    }
   }
 
   bool visible(std::size_t k) override {
@@ -112,35 +92,21 @@ class ShadowRays final : public LightVisibility {
   // Each variant's path gives its own: the light sample and the shadow rays stay shared.
   void takeBrdfSample(const EmitterSample* brdf) {
     brdf_ = brdf;
-    if (!drawn_ || !sampler_ || !brdf) return;
-    sampler_->useBrdfSample(*brdf, samples_.brdf);
-    weighBrdfSample();
+    if (drawn_ && sampler_ && brdf) sampler_->useBrdfSample(*brdf, samples_.brdf);
   }
 
   const EmitterSamples& emitterSamples() override {
     if (!drawn_ && sampler_) {
       start();
-      const float emitters = !choice_                          ? 1.f
-                             : choice_->light == cache_.size() ? choice_->emitters
-                                                               : 0.f;
       sampler_->draw(*point_,
                      SampleOrigin{start_, ng_ * facing_, epsilon_, sequence_, index_, sample_},
-                     samples_, counter_, brdf_, emitters);
-      weighBrdfSample();
+                     samples_, counter_, brdf_);
     }
     drawn_ = true;
     return samples_;
   }
 
  private:
-  // The BRDF technique's sample weighed against the light technique of a chosen light: its
-  // density times the probability of choosing it.
-  void weighBrdfSample() {
-    if (!choice_) return;
-    EmitterSample& b = samples_.brdf;
-    b.lightPdf *= b.atInfinity ? choice_->environment : choice_->emitters;
-  }
-
   // Only points that a shadow test reaches pay for the smooth start.
   void start() {
     if (started_) return;
@@ -162,7 +128,6 @@ class ShadowRays final : public LightVisibility {
   std::uint32_t index_ = 0;
   bool drawn_ = false;
   const EmitterSample* brdf_ = nullptr;
-  std::optional<LightChoice> choice_;  // set by select
   EmitterSamples samples_;
   glm::vec2 uv_{0.f};
   float facing_ = 1.f;

@@ -268,7 +268,7 @@ void expectSameMean(const Image& a, const Image& b, double power, const std::str
 // A vertex's continuation is its BRDF technique's sample of the environment and the emitters
 // (the camera's hit's too), weighted by MIS against their light samples: a wrong weight or
 // density would bias the MIS image against that of either technique alone, at the camera's hit
-// (a bias of 1/20 of the image would show) and at the vertices past the first bounce (1/4 of
+// (a bias of 1/20 of the image would show) and at the vertices past the first bounce (1/5 of
 // their light).
 TEST(PathTracer, TheContinuationIsTheBrdfTechniqueOfEveryVertex) {
   const Scene scene = roomUnderSky(32, 24);
@@ -280,31 +280,7 @@ TEST(PathTracer, TheContinuationIsTheBrdfTechniqueOfEveryVertex) {
     settings.seed = 6;  // independent of the MIS image's samples
     const std::string what = alone == LightTechniques::kLightOnly ? "light" : "brdf";
     expectSameMean(mis, renderWorld(scene, settings), 20.0, what);
-    expectSameMean(misPast, lightPastTheFirstBounce(scene, settings), 4.0, what + ", past");
-  }
-}
-
-// From the first bounce on a vertex samples one of its lights, chosen by an estimate of what each
-// brings, and divides by the probability of the choice: the room with each of its punctual lights
-// split into two of half the intensity (other choices, other probabilities) shows the same light
-// in expectation. Its camera's hits sample every light, alike in both, so that the difference is
-// that of the bounced light; a bias of a quarter of it would show.
-TEST(PathTracer, OneLightPerVertexDividesByTheProbabilityOfItsChoice) {
-  const Scene scene = room(32, 24);
-  Scene split = scene;
-  for (const Light& light : scene.lights) {
-    if (light.type == LightType::kAmbient) continue;
-    split.lights.push_back(light);
-  }
-  for (Light& light : split.lights) light.intensity *= 0.5;
-  const RenderSettings settings = pathSettings(128, 3, 5);
-  const Image image = renderWorld(scene, settings);
-  const Image bounced = difference(image, renderWorld(scene, pathSettings(128, 0, 5)));
-  const Image halves = renderWorld(split, settings);
-  for (int c = 0; c < 3; ++c) {
-    const test::CoveredPixels d = test::coveredPixels(difference(halves, image), c);
-    EXPECT_NEAR(d.mean, 0.0, kZ * d.error) << "channel " << c;
-    EXPECT_LT(kZ * d.error, test::coveredPixels(bounced, c).mean / 4.0) << "channel " << c;
+    expectSameMean(misPast, lightPastTheFirstBounce(scene, settings), 5.0, what + ", past");
   }
 }
 

@@ -160,13 +160,9 @@ class LightVisibility {
   const glm::vec3& towardsInfinity(const PreparedLight& light) const {
     return light.type == LightType::kEnvironment ? environment_.toLight : light.toLight;
   }
-  // What a directional, point or spot light's radiance is multiplied by: 1 over the probability
-  // of its choice where a path vertex samples one light (the others are not visible), else 1.
-  float lightScale() const { return lightScale_; }
 
  protected:
   EnvironmentSample environment_;
-  float lightScale_ = 1.f;
 };
 
 // The random numbers of one bounce of a path, from the pixel's Sobol sequence at the vertex's
