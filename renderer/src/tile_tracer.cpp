@@ -180,7 +180,9 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
                                                               sequence, index, 0, lit.asVector())
                                           : EnvironmentSample{});
   for (std::size_t v = 0; v < job_.shaders.size(); ++v) {
-    add(v, k, s, shadeVariant(v, point, lit, sampleKeys_[k], sequence, index));
+    add(v, k, s,
+        paths_ ? shadePath(v, point, lit, sampleKeys_[k], sequence, index)
+               : job_.shaders[v]->shade(point, shadows_));
     if (job_.records && paths_ && v == 0)  // each variant's own BRDF sample: the first's
       sampleHits_[sample] =
           recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
@@ -198,10 +200,9 @@ void TileTracer::shadeHit(int k, int s, std::size_t sample, const PixelSample& p
         recordSample(job_.context, point, shadows_, sampleLit_.data() + sample * litWords_);
 }
 
-glm::vec3 TileTracer::shadeVariant(std::size_t v, const SurfacePoint& point, const Normal3f& lit,
-                                   std::uint64_t key, std::uint64_t sequence, std::uint32_t index) {
+glm::vec3 TileTracer::shadePath(std::size_t v, const SurfacePoint& point, const Normal3f& lit,
+                                std::uint64_t key, std::uint64_t sequence, std::uint32_t index) {
   const ShadingVariant& variant = *job_.shaders[v];
-  if (!paths_) return variant.shade(point, shadows_);
   // The path's first continuation is the BRDF-technique sample of the camera's hit too.
   const std::optional<PathTracer::Continuation> first =
       paths_->fromCamera(variant, point, lit, key, sequence, index);

@@ -82,11 +82,11 @@ class TileTracer {
   void traceRays(const Ray* rays, Hit* hits, int n);
   void shadeSample(const Block& block, int s);
   void shadeHit(int k, int s, std::size_t sample, const PixelSample& pixel);
-  // Variant v's light from the camera's hit `point` (lit: its unit world geometric normal on the
-  // shaded side) for the sample `index` of the pixel's `sequence`, whose key is `key`: its direct
-  // light, and with the path integrator its path's.
-  glm::vec3 shadeVariant(std::size_t v, const SurfacePoint& point, const Normal3f& lit,
-                         std::uint64_t key, std::uint64_t sequence, std::uint32_t index);
+  // With the path integrator, variant v's light from the camera's hit `point` (lit: its unit
+  // world geometric normal on the shaded side) for the sample `index` of the pixel's `sequence`,
+  // whose key is `key`: its direct light and its path's.
+  glm::vec3 shadePath(std::size_t v, const SurfacePoint& point, const Normal3f& lit,
+                      std::uint64_t key, std::uint64_t sequence, std::uint32_t index);
   // Sample s's colour into variant v's sum for the block's pixel k, inline (called per variant
   // per sample), and into the tallies where they are kept.
   void add(std::size_t v, int k, int s, const glm::vec3& colour) {
