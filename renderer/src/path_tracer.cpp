@@ -142,7 +142,7 @@ glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
     const EmitterSample brdf = brdfFromContinuation_ ? brdfSample(next, at.lit()) : EmitterSample{};
-    if (brdfFromContinuation_) visibility_.takeBrdfSample(&brdf);
+    if (brdfFromContinuation_) visibility_.takeBrdfSample(brdf);
     radiance += throughput * variant.shade(at.point, visibility_);
     if (r) r->lit = litSignature(job_.context, at.point, visibility_);
   }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace covariant {
@@ -56,7 +57,7 @@ class ShadowRays final : public LightVisibility {
     ng_ = ngWorld;
     epsilon_ = shadowRayEpsilon(point.pWorld);
     started_ = false;
-    brdf_ = nullptr;
+    brdf_.reset();
     std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
   }
 
@@ -88,11 +89,11 @@ class ShadowRays final : public LightVisibility {
   }
 
   // The point's BRDF-technique sample, from a ray the caller traced (a path's continuation,
-  // LightSampler::continuationSample), kept until the next reset; null: the sampler traces one.
-  // Each variant's path gives its own: the light sample and the shadow rays stay shared.
-  void takeBrdfSample(const EmitterSample* brdf) {
+  // LightSampler::continuationSample), kept until the next reset; without one the sampler traces
+  // one. Each variant's path gives its own: the light sample and the shadow rays stay shared.
+  void takeBrdfSample(const EmitterSample& brdf) {
     brdf_ = brdf;
-    if (drawn_ && sampler_ && brdf) sampler_->useBrdfSample(*brdf, samples_.brdf);
+    if (drawn_ && sampler_) sampler_->useBrdfSample(brdf, samples_.brdf);
   }
 
   const EmitterSamples& emitterSamples() override {
@@ -100,7 +101,7 @@ class ShadowRays final : public LightVisibility {
       start();
       sampler_->draw(*point_,
                      SampleOrigin{start_, ng_ * facing_, epsilon_, sequence_, index_, sample_},
-                     samples_, counter_, brdf_);
+                     samples_, counter_, brdf_ ? &*brdf_ : nullptr);
     }
     drawn_ = true;
     return samples_;
@@ -127,7 +128,7 @@ class ShadowRays final : public LightVisibility {
   std::uint64_t sample_ = 0, sequence_ = 0;
   std::uint32_t index_ = 0;
   bool drawn_ = false;
-  const EmitterSample* brdf_ = nullptr;
+  std::optional<EmitterSample> brdf_;  // takeBrdfSample's
   EmitterSamples samples_;
   glm::vec2 uv_{0.f};
   float facing_ = 1.f;

@@ -208,7 +208,7 @@ glm::vec3 TileTracer::shadePath(std::size_t v, const SurfacePoint& point, const 
       paths_->fromCamera(variant, point, lit, key, sequence, index);
   const EmitterSample brdf =
       first && paths_->brdfFromContinuation() ? paths_->brdfSample(*first, lit) : EmitterSample{};
-  if (first && paths_->brdfFromContinuation()) shadows_.takeBrdfSample(&brdf);
+  if (first && paths_->brdfFromContinuation()) shadows_.takeBrdfSample(brdf);
   const glm::vec3 direct = variant.shade(point, shadows_);
   if (!first) return direct;
   return direct + paths_->indirect(variant, point, lit, *first, key, sequence, index,
