@@ -73,62 +73,92 @@ PathTracer::PathTracer(const TraceJob& job, const LightSampler* sampler)
     : job_(job),
       cache_(job.context.lights.size()),
       visibility_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
-                  job.shadowFilter, sampler) {}
+                  job.shadowFilter, sampler),
+      sampler_(sampler),
+      brdfFromContinuation_(sampler &&
+                            job.settings.lightTechniques != LightTechniques::kLightOnly) {}
+
+PathTracer::Continuation PathTracer::leave(const ShadingVariant& variant, const Vertex& at,
+                                           std::uint64_t key, std::uint64_t sequence,
+                                           std::uint32_t index, int depth,
+                                           const glm::vec3& throughput) {
+  const BounceRandom u = bounceRandom(sequence, index, depth);
+  Continuation out;
+  out.bounce = variant.sampleBounce(at.point, u);
+  // Surfaces are opaque to the light they reflect: no continuation into the surface.
+  if (!out.bounce.present || !(dot(at.lit(), glm::vec3(out.bounce.direction)) > 0.f)) return out;
+  out.throughput = throughput * out.bounce.weight;
+  out.continues =
+      depth < job_.settings.maxBounces && survivesRoulette(out.throughput, depth + 1, u.survive);
+  // The continuation is also the BRDF technique's sample of the vertex's next-event
+  // estimation, traced whether or not the path goes on.
+  out.traced = out.continues || brdfFromContinuation_;
+  if (!out.traced) return out;
+  out.ray.origin = at.point.pWorld + at.lit().asVector() * shadowRayEpsilon(at.point.pWorld);
+  out.ray.direction = glm::vec3(out.bounce.direction);
+  out.ray.key = rayKey(vertexKey(key, depth + 1), 0);  // the key of the vertex it finds
+  ++bounce_;
+  const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
+  out.hit = filter ? job_.embree.intersect(out.ray, *filter) : job_.embree.intersect(out.ray);
+  return out;
+}
+
+std::optional<PathTracer::Continuation> PathTracer::fromCamera(
+    const ShadingVariant& variant, const SurfacePoint& point, const Normal3f& ng, std::uint64_t key,
+    std::uint64_t sequence, std::uint32_t index) {
+  if (job_.settings.maxBounces < 1) return std::nullopt;
+  return leave(variant, Vertex{point, Hit{}, ng, 1.f}, key, sequence, index, 0, glm::vec3(1.f));
+}
+
+EmitterSample PathTracer::brdfSample(const Continuation& c, const Normal3f& lit) const {
+  if (!c.traced) return {};
+  return sampler_->continuationSample(c.hit, c.ray.direction, lit);
+}
 
 glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint& point,
-                               const Normal3f& ng, std::uint64_t key, std::uint64_t sequence,
-                               std::uint32_t index, PathRecord* record) {
-  glm::vec3 radiance(0.f), throughput(1.f);
+                               const Normal3f& ng, Continuation next, std::uint64_t key,
+                               std::uint64_t sequence, std::uint32_t index, PathRecord* record) {
+  glm::vec3 radiance(0.f);
   Vertex at{point, Hit{}, ng, 1.f};
   if (record) record->bounces.clear();
   for (int depth = 1; depth <= job_.settings.maxBounces; ++depth) {
-    const BounceRandom u = bounceRandom(sequence, index, depth - 1);
-    const BounceSample b = variant.sampleBounce(at.point, u);
     PathBounce* r = record ? &record->bounces.emplace_back() : nullptr;
     if (r) {
-      r->margin = b.margin;
-      r->direction = glm::vec3(b.direction);
+      r->margin = next.bounce.margin;
+      r->direction = glm::vec3(next.bounce.direction);
     }
-    // Surfaces are opaque to the light they reflect: no continuation into the surface.
-    bool goesOn = b.present && dot(at.lit(), glm::vec3(b.direction)) > 0.f;
-    if (goesOn) throughput *= b.weight;
-    goesOn = goesOn && survivesRoulette(throughput, depth, u.survive) && advance(b, key, depth, at);
-    if (!goesOn) {
+    if (!next.continues || !next.hit.valid()) {  // no lobe, roulette, or the environment
       if (r) r->ended = true;
       break;
     }
+    moveTo(next.ray, next.hit, depth, at);
     if (r) {
       r->instance = at.hit.instance;
       r->primitive = at.hit.primitive;
-      r->grazing = onTie(job_.scene, at.hit, at.ngWorld, glm::vec3(b.direction));
+      r->grazing = onTie(job_.scene, at.hit, at.ngWorld, glm::vec3(next.bounce.direction));
     }
+    const glm::vec3 throughput = next.throughput;
+    next = leave(variant, at, key, sequence, index, depth, throughput);
     visibility_.reset(
         at.point, {at.hit.u, at.hit.v}, at.ngWorld, at.facing, vertexKey(key, depth), sequence,
         index,
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
+    const EmitterSample brdf = brdfFromContinuation_ ? brdfSample(next, at.lit()) : EmitterSample{};
+    if (brdfFromContinuation_) visibility_.takeBrdfSample(brdf);
     radiance += throughput * variant.shade(at.point, visibility_);
     if (r) r->lit = litSignature(job_.context, at.point, visibility_);
   }
   return radiance;
 }
 
-bool PathTracer::advance(const BounceSample& b, std::uint64_t key, int depth, Vertex& at) {
-  Ray ray;
-  ray.origin = at.point.pWorld + at.lit().asVector() * shadowRayEpsilon(at.point.pWorld);
-  ray.direction = glm::vec3(b.direction);
-  ray.key = rayKey(vertexKey(key, depth), 0);
-  ++bounce_;
-  const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
-  const Hit hit = filter ? job_.embree.intersect(ray, *filter) : job_.embree.intersect(ray);
-  if (!hit.valid()) return false;  // the environment: next-event estimation counted it
+void PathTracer::moveTo(const Ray& ray, const Hit& hit, int depth, Vertex& at) const {
   at.hit = refinedHit(job_.scene, ray, hit);
   at.point = surfacePoint(job_.scene, job_.transforms, ray, at.hit, PixelSample{});
   at.point.depth = depth;
   at.ngWorld = normalWorldFromObject(job_.transforms[hit.instance], at.point.ngObject);
   // Two-sided as the camera's hit: a back face is shaded as a front facing the other way.
   at.facing = job_.settings.twoSided ? faceTheViewer(at.point, at.ngWorld, ray.direction) : 1.f;
-  return true;
 }
 
 }  // namespace covariant

@@ -3,9 +3,12 @@
 // Unidirectional path tracing (docs/design.md, "Path tracing"). The camera's hit is shaded as the
 // direct integrator shades it; from there each variant traces its own path: it draws the
 // continuation in its own space (ShadingVariant::sampleBounce), the world ray is traced, and the
-// next vertex is shaded by the same variant with next-event estimation (shade()). A continuation
-// ray carries indirect light only: the emitters and the environment it reaches were counted by
-// next-event estimation at the vertex it left. Every number comes from the pixel's Sobol sequence
+// next vertex is shaded by the same variant with next-event estimation (shade()). From the first
+// bounce on, the continuation drawn at a vertex is also its BRDF technique's sample for multiple
+// importance sampling (its density is that technique's: the same lobes, pSpecular and pdfs,
+// space_bounce.h), so it is traced once, before the vertex is shaded, and the emitter or the
+// environment it reaches is weighted there against their light samples; past that it carries
+// indirect light only. Every number comes from the pixel's Sobol sequence
 // at the vertex's depth (sobol_sampler.h), so a path does not depend on threads, tiles or ranks.
 
 #include <covariant/renderer/embree_scene.h>
@@ -18,6 +21,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace covariant {
@@ -69,13 +73,37 @@ class PathTracer {
   // `sampler`: the tile's light sampler, null without sampled lights.
   PathTracer(const TraceJob& job, const LightSampler* sampler);
 
-  // The light the path of `variant` from the camera's hit `point` (facing the viewer, with its
-  // unit world geometric normal `ng` on the shaded side) brings back from its bounces: the
-  // indirect light of the pixel sample `index` of the pixel whose sequence is `sequence`, whose
-  // key is `key`. `record` (null: none) gets the path's bounces.
+  // The continuation drawn from a vertex: the variant's sample, the path's throughput past it
+  // (roulette's division included), whether the path goes on, and whether its ray was traced
+  // (`ray`, which found `hit`, invalid where nothing).
+  struct Continuation {
+    BounceSample bounce;
+    glm::vec3 throughput{0.f};
+    bool continues = false, traced = false;
+    Ray ray;
+    Hit hit;
+  };
+
+  // The continuation of `variant`'s path from the camera's hit `point` (facing the viewer, with
+  // its unit world geometric normal `ng` on the shaded side), for the pixel sample `index` of the
+  // pixel whose sequence is `sequence`, whose key is `key`; none without bounces.
+  std::optional<Continuation> fromCamera(const ShadingVariant& variant, const SurfacePoint& point,
+                                         const Normal3f& ng, std::uint64_t key,
+                                         std::uint64_t sequence, std::uint32_t index);
+
+  // Whether a vertex's continuation is its BRDF-technique sample (brdfSample): where there are
+  // sampled lights and the BRDF technique is one of the light techniques.
+  bool brdfFromContinuation() const { return brdfFromContinuation_; }
+  // The BRDF-technique sample that continuation `c` from a vertex lit on the side of its unit
+  // world normal `lit` is (nothing where it was not traced).
+  EmitterSample brdfSample(const Continuation& c, const Normal3f& lit) const;
+
+  // The light the path of `variant` from the camera's hit `point`, whose continuation is
+  // `first` (fromCamera), brings back from its bounces: the pixel sample's indirect light.
+  // `record` (null: none) gets the path's bounces.
   glm::vec3 indirect(const ShadingVariant& variant, const SurfacePoint& point, const Normal3f& ng,
-                     std::uint64_t key, std::uint64_t sequence, std::uint32_t index,
-                     PathRecord* record = nullptr);
+                     Continuation first, std::uint64_t key, std::uint64_t sequence,
+                     std::uint32_t index, PathRecord* record = nullptr);
 
   std::uint64_t shadowRays() const { return shadow_; }
   std::uint64_t bounceRays() const { return bounce_; }
@@ -90,14 +118,22 @@ class PathTracer {
     float facing = 1.f;
     Normal3f lit() const { return ngWorld * facing; }  // on the shaded side
   };
-  // Traces the continuation `b` from `at` and moves `at` to the vertex it finds; false where it
-  // finds none (the path then ends).
-  bool advance(const BounceSample& b, std::uint64_t key, int depth, Vertex& at);
+  // The continuation from `at`, the vertex at `depth`, reached with `throughput`, traced where
+  // the path goes on or it is the vertex's BRDF-technique sample.
+  Continuation leave(const ShadingVariant& variant, const Vertex& at, std::uint64_t key,
+                     std::uint64_t sequence, std::uint32_t index, int depth,
+                     const glm::vec3& throughput);
+  // Moves `at` to the vertex at `depth` that `ray` found at `hit`.
+  void moveTo(const Ray& ray, const Hit& hit, int depth, Vertex& at) const;
 
   const TraceJob& job_;
   std::vector<signed char> cache_;
   std::uint64_t shadow_ = 0, bounce_ = 0;
   ShadowRays visibility_;
+  const LightSampler* sampler_;
+  // Whether the vertices' BRDF-technique samples are their continuations (step): where there
+  // are sampled lights and the BRDF technique is one of the light techniques.
+  const bool brdfFromContinuation_;
 };
 
 }  // namespace covariant

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace covariant {
@@ -56,6 +57,7 @@ class ShadowRays final : public LightVisibility {
     ng_ = ngWorld;
     epsilon_ = shadowRayEpsilon(point.pWorld);
     started_ = false;
+    brdf_.reset();
     std::fill(cache_.begin(), cache_.end(), static_cast<signed char>(-1));
   }
 
@@ -86,12 +88,20 @@ class ShadowRays final : public LightVisibility {
     return result;
   }
 
+  // The point's BRDF-technique sample, from a ray the caller traced (a path's continuation,
+  // LightSampler::continuationSample), kept until the next reset; without one the sampler traces
+  // one. Each variant's path gives its own: the light sample and the shadow rays stay shared.
+  void takeBrdfSample(const EmitterSample& brdf) {
+    brdf_ = brdf;
+    if (drawn_ && sampler_) sampler_->useBrdfSample(brdf, samples_.brdf);
+  }
+
   const EmitterSamples& emitterSamples() override {
     if (!drawn_ && sampler_) {
       start();
       sampler_->draw(*point_,
                      SampleOrigin{start_, ng_ * facing_, epsilon_, sequence_, index_, sample_},
-                     samples_, counter_);
+                     samples_, counter_, brdf_ ? &*brdf_ : nullptr);
     }
     drawn_ = true;
     return samples_;
@@ -118,6 +128,7 @@ class ShadowRays final : public LightVisibility {
   std::uint64_t sample_ = 0, sequence_ = 0;
   std::uint32_t index_ = 0;
   bool drawn_ = false;
+  std::optional<EmitterSample> brdf_;  // takeBrdfSample's
   EmitterSamples samples_;
   glm::vec2 uv_{0.f};
   float facing_ = 1.f;

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "covered_pixels.h"
@@ -131,11 +133,13 @@ TEST(PathTracer, ContinuationRaysPassThroughCutOuts) {
 
 // Every vertex adds light >= 0 and a bounce more changes nothing before it (each depth draws
 // its own numbers), so the image at k + 1 bounces is >= the image at k in every pixel, exactly;
-// and with albedo < 1 the increments shrink.
+// and with albedo < 1 the increments shrink. From one bounce on: without bounces (the direct
+// image) the camera's hit traces a BRDF-technique ray of its own, with one it takes its path's
+// first continuation for it.
 TEST(PathTracer, ABounceMoreNeverDarkensAPixelAndAddsLessThanTheOneBefore) {
   const Scene scene = furnace(0.6, 0.5);
   std::vector<Image> images;
-  for (int bounces = 0; bounces <= 4; ++bounces)
+  for (int bounces = 1; bounces <= 5; ++bounces)
     images.push_back(renderWorld(scene, pathSettings(4, bounces)));
   double previous = std::numeric_limits<double>::infinity();
   for (std::size_t k = 1; k < images.size(); ++k) {
@@ -214,6 +218,70 @@ TEST(PathTracer, IndependentLowSampleImagesAverageToTheHighSampleImage) {
       EXPECT_NEAR(mean, highMean, kZ * error) << "quarter " << quarter << " channel " << c;
       EXPECT_LT(error, 0.05 * highMean) << "the test has power";
     }
+  }
+}
+
+// The room lit by an environment brighter towards one side and its emitting panel alone, so that
+// both sampled lights reach every vertex of a path by both techniques.
+Scene roomUnderSky(int width, int height) {
+  Scene scene = room(width, height);
+  scene.lights.clear();
+  auto image = std::make_shared<EnvironmentImage>();
+  image->width = 16;
+  image->height = 8;
+  for (int y = 0; y < image->height; ++y)
+    for (int x = 0; x < image->width; ++x)
+      image->texels.push_back(glm::vec3(0.5f + 0.2f * float(x), 1.f, 1.f - 0.1f * float(y)));
+  Light sky;
+  sky.type = LightType::kEnvironment;
+  sky.image = image;
+  scene.lights.push_back(sky);
+  return scene;
+}
+
+// a - b in the colour channels, a's alpha kept.
+Image difference(Image a, const Image& b) {
+  for (std::size_t p = 0; p < a.pixels.size(); ++p)
+    if (p % a.channelCount() != 3) a.pixels[p] -= b.pixels[p];
+  return a;
+}
+
+// The light of the vertices past the first bounce: the path image less the one of a bounce, whose
+// camera's hit and first vertex are shaded with the same numbers (the same bytes), so that
+// their noise cancels.
+Image lightPastTheFirstBounce(const Scene& scene, RenderSettings settings) {
+  const Image path = renderWorld(scene, settings);
+  settings.maxBounces = 1;
+  return difference(path, renderWorld(scene, settings));
+}
+
+// `a` against `b` in each channel: the mean over the covered pixels of the difference within
+// kZ standard errors (from the pixels' spread: pixels draw independent samples), which are
+// below 1/`power` of a's mean, so that the test can fail.
+void expectSameMean(const Image& a, const Image& b, double power, const std::string& what) {
+  for (int c = 0; c < 3; ++c) {
+    const test::CoveredPixels d = test::coveredPixels(difference(a, b), c);
+    EXPECT_NEAR(d.mean, 0.0, kZ * d.error) << what << " channel " << c;
+    EXPECT_LT(kZ * d.error, test::coveredPixels(a, c).mean / power) << what << " channel " << c;
+  }
+}
+
+// A vertex's continuation is its BRDF technique's sample of the environment and the emitters
+// (the camera's hit's too), weighted by MIS against their light samples: a wrong weight or
+// density would bias the MIS image against that of either technique alone, at the camera's hit
+// (a bias of 1/20 of the image would show) and at the vertices past the first bounce (1/5 of
+// their light).
+TEST(PathTracer, TheContinuationIsTheBrdfTechniqueOfEveryVertex) {
+  const Scene scene = roomUnderSky(32, 24);
+  RenderSettings settings = pathSettings(256, 4, 5);
+  const Image mis = renderWorld(scene, settings);
+  const Image misPast = lightPastTheFirstBounce(scene, settings);
+  for (LightTechniques alone : {LightTechniques::kLightOnly, LightTechniques::kBrdfOnly}) {
+    settings.lightTechniques = alone;
+    settings.seed = 6;  // independent of the MIS image's samples
+    const std::string what = alone == LightTechniques::kLightOnly ? "light" : "brdf";
+    expectSameMean(mis, renderWorld(scene, settings), 20.0, what);
+    expectSameMean(misPast, lightPastTheFirstBounce(scene, settings), 5.0, what + ", past");
   }
 }
 
