@@ -20,6 +20,18 @@ inline ValidationReport validateExample(const std::string& example,
   return validateShading(scene, ShadingRegistry::builtIn(), settings);
 }
 
+// validateExample path-traced with `bounces` bounces at width x height (0: the scene's size).
+inline ValidationReport validatePathExample(const std::string& example, int width, int height,
+                                            int spp, int bounces) {
+  ValidationSettings settings;
+  settings.render.width = width;
+  settings.render.height = height;
+  settings.render.spp = spp;
+  settings.render.integrator = Integrator::kPath;
+  settings.render.maxBounces = bounces;
+  return validateExample(example, settings);
+}
+
 inline void expectAgreement(const ValidationReport& report) {
   EXPECT_TRUE(report.pass);
   for (const VariantComparison& c : report.variants) {

@@ -21,13 +21,7 @@ namespace {
 
 ValidationReport validateAtItsSize(const std::string& example, int bounces, int width = 0,
                                    int height = 0) {
-  ValidationSettings settings;
-  settings.render.width = width;
-  settings.render.height = height;
-  settings.render.spp = 1;
-  settings.render.integrator = Integrator::kPath;
-  settings.render.maxBounces = bounces;
-  return test::validateExample(example, settings);
+  return test::validatePathExample(example, width, height, 1, bounces);
 }
 
 // A naive variant's failing pixels stay failing: the perturbed references excuse a few of its

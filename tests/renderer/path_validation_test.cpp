@@ -23,13 +23,7 @@ constexpr int kBounces = 2;
 
 ValidationReport validatePaths(const std::string& example, int width = 64, int height = 48,
                                int bounces = kBounces) {
-  ValidationSettings settings;
-  settings.render.width = width;
-  settings.render.height = height;
-  settings.render.spp = 2;
-  settings.render.integrator = Integrator::kPath;
-  settings.render.maxBounces = bounces;
-  return test::validateExample(example, settings);
+  return test::validatePathExample(example, width, height, 2, bounces);
 }
 
 // The forks of a variant that are not ties, bounce by bounce.
