@@ -16,7 +16,7 @@ namespace covariant {
 
 enum class RayKind {
   kCamera,  // single-sided materials are invisible from behind
-  kShadow,  // every surface occludes from both sides; only its alpha lets light through
+  kShadow,  // every other ray: both sides of every surface count; only alpha lets light through
 };
 
 // The filter of `kind` over `traced`: mask keeps hits whose alpha (the material's times its

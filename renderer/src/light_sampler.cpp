@@ -55,7 +55,7 @@ void LightSampler::lightSample(const SampleOrigin& origin, const glm::dvec2& u, 
   ray.tfar = distance * (1.f - 1e-4f);
   ray.key = rayKey(origin.key, 1 + context_.lights.size());
   ++rays;
-  out.present = !(shadowFilter_ ? embree_.occluded(ray, *shadowFilter_) : embree_.occluded(ray));
+  out.present = !(filter_ ? embree_.occluded(ray, *filter_) : embree_.occluded(ray));
 }
 
 void LightSampler::brdfSample(const SurfacePoint& point, const SampleOrigin& origin,
@@ -75,7 +75,7 @@ void LightSampler::brdfSample(const SurfacePoint& point, const SampleOrigin& ori
   if (!offsetRay(origin, glm::normalize(l), ray)) return;
   ray.key = rayKey(origin.key, 2 + context_.lights.size());
   ++rays;
-  const Hit hit = rayFilter_ ? embree_.intersect(ray, *rayFilter_) : embree_.intersect(ray);
+  const Hit hit = filter_ ? embree_.intersect(ray, *filter_) : embree_.intersect(ray);
   if (!hit.valid()) return missEnvironment(origin.ng, glm::dvec3(ray.direction), out);
   hitEmitter(hit, out);
 }

@@ -31,16 +31,14 @@ struct SampleOrigin {
 
 class LightSampler {
  public:
-  // `rayFilter` (null: none) decides what a BRDF ray hits, `shadowFilter` what occludes a light
-  // sample (coverage_filter.h).
+  // `filter` (null: none) decides what a BRDF ray hits and what occludes a light sample, the
+  // same for both so that the two techniques agree on what occludes (coverage_filter.h).
   LightSampler(const EmbreeScene& embree, const ShadingContext& context, const AreaLights& lights,
-               const HitFilter* rayFilter, const HitFilter* shadowFilter,
-               LightTechniques techniques)
+               const HitFilter* filter, LightTechniques techniques)
       : embree_(embree),
         context_(context),
         lights_(lights),
-        rayFilter_(rayFilter),
-        shadowFilter_(shadowFilter),
+        filter_(filter),
         techniques_(techniques) {}
 
   // The point's two samples; `rays` counts the rays traced. `brdf` (null: none): the BRDF
@@ -74,8 +72,7 @@ class LightSampler {
   const EmbreeScene& embree_;
   const ShadingContext& context_;
   const AreaLights& lights_;
-  const HitFilter* rayFilter_;
-  const HitFilter* shadowFilter_;
+  const HitFilter* filter_;
   const LightTechniques techniques_;
 };
 

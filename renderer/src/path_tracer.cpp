@@ -98,7 +98,7 @@ PathTracer::Continuation PathTracer::leave(const ShadingVariant& variant, const 
   out.ray.direction = glm::vec3(out.bounce.direction);
   out.ray.key = rayKey(vertexKey(key, depth + 1), 0);  // the key of the vertex it finds
   ++bounce_;
-  const HitFilter* filter = job_.lightFilter;  // alpha coverage, as camera rays have it
+  const HitFilter* filter = job_.shadowFilter;  // alpha coverage, both sides: as shadow rays
   out.hit = filter ? job_.embree.intersect(out.ray, *filter) : job_.embree.intersect(out.ray);
   return out;
 }
@@ -110,9 +110,11 @@ std::optional<PathTracer::Continuation> PathTracer::fromCamera(
   return leave(variant, Vertex{point, Hit{}, ng, 1.f}, key, sequence, index, 0, glm::vec3(1.f));
 }
 
-EmitterSample PathTracer::brdfSample(const Continuation& c, const Normal3f& lit) const {
-  if (!c.traced) return {};
-  return sampler_->continuationSample(c.hit, c.ray.direction, lit);
+void PathTracer::giveBrdfSample(const Continuation& c, const Normal3f& lit,
+                                ShadowRays& visibility) const {
+  if (!brdfFromContinuation_) return;
+  visibility.takeBrdfSample(c.traced ? sampler_->continuationSample(c.hit, c.ray.direction, lit)
+                                     : EmitterSample{});
 }
 
 glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint& point,
@@ -144,8 +146,7 @@ glm::vec3 PathTracer::indirect(const ShadingVariant& variant, const SurfacePoint
         index,
         environmentSample(job_.context.environment.get(), job_.settings.lightTechniques, sequence,
                           index, depth, at.lit().asVector()));
-    const EmitterSample brdf = brdfFromContinuation_ ? brdfSample(next, at.lit()) : EmitterSample{};
-    if (brdfFromContinuation_) visibility_.takeBrdfSample(brdf);
+    giveBrdfSample(next, at.lit(), visibility_);
     radiance += throughput * variant.shade(at.point, visibility_);
     if (r) r->lit = litSignature(job_.context, at.point, visibility_);
   }

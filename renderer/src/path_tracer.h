@@ -91,12 +91,10 @@ class PathTracer {
                                          const Normal3f& ng, std::uint64_t key,
                                          std::uint64_t sequence, std::uint32_t index);
 
-  // Whether a vertex's continuation is its BRDF-technique sample (brdfSample): where there are
-  // sampled lights and the BRDF technique is one of the light techniques.
-  bool brdfFromContinuation() const { return brdfFromContinuation_; }
-  // The BRDF-technique sample that continuation `c` from a vertex lit on the side of its unit
-  // world normal `lit` is (nothing where it was not traced).
-  EmitterSample brdfSample(const Continuation& c, const Normal3f& lit) const;
+  // Gives `visibility` continuation `c`, from a vertex lit on the side of its unit world normal
+  // `lit`, as that vertex's BRDF-technique sample, where continuations are that sample (there
+  // are sampled lights and the BRDF technique is one of the light techniques).
+  void giveBrdfSample(const Continuation& c, const Normal3f& lit, ShadowRays& visibility) const;
 
   // The light the path of `variant` from the camera's hit `point`, whose continuation is
   // `first` (fromCamera), brings back from its bounces: the pixel sample's indirect light.

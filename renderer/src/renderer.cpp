@@ -234,7 +234,6 @@ void Renderer::trace(Traced& t, const std::vector<const ShadingVariantInfo*>& va
                      settings_,
                      filter ? &filter : nullptr,
                      shadowFilter ? &shadowFilter : nullptr,
-                     shadowFilter ? &shadowFilter : nullptr,
                      context.sampledLights ? &areaLights : nullptr,  // and the environment
                      glm::vec3(scene_.background.value_or(glm::dvec3(0.0))),
                      scene_.background ? nullptr : context.environment.get(),

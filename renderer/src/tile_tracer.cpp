@@ -15,9 +15,9 @@ namespace covariant {
 TileTracer::TileTracer(const TraceJob& job)
     : job_(job),
       cache_(job.context.lights.size()),
-      sampler_(job.areaLights ? std::make_optional<LightSampler>(
-                                    job.embree, job.context, *job.areaLights, job.lightFilter,
-                                    job.shadowFilter, job.settings.lightTechniques)
+      sampler_(job.areaLights ? std::make_optional<LightSampler>(job.embree, job.context,
+                                                                 *job.areaLights, job.shadowFilter,
+                                                                 job.settings.lightTechniques)
                               : std::nullopt),
       shadows_(job.embree, job.context, cache_, shadow_, job.settings.smoothShadowStart,
                job.shadowFilter, sampler_ ? &*sampler_ : nullptr),
@@ -206,9 +206,7 @@ glm::vec3 TileTracer::shadePath(std::size_t v, const SurfacePoint& point, const 
   // The path's first continuation is the BRDF-technique sample of the camera's hit too.
   const std::optional<PathTracer::Continuation> first =
       paths_->fromCamera(variant, point, lit, key, sequence, index);
-  const EmitterSample brdf =
-      first && paths_->brdfFromContinuation() ? paths_->brdfSample(*first, lit) : EmitterSample{};
-  if (first && paths_->brdfFromContinuation()) shadows_.takeBrdfSample(brdf);
+  if (first) paths_->giveBrdfSample(*first, lit, shadows_);
   const glm::vec3 direct = variant.shade(point, shadows_);
   if (!first) return direct;
   return direct + paths_->indirect(variant, point, lit, *first, key, sequence, index,

@@ -32,10 +32,9 @@ struct TraceJob {
   const std::vector<std::unique_ptr<ShadingVariant>>& shaders;
   const RenderSettings& settings;  // spp, seed, aovs, packets, twoSided, cancel
   const HitFilter* filter;         // camera rays; null: none
-  const HitFilter* shadowFilter;   // shadow rays; null: none
-  // The BRDF technique's rays towards emitters and a path's continuation rays (the shadow rays'
-  // filter: renderer.cpp); null: none.
-  const HitFilter* lightFilter;
+  // Every other ray: shadow rays, the BRDF technique's rays towards emitters and a path's
+  // continuation rays, which must agree on what occludes (renderer.cpp); null: none.
+  const HitFilter* shadowFilter;
   const AreaLights* areaLights;  // null: the scene has no sampled lights
   glm::vec3 background;
   const EnvironmentLight* missEnvironment;  // what camera rays that miss see; null: background
