@@ -57,8 +57,11 @@ TEST(PathSensitivity, PathsDivergingOnABumpMapAreTiesOfTheReferencesOwnSensitivi
 TEST(PathSensitivity, AForkWhereTheReferencesOwnPathsHadLeftIsSensitive) {
   const ValidationReport report = validateAtItsSize("normal_alpha.json", 12, 200, 150);
   test::expectExampleVerdict(report, "the naive variants still differ with indirect light");
-  for (const VariantComparison& c : report.variants)
-    if (c.name == "model") EXPECT_EQ(c.sensitivityTies, 1u);
+  for (const VariantComparison& c : report.variants) {
+    if (c.name == "model") {
+      EXPECT_EQ(c.sensitivityTies, 1u);
+    }
+  }
   expectNaiveNotExcused(report);
 }
 
