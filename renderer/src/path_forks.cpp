@@ -9,6 +9,10 @@ namespace covariant {
 
 namespace {
 
+// A pixel some path of which forked neither at a tie nor where it was sensitive, while tallying
+// (finish() turns it into PathForks::kComparedPixel).
+constexpr std::uint8_t kForkedOtherwise = 2;
+
 bool sameVertex(const PathBounce& a, const PathBounce& b) {
   if (a.ended || b.ended) return a.ended == b.ended;
   return a.instance == b.instance && a.primitive == b.primitive;
@@ -121,8 +125,8 @@ void PathForkTally::add(std::size_t variant, int i, int j, int s, const PathBoun
       spread[k] = std::max(spread[k], directionDifference(kept[k], path[std::size_t(k)]));
     return;
   }
-  // 1: forked at ties only so far; 3: at ties or where a perturbed reference had left already;
-  // 2: forked otherwise (the pixel is compared as it is).
+  // kTiedPaths: forked at ties only so far; kSensitivePaths: at ties or where a perturbed
+  // reference had left already; kForkedOtherwise: the pixel is compared as it is.
   std::uint8_t& pixel = forks_.tiedPixels[variant][std::size_t(j) * width_ + i];
   if (fork < 0) return;
   const std::size_t c = (variant * length_ + std::size_t(fork)) * 2;
@@ -132,10 +136,11 @@ void PathForkTally::add(std::size_t variant, int i, int j, int s, const PathBoun
   // further from the reference's than a perturbed one's is at that bounce.
   const bool sensitive = !tie && fork > 0 && left <= fork && !path[std::size_t(fork)].ended &&
                          directionDifference(kept[fork], path[std::size_t(fork)]) <= spread[fork];
-  if (pixel == 2 || !(tie || sensitive))
-    pixel = 2;
+  if (pixel == kForkedOtherwise || !(tie || sensitive))
+    pixel = kForkedOtherwise;
   else
-    pixel = sensitive || pixel == 3 ? 3 : 1;
+    pixel = sensitive || pixel == PathForks::kSensitivePaths ? PathForks::kSensitivePaths
+                                                             : PathForks::kTiedPaths;
 }
 
 void PathForkTally::finish() {
@@ -144,7 +149,8 @@ void PathForkTally::finish() {
       const std::size_t c = (v * length_ + std::size_t(k)) * 2;
       forks_.bounces[v][k] = {counts_[c].load(), counts_[c + 1].load()};
     }
-    for (std::uint8_t& pixel : forks_.tiedPixels[v]) pixel = pixel == 2 ? 0 : pixel;
+    for (std::uint8_t& pixel : forks_.tiedPixels[v])
+      if (pixel == kForkedOtherwise) pixel = PathForks::kComparedPixel;
   }
 }
 

@@ -318,7 +318,7 @@ void leaveOutTiedPaths(VariantComparison& c, const PathForks& paths, std::size_t
   const std::vector<std::uint8_t>& tied = paths.tiedPixels[v];
   c.forks = paths.bounces[v];
   c.pathTies = leaveOut(c, reference, variant, tolerance, ties, over,
-                        [&](std::size_t p) { return tied[p] == 1; });
+                        [&](std::size_t p) { return tied[p] == PathForks::kTiedPaths; });
 }
 
 // The largest RGB difference of two images at pixel `p`; NaN where one is not finite.
@@ -337,15 +337,15 @@ double pixelDifference(const Image& a, const Image& b, std::size_t p) {
 // --integrator path: a pixel over the tolerance is left out (VariantComparison::sensitivityTies)
 // where its difference from the reference is within the tolerance of the largest difference the
 // perturbed references show there, or where each of its forked paths forked at a tie or where a
-// perturbed reference's path had already left the reference's (`tied` 3): the reference itself
-// moves that much under a rounding of its directions ("The sensitivity of a path",
+// perturbed reference's path had already left the reference's (kSensitivePaths): the reference
+// itself moves that much under a rounding of its directions ("The sensitivity of a path",
 // docs/design.md).
 void leaveOutSensitivePixels(VariantComparison& c, const std::vector<Image>& perturbed,
                              const std::vector<std::uint8_t>& tied, const Image& reference,
                              const Image& variant, double tolerance,
                              std::vector<std::uint8_t>& ties, std::vector<std::uint8_t>& over) {
   c.sensitivityTies = leaveOut(c, reference, variant, tolerance, ties, over, [&](std::size_t p) {
-    if (tied[p] == 3) return true;
+    if (tied[p] == PathForks::kSensitivePaths) return true;
     double spread = 0.0;
     for (const Image& w : perturbed) {
       const double d = pixelDifference(w, reference, p);

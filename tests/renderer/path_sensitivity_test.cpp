@@ -92,8 +92,12 @@ TEST(PathSensitivity, AForkIsSensitiveOnlyWithARayNoFurtherOffThanAPerturbedOnes
     tally.add(3, i, 0, 0, camera, path({at(1, x), at(4, y + glm::vec3(0.5f))}));
   }
   tally.finish();
-  EXPECT_EQ(forks.tiedPixels[2], (std::vector<std::uint8_t>{3, 0})) << "sensitive where it left";
-  EXPECT_EQ(forks.tiedPixels[3], (std::vector<std::uint8_t>{0, 0})) << "a ray further off";
+  EXPECT_EQ(forks.tiedPixels[2],
+            (std::vector<std::uint8_t>{PathForks::kSensitivePaths, PathForks::kComparedPixel}))
+      << "sensitive where it left";
+  EXPECT_EQ(forks.tiedPixels[3],
+            (std::vector<std::uint8_t>{PathForks::kComparedPixel, PathForks::kComparedPixel}))
+      << "a ray further off";
   EXPECT_EQ(forks.bounces[2][2].forks, 2u);
   EXPECT_EQ(forks.bounces[2][2].ties, 0u) << "counted as forks, not as ties of the tie rule";
 }

@@ -125,11 +125,12 @@ struct PathForks {
   std::vector<const ShadingVariantInfo*> perturbed;
   // Per variant of the render (its order), per bounce 0..maxBounces.
   std::vector<std::vector<BounceForks>> bounces;
-  // Per variant, per pixel (j * width + i): 1 where some sample's path forked at a tie and none
-  // forked otherwise, so that the pixel's difference comes from tied paths alone; 3 where some
-  // forked where a perturbed reference's path had left the reference's already (and none forked
-  // otherwise).
+  // Per variant, per pixel (j * width + i): kTiedPaths where some sample's path forked at a tie
+  // and none forked otherwise, so that the pixel's difference comes from tied paths alone;
+  // kSensitivePaths where some forked where a perturbed reference's path had left the
+  // reference's already (and none forked otherwise); else kComparedPixel.
   std::vector<std::vector<std::uint8_t>> tiedPixels;
+  static constexpr std::uint8_t kComparedPixel = 0, kTiedPaths = 1, kSensitivePaths = 3;
 };
 
 // The records of the traces of one Renderer::render call; a trace not made stays empty.
